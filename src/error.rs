@@ -1,0 +1,61 @@
+//! The errors of the Rust API (the C API maps each to a status code).
+#![forbid(unsafe_code)]
+
+use crate::table::TableError;
+use std::fmt;
+
+/// Why a solver could not be built or could not evaluate.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Error {
+    /// An input was NaN or infinite.
+    NotFinite { elevation_deg: f64, plane_deg: f64 },
+    /// An input lies outside the table and the solver was built to reject such inputs.
+    OutOfRange {
+        elevation_deg: f64,
+        plane_deg: f64,
+        elevation_range_deg: [f64; 2],
+        plane_range_deg: [f64; 2],
+    },
+    /// The table text was rejected.
+    InvalidTable(TableError),
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Error::NotFinite {
+                elevation_deg,
+                plane_deg,
+            } => write!(
+                f,
+                "input is not finite: elevation {elevation_deg} deg, plane {plane_deg} deg"
+            ),
+            Error::OutOfRange {
+                elevation_deg,
+                plane_deg,
+                elevation_range_deg: [elevation_min, elevation_max],
+                plane_range_deg: [plane_min, plane_max],
+            } => write!(
+                f,
+                "input outside the table: elevation {elevation_deg} deg (table {elevation_min}..{elevation_max}), \
+                 plane {plane_deg} deg (table {plane_min}..{plane_max})"
+            ),
+            Error::InvalidTable(error) => write!(f, "invalid table: {error}"),
+        }
+    }
+}
+
+impl std::error::Error for Error {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            Error::InvalidTable(error) => Some(error),
+            _ => None,
+        }
+    }
+}
+
+impl From<TableError> for Error {
+    fn from(error: TableError) -> Error {
+        Error::InvalidTable(error)
+    }
+}

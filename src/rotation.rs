@@ -186,6 +186,32 @@ fn rotation_matrix(q: DQuat) -> [[f64; 3]; 3] {
     m
 }
 
+/// The ISB humerothoracic angles of a right humerus orientation (humerus in
+/// thorax), in degrees: `[plane of elevation, elevation, axial rotation]`.
+///
+/// This is the Y-X'-Y'' decomposition written so that elevation is positive:
+/// ISB elevates the right arm by a negative X' angle, so of the two Y-X'-Y''
+/// solutions this takes the one with X' <= 0 and returns its negation. Plane
+/// and axial rotation lie in (-180, 180]. A left humerus must be mirrored
+/// ([`mirror_sagittal_f64`]) first.
+pub fn humerothoracic_deg(humerus_in_thorax: DQuat) -> [f64; 3] {
+    let [plane, elevation, axial] = EulerSequence::YXY.from_quat(humerus_in_thorax);
+    // (a, b, c) and (a + 180, -b, c + 180) are the same rotation.
+    let wrap = |angle: f64| {
+        let wrapped = angle.rem_euclid(std::f64::consts::TAU);
+        if wrapped > std::f64::consts::PI {
+            wrapped - std::f64::consts::TAU
+        } else {
+            wrapped
+        }
+    };
+    [
+        wrap(plane + std::f64::consts::PI).to_degrees(),
+        elevation.to_degrees(),
+        wrap(axial + std::f64::consts::PI).to_degrees(),
+    ]
+}
+
 /// The mirror image across the sagittal plane, for the left side:
 /// `M * R * M` with `M = diag(1, 1, -1)`, which is (x, y, z, w) -> (-x, -y, z, w).
 pub fn mirror_sagittal(q: Quat) -> Quat {
@@ -290,6 +316,31 @@ mod tests {
         ] {
             assert_eq!(EulerSequence::parse(bad), None, "{bad}");
         }
+    }
+
+    #[test]
+    fn humerothoracic_angles_follow_isb() {
+        // Plane 40, elevation 90 (a negative X' angle), axial 10.
+        let h = EulerSequence::YXY.to_quat([
+            40f64.to_radians(),
+            -90f64.to_radians(),
+            10f64.to_radians(),
+        ]);
+        let [plane, elevation, axial] = humerothoracic_deg(h);
+        assert!((plane - 40.0).abs() < 1e-9, "{plane}");
+        assert!((elevation - 90.0).abs() < 1e-9, "{elevation}");
+        assert!((axial - 10.0).abs() < 1e-9, "{axial}");
+        let h = EulerSequence::YXY.to_quat([
+            -20f64.to_radians(),
+            -30f64.to_radians(),
+            170f64.to_radians(),
+        ]);
+        let [plane, elevation, axial] = humerothoracic_deg(h);
+        assert!(
+            (plane + 20.0).abs() < 1e-9
+                && (elevation - 30.0).abs() < 1e-9
+                && (axial - 170.0).abs() < 1e-9
+        );
     }
 
     #[test]

@@ -12,7 +12,7 @@ use crate::interpolation::{
     align_hemisphere, interpolate_cell, knot_controls, slerp, Interpolation, KnotControls,
     Neighbour,
 };
-use crate::rotation::{mirror_sagittal, mirror_sagittal_f64, EulerSequence};
+use crate::rotation::{mirror_sagittal_f64, EulerSequence};
 use crate::table::{Joint, MotionTable};
 use glam::{DQuat, Quat};
 
@@ -318,14 +318,5 @@ impl Solver {
             next,
         );
         interpolate_cell(method, start, &start_controls, end, &end_controls, plane.t)
-    }
-}
-
-/// Mirrors an f32 pose for the left side; exposed for callers that compose poses.
-pub fn mirror_pose(pose: &ShoulderPose) -> ShoulderPose {
-    ShoulderPose {
-        sc: mirror_sagittal(pose.sc),
-        ac: mirror_sagittal(pose.ac),
-        gh: mirror_sagittal(pose.gh),
     }
 }

@@ -1,15 +1,35 @@
 #!/usr/bin/env bash
-# Runs every test of shoulder-ik. Installs what it needs on a fresh Debian 12
-# machine that has the Rust toolchain (the Debian packages through apt-get when
-# they are missing, the Rust components through rustup).
+# Runs every test of shoulder-ik: rustfmt, clippy -D warnings, cargo test, then
+# the C conformance suites under ctest three times: against the install prefix
+# (with pkg-config), against the build tree with AddressSanitizer + UBSan, and
+# under valgrind memcheck.
+#
+# Installs what it needs on a fresh Debian 12 machine that has the Rust
+# toolchain: Debian packages through apt-get when missing, Rust components
+# through rustup. Build trees go to $SIK_BUILD_DIR (default: build/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+root=$(pwd)
+build=${SIK_BUILD_DIR:-$root/build}
+jobs=$(nproc 2>/dev/null || echo 2)
 
-need_components=()
-cargo fmt --version >/dev/null 2>&1 || need_components+=(rustfmt)
-cargo clippy --version >/dev/null 2>&1 || need_components+=(clippy)
-if [ ${#need_components[@]} -gt 0 ]; then
-    rustup component add "${need_components[@]}"
+debian_packages=(cmake g++ make pkg-config valgrind binutils)
+missing=()
+for package in "${debian_packages[@]}"; do
+    dpkg -s "$package" >/dev/null 2>&1 || missing+=("$package")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+    echo "== installing Debian packages: ${missing[*]}"
+    sudo=""
+    [ "$(id -u)" -eq 0 ] || sudo=sudo
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+components=()
+cargo fmt --version >/dev/null 2>&1 || components+=(rustfmt)
+cargo clippy --version >/dev/null 2>&1 || components+=(clippy)
+if [ ${#components[@]} -gt 0 ]; then
+    rustup component add "${components[@]}"
 fi
 
 echo "== rustfmt"
@@ -18,3 +38,22 @@ echo "== clippy"
 cargo clippy --all-targets --locked -- -D warnings
 echo "== cargo test"
 cargo test --locked
+
+echo "== library: cargo build through CMake, install to $build/prefix"
+cmake -S . -B "$build/lib" -DCMAKE_BUILD_TYPE=Release
+cmake --build "$build/lib" -j "$jobs"
+rm -rf "$build/prefix"
+cmake --install "$build/lib" --prefix "$build/prefix"
+
+run_suite() {
+    local name=$1
+    shift
+    echo "== ffi_tests: $name"
+    cmake -S ffi_tests -B "$build/$name" "$@"
+    cmake --build "$build/$name" -j "$jobs"
+    (cd "$build/$name" && ctest --output-on-failure -j "$jobs")
+}
+run_suite ffi -DCMAKE_PREFIX_PATH="$build/prefix"
+run_suite ffi-asan -Dshoulder_ik_DIR="$build/lib" -DSIK_SANITIZE=ON -DSIK_TEST_PKGCONFIG=OFF
+run_suite ffi-valgrind -DCMAKE_PREFIX_PATH="$build/prefix" -DSIK_VALGRIND=ON
+echo "== all tests passed"

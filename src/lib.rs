@@ -19,7 +19,8 @@
 //!
 //! The data flows one way through small modules: [`table`] (the measured
 //! grid and its text format) → [`rotation`] (Euler sequences to quaternions)
-//! → [`interpolation`] (slerp, squad) → [`solver`] (paper mode).
+//! → [`interpolation`] (slerp, squad) → [`solver`] (paper mode) → [`c_api`]
+//! (the C ABI, the only module with `unsafe`; the others `forbid` it).
 //!
 //! ```
 //! use shoulder_ik::{Options, Solver};
@@ -29,6 +30,7 @@
 //! assert!((humerus_in_thorax.length() - 1.0).abs() < 1e-5);
 //! ```
 
+pub mod c_api;
 pub mod cell;
 pub mod error;
 pub mod interpolation;

@@ -113,6 +113,10 @@ enum SikStatus
      * A bug inside the library was caught at the boundary; please report the message.
      */
     SIK_ERROR_INTERNAL_PANIC = 6,
+    /**
+     * A quaternion or vector input was zero and has no direction.
+     */
+    SIK_ERROR_ZERO_LENGTH = 7,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L
@@ -277,6 +281,57 @@ SikStatus sik_solver_evaluate(const struct SikSolver *solver,
                               float elevation_deg,
                               float plane_deg,
                               struct SikShoulderPose *out_pose);
+
+/**
+ * Arm mode: the shoulder pose for a full humerus orientation.
+ *
+ * - `humerus_in_thorax`: the humerus frame in the thorax frame (maps humerus
+ *   coordinates to thorax coordinates), (x, y, z, w), ISB axes: x anterior,
+ *   y superior, z to the right; the humerus's y axis runs from the elbow to
+ *   GH. Need not be unit length: it is normalised. For a left solver, give
+ *   the left humerus in the same right-handed thorax axes.
+ * - `out_pose`: receives SC, AC, GH with `sc * ac * gh` equal to the
+ *   normalised input (to float precision); untouched on failure.
+ *
+ * SC and AC come from the data at the nominal (elevation, plane) whose data
+ * chain points the humerus where the input does (found by inverting the
+ * interpolated data, with the solver's interpolation); outside the measured
+ * directions they follow the documented whole-sphere extension (README, "Arm
+ * mode"), or the call fails with `SIK_ERROR_OUT_OF_RANGE` when the solver was
+ * built with `SIK_OUT_OF_RANGE_REJECT`. Returns `SIK_OK`,
+ * `SIK_ERROR_NULL_ARGUMENT`, `SIK_ERROR_NOT_FINITE` (a NaN or infinite
+ * component), `SIK_ERROR_ZERO_LENGTH` (all components zero) or
+ * `SIK_ERROR_OUT_OF_RANGE`. Allocates nothing on success. Thread-safe.
+ *
+ * # Safety
+ * `solver` is NULL or a live solver; `out_pose` is NULL or writable.
+ */
+SikStatus sik_solver_evaluate_arm(const struct SikSolver *solver,
+                                  struct SikQuat humerus_in_thorax,
+                                  struct SikShoulderPose *out_pose);
+
+/**
+ * Arm mode from the direction of the humerus alone.
+ *
+ * - `humerus_axis_in_thorax`: the direction from GH to the elbow in thorax
+ *   axes (x anterior, y superior, z to the right); (0, -1, 0) is the arm
+ *   hanging, (0, 0, 1) abducted to the right side, (1, 0, 0) flexed forward.
+ *   Need not be unit length: it is normalised.
+ * - `out_pose`: receives SC, AC, GH; the humerus of `sc * ac * gh` points
+ *   along the direction (to float precision) with the axial rotation the
+ *   data gives there; untouched on failure.
+ *
+ * The girdle is as in `sik_solver_evaluate_arm`. The axial rotation is
+ * continuous over every direction except exactly straight up. Returns the
+ * same statuses as `sik_solver_evaluate_arm`. Allocates nothing on success.
+ * Thread-safe.
+ *
+ * # Safety
+ * `solver` is NULL or a live solver; `out_pose` is NULL or writable.
+ */
+SikStatus sik_solver_evaluate_direction(const struct SikSolver *solver,
+                                        struct SikVec3 humerus_axis_in_thorax,
+                                        struct SikShoulderPose *out_pose);
 
 /**
  * The message of this thread's last failed `sik_` call, NUL-terminated

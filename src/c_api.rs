@@ -13,7 +13,7 @@ use crate::error::Error;
 use crate::interpolation::Interpolation;
 use crate::solver::{Options, OutOfRange, ShoulderPose, Side, Solver};
 use crate::table::MotionTable;
-use glam::Quat;
+use glam::{Quat, Vec3};
 use std::cell::RefCell;
 use std::ffi::{c_char, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -59,6 +59,8 @@ pub enum SikStatus {
     SIK_ERROR_INVALID_OPTIONS = 5,
     /// A bug inside the library was caught at the boundary; please report the message.
     SIK_ERROR_INTERNAL_PANIC = 6,
+    /// A quaternion or vector input was zero and has no direction.
+    SIK_ERROR_ZERO_LENGTH = 7,
 }
 
 /// A unit quaternion in the order (x, y, z, w), w the scalar part.
@@ -143,6 +145,9 @@ impl From<Error> for Failure {
             Error::NotFinite { .. } => SikStatus::SIK_ERROR_NOT_FINITE,
             Error::OutOfRange { .. } => SikStatus::SIK_ERROR_OUT_OF_RANGE,
             Error::InvalidTable(_) => SikStatus::SIK_ERROR_INVALID_TABLE,
+            Error::NotFiniteInput { .. } => SikStatus::SIK_ERROR_NOT_FINITE,
+            Error::ZeroLength { .. } => SikStatus::SIK_ERROR_ZERO_LENGTH,
+            Error::OutsideData { .. } => SikStatus::SIK_ERROR_OUT_OF_RANGE,
         };
         Failure::new(status, error.to_string())
     }
@@ -433,6 +438,91 @@ pub unsafe extern "C" fn sik_solver_evaluate(
     })
 }
 
+/// Arm mode: the shoulder pose for a full humerus orientation.
+///
+/// - `humerus_in_thorax`: the humerus frame in the thorax frame (maps humerus
+///   coordinates to thorax coordinates), (x, y, z, w), ISB axes: x anterior,
+///   y superior, z to the right; the humerus's y axis runs from the elbow to
+///   GH. Need not be unit length: it is normalised. For a left solver, give
+///   the left humerus in the same right-handed thorax axes.
+/// - `out_pose`: receives SC, AC, GH with `sc * ac * gh` equal to the
+///   normalised input (to float precision); untouched on failure.
+///
+/// SC and AC come from the data at the nominal (elevation, plane) whose data
+/// chain points the humerus where the input does (found by inverting the
+/// interpolated data, with the solver's interpolation); outside the measured
+/// directions they follow the documented whole-sphere extension (README, "Arm
+/// mode"), or the call fails with `SIK_ERROR_OUT_OF_RANGE` when the solver was
+/// built with `SIK_OUT_OF_RANGE_REJECT`. Returns `SIK_OK`,
+/// `SIK_ERROR_NULL_ARGUMENT`, `SIK_ERROR_NOT_FINITE` (a NaN or infinite
+/// component), `SIK_ERROR_ZERO_LENGTH` (all components zero) or
+/// `SIK_ERROR_OUT_OF_RANGE`. Allocates nothing on success. Thread-safe.
+///
+/// # Safety
+/// `solver` is NULL or a live solver; `out_pose` is NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn sik_solver_evaluate_arm(
+    solver: *const SikSolver,
+    humerus_in_thorax: SikQuat,
+    out_pose: *mut SikShoulderPose,
+) -> SikStatus {
+    guard(|| {
+        // SAFETY: the caller guarantees `solver` is NULL or a live solver.
+        let Some(handle) = (unsafe { solver.as_ref() }) else {
+            return Err(Failure::null("solver"));
+        };
+        if out_pose.is_null() {
+            return Err(Failure::null("out_pose"));
+        }
+        let q = humerus_in_thorax;
+        let pose = handle
+            .solver
+            .evaluate_arm(Quat::from_xyzw(q.x, q.y, q.z, q.w))?;
+        // SAFETY: `out_pose` was checked non-NULL; the caller guarantees it is writable.
+        unsafe { out_pose.write(pose_to_c(&pose)) };
+        Ok(())
+    })
+}
+
+/// Arm mode from the direction of the humerus alone.
+///
+/// - `humerus_axis_in_thorax`: the direction from GH to the elbow in thorax
+///   axes (x anterior, y superior, z to the right); (0, -1, 0) is the arm
+///   hanging, (0, 0, 1) abducted to the right side, (1, 0, 0) flexed forward.
+///   Need not be unit length: it is normalised.
+/// - `out_pose`: receives SC, AC, GH; the humerus of `sc * ac * gh` points
+///   along the direction (to float precision) with the axial rotation the
+///   data gives there; untouched on failure.
+///
+/// The girdle is as in `sik_solver_evaluate_arm`. The axial rotation is
+/// continuous over every direction except exactly straight up. Returns the
+/// same statuses as `sik_solver_evaluate_arm`. Allocates nothing on success.
+/// Thread-safe.
+///
+/// # Safety
+/// `solver` is NULL or a live solver; `out_pose` is NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn sik_solver_evaluate_direction(
+    solver: *const SikSolver,
+    humerus_axis_in_thorax: SikVec3,
+    out_pose: *mut SikShoulderPose,
+) -> SikStatus {
+    guard(|| {
+        // SAFETY: the caller guarantees `solver` is NULL or a live solver.
+        let Some(handle) = (unsafe { solver.as_ref() }) else {
+            return Err(Failure::null("solver"));
+        };
+        if out_pose.is_null() {
+            return Err(Failure::null("out_pose"));
+        }
+        let d = humerus_axis_in_thorax;
+        let pose = handle.solver.evaluate_direction(Vec3::new(d.x, d.y, d.z))?;
+        // SAFETY: `out_pose` was checked non-NULL; the caller guarantees it is writable.
+        unsafe { out_pose.write(pose_to_c(&pose)) };
+        Ok(())
+    })
+}
+
 /// The message of this thread's last failed `sik_` call, NUL-terminated
 /// UTF-8; "" when the last status-returning call succeeded or none failed yet.
 ///
@@ -466,6 +556,7 @@ pub extern "C" fn sik_status_name(status: i32) -> *const c_char {
         4 => c"SIK_ERROR_INVALID_TABLE",
         5 => c"SIK_ERROR_INVALID_OPTIONS",
         6 => c"SIK_ERROR_INTERNAL_PANIC",
+        7 => c"SIK_ERROR_ZERO_LENGTH",
         _ => c"SIK_UNKNOWN_STATUS",
     };
     name.as_ptr()

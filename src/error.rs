@@ -18,6 +18,13 @@ pub enum Error {
     },
     /// The table text was rejected.
     InvalidTable(TableError),
+    /// A quaternion or vector input had a NaN or infinite component.
+    NotFiniteInput { input: &'static str },
+    /// A quaternion or vector input was zero and cannot be normalised.
+    ZeroLength { input: &'static str },
+    /// Arm mode in a solver that rejects inputs outside the data: the girdle
+    /// for this direction would come from the extension, not the table.
+    OutsideData { elevation_deg: f64, plane_deg: f64 },
 }
 
 impl fmt::Display for Error {
@@ -41,6 +48,20 @@ impl fmt::Display for Error {
                  plane {plane_deg} deg (table {plane_min}..{plane_max})"
             ),
             Error::InvalidTable(error) => write!(f, "invalid table: {error}"),
+            Error::NotFiniteInput { input } => {
+                write!(f, "`{input}` has a NaN or infinite component")
+            }
+            Error::ZeroLength { input } => {
+                write!(f, "`{input}` is zero and has no direction")
+            }
+            Error::OutsideData {
+                elevation_deg,
+                plane_deg,
+            } => write!(
+                f,
+                "the arm lies outside the measured data (nominal elevation {elevation_deg:.2} deg, \
+                 plane {plane_deg:.2} deg) and the solver rejects such inputs"
+            ),
         }
     }
 }

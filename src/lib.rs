@@ -19,7 +19,9 @@
 //!
 //! The data flows one way through small modules: [`table`] (the measured
 //! grid and its text format) → [`rotation`] (Euler sequences to quaternions)
-//! → [`interpolation`] (slerp, squad) → [`solver`] (paper mode) → [`c_api`]
+//! → [`interpolation`] (slerp, squad) → [`paper`] (paper mode) → [`arm`]
+//! (inversion of the data map over the sphere) → [`solver`] (options, left
+//! side, validation) → [`c_api`]
 //! (the C ABI, the only module with `unsafe`; the others `forbid` it).
 //!
 //! ```
@@ -30,10 +32,12 @@
 //! assert!((humerus_in_thorax.length() - 1.0).abs() < 1e-5);
 //! ```
 
+pub mod arm;
 pub mod c_api;
 pub mod cell;
 pub mod error;
 pub mod interpolation;
+pub mod paper;
 pub mod rotation;
 pub mod solver;
 pub mod table;

@@ -1,20 +1,19 @@
-//! The solver in paper mode: the seed's bi-directional interpolation of the
-//! table, first along elevation in every plane column, then across the planes.
+//! The public solver: options, range policy, input validation and the left
+//! side around the two modes, paper mode ([`crate::paper`]: from elevation
+//! and plane) and arm mode ([`crate::arm`]: from the humerus itself).
 //!
-//! Built once (nodes converted and their controls along elevation computed in
-//! f64, stored as f32), immutable afterwards, so one solver can be shared by
-//! any number of threads. Evaluation allocates nothing.
+//! Built once, immutable afterwards, so one solver can be shared by any number
+//! of threads. Evaluation allocates nothing.
 #![forbid(unsafe_code)]
 
-use crate::cell::{locate, Cell};
+use crate::arm::{swing_from_hanging, ArmModel, ArmSolution, HUMERUS_AXIS};
+use crate::cell::Cell;
 use crate::error::Error;
-use crate::interpolation::{
-    align_hemisphere, interpolate_cell, knot_controls, slerp, Interpolation, KnotControls,
-    Neighbour,
-};
+use crate::interpolation::Interpolation;
+use crate::paper::PaperModel;
 use crate::rotation::{mirror_sagittal_f64, EulerSequence};
 use crate::table::{Joint, MotionTable};
-use glam::{DQuat, Quat};
+use glam::{DQuat, DVec3, Quat, Vec3};
 
 /// Which shoulder the solver poses. The table is of right shoulders; a left
 /// solver returns their mirror image across the sagittal plane, in the same
@@ -29,10 +28,12 @@ pub enum Side {
 /// What to do with inputs outside the table's knots.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum OutOfRange {
-    /// Each input is clamped to the table's range independently.
+    /// Paper mode clamps each input to the table's range independently; arm
+    /// mode uses its whole-sphere extension.
     #[default]
     Clamp,
-    /// Such inputs are an error ([`Error::OutOfRange`]).
+    /// Such inputs are an error ([`Error::OutOfRange`]); in arm mode, directions
+    /// whose girdle would come from the extension rather than the data.
     Reject,
 }
 
@@ -102,35 +103,16 @@ impl From<ShoulderPoseF64> for ShoulderPose {
     }
 }
 
-/// One joint's rotation at a node and its controls along elevation, stored in f32.
-#[derive(Clone, Copy, Debug)]
-struct StoredKnot {
-    rotation: Quat,
-    incoming: Quat,
-    outgoing: Quat,
-}
-
-impl StoredKnot {
-    fn rotation(&self) -> DQuat {
-        self.rotation.as_dquat()
-    }
-
-    fn controls(&self) -> KnotControls {
-        KnotControls {
-            incoming: self.incoming.as_dquat(),
-            outgoing: self.outgoing.as_dquat(),
-        }
-    }
-}
-
-/// A shoulder solver: an immutable table with its precomputed controls.
+/// A shoulder solver: paper mode and arm mode on one immutable table.
 #[derive(Clone, Debug)]
 pub struct Solver {
     options: Options,
-    table: MotionTable,
-    /// Plane-major like the table: `knots[plane * elevations + elevation][joint]`.
-    knots: Vec<[StoredKnot; 3]>,
+    paper: PaperModel,
+    arm: ArmModel,
 }
+
+/// Where arm mode found a humerus direction on the data (see [`Solver::arm_posture`]).
+pub type ArmPosture = ArmSolution;
 
 impl Solver {
     /// A solver on the embedded table (Ludewig et al. 2009); needs no file.
@@ -145,45 +127,12 @@ impl Solver {
 
     /// A solver on an already validated table.
     pub fn from_table(table: MotionTable, options: Options) -> Solver {
-        let elevations = table.elevations_deg();
-        let mut knots = Vec::with_capacity(table.planes_deg().len() * elevations.len());
-        for plane_index in 0..table.planes_deg().len() {
-            let columns = Joint::ALL.map(|joint| {
-                // One hemisphere along the column: start with w >= 0, then each
-                // node on the side of its predecessor.
-                let mut column: Vec<DQuat> = (0..elevations.len())
-                    .map(|elevation_index| table.rotation(plane_index, elevation_index, joint))
-                    .collect();
-                column[0] = align_hemisphere(DQuat::IDENTITY, column[0]);
-                for index in 1..column.len() {
-                    column[index] = align_hemisphere(column[index - 1], column[index]);
-                }
-                column
-            });
-            for elevation_index in 0..elevations.len() {
-                knots.push(Joint::ALL.map(|joint| {
-                    let column = &columns[joint.index()];
-                    let neighbour = |index: usize| Neighbour {
-                        rotation: column[index],
-                        spacing: (elevations[index] - elevations[elevation_index]).abs(),
-                    };
-                    let previous = elevation_index.checked_sub(1).map(neighbour);
-                    let next = (elevation_index + 1 < column.len())
-                        .then(|| neighbour(elevation_index + 1));
-                    let rotation = column[elevation_index];
-                    let controls = knot_controls(options.interpolation, previous, rotation, next);
-                    StoredKnot {
-                        rotation: rotation.as_quat(),
-                        incoming: controls.incoming.as_quat(),
-                        outgoing: controls.outgoing.as_quat(),
-                    }
-                }));
-            }
-        }
+        let paper = PaperModel::new(table, options.interpolation);
+        let arm = ArmModel::new(&paper);
         Solver {
             options,
-            table,
-            knots,
+            paper,
+            arm,
         }
     }
 
@@ -194,12 +143,12 @@ impl Solver {
 
     /// The table the solver interpolates.
     pub fn table(&self) -> &MotionTable {
-        &self.table
+        self.paper.table()
     }
 
-    /// The shoulder pose for a humerothoracic elevation and plane of elevation,
-    /// both in degrees (plane 0 = abduction in the frontal plane, 90 = forward
-    /// flexion). Allocates nothing.
+    /// Paper mode: the shoulder pose for a humerothoracic elevation and plane
+    /// of elevation, both in degrees (plane 0 = abduction in the frontal plane,
+    /// 90 = forward flexion). Allocates nothing.
     pub fn evaluate(&self, elevation_deg: f64, plane_deg: f64) -> Result<ShoulderPose, Error> {
         self.evaluate_f64(elevation_deg, plane_deg)
             .map(ShoulderPose::from)
@@ -211,17 +160,103 @@ impl Solver {
         elevation_deg: f64,
         plane_deg: f64,
     ) -> Result<ShoulderPoseF64, Error> {
-        let (elevation, plane) = self.locate(elevation_deg, plane_deg)?;
-        let [sc, ac, gh] = Joint::ALL.map(|joint| self.across_planes(joint, elevation, plane));
-        let pose = ShoulderPoseF64 { sc, ac, gh };
-        Ok(match self.options.side {
+        self.locate(elevation_deg, plane_deg)?;
+        let [sc, ac, gh] = self.paper.pose(elevation_deg, plane_deg);
+        Ok(self.for_side(ShoulderPoseF64 { sc, ac, gh }))
+    }
+
+    /// Arm mode: the pose whose chain SC·AC·GH is exactly `humerus_in_thorax`
+    /// (the humerus frame in the thorax frame), with the girdle (SC, AC) that
+    /// the data gives for the direction of that humerus. Non-unit quaternions
+    /// are normalised; zero, NaN or infinite ones are an error.
+    pub fn evaluate_arm(&self, humerus_in_thorax: Quat) -> Result<ShoulderPose, Error> {
+        self.evaluate_arm_f64(humerus_in_thorax.as_dquat())
+            .map(ShoulderPose::from)
+    }
+
+    /// [`Solver::evaluate_arm`] in f64.
+    pub fn evaluate_arm_f64(&self, humerus_in_thorax: DQuat) -> Result<ShoulderPoseF64, Error> {
+        let components = humerus_in_thorax.to_array();
+        let humerus = DQuat::from_array(unit(&components, "humerus_in_thorax")?);
+        let humerus = self.to_right(humerus);
+        let solution = self.solve_right(humerus * HUMERUS_AXIS)?;
+        Ok(self.for_side(pose_from(solution.girdle, humerus)))
+    }
+
+    /// Arm mode from the direction of the humerus alone (GH to elbow, thorax
+    /// axes): the humerus ends up exactly along it, with the axial rotation
+    /// and the girdle from the data. Non-unit vectors are normalised; zero,
+    /// NaN or infinite ones are an error.
+    pub fn evaluate_direction(&self, humerus_axis_in_thorax: Vec3) -> Result<ShoulderPose, Error> {
+        self.evaluate_direction_f64(humerus_axis_in_thorax.as_dvec3())
+            .map(ShoulderPose::from)
+    }
+
+    /// [`Solver::evaluate_direction`] in f64.
+    pub fn evaluate_direction_f64(
+        &self,
+        humerus_axis_in_thorax: DVec3,
+    ) -> Result<ShoulderPoseF64, Error> {
+        let direction = DVec3::from_array(unit(
+            &humerus_axis_in_thorax.to_array(),
+            "humerus_axis_in_thorax",
+        )?);
+        let direction = match self.options.side {
+            Side::Right => direction,
+            Side::Left => DVec3::new(direction.x, direction.y, -direction.z),
+        };
+        let solution = self.solve_right(direction)?;
+        let humerus = swing_from_hanging(direction) * DQuat::from_rotation_y(solution.twist_rad);
+        Ok(self.for_side(pose_from(solution.girdle, humerus)))
+    }
+
+    /// Where arm mode places a humerus direction (thorax axes, this solver's
+    /// side) on the data: the nominal elevation and plane whose extended data
+    /// chain points along it, and whether that lies in the table.
+    pub fn arm_posture(&self, humerus_axis_in_thorax: DVec3) -> Result<ArmPosture, Error> {
+        let direction = DVec3::from_array(unit(
+            &humerus_axis_in_thorax.to_array(),
+            "humerus_axis_in_thorax",
+        )?);
+        let direction = match self.options.side {
+            Side::Right => direction,
+            Side::Left => DVec3::new(direction.x, direction.y, -direction.z),
+        };
+        Ok(self.arm.solve(&self.paper, direction))
+    }
+
+    /// The arm model (rest and overhead girdle poses of the extension).
+    pub fn arm_model(&self) -> &ArmModel {
+        &self.arm
+    }
+
+    fn solve_right(&self, direction: DVec3) -> Result<ArmSolution, Error> {
+        let solution = self.arm.solve(&self.paper, direction);
+        if self.options.out_of_range == OutOfRange::Reject && !solution.inside_table {
+            return Err(Error::OutsideData {
+                elevation_deg: solution.elevation_deg,
+                plane_deg: solution.plane_deg,
+            });
+        }
+        Ok(solution)
+    }
+
+    fn to_right(&self, q: DQuat) -> DQuat {
+        match self.options.side {
+            Side::Right => q,
+            Side::Left => mirror_sagittal_f64(q),
+        }
+    }
+
+    fn for_side(&self, pose: ShoulderPoseF64) -> ShoulderPoseF64 {
+        match self.options.side {
             Side::Right => pose,
             Side::Left => ShoulderPoseF64 {
                 sc: mirror_sagittal_f64(pose.sc),
                 ac: mirror_sagittal_f64(pose.ac),
                 gh: mirror_sagittal_f64(pose.gh),
             },
-        })
+        }
     }
 
     /// The elevation cell and the plane cell of an input, after the range policy.
@@ -232,8 +267,8 @@ impl Solver {
                 plane_deg,
             });
         }
-        let elevations = self.table.elevations_deg();
-        let planes = self.table.planes_deg();
+        let elevations = self.table().elevations_deg();
+        let planes = self.table().planes_deg();
         let range = |knots: &[f64]| [knots[0], knots[knots.len() - 1]];
         let inside = |value: f64, [low, high]: [f64; 2]| (low..=high).contains(&value);
         if self.options.out_of_range == OutOfRange::Reject
@@ -246,77 +281,38 @@ impl Solver {
                 plane_range_deg: range(planes),
             });
         }
-        Ok((locate(elevations, elevation_deg), locate(planes, plane_deg)))
+        Ok(self.paper.locate(elevation_deg, plane_deg))
     }
 
     /// The joint angles (degrees) of a pose in the table's own Euler sequences.
     pub fn joint_angles_deg(&self, pose: &ShoulderPose) -> [[f64; 3]; 3] {
         Joint::ALL.map(|joint| {
-            let sequence: EulerSequence = self.table.sequence(joint);
+            let sequence: EulerSequence = self.table().sequence(joint);
             sequence
                 .from_quat(pose.joint(joint).as_dquat())
                 .map(f64::to_degrees)
         })
     }
+}
 
-    fn stored(&self, plane_index: usize, elevation_index: usize, joint: Joint) -> &StoredKnot {
-        let elevations = self.table.elevations_deg().len();
-        &self.knots[plane_index * elevations + elevation_index][joint.index()]
-    }
+/// The pose with the given girdle whose chain is exactly `humerus`: GH = (SC·AC)⁻¹·H.
+fn pose_from([sc, ac]: [DQuat; 2], humerus: DQuat) -> ShoulderPoseF64 {
+    let gh = ((sc * ac).conjugate() * humerus).normalize();
+    ShoulderPoseF64 { sc, ac, gh }
+}
 
-    /// Step 1: interpolation along elevation inside one plane column.
-    fn along_elevation(&self, plane_index: usize, joint: Joint, elevation: Cell) -> DQuat {
-        let start = self.stored(plane_index, elevation.index, joint);
-        let end = self.stored(plane_index, elevation.index + 1, joint);
-        interpolate_cell(
-            self.options.interpolation,
-            start.rotation(),
-            &start.controls(),
-            end.rotation(),
-            &end.controls(),
-            elevation.t,
-        )
+/// The components scaled to unit length (in f64, so any finite non-zero f32
+/// input works, subnormal or huge), or the reason they cannot be.
+fn unit<const N: usize>(components: &[f64; N], input: &'static str) -> Result<[f64; N], Error> {
+    if components.iter().any(|c| !c.is_finite()) {
+        return Err(Error::NotFiniteInput { input });
     }
-
-    /// Step 2: interpolation across the planes of the column results, with
-    /// controls from the neighbouring columns' results.
-    fn across_planes(&self, joint: Joint, elevation: Cell, plane: Cell) -> DQuat {
-        let method = self.options.interpolation;
-        let planes = self.table.planes_deg();
-        let index = plane.index;
-        let column = |plane_index| self.along_elevation(plane_index, joint, elevation);
-        let start = column(index);
-        let end = align_hemisphere(start, column(index + 1));
-        if method == Interpolation::Slerp {
-            return slerp(start, end, plane.t);
-        }
-        let spacing = planes[index + 1] - planes[index];
-        let previous = index.checked_sub(1).map(|before| Neighbour {
-            rotation: align_hemisphere(start, column(before)),
-            spacing: planes[index] - planes[before],
-        });
-        let next = (index + 2 < planes.len()).then(|| Neighbour {
-            rotation: align_hemisphere(end, column(index + 2)),
-            spacing: planes[index + 2] - planes[index + 1],
-        });
-        let start_controls = knot_controls(
-            method,
-            previous,
-            start,
-            Some(Neighbour {
-                rotation: end,
-                spacing,
-            }),
-        );
-        let end_controls = knot_controls(
-            method,
-            Some(Neighbour {
-                rotation: start,
-                spacing,
-            }),
-            end,
-            next,
-        );
-        interpolate_cell(method, start, &start_controls, end, &end_controls, plane.t)
+    // Scale by the largest component first so that squaring cannot overflow or underflow.
+    let largest = components.iter().fold(0.0f64, |m, c| m.max(c.abs()));
+    if largest == 0.0 {
+        return Err(Error::ZeroLength { input });
     }
+    let scaled = components.map(|c| c / largest);
+    let length = scaled.iter().map(|c| c * c).sum::<f64>().sqrt();
+    Ok(scaled.map(|c| c / length))
 }

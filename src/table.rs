@@ -133,6 +133,10 @@ pub enum TableErrorKind {
     },
     /// Fewer than two planes of elevation.
     TooFewPlanes { found: usize },
+    /// An elevation outside [0, 180] degrees.
+    ElevationOutOfRange { value: f64 },
+    /// Planes spanning 360 degrees or more (planes are directions around the body).
+    PlaneSpanTooLarge { span: f64 },
     /// Fewer than two elevations.
     TooFewElevations { found: usize },
 }
@@ -192,6 +196,13 @@ impl fmt::Display for TableErrorKind {
             TooFewPlanes { found } => {
                 write!(f, "{found} plane(s) of elevation; at least 2 are needed")
             }
+            ElevationOutOfRange { value } => {
+                write!(f, "elevation {value} is outside 0..=180 degrees")
+            }
+            PlaneSpanTooLarge { span } => write!(
+                f,
+                "the planes span {span} degrees; they must span less than 360"
+            ),
             TooFewElevations { found } => {
                 write!(f, "{found} elevation(s) per plane; at least 2 are needed")
             }
@@ -529,6 +540,22 @@ impl GridBuilder {
         let plane_column = Some(header.plane_column + 1);
         let elevation_column = Some(header.elevation_column + 1);
         let error = |column, kind| TableError { line, column, kind };
+        if !(0.0..=180.0).contains(&elevation) {
+            return Err(error(
+                elevation_column,
+                TableErrorKind::ElevationOutOfRange { value: elevation },
+            ));
+        }
+        if let Some(&first) = self.planes_deg.first() {
+            if plane - first >= 360.0 {
+                return Err(error(
+                    plane_column,
+                    TableErrorKind::PlaneSpanTooLarge {
+                        span: plane - first,
+                    },
+                ));
+            }
+        }
         match self.planes_deg.last().copied() {
             Some(current) if plane == current => {}
             Some(current) if plane < current => {

@@ -415,6 +415,27 @@ fn malformed_tables_name_the_line_column_and_problem() {
             TooFewPlanes { found: 1 },
         ),
         (
+            "elevation above 180",
+            with_line(9, Some(&row("0", "190"))),
+            9,
+            Some(2),
+            ElevationOutOfRange { value: 190.0 },
+        ),
+        (
+            "negative elevation",
+            with_line(7, Some(&row("0", "-5"))),
+            7,
+            Some(2),
+            ElevationOutOfRange { value: -5.0 },
+        ),
+        (
+            "planes around the whole body",
+            small_table() + &row("360", "20") + "\n",
+            13,
+            Some(1),
+            PlaneSpanTooLarge { span: 360.0 },
+        ),
+        (
             "one elevation",
             HEADER.to_string() + &row("0", "30") + "\n" + &row("40", "30") + "\n",
             8,

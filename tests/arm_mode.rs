@@ -1,0 +1,369 @@
+//! Arm mode: exact arm, data-driven girdle, whole-sphere continuity, inputs, left side.
+
+use glam::{DQuat, DVec3, Quat, Vec3};
+use shoulder_ik::arm::{direction_angles_deg, direction_from_angles_deg, HUMERUS_AXIS};
+use shoulder_ik::rotation::{angle_between, mirror_sagittal, EulerSequence};
+use shoulder_ik::{Error, Interpolation, Joint, MotionTable, Options, OutOfRange, Side, Solver};
+
+const ALL_METHODS: [Interpolation; 3] = [
+    Interpolation::SeedSquad,
+    Interpolation::Slerp,
+    Interpolation::C1Squad,
+];
+
+fn solver(interpolation: Interpolation) -> Solver {
+    Solver::new(Options {
+        interpolation,
+        ..Options::default()
+    })
+    .unwrap()
+}
+
+/// Evenly spread unit directions (a Fibonacci sphere), both poles included.
+fn sphere(count: usize) -> Vec<DVec3> {
+    let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
+    let mut directions: Vec<DVec3> = (0..count)
+        .map(|i| {
+            let y = 1.0 - 2.0 * (i as f64 + 0.5) / count as f64;
+            let radius = (1.0 - y * y).sqrt();
+            let angle = golden * i as f64;
+            DVec3::new(radius * angle.cos(), y, radius * angle.sin())
+        })
+        .collect();
+    directions.extend([
+        DVec3::Y,
+        DVec3::NEG_Y,
+        DVec3::X,
+        DVec3::NEG_X,
+        DVec3::Z,
+        DVec3::NEG_Z,
+    ]);
+    directions
+}
+
+/// Humerus orientations with every direction and a spread of axial rotations.
+fn orientations(count: usize) -> Vec<DQuat> {
+    sphere(count)
+        .into_iter()
+        .enumerate()
+        .map(|(i, d)| {
+            let swing = DQuat::from_rotation_arc(HUMERUS_AXIS, d);
+            swing * DQuat::from_rotation_y((i as f64 * 2.399).sin() * 3.0)
+        })
+        .collect()
+}
+
+#[test]
+fn the_arm_ends_exactly_where_asked() {
+    let mut worst_arm: f64 = 0.0;
+    let mut worst_direction: f64 = 0.0;
+    let mut cases = 0;
+    for method in ALL_METHODS {
+        let solver = solver(method);
+        for humerus in orientations(1500) {
+            let pose = solver.evaluate_arm(humerus.as_quat()).unwrap();
+            let chain = (pose.sc * pose.ac * pose.gh).as_dquat();
+            let error = angle_between(chain, humerus.as_quat().as_dquat());
+            assert!(error <= 2e-5, "{method:?} {humerus:?}: {error}");
+            worst_arm = worst_arm.max(error);
+
+            let direction = humerus * HUMERUS_AXIS;
+            let pose = solver.evaluate_direction(direction.as_vec3()).unwrap();
+            let chain = (pose.sc * pose.ac * pose.gh).as_dquat();
+            let axis = chain * HUMERUS_AXIS;
+            let error = axis.angle_between(direction.as_vec3().as_dvec3().normalize());
+            assert!(error <= 2e-5, "{method:?} {direction:?}: {error}");
+            worst_direction = worst_direction.max(error);
+            cases += 1;
+        }
+    }
+    println!(
+        "{cases} arms: chain vs requested orientation <= {worst_arm:.1e} rad, axis vs requested direction <= {worst_direction:.1e} rad"
+    );
+}
+
+#[test]
+fn each_node_chain_returns_the_node_girdle() {
+    let table = MotionTable::embedded().unwrap();
+    let mut worst: f64 = 0.0;
+    for method in ALL_METHODS {
+        let solver = solver(method);
+        for (plane_index, &plane) in table.planes_deg().iter().enumerate() {
+            for (elevation_index, &elevation) in table.elevations_deg().iter().enumerate() {
+                let node = Joint::ALL.map(|j| table.rotation(plane_index, elevation_index, j));
+                let humerus = node[0] * node[1] * node[2];
+                let pose = solver.evaluate_arm_f64(humerus).unwrap();
+                for (joint, expected) in [(Joint::Sc, node[0]), (Joint::Ac, node[1])] {
+                    let error = angle_between(pose.joint(joint), expected).to_degrees();
+                    assert!(
+                        error <= 0.05,
+                        "{method:?} node ({elevation}, {plane}) {joint:?}: {error} deg"
+                    );
+                    worst = worst.max(error);
+                }
+                let posture = solver.arm_posture(humerus * HUMERUS_AXIS).unwrap();
+                assert!(
+                    posture.inside_table,
+                    "{method:?} ({elevation}, {plane}): {posture:?}"
+                );
+                // The solver stores nodes in f32: a few 1e-6 deg of posture.
+                assert!((posture.elevation_deg - elevation).abs() < 1e-4);
+                assert!((posture.plane_deg - plane).abs() < 1e-4);
+            }
+        }
+    }
+    println!("57 nodes x 3 methods: girdle within {worst:.1e} deg of the node's");
+}
+
+#[test]
+fn inside_the_data_the_girdle_is_the_data_at_the_inverted_posture() {
+    let mut tried = 0;
+    for method in ALL_METHODS {
+        let solver = solver(method);
+        for step in 0..300 {
+            let elevation = 30.0 + (step as f64 * 0.618_034).fract() * 90.0;
+            let plane = (step as f64 * 0.754_878).fract() * 90.0;
+            let paper = solver.evaluate_f64(elevation, plane).unwrap();
+            let humerus = paper.humerus_in_thorax();
+            // A different axial rotation changes GH only, never the girdle.
+            let humerus = humerus * DQuat::from_rotation_y(0.7);
+            let pose = solver.evaluate_arm_f64(humerus).unwrap();
+            assert!(angle_between(pose.sc, paper.sc) < 1e-7);
+            assert!(angle_between(pose.ac, paper.ac) < 1e-7);
+            // The nominal angles are not the humerus's own angles.
+            let (chain_elevation, chain_plane) = direction_angles_deg(humerus * HUMERUS_AXIS);
+            let posture = solver.arm_posture(humerus * HUMERUS_AXIS).unwrap();
+            assert!((posture.elevation_deg - elevation).abs() < 1e-6);
+            assert!((posture.plane_deg - plane).abs() < 1e-6);
+            if step == 0 {
+                println!(
+                    "{method:?}: nominal ({elevation:.2}, {plane:.2}) has its humerus at ({chain_elevation:.2}, {chain_plane:.2})"
+                );
+            }
+            tried += 1;
+        }
+    }
+    assert_eq!(tried, 900);
+}
+
+#[test]
+fn the_girdle_is_continuous_over_the_whole_sphere() {
+    let step = 0.1f64.to_radians();
+    for method in ALL_METHODS {
+        let solver = solver(method);
+        let mut worst: f64 = 0.0;
+        let mut worst_at = DVec3::ZERO;
+        let mut pairs = 0;
+        for (i, d) in sphere(12000).into_iter().enumerate() {
+            // A neighbour 0.1 deg away in a direction that turns with i.
+            let helper = if d.x.abs() < 0.9 { DVec3::X } else { DVec3::Z };
+            let u = d.cross(helper).normalize();
+            let v = d.cross(u);
+            let angle = i as f64 * 2.399;
+            let tangent = u * angle.cos() + v * angle.sin();
+            let neighbour = (d * step.cos() + tangent * step.sin()).normalize();
+            let a = solver.evaluate_direction_f64(d).unwrap();
+            let b = solver.evaluate_direction_f64(neighbour).unwrap();
+            for (qa, qb) in [(a.sc, b.sc), (a.ac, b.ac), (a.sc * a.ac, b.sc * b.ac)] {
+                assert!(qa.is_finite() && qb.is_finite());
+                let gap = angle_between(qa, qb).to_degrees();
+                if gap > worst {
+                    worst = gap;
+                    worst_at = d;
+                }
+            }
+            pairs += 1;
+        }
+        let (e, p) = direction_angles_deg(worst_at);
+        println!(
+            "{method:?}: {pairs} pairs 0.1 deg apart, largest girdle change {worst:.4} deg (at elevation {e:.1}, plane {p:.1})"
+        );
+        assert!(worst <= 0.3, "{method:?}: {worst} deg at {worst_at:?}");
+    }
+}
+
+#[test]
+fn hanging_and_overhead_arms_share_one_girdle_across_planes() {
+    let solver = solver(Interpolation::SeedSquad);
+    let model = solver.arm_model();
+    for (elevation, expected) in [(0.0, model.rest_girdle()), (180.0, model.overhead_girdle())] {
+        for plane in [-150.0, -30.0, 0.0, 40.0, 90.0, 135.0] {
+            let d = direction_from_angles_deg(elevation, plane);
+            let pose = solver.evaluate_direction_f64(d).unwrap();
+            assert!(
+                angle_between(pose.sc, expected[0]) < 1e-6,
+                "{elevation} {plane}"
+            );
+            assert!(
+                angle_between(pose.ac, expected[1]) < 1e-6,
+                "{elevation} {plane}"
+            );
+        }
+    }
+    // The model's rest and overhead poses, as scapula-in-thorax angles (Y-X'-Z'').
+    for (name, [sc, ac]) in [
+        ("rest", model.rest_girdle()),
+        ("overhead", model.overhead_girdle()),
+    ] {
+        let st = EulerSequence::YXZ.from_quat(sc * ac).map(f64::to_degrees);
+        println!(
+            "{name}: ST protraction {:.1}, upward rotation {:.1}, tilt {:.1} deg",
+            st[0], -st[1], st[2]
+        );
+    }
+    // Upward rotation of the scapula grows from rest through the data to overhead.
+    let upward = |q: DQuat| -EulerSequence::YXZ.from_quat(q).map(f64::to_degrees)[1];
+    let [sc, ac] = model.rest_girdle();
+    let rest = upward(sc * ac);
+    let data = solver.evaluate_f64(90.0, 40.0).unwrap();
+    let middle = upward(data.sc * data.ac);
+    let [sc, ac] = model.overhead_girdle();
+    let overhead = upward(sc * ac);
+    assert!(
+        rest < middle && middle < overhead,
+        "{rest} {middle} {overhead}"
+    );
+}
+
+#[test]
+fn reject_refuses_directions_outside_the_data() {
+    let reject = Solver::new(Options {
+        out_of_range: OutOfRange::Reject,
+        ..Options::default()
+    })
+    .unwrap();
+    let inside = reject.evaluate_f64(75.0, 40.0).unwrap().humerus_in_thorax();
+    assert!(reject.evaluate_arm_f64(inside).is_ok());
+    for (elevation, plane) in [(5.0, 40.0), (170.0, 40.0), (90.0, 180.0), (90.0, -60.0)] {
+        let d = direction_from_angles_deg(elevation, plane);
+        assert!(matches!(
+            reject.evaluate_direction_f64(d),
+            Err(Error::OutsideData { .. })
+        ));
+    }
+}
+
+#[test]
+fn inputs_are_normalised_or_rejected() {
+    let solver = solver(Interpolation::SeedSquad);
+    let humerus = solver.evaluate(80.0, 30.0).unwrap();
+    let h = humerus.sc * humerus.ac * humerus.gh;
+    let reference = solver.evaluate_arm(h).unwrap();
+    for scale in [1e-30f32, 1e-3, 7.0, 1e30] {
+        let pose = solver.evaluate_arm(h * scale).unwrap();
+        for joint in Joint::ALL {
+            assert!(
+                angle_between(
+                    pose.joint(joint).as_dquat(),
+                    reference.joint(joint).as_dquat()
+                ) < 1e-6
+            );
+        }
+    }
+    // Subnormal but not zero: still a direction.
+    let tiny = Quat::from_xyzw(0.0, 0.0, 0.0, 1e-40);
+    assert!(solver.evaluate_arm(tiny).is_ok());
+    let d = Vec3::new(0.3, -0.2, 0.9);
+    let reference = solver.evaluate_direction(d).unwrap();
+    let large = solver.evaluate_direction(d * 1000.0).unwrap();
+    assert!(angle_between(large.gh.as_dquat(), reference.gh.as_dquat()) < 1e-6);
+    assert!(
+        angle_between(
+            solver.evaluate_direction(d * 1e-20).unwrap().ac.as_dquat(),
+            reference.ac.as_dquat()
+        ) < 1e-6
+    );
+    for bad in [
+        Quat::from_xyzw(0.0, 0.0, 0.0, 0.0),
+        Quat::from_xyzw(f32::NAN, 0.0, 0.0, 1.0),
+        Quat::from_xyzw(0.0, f32::INFINITY, 0.0, 1.0),
+        Quat::from_xyzw(0.0, 0.0, f32::NEG_INFINITY, 1.0),
+    ] {
+        let error = solver.evaluate_arm(bad).unwrap_err();
+        assert!(
+            matches!(
+                error,
+                Error::ZeroLength { .. } | Error::NotFiniteInput { .. }
+            ),
+            "{error}"
+        );
+    }
+    assert!(matches!(
+        solver.evaluate_direction(Vec3::ZERO),
+        Err(Error::ZeroLength { .. })
+    ));
+    assert!(matches!(
+        solver.evaluate_direction(Vec3::new(f32::NAN, 1.0, 0.0)),
+        Err(Error::NotFiniteInput { .. })
+    ));
+}
+
+#[test]
+fn left_side_mirrors_arm_mode() {
+    for method in ALL_METHODS {
+        let right = solver(method);
+        let left = Solver::new(Options {
+            interpolation: method,
+            side: Side::Left,
+            ..Options::default()
+        })
+        .unwrap();
+        for humerus in orientations(300) {
+            let h = humerus.as_quat();
+            let r = right.evaluate_arm(h).unwrap();
+            let l = left.evaluate_arm(mirror_sagittal(h)).unwrap();
+            for joint in Joint::ALL {
+                let expected = mirror_sagittal(r.joint(joint)).as_dquat();
+                assert!(angle_between(l.joint(joint).as_dquat(), expected) < 1e-6);
+            }
+            let d = (humerus * HUMERUS_AXIS).as_vec3();
+            let r = right.evaluate_direction(d).unwrap();
+            let l = left.evaluate_direction(Vec3::new(d.x, d.y, -d.z)).unwrap();
+            for joint in Joint::ALL {
+                let expected = mirror_sagittal(r.joint(joint)).as_dquat();
+                assert!(angle_between(l.joint(joint).as_dquat(), expected) < 1e-6);
+            }
+        }
+    }
+}
+
+/// The largest jump of the girdle's angular velocity along a path of directions
+/// that crosses the data's knot lines, per degree of direction.
+fn largest_velocity_jump(solver: &Solver) -> f64 {
+    let h = 0.01;
+    let mut worst: f64 = 0.0;
+    // Sweep the chain plane at a fixed chain elevation, across the scapular knot line.
+    for chain_elevation in [50.0, 77.0, 101.0] {
+        let mut previous_velocity: Option<DVec3> = None;
+        for step in 0..=400 {
+            let plane = 15.0 + step as f64 * 0.125;
+            let at = |p: f64| {
+                let pose = solver
+                    .evaluate_direction_f64(direction_from_angles_deg(chain_elevation, p))
+                    .unwrap();
+                pose.sc * pose.ac
+            };
+            let (a, b) = (at(plane - h), at(plane + h));
+            let relative = a.conjugate() * b;
+            let relative = if relative.w < 0.0 {
+                -relative
+            } else {
+                relative
+            };
+            let velocity = shoulder_ik::interpolation::log_unit(relative) * 2.0 / (2.0 * h);
+            if let Some(previous) = previous_velocity {
+                worst = worst.max((velocity - previous).length().to_degrees() / 0.125);
+            }
+            previous_velocity = Some(velocity);
+        }
+    }
+    worst
+}
+
+#[test]
+fn with_the_c1_squad_the_girdle_is_c1_inside_the_data() {
+    let c1 = largest_velocity_jump(&solver(Interpolation::C1Squad));
+    let slerp = largest_velocity_jump(&solver(Interpolation::Slerp));
+    println!("largest change of girdle angular velocity between samples 0.125 deg apart: C1 squad {c1:.4}, slerp {slerp:.4} (deg/deg per deg)");
+    assert!(c1 * 10.0 < slerp, "C1 {c1} vs slerp {slerp}");
+}

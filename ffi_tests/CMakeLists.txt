@@ -52,6 +52,7 @@ sik_test(header_cxx17 test_header_cxx17.cpp)
 sik_test(lifecycle test_lifecycle.c)
 sik_test(conformance test_conformance.c ARGS "${SIK_DATA_TABLE}")
 sik_test(tables test_tables.c)
+sik_test(arm test_arm.c ARGS "${SIK_DATA_TABLE}")
 sik_test(threads test_threads.c)
 sik_test(static_link test_static.c LIBRARY shoulder_ik::shoulder_ik_static)
 

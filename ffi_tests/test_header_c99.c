@@ -32,7 +32,8 @@ LAYOUT_ASSERT(status_values, SIK_OK == 0 && SIK_ERROR_NULL_ARGUMENT == 1 &&
                                  SIK_ERROR_NOT_FINITE == 2 && SIK_ERROR_OUT_OF_RANGE == 3 &&
                                  SIK_ERROR_INVALID_TABLE == 4 &&
                                  SIK_ERROR_INVALID_OPTIONS == 5 &&
-                                 SIK_ERROR_INTERNAL_PANIC == 6);
+                                 SIK_ERROR_INTERNAL_PANIC == 6 &&
+                                 SIK_ERROR_ZERO_LENGTH == 7);
 LAYOUT_ASSERT(option_values, SIK_INTERPOLATION_SEED_SQUAD == 0 && SIK_INTERPOLATION_SLERP == 1 &&
                                  SIK_INTERPOLATION_C1_SQUAD == 2 && SIK_SIDE_RIGHT == 0 &&
                                  SIK_SIDE_LEFT == 1 && SIK_OUT_OF_RANGE_CLAMP == 0 &&

@@ -40,8 +40,10 @@ add_custom_command(
     COMMAND "${CMAKE_COMMAND}" -E create_symlink "${SIK_SHARED_FILE}" "${SIK_LIB_DIR}/${SIK_SONAME}"
     COMMAND "${CMAKE_COMMAND}" -E create_symlink "${SIK_SONAME}" "${SIK_LIB_DIR}/libshoulder_ik.so"
     COMMAND "${CMAKE_COMMAND}" -E copy "${SIK_CARGO_OUT}/libshoulder_ik.a" "${SIK_LIB_DIR}/libshoulder_ik.a"
-    COMMAND "${CMAKE_COMMAND}" -E copy "${CMAKE_CURRENT_SOURCE_DIR}/include/shoulder_ik.h" "${SIK_INCLUDE_DIR}/shoulder_ik.h"
-    DEPENDS ${SIK_RUST_SOURCES} Cargo.toml Cargo.lock build.rs data/ludewig2009.csv include/shoulder_ik.h
+    COMMAND "${CMAKE_COMMAND}" -E copy "${CMAKE_CURRENT_SOURCE_DIR}/include/shoulder_ik.h"
+            "${CMAKE_CURRENT_SOURCE_DIR}/include/shoulder_ik.hpp" "${SIK_INCLUDE_DIR}"
+    DEPENDS ${SIK_RUST_SOURCES} Cargo.toml Cargo.lock build.rs data/ludewig2009.csv
+            include/shoulder_ik.h include/shoulder_ik.hpp
     WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
     COMMENT "cargo build --release (shoulder-ik ${PROJECT_VERSION})"
     VERBATIM)
@@ -73,7 +75,7 @@ install(FILES "${SIK_LIB_DIR}/${SIK_SHARED_FILE}" DESTINATION "${CMAKE_INSTALL_L
         PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 install(FILES "${SIK_LIB_DIR}/${SIK_SONAME}" "${SIK_LIB_DIR}/libshoulder_ik.so"
               "${SIK_LIB_DIR}/libshoulder_ik.a" DESTINATION "${CMAKE_INSTALL_LIBDIR}")
-install(FILES include/shoulder_ik.h DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
+install(FILES include/shoulder_ik.h include/shoulder_ik.hpp DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/install/shoulder_ikConfig.cmake"
               "${CMAKE_CURRENT_BINARY_DIR}/shoulder_ikConfigVersion.cmake"
         DESTINATION "${SIK_CMAKE_INSTALL_DIR}")

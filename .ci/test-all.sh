@@ -13,7 +13,7 @@ root=$(pwd)
 build=${SIK_BUILD_DIR:-$root/build}
 jobs=$(nproc 2>/dev/null || echo 2)
 
-debian_packages=(cmake g++ make pkg-config valgrind binutils)
+debian_packages=(cmake g++ make pkg-config valgrind binutils libglm-dev libglfw3-dev libgl-dev libgl1-mesa-dri libstb-dev xvfb xauth)
 missing=()
 for package in "${debian_packages[@]}"; do
     dpkg -s "$package" >/dev/null 2>&1 || missing+=("$package")

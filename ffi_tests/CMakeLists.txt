@@ -12,6 +12,7 @@ option(SIK_TEST_PKGCONFIG "Also link a test through pkg-config" ON)
 
 find_package(shoulder_ik 0.1 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(glm CONFIG REQUIRED)
 
 set(CMAKE_C_STANDARD 99)
 set(CMAKE_C_STANDARD_REQUIRED ON)
@@ -55,6 +56,8 @@ sik_test(tables test_tables.c)
 sik_test(arm test_arm.c ARGS "${SIK_DATA_TABLE}")
 sik_test(threads test_threads.c)
 sik_test(static_link test_static.c LIBRARY shoulder_ik::shoulder_ik_static)
+sik_test(cpp_wrapper test_cpp_wrapper.cpp)
+target_link_libraries(cpp_wrapper PRIVATE glm::glm)
 
 if(SIK_TEST_PKGCONFIG)
     find_package(PkgConfig REQUIRED)

@@ -28,6 +28,10 @@ LAYOUT_ASSERT(options_interpolation, offsetof(SikOptions, interpolation) == 0);
 LAYOUT_ASSERT(options_side, offsetof(SikOptions, side) == 4);
 LAYOUT_ASSERT(options_out_of_range, offsetof(SikOptions, out_of_range) == 8);
 LAYOUT_ASSERT(status_size, sizeof(SikStatus) == 4);
+LAYOUT_ASSERT(angles_size, sizeof(SikJointAngles) == 36);
+LAYOUT_ASSERT(angles_sc, offsetof(SikJointAngles, sc) == 0);
+LAYOUT_ASSERT(angles_ac, offsetof(SikJointAngles, ac) == 12);
+LAYOUT_ASSERT(angles_gh, offsetof(SikJointAngles, gh) == 24);
 LAYOUT_ASSERT(status_values, SIK_OK == 0 && SIK_ERROR_NULL_ARGUMENT == 1 &&
                                  SIK_ERROR_NOT_FINITE == 2 && SIK_ERROR_OUT_OF_RANGE == 3 &&
                                  SIK_ERROR_INVALID_TABLE == 4 &&

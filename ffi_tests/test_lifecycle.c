@@ -76,6 +76,22 @@ static void test_null_arguments(void) {
     CHECK(pose_is_sentinel(&pose));
     CHECK_STATUS(sik_solver_evaluate(good, 90.0f, 40.0f, NULL), SIK_ERROR_NULL_ARGUMENT);
     CHECK(strstr(sik_last_error_message(), "out_pose") != NULL);
+    {
+        SikJointAngles angles, untouched_angles;
+        SikShoulderPose valid;
+        memset(&angles, 0x5a, sizeof angles);
+        untouched_angles = angles;
+        CHECK_STATUS(sik_solver_evaluate(good, 90.0f, 40.0f, &valid), SIK_OK);
+        CHECK_STATUS(sik_solver_joint_angles(NULL, &valid, &angles), SIK_ERROR_NULL_ARGUMENT);
+        CHECK_STATUS(sik_solver_joint_angles(good, NULL, &angles), SIK_ERROR_NULL_ARGUMENT);
+        CHECK_STATUS(sik_solver_joint_angles(good, &valid, NULL), SIK_ERROR_NULL_ARGUMENT);
+        valid.ac.x = NAN;
+        CHECK_STATUS(sik_solver_joint_angles(good, &valid, &angles), SIK_ERROR_NOT_FINITE);
+        memset(&valid.gh, 0, sizeof valid.gh);
+        valid.ac.x = 0.0f;
+        CHECK_STATUS(sik_solver_joint_angles(good, &valid, &angles), SIK_ERROR_ZERO_LENGTH);
+        CHECK(memcmp(&angles, &untouched_angles, sizeof angles) == 0);
+    }
     sik_solver_free(good);
 }
 

@@ -192,6 +192,25 @@ typedef struct SikVec3 {
     float z;
 } SikVec3;
 
+/**
+ * The three joints' angles in degrees, each in the intrinsic Euler sequence
+ * of the solver's table (the embedded table: SC and AC Y-X'-Z'', GH X-Z'-Y'').
+ */
+typedef struct SikJointAngles {
+    /**
+     * Sternoclavicular: protraction, elevation, rotation for the embedded table.
+     */
+    float sc[3];
+    /**
+     * Acromioclavicular: internal rotation, upward rotation, tilt for the embedded table.
+     */
+    float ac[3];
+    /**
+     * Glenohumeral: abduction, flexion, axial rotation for the embedded table.
+     */
+    float gh[3];
+} SikJointAngles;
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -332,6 +351,29 @@ SikStatus sik_solver_evaluate_arm(const struct SikSolver *solver,
 SikStatus sik_solver_evaluate_direction(const struct SikSolver *solver,
                                         struct SikVec3 humerus_axis_in_thorax,
                                         struct SikShoulderPose *out_pose);
+
+/**
+ * The joint angles of a pose, in degrees, in the intrinsic Euler sequences
+ * of the solver's table: what a biomechanics report would print.
+ *
+ * - `pose`: a pose (for example from `sik_solver_evaluate`); its quaternions
+ *   are read as (x, y, z, w) and need not be exactly unit length.
+ * - `out_angles`: receives the angles; untouched on failure. For each joint,
+ *   the first and third angles lie in (-180, 180], the middle one in
+ *   [-90, 90] for Cardan sequences (three different axes).
+ *
+ * A left solver's poses are mirror images, so their angles differ from the
+ * table's in sign where the mirror changes them. Returns `SIK_OK`,
+ * `SIK_ERROR_NULL_ARGUMENT`, `SIK_ERROR_NOT_FINITE` or
+ * `SIK_ERROR_ZERO_LENGTH`. Thread-safe.
+ *
+ * # Safety
+ * `solver` is NULL or a live solver; `pose` is NULL or readable;
+ * `out_angles` is NULL or writable.
+ */
+SikStatus sik_solver_joint_angles(const struct SikSolver *solver,
+                                  const struct SikShoulderPose *pose,
+                                  struct SikJointAngles *out_angles);
 
 /**
  * The message of this thread's last failed `sik_` call, NUL-terminated

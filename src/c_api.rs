@@ -97,6 +97,19 @@ pub struct SikShoulderPose {
     pub gh: SikQuat,
 }
 
+/// The three joints' angles in degrees, each in the intrinsic Euler sequence
+/// of the solver's table (the embedded table: SC and AC Y-X'-Z'', GH X-Z'-Y'').
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SikJointAngles {
+    /// Sternoclavicular: protraction, elevation, rotation for the embedded table.
+    pub sc: [f32; 3],
+    /// Acromioclavicular: internal rotation, upward rotation, tilt for the embedded table.
+    pub ac: [f32; 3],
+    /// Glenohumeral: abduction, flexion, axial rotation for the embedded table.
+    pub gh: [f32; 3],
+}
+
 /// How a solver is built. Start from `sik_options_default()`; unknown values
 /// are rejected with `SIK_ERROR_INVALID_OPTIONS`, never ignored.
 #[repr(C)]
@@ -523,6 +536,60 @@ pub unsafe extern "C" fn sik_solver_evaluate_direction(
     })
 }
 
+/// The joint angles of a pose, in degrees, in the intrinsic Euler sequences
+/// of the solver's table: what a biomechanics report would print.
+///
+/// - `pose`: a pose (for example from `sik_solver_evaluate`); its quaternions
+///   are read as (x, y, z, w) and need not be exactly unit length.
+/// - `out_angles`: receives the angles; untouched on failure. For each joint,
+///   the first and third angles lie in (-180, 180], the middle one in
+///   [-90, 90] for Cardan sequences (three different axes).
+///
+/// A left solver's poses are mirror images, so their angles differ from the
+/// table's in sign where the mirror changes them. Returns `SIK_OK`,
+/// `SIK_ERROR_NULL_ARGUMENT`, `SIK_ERROR_NOT_FINITE` or
+/// `SIK_ERROR_ZERO_LENGTH`. Thread-safe.
+///
+/// # Safety
+/// `solver` is NULL or a live solver; `pose` is NULL or readable;
+/// `out_angles` is NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn sik_solver_joint_angles(
+    solver: *const SikSolver,
+    pose: *const SikShoulderPose,
+    out_angles: *mut SikJointAngles,
+) -> SikStatus {
+    guard(|| {
+        // SAFETY: the caller guarantees `solver` is NULL or a live solver.
+        let Some(handle) = (unsafe { solver.as_ref() }) else {
+            return Err(Failure::null("solver"));
+        };
+        // SAFETY: the caller guarantees `pose` is NULL or readable.
+        let Some(pose) = (unsafe { pose.as_ref() }) else {
+            return Err(Failure::null("pose"));
+        };
+        if out_angles.is_null() {
+            return Err(Failure::null("out_angles"));
+        }
+        let quat = |q: &SikQuat| Quat::from_xyzw(q.x, q.y, q.z, q.w);
+        let angles = handle.solver.joint_angles_deg_checked(&ShoulderPose {
+            sc: quat(&pose.sc),
+            ac: quat(&pose.ac),
+            gh: quat(&pose.gh),
+        })?;
+        let to_f32 = |a: [f64; 3]| a.map(|v| v as f32);
+        // SAFETY: `out_angles` was checked non-NULL; the caller guarantees it is writable.
+        unsafe {
+            out_angles.write(SikJointAngles {
+                sc: to_f32(angles[0]),
+                ac: to_f32(angles[1]),
+                gh: to_f32(angles[2]),
+            })
+        };
+        Ok(())
+    })
+}
+
 /// The message of this thread's last failed `sik_` call, NUL-terminated
 /// UTF-8; "" when the last status-returning call succeeded or none failed yet.
 ///
@@ -605,6 +672,8 @@ mod tests {
         assert_eq!(offset_of!(SikShoulderPose, gh), 32);
         assert_eq!(size_of::<SikOptions>(), 12);
         assert_eq!(size_of::<SikStatus>(), 4);
+        assert_eq!(size_of::<SikJointAngles>(), 36);
+        assert_eq!(offset_of!(SikJointAngles, gh), 24);
     }
 
     #[test]

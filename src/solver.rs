@@ -284,6 +284,25 @@ impl Solver {
         Ok(self.paper.locate(elevation_deg, plane_deg))
     }
 
+    /// [`Solver::joint_angles_deg`] for poses from outside: quaternions with
+    /// NaN, infinite or all-zero components are an error; others are normalised.
+    pub fn joint_angles_deg_checked(&self, pose: &ShoulderPose) -> Result<[[f64; 3]; 3], Error> {
+        let mut checked = *pose;
+        for (joint, name) in Joint::ALL
+            .into_iter()
+            .zip(["pose.sc", "pose.ac", "pose.gh"])
+        {
+            let q = pose.joint(joint).as_dquat().to_array();
+            let q = DQuat::from_array(unit(&q, name)?).as_quat();
+            match joint {
+                Joint::Sc => checked.sc = q,
+                Joint::Ac => checked.ac = q,
+                Joint::Gh => checked.gh = q,
+            }
+        }
+        Ok(self.joint_angles_deg(&checked))
+    }
+
     /// The joint angles (degrees) of a pose in the table's own Euler sequences.
     pub fn joint_angles_deg(&self, pose: &ShoulderPose) -> [[f64; 3]; 3] {
         Joint::ALL.map(|joint| {

@@ -1,0 +1,115 @@
+// The header-only C++ wrapper: RAII, exceptions with status and message,
+// moves, and GLM conversions that get glm::quat's (w, x, y, z) constructor right.
+#include "shoulder_ik.hpp"
+
+#include <glm/gtc/quaternion.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <type_traits>
+#include <utility>
+
+static int checks = 0;
+static int failures = 0;
+#define CHECK(condition)                                                                   \
+    do {                                                                                   \
+        ++checks;                                                                          \
+        if (!(condition)) {                                                                \
+            ++failures;                                                                    \
+            std::fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #condition); \
+        }                                                                                  \
+    } while (0)
+
+template <typename F>
+static void check_throws(F &&call, SikStatus expected, const char *fragment) {
+    ++checks;
+    try {
+        call();
+        ++failures;
+        std::fprintf(stderr, "expected sik::Error %s\n", sik_status_name(expected));
+    } catch (const sik::Error &error) {
+        if (error.status() != expected || std::string(error.what()).find(fragment) == std::string::npos) {
+            ++failures;
+            std::fprintf(stderr, "got %s (%s), expected %s with `%s`\n", sik_status_name(error.status()),
+                         error.what(), sik_status_name(expected), fragment);
+        }
+    }
+}
+
+static_assert(!std::is_copy_constructible<sik::Solver>::value, "a solver is not copyable");
+static_assert(std::is_nothrow_move_constructible<sik::Solver>::value, "a solver moves without throwing");
+
+// v rotated by the unit quaternion (x, y, z, w), written out independently of GLM.
+static glm::vec3 rotate(const SikQuat &q, const glm::vec3 &v) {
+    const glm::vec3 u(q.x, q.y, q.z);
+    const glm::vec3 t = 2.0f * glm::cross(u, v);
+    return v + q.w * t + glm::cross(u, t);
+}
+
+int main() {
+    const sik::Solver solver;
+    const SikShoulderPose pose = solver.evaluate(90.0f, 40.0f);
+    // CONVENTIONS.md golden GH at scapular 90 deg.
+    CHECK(std::fabs(pose.gh.x + 0.3938f) <= 1e-4f && std::fabs(pose.gh.w - 0.7894f) <= 1e-4f);
+
+    // The angles come back in the table's sequences: SC -32.0, -15.5, 15.2; GH -56.0, 5.6, -56.0.
+    const SikJointAngles angles = solver.joint_angles(pose);
+    CHECK(std::fabs(angles.sc[0] + 32.0f) < 1e-3f && std::fabs(angles.sc[1] + 15.5f) < 1e-3f &&
+          std::fabs(angles.sc[2] - 15.2f) < 1e-3f);
+    CHECK(std::fabs(angles.gh[0] + 56.0f) < 1e-3f && std::fabs(angles.gh[1] - 5.6f) < 1e-3f &&
+          std::fabs(angles.gh[2] + 56.0f) < 1e-3f);
+
+    // Errors carry status and message.
+    check_throws([&] { solver.evaluate(std::nanf(""), 40.0f); }, SIK_ERROR_NOT_FINITE, "not finite");
+    check_throws([] { sik::Solver::from_table("shoulder-ik-table,1\nunit,deg\n"); }, SIK_ERROR_INVALID_TABLE,
+                 "line 2");
+    check_throws(
+        [] {
+            sik::Options options;
+            options.interpolation = static_cast<sik::Interpolation>(9);
+            sik::Solver bad(options);
+        },
+        SIK_ERROR_INVALID_OPTIONS, "interpolation");
+    check_throws([&] { solver.evaluate_direction(SikVec3{0.0f, 0.0f, 0.0f}); }, SIK_ERROR_ZERO_LENGTH, "zero");
+    {
+        sik::Options options;
+        options.out_of_range = sik::OutOfRange::Reject;
+        const sik::Solver reject(options);
+        check_throws([&] { reject.evaluate(10.0f, 40.0f); }, SIK_ERROR_OUT_OF_RANGE, "outside the table");
+    }
+
+    // Moves transfer ownership; the moved-from solver holds nothing.
+    sik::Solver first;
+    const SikSolver *handle = first.get();
+    sik::Solver second(std::move(first));
+    CHECK(first.get() == nullptr && second.get() == handle);
+    sik::Solver third;
+    third = std::move(second);
+    CHECK(third.get() == handle && second.get() == nullptr);
+    CHECK(third.evaluate(60.0f, 10.0f).ac.w != 0.0f);
+
+    // GLM: to_glm puts w where glm::quat's constructor wants it.
+    const SikQuat q = pose.ac;
+    const glm::quat g = sik::to_glm(q);
+    CHECK(g.x == q.x && g.y == q.y && g.z == q.z && g.w == q.w);
+    const SikQuat back = sik::from_glm(g);
+    CHECK(back.x == q.x && back.y == q.y && back.z == q.z && back.w == q.w);
+    const glm::vec3 v(0.3f, -0.5f, 0.8f);
+    CHECK(glm::length(g * v - rotate(q, v)) < 1e-5f);
+    // The pitfall the wrapper avoids: the (x, y, z, w) order in glm's constructor is another rotation.
+    const glm::quat wrong(q.x, q.y, q.z, q.w);
+    CHECK(glm::length(wrong * v - rotate(q, v)) > 1e-2f);
+
+    // A humerus built in GLM goes through arm mode and comes back exactly.
+    const glm::quat humerus = glm::angleAxis(glm::radians(70.0f), glm::normalize(glm::vec3(0.4f, 0.1f, -0.9f)));
+    const sik::GlmPose arm = sik::to_glm(solver.evaluate_arm(sik::from_glm(humerus)));
+    const glm::quat chain = arm.humerus_in_thorax();
+    CHECK(std::fabs(std::fabs(glm::dot(chain, humerus)) - 1.0f) < 1e-5f);
+    const SikShoulderPose direction_pose = solver.evaluate_direction(sik::from_glm(glm::vec3(1.0f, 0.0f, 0.0f)));
+    const glm::vec3 axis = sik::to_glm(direction_pose).humerus_in_thorax() * glm::vec3(0.0f, -1.0f, 0.0f);
+    CHECK(glm::length(axis - glm::vec3(1.0f, 0.0f, 0.0f)) < 1e-5f);
+
+    std::printf("cpp_wrapper: %d checks, %d failed\n", checks, failures);
+    return failures == 0 ? 0 : 1;
+}

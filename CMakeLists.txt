@@ -31,7 +31,7 @@ set(SIK_STATIC_LIBS "gcc_s;util;rt;pthread;m;dl")
 file(GLOB SIK_RUST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.rs")
 add_custom_command(
     OUTPUT "${SIK_LIB_DIR}/${SIK_SHARED_FILE}" "${SIK_LIB_DIR}/libshoulder_ik.a"
-           "${SIK_INCLUDE_DIR}/shoulder_ik.h"
+           "${SIK_INCLUDE_DIR}/shoulder_ik.h" "${SIK_INCLUDE_DIR}/shoulder_ik.hpp"
     COMMAND "${CARGO_EXECUTABLE}" build --release --lib --locked
             --manifest-path "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml"
             --target-dir "${SIK_CARGO_TARGET_DIR}"
@@ -42,8 +42,10 @@ add_custom_command(
     COMMAND "${CMAKE_COMMAND}" -E copy "${SIK_CARGO_OUT}/libshoulder_ik.a" "${SIK_LIB_DIR}/libshoulder_ik.a"
     COMMAND "${CMAKE_COMMAND}" -E copy "${CMAKE_CURRENT_SOURCE_DIR}/include/shoulder_ik.h"
             "${CMAKE_CURRENT_SOURCE_DIR}/include/shoulder_ik.hpp" "${SIK_INCLUDE_DIR}"
-    DEPENDS ${SIK_RUST_SOURCES} Cargo.toml Cargo.lock build.rs data/ludewig2009.csv
-            include/shoulder_ik.h include/shoulder_ik.hpp
+    DEPENDS ${SIK_RUST_SOURCES}
+            "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml" "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.lock"
+            "${CMAKE_CURRENT_SOURCE_DIR}/build.rs" "${CMAKE_CURRENT_SOURCE_DIR}/data/ludewig2009.csv"
+            "${CMAKE_CURRENT_SOURCE_DIR}/include/shoulder_ik.h" "${CMAKE_CURRENT_SOURCE_DIR}/include/shoulder_ik.hpp"
     WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
     COMMENT "cargo build --release (shoulder-ik ${PROJECT_VERSION})"
     VERBATIM)

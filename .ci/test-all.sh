@@ -2,7 +2,7 @@
 # Runs every test of shoulder-ik: rustfmt, clippy -D warnings, cargo test, then
 # the C conformance suites under ctest three times: against the install prefix
 # (with pkg-config), against the build tree with AddressSanitizer + UBSan, and
-# under valgrind memcheck.
+# under valgrind memcheck; then the C++ viewer's ctest (headless, xvfb-run).
 #
 # Installs what it needs on a fresh Debian 12 machine that has the Rust
 # toolchain: Debian packages through apt-get when missing, Rust components
@@ -56,4 +56,9 @@ run_suite() {
 run_suite ffi -DCMAKE_PREFIX_PATH="$build/prefix"
 run_suite ffi-asan -Dshoulder_ik_DIR="$build/lib" -DSIK_SANITIZE=ON -DSIK_TEST_PKGCONFIG=OFF
 run_suite ffi-valgrind -DCMAKE_PREFIX_PATH="$build/prefix" -DSIK_VALGRIND=ON
+
+echo "== cpp_example: the viewer, headless under xvfb-run"
+cmake -S cpp_example -B "$build/example" -DCMAKE_PREFIX_PATH="$build/prefix"
+cmake --build "$build/example" -j "$jobs"
+(cd "$build/example" && ctest --output-on-failure)
 echo "== all tests passed"

@@ -353,6 +353,53 @@ SikStatus sik_solver_evaluate_direction(const struct SikSolver *solver,
                                         struct SikShoulderPose *out_pose);
 
 /**
+ * Paper mode for `count` inputs: `out_poses[i]` is what `sik_solver_evaluate`
+ * gives for `(elevation_deg[i], plane_deg[i])`, bit for bit.
+ *
+ * - `elevation_deg`, `plane_deg`: `count` floats each, degrees.
+ * - `out_poses`: room for `count` poses; it must not overlap the inputs.
+ *
+ * All or nothing: every input is checked first; if any is NaN or infinite
+ * (`SIK_ERROR_NOT_FINITE`) or outside the table for a rejecting solver
+ * (`SIK_ERROR_OUT_OF_RANGE`), the call fails, the message names the first bad
+ * index, and nothing is written. `count` 0 succeeds and touches no pointer
+ * (which may then be NULL); otherwise NULL pointers give
+ * `SIK_ERROR_NULL_ARGUMENT`. Allocates nothing on success. Thread-safe.
+ *
+ * # Safety
+ * `solver` is NULL or a live solver; unless `count` is 0, the input pointers
+ * are NULL or readable for `count` floats and `out_poses` is NULL or writable
+ * for `count` poses, not overlapping the inputs.
+ */
+SikStatus sik_solver_evaluate_batch(const struct SikSolver *solver,
+                                    const float *elevation_deg,
+                                    const float *plane_deg,
+                                    size_t count,
+                                    struct SikShoulderPose *out_poses);
+
+/**
+ * Arm mode for `count` humerus orientations: `out_poses[i]` is what
+ * `sik_solver_evaluate_arm` gives for `humerus_in_thorax[i]`.
+ *
+ * All or nothing, like `sik_solver_evaluate_batch`: every quaternion is
+ * checked first (`SIK_ERROR_NOT_FINITE`, `SIK_ERROR_ZERO_LENGTH`); a solver
+ * built with `SIK_OUT_OF_RANGE_REJECT` also solves every element once before
+ * writing any (`SIK_ERROR_OUT_OF_RANGE`), which doubles the cost. On failure
+ * the message names the first bad index and nothing is written. `count` 0
+ * succeeds and touches no pointer. `out_poses` must not overlap the inputs.
+ * Allocates nothing on success. Thread-safe.
+ *
+ * # Safety
+ * `solver` is NULL or a live solver; unless `count` is 0,
+ * `humerus_in_thorax` is NULL or readable for `count` quaternions and
+ * `out_poses` is NULL or writable for `count` poses, not overlapping it.
+ */
+SikStatus sik_solver_evaluate_arm_batch(const struct SikSolver *solver,
+                                        const struct SikQuat *humerus_in_thorax,
+                                        size_t count,
+                                        struct SikShoulderPose *out_poses);
+
+/**
  * The joint angles of a pose, in degrees, in the intrinsic Euler sequences
  * of the solver's table: what a biomechanics report would print.
  *

@@ -37,7 +37,7 @@
 #![forbid(unsafe_code)]
 
 use crate::interpolation::{align_hemisphere, exp_pure, log_unit, slerp};
-use crate::paper::PaperModel;
+use crate::paper::{PaperModel, PoseSource};
 use glam::{DQuat, DVec3};
 
 /// The humerus axis from GH to the elbow, in the humerus frame (ISB y runs from the elbow to GH).
@@ -284,7 +284,7 @@ impl ArmModel {
     }
 
     /// The data at a nominal point inside the table.
-    fn measured(&self, paper: &PaperModel, elevation_deg: f64, plane_deg: f64) -> Sample {
+    fn measured(&self, paper: &impl PoseSource, elevation_deg: f64, plane_deg: f64) -> Sample {
         let [sc, ac, gh] = paper.pose(elevation_deg, plane_deg);
         let humerus = sc * ac * gh;
         let (elevation, plane) = direction_angles_deg(humerus * HUMERUS_AXIS);
@@ -297,7 +297,7 @@ impl ArmModel {
     }
 
     /// The extended data at any nominal (θ, ψ): θ in [0, 180], ψ any angle.
-    fn sample(&self, paper: &PaperModel, elevation_deg: f64, plane_deg: f64) -> Sample {
+    fn sample(&self, paper: &impl PoseSource, elevation_deg: f64, plane_deg: f64) -> Sample {
         let [low, high] = self.elevation_range;
         let [lowest, highest] = self.plane_range;
         let clamped = elevation_deg.clamp(low, high);
@@ -345,7 +345,7 @@ impl ArmModel {
     }
 
     /// Inverts the extended data map for a unit direction of the right humerus.
-    pub fn solve(&self, paper: &PaperModel, direction: DVec3) -> ArmSolution {
+    pub fn solve(&self, paper: &impl PoseSource, direction: DVec3) -> ArmSolution {
         let (target_elevation, target_plane) = direction_angles_deg(direction);
         let sin_elevation = target_elevation.to_radians().sin();
         // Residual in degrees of direction: the plane error counts sin(elevation) times.

@@ -152,17 +152,22 @@ impl Failure {
     }
 }
 
+/// The status a Rust error becomes at the boundary.
+fn status_of(error: &Error) -> SikStatus {
+    match error {
+        Error::NotFinite { .. } | Error::NotFiniteInput { .. } => SikStatus::SIK_ERROR_NOT_FINITE,
+        Error::OutOfRange { .. } | Error::OutsideData { .. } => SikStatus::SIK_ERROR_OUT_OF_RANGE,
+        Error::InvalidTable(_) => SikStatus::SIK_ERROR_INVALID_TABLE,
+        Error::ZeroLength { .. } => SikStatus::SIK_ERROR_ZERO_LENGTH,
+        Error::Batch { error, .. } => status_of(error),
+        // The C batch calls build their slices from one count: a mismatch is a bug.
+        Error::BatchLengths { .. } => SikStatus::SIK_ERROR_INTERNAL_PANIC,
+    }
+}
+
 impl From<Error> for Failure {
     fn from(error: Error) -> Failure {
-        let status = match error {
-            Error::NotFinite { .. } => SikStatus::SIK_ERROR_NOT_FINITE,
-            Error::OutOfRange { .. } => SikStatus::SIK_ERROR_OUT_OF_RANGE,
-            Error::InvalidTable(_) => SikStatus::SIK_ERROR_INVALID_TABLE,
-            Error::NotFiniteInput { .. } => SikStatus::SIK_ERROR_NOT_FINITE,
-            Error::ZeroLength { .. } => SikStatus::SIK_ERROR_ZERO_LENGTH,
-            Error::OutsideData { .. } => SikStatus::SIK_ERROR_OUT_OF_RANGE,
-        };
-        Failure::new(status, error.to_string())
+        Failure::new(status_of(&error), error.to_string())
     }
 }
 
@@ -532,6 +537,138 @@ pub unsafe extern "C" fn sik_solver_evaluate_direction(
         let pose = handle.solver.evaluate_direction(Vec3::new(d.x, d.y, d.z))?;
         // SAFETY: `out_pose` was checked non-NULL; the caller guarantees it is writable.
         unsafe { out_pose.write(pose_to_c(&pose)) };
+        Ok(())
+    })
+}
+
+/// Checks a batch's pointers and size; `None` when `count` is 0 (nothing to do).
+fn batch_size_ok(count: usize, pointers: &[(*const u8, &str)]) -> Result<bool, Failure> {
+    if count == 0 {
+        return Ok(false);
+    }
+    if let Some((_, name)) = pointers.iter().find(|(pointer, _)| pointer.is_null()) {
+        return Err(Failure::null(name));
+    }
+    if count > isize::MAX as usize / std::mem::size_of::<SikShoulderPose>() {
+        return Err(Failure::new(
+            SikStatus::SIK_ERROR_OUT_OF_RANGE,
+            format!("count {count} is larger than any array can be"),
+        ));
+    }
+    Ok(true)
+}
+
+/// Paper mode for `count` inputs: `out_poses[i]` is what `sik_solver_evaluate`
+/// gives for `(elevation_deg[i], plane_deg[i])`, bit for bit.
+///
+/// - `elevation_deg`, `plane_deg`: `count` floats each, degrees.
+/// - `out_poses`: room for `count` poses; it must not overlap the inputs.
+///
+/// All or nothing: every input is checked first; if any is NaN or infinite
+/// (`SIK_ERROR_NOT_FINITE`) or outside the table for a rejecting solver
+/// (`SIK_ERROR_OUT_OF_RANGE`), the call fails, the message names the first bad
+/// index, and nothing is written. `count` 0 succeeds and touches no pointer
+/// (which may then be NULL); otherwise NULL pointers give
+/// `SIK_ERROR_NULL_ARGUMENT`. Allocates nothing on success. Thread-safe.
+///
+/// # Safety
+/// `solver` is NULL or a live solver; unless `count` is 0, the input pointers
+/// are NULL or readable for `count` floats and `out_poses` is NULL or writable
+/// for `count` poses, not overlapping the inputs.
+#[no_mangle]
+pub unsafe extern "C" fn sik_solver_evaluate_batch(
+    solver: *const SikSolver,
+    elevation_deg: *const f32,
+    plane_deg: *const f32,
+    count: usize,
+    out_poses: *mut SikShoulderPose,
+) -> SikStatus {
+    guard(|| {
+        // SAFETY: the caller guarantees `solver` is NULL or a live solver.
+        let Some(handle) = (unsafe { solver.as_ref() }) else {
+            return Err(Failure::null("solver"));
+        };
+        let pointers = [
+            (elevation_deg.cast::<u8>(), "elevation_deg"),
+            (plane_deg.cast::<u8>(), "plane_deg"),
+            (out_poses.cast_const().cast::<u8>(), "out_poses"),
+        ];
+        if !batch_size_ok(count, &pointers)? {
+            return Ok(());
+        }
+        // SAFETY: non-NULL, readable for `count` floats (caller), and `count`
+        // floats fit an isize (checked above, a pose is larger than a float).
+        let (elevations, planes) = unsafe {
+            (
+                std::slice::from_raw_parts(elevation_deg, count),
+                std::slice::from_raw_parts(plane_deg, count),
+            )
+        };
+        handle
+            .solver
+            .evaluate_batch_with(elevations, planes, |index, pose| {
+                // SAFETY: `index < count`, `out_poses` is writable for `count`
+                // poses and does not overlap the inputs (caller).
+                unsafe { out_poses.add(index).write(pose_to_c(&pose)) }
+            })?;
+        Ok(())
+    })
+}
+
+/// Arm mode for `count` humerus orientations: `out_poses[i]` is what
+/// `sik_solver_evaluate_arm` gives for `humerus_in_thorax[i]`.
+///
+/// All or nothing, like `sik_solver_evaluate_batch`: every quaternion is
+/// checked first (`SIK_ERROR_NOT_FINITE`, `SIK_ERROR_ZERO_LENGTH`); a solver
+/// built with `SIK_OUT_OF_RANGE_REJECT` also solves every element once before
+/// writing any (`SIK_ERROR_OUT_OF_RANGE`), which doubles the cost. On failure
+/// the message names the first bad index and nothing is written. `count` 0
+/// succeeds and touches no pointer. `out_poses` must not overlap the inputs.
+/// Allocates nothing on success. Thread-safe.
+///
+/// # Safety
+/// `solver` is NULL or a live solver; unless `count` is 0,
+/// `humerus_in_thorax` is NULL or readable for `count` quaternions and
+/// `out_poses` is NULL or writable for `count` poses, not overlapping it.
+#[no_mangle]
+pub unsafe extern "C" fn sik_solver_evaluate_arm_batch(
+    solver: *const SikSolver,
+    humerus_in_thorax: *const SikQuat,
+    count: usize,
+    out_poses: *mut SikShoulderPose,
+) -> SikStatus {
+    guard(|| {
+        // SAFETY: the caller guarantees `solver` is NULL or a live solver.
+        let Some(handle) = (unsafe { solver.as_ref() }) else {
+            return Err(Failure::null("solver"));
+        };
+        let pointers = [
+            (humerus_in_thorax.cast::<u8>(), "humerus_in_thorax"),
+            (out_poses.cast_const().cast::<u8>(), "out_poses"),
+        ];
+        if !batch_size_ok(count, &pointers)? {
+            return Ok(());
+        }
+        // SAFETY: non-NULL and readable for `count` quaternions (caller), and
+        // `count` quaternions fit an isize (checked above).
+        let inputs = unsafe { std::slice::from_raw_parts(humerus_in_thorax, count) };
+        let quat = |q: &SikQuat| Quat::from_xyzw(q.x, q.y, q.z, q.w);
+        // First pass: check every element before writing any.
+        for (index, q) in inputs.iter().enumerate() {
+            handle
+                .solver
+                .check_arm(quat(q))
+                .map_err(|error| Error::Batch {
+                    index,
+                    error: Box::new(error),
+                })?;
+        }
+        for (index, q) in inputs.iter().enumerate() {
+            let pose = handle.solver.evaluate_arm(quat(q))?;
+            // SAFETY: `index < count`, `out_poses` is writable for `count`
+            // poses and does not overlap the inputs (caller).
+            unsafe { out_poses.add(index).write(pose_to_c(&pose)) };
+        }
         Ok(())
     })
 }

@@ -25,6 +25,10 @@ pub enum Error {
     /// Arm mode in a solver that rejects inputs outside the data: the girdle
     /// for this direction would come from the extension, not the table.
     OutsideData { elevation_deg: f64, plane_deg: f64 },
+    /// One element of a batch call was invalid; nothing was written.
+    Batch { index: usize, error: Box<Error> },
+    /// The slices of a batch call differ in length.
+    BatchLengths { inputs: Vec<usize>, outputs: usize },
 }
 
 impl fmt::Display for Error {
@@ -54,6 +58,13 @@ impl fmt::Display for Error {
             Error::ZeroLength { input } => {
                 write!(f, "`{input}` is zero and has no direction")
             }
+            Error::Batch { index, error } => {
+                write!(f, "element {index} of the batch: {error}; nothing was written")
+            }
+            Error::BatchLengths { inputs, outputs } => write!(
+                f,
+                "batch slices differ in length: inputs {inputs:?}, outputs {outputs}"
+            ),
             Error::OutsideData {
                 elevation_deg,
                 plane_deg,

@@ -36,6 +36,7 @@ pub mod arm;
 pub mod c_api;
 pub mod cell;
 pub mod error;
+pub mod fast;
 pub mod interpolation;
 pub mod paper;
 pub mod rotation;

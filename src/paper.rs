@@ -36,6 +36,19 @@ impl StoredKnot {
     }
 }
 
+/// Anything that gives the right side's SC, AC, GH for a nominal (elevation,
+/// plane) in degrees, clamped to its table: the exact paper model, or its
+/// fast polynomial form.
+pub trait PoseSource {
+    fn pose(&self, elevation_deg: f64, plane_deg: f64) -> [DQuat; 3];
+}
+
+impl PoseSource for PaperModel {
+    fn pose(&self, elevation_deg: f64, plane_deg: f64) -> [DQuat; 3] {
+        PaperModel::pose(self, elevation_deg, plane_deg)
+    }
+}
+
 /// The table with its precomputed controls, for one interpolation method.
 #[derive(Clone, Debug)]
 pub struct PaperModel {
@@ -111,7 +124,17 @@ impl PaperModel {
     /// SC, AC, GH of the right side at (elevation, plane) in degrees, clamped to the table.
     pub fn pose(&self, elevation_deg: f64, plane_deg: f64) -> [DQuat; 3] {
         let (elevation, plane) = self.locate(elevation_deg, plane_deg);
+        self.pose_in_cells(elevation, plane)
+    }
+
+    /// SC, AC, GH of the right side at already located cells.
+    pub fn pose_in_cells(&self, elevation: Cell, plane: Cell) -> [DQuat; 3] {
         Joint::ALL.map(|joint| self.across_planes(joint, elevation, plane))
+    }
+
+    /// Heap bytes held (the table and the stored knots).
+    pub fn heap_bytes(&self) -> usize {
+        self.table.heap_bytes() + self.knots.capacity() * std::mem::size_of::<[StoredKnot; 3]>()
     }
 
     fn stored(&self, plane_index: usize, elevation_index: usize, joint: Joint) -> &StoredKnot {

@@ -9,9 +9,10 @@
 use crate::arm::{swing_from_hanging, ArmModel, ArmSolution, HUMERUS_AXIS};
 use crate::cell::Cell;
 use crate::error::Error;
+use crate::fast::CellPolynomials;
 use crate::interpolation::Interpolation;
-use crate::paper::PaperModel;
-use crate::rotation::{mirror_sagittal_f64, EulerSequence};
+use crate::paper::{PaperModel, PoseSource};
+use crate::rotation::{mirror_sagittal, mirror_sagittal_f64, EulerSequence};
 use crate::table::{Joint, MotionTable};
 use glam::{DQuat, DVec3, Quat, Vec3};
 
@@ -108,7 +109,23 @@ impl From<ShoulderPoseF64> for ShoulderPose {
 pub struct Solver {
     options: Options,
     paper: PaperModel,
+    fast: CellPolynomials,
     arm: ArmModel,
+}
+
+/// Paper mode through the cell polynomials where they are accurate, exact elsewhere.
+struct FastPaper<'a> {
+    paper: &'a PaperModel,
+    fast: &'a CellPolynomials,
+}
+
+impl PoseSource for FastPaper<'_> {
+    fn pose(&self, elevation_deg: f64, plane_deg: f64) -> [DQuat; 3] {
+        let (elevation, plane) = self.paper.locate(elevation_deg, plane_deg);
+        self.fast
+            .evaluate_f64(elevation, plane)
+            .unwrap_or_else(|| self.paper.pose_in_cells(elevation, plane))
+    }
 }
 
 /// Where arm mode found a humerus direction on the data (see [`Solver::arm_posture`]).
@@ -128,10 +145,12 @@ impl Solver {
     /// A solver on an already validated table.
     pub fn from_table(table: MotionTable, options: Options) -> Solver {
         let paper = PaperModel::new(table, options.interpolation);
+        let fast = CellPolynomials::new(&paper);
         let arm = ArmModel::new(&paper);
         Solver {
             options,
             paper,
+            fast,
             arm,
         }
     }
@@ -149,12 +168,129 @@ impl Solver {
     /// Paper mode: the shoulder pose for a humerothoracic elevation and plane
     /// of elevation, both in degrees (plane 0 = abduction in the frontal plane,
     /// 90 = forward flexion). Allocates nothing.
+    ///
+    /// This is the fast path: per-cell polynomials fitted to the exact method
+    /// when the solver was built, within [`crate::fast::FIT_TOLERANCE_RAD`] of
+    /// [`Solver::evaluate_f64`] (cells that miss it are evaluated exactly).
     pub fn evaluate(&self, elevation_deg: f64, plane_deg: f64) -> Result<ShoulderPose, Error> {
-        self.evaluate_f64(elevation_deg, plane_deg)
-            .map(ShoulderPose::from)
+        let (elevation, plane) = self.locate(elevation_deg, plane_deg)?;
+        let [sc, ac, gh] = match self.fast.evaluate(elevation, plane) {
+            Some(pose) => pose,
+            None => self
+                .paper
+                .pose_in_cells(elevation, plane)
+                .map(|q| q.as_quat()),
+        };
+        let pose = ShoulderPose { sc, ac, gh };
+        Ok(match self.options.side {
+            Side::Right => pose,
+            Side::Left => ShoulderPose {
+                sc: mirror_sagittal(pose.sc),
+                ac: mirror_sagittal(pose.ac),
+                gh: mirror_sagittal(pose.gh),
+            },
+        })
     }
 
-    /// [`Solver::evaluate`] without the final rounding to f32.
+    /// Paper mode for many inputs: `out[i]` is [`Solver::evaluate`] of
+    /// `(elevation_deg[i], plane_deg[i])`, identical to the single call.
+    ///
+    /// All or nothing: every input is checked first, and if any is invalid
+    /// (NaN, infinite, or outside the table for a rejecting solver) the call
+    /// returns [`Error::Batch`] with the first bad index and writes nothing.
+    /// The three slices must have the same length. Allocates nothing on success.
+    pub fn evaluate_batch(
+        &self,
+        elevation_deg: &[f32],
+        plane_deg: &[f32],
+        out: &mut [ShoulderPose],
+    ) -> Result<(), Error> {
+        check_lengths(&[elevation_deg.len(), plane_deg.len()], out.len())?;
+        self.evaluate_batch_with(elevation_deg, plane_deg, |index, pose| out[index] = pose)
+    }
+
+    /// [`Solver::evaluate_batch`] handing each result to `write(index, pose)`,
+    /// in order, only after every input passed its checks.
+    pub fn evaluate_batch_with(
+        &self,
+        elevation_deg: &[f32],
+        plane_deg: &[f32],
+        mut write: impl FnMut(usize, ShoulderPose),
+    ) -> Result<(), Error> {
+        check_lengths(&[elevation_deg.len()], plane_deg.len())?;
+        for (index, (&elevation, &plane)) in elevation_deg.iter().zip(plane_deg).enumerate() {
+            self.locate(f64::from(elevation), f64::from(plane))
+                .map_err(in_batch(index))?;
+        }
+        for (index, (&elevation, &plane)) in elevation_deg.iter().zip(plane_deg).enumerate() {
+            write(
+                index,
+                self.evaluate(f64::from(elevation), f64::from(plane))?,
+            );
+        }
+        Ok(())
+    }
+
+    /// Arm mode for many humerus orientations: `out[i]` is
+    /// [`Solver::evaluate_arm`] of `humerus_in_thorax[i]`.
+    ///
+    /// All or nothing, like [`Solver::evaluate_batch`]: every input is checked
+    /// first (NaN, infinite, zero); a rejecting solver also solves every
+    /// element once before writing any, which doubles the cost of the call.
+    pub fn evaluate_arm_batch(
+        &self,
+        humerus_in_thorax: &[Quat],
+        out: &mut [ShoulderPose],
+    ) -> Result<(), Error> {
+        check_lengths(&[humerus_in_thorax.len()], out.len())?;
+        self.evaluate_arm_batch_with(humerus_in_thorax, |index, pose| out[index] = pose)
+    }
+
+    /// [`Solver::evaluate_arm_batch`] handing each result to `write(index, pose)`.
+    pub fn evaluate_arm_batch_with(
+        &self,
+        humerus_in_thorax: &[Quat],
+        mut write: impl FnMut(usize, ShoulderPose),
+    ) -> Result<(), Error> {
+        self.check_arm_batch(humerus_in_thorax)?;
+        for (index, q) in humerus_in_thorax.iter().enumerate() {
+            write(index, self.evaluate_arm(*q)?);
+        }
+        Ok(())
+    }
+
+    /// The checks of [`Solver::evaluate_arm_batch`] before anything is written:
+    /// finite, non-zero quaternions, and for a rejecting solver, inside the data.
+    pub fn check_arm_batch(&self, humerus_in_thorax: &[Quat]) -> Result<(), Error> {
+        for (index, q) in humerus_in_thorax.iter().enumerate() {
+            self.check_arm(*q).map_err(in_batch(index))?;
+        }
+        Ok(())
+    }
+
+    /// Whether [`Solver::evaluate_arm`] would succeed for this input.
+    pub fn check_arm(&self, humerus_in_thorax: Quat) -> Result<(), Error> {
+        unit(
+            &humerus_in_thorax.as_dquat().to_array(),
+            "humerus_in_thorax",
+        )?;
+        if self.options.out_of_range == OutOfRange::Reject {
+            self.evaluate_arm(humerus_in_thorax)?;
+        }
+        Ok(())
+    }
+
+    /// The cell polynomials of the fast path (their fit errors, for reports).
+    pub fn cell_polynomials(&self) -> &CellPolynomials {
+        &self.fast
+    }
+
+    /// Heap bytes held by the solver, besides the `Solver` value itself.
+    pub fn heap_bytes(&self) -> usize {
+        self.paper.heap_bytes() + self.fast.heap_bytes()
+    }
+
+    /// Paper mode evaluated exactly in f64 (the reference of the fast path).
     pub fn evaluate_f64(
         &self,
         elevation_deg: f64,
@@ -222,7 +358,14 @@ impl Solver {
             Side::Right => direction,
             Side::Left => DVec3::new(direction.x, direction.y, -direction.z),
         };
-        Ok(self.arm.solve(&self.paper, direction))
+        Ok(self.arm.solve(&self.fast_paper(), direction))
+    }
+
+    fn fast_paper(&self) -> FastPaper<'_> {
+        FastPaper {
+            paper: &self.paper,
+            fast: &self.fast,
+        }
     }
 
     /// The arm model (rest and overhead girdle poses of the extension).
@@ -231,7 +374,7 @@ impl Solver {
     }
 
     fn solve_right(&self, direction: DVec3) -> Result<ArmSolution, Error> {
-        let solution = self.arm.solve(&self.paper, direction);
+        let solution = self.arm.solve(&self.fast_paper(), direction);
         if self.options.out_of_range == OutOfRange::Reject && !solution.inside_table {
             return Err(Error::OutsideData {
                 elevation_deg: solution.elevation_deg,
@@ -311,6 +454,26 @@ impl Solver {
                 .from_quat(pose.joint(joint).as_dquat())
                 .map(f64::to_degrees)
         })
+    }
+}
+
+/// Every length in `inputs` must equal `outputs`.
+fn check_lengths(inputs: &[usize], outputs: usize) -> Result<(), Error> {
+    if inputs.iter().all(|&length| length == outputs) {
+        Ok(())
+    } else {
+        Err(Error::BatchLengths {
+            inputs: inputs.to_vec(),
+            outputs,
+        })
+    }
+}
+
+/// Wraps an element's error with its index in the batch.
+fn in_batch(index: usize) -> impl Fn(Error) -> Error {
+    move |error| Error::Batch {
+        index,
+        error: Box::new(error),
     }
 }
 

@@ -302,6 +302,12 @@ impl MotionTable {
         grid.finish(last_line, header)
     }
 
+    /// Heap bytes held.
+    pub fn heap_bytes(&self) -> usize {
+        (self.planes_deg.capacity() + self.elevations_deg.capacity()) * 8
+            + self.angles_rad.capacity() * std::mem::size_of::<[[f64; 3]; 3]>()
+    }
+
     /// The plane-of-elevation knots in degrees, strictly ascending.
     pub fn planes_deg(&self) -> &[f64] {
         &self.planes_deg

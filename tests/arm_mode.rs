@@ -2,6 +2,7 @@
 
 use glam::{DQuat, DVec3, Quat, Vec3};
 use shoulder_ik::arm::{direction_angles_deg, direction_from_angles_deg, HUMERUS_AXIS};
+use shoulder_ik::fast::FIT_TOLERANCE_RAD;
 use shoulder_ik::rotation::{angle_between, mirror_sagittal, EulerSequence};
 use shoulder_ik::{Error, Interpolation, Joint, MotionTable, Options, OutOfRange, Side, Solver};
 
@@ -128,13 +129,15 @@ fn inside_the_data_the_girdle_is_the_data_at_the_inverted_posture() {
             // A different axial rotation changes GH only, never the girdle.
             let humerus = humerus * DQuat::from_rotation_y(0.7);
             let pose = solver.evaluate_arm_f64(humerus).unwrap();
-            assert!(angle_between(pose.sc, paper.sc) < 1e-7);
-            assert!(angle_between(pose.ac, paper.ac) < 1e-7);
+            // Arm mode inverts the fast path's surface, which is within the
+            // fit tolerance of the exact method.
+            assert!(angle_between(pose.sc, paper.sc) < FIT_TOLERANCE_RAD);
+            assert!(angle_between(pose.ac, paper.ac) < FIT_TOLERANCE_RAD);
             // The nominal angles are not the humerus's own angles.
             let (chain_elevation, chain_plane) = direction_angles_deg(humerus * HUMERUS_AXIS);
             let posture = solver.arm_posture(humerus * HUMERUS_AXIS).unwrap();
-            assert!((posture.elevation_deg - elevation).abs() < 1e-6);
-            assert!((posture.plane_deg - plane).abs() < 1e-6);
+            assert!((posture.elevation_deg - elevation).abs() < 1e-4);
+            assert!((posture.plane_deg - plane).abs() < 1e-4);
             if step == 0 {
                 println!(
                     "{method:?}: nominal ({elevation:.2}, {plane:.2}) has its humerus at ({chain_elevation:.2}, {chain_plane:.2})"

@@ -1,0 +1,119 @@
+//! Criterion benchmarks of the Rust API: paper mode (single, batch), arm mode.
+//! `cargo bench --bench evaluate`; the README's Performance table quotes them.
+
+use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
+use glam::{Quat, Vec3};
+use shoulder_ik::{Interpolation, Options, Solver};
+
+/// Inputs spread over the table (and a little outside), fixed for repeatability.
+fn inputs(count: usize) -> Vec<(f32, f32)> {
+    let mut state = 0x2545_f491u32;
+    let mut next = move || {
+        state ^= state << 13;
+        state ^= state >> 17;
+        state ^= state << 5;
+        state as f32 / u32::MAX as f32
+    };
+    (0..count)
+        .map(|_| (25.0 + 100.0 * next(), -5.0 + 100.0 * next()))
+        .collect()
+}
+
+fn paper(c: &mut Criterion) {
+    let points = inputs(1024);
+    for (name, interpolation) in [
+        ("seed_squad", Interpolation::SeedSquad),
+        ("slerp", Interpolation::Slerp),
+        ("c1_squad", Interpolation::C1Squad),
+    ] {
+        let solver = Solver::new(Options {
+            interpolation,
+            ..Options::default()
+        })
+        .unwrap();
+        let mut group = c.benchmark_group(format!("paper_{name}"));
+        group.throughput(Throughput::Elements(points.len() as u64));
+        group.bench_function("single", |b| {
+            b.iter(|| {
+                for &(elevation, plane) in &points {
+                    black_box(
+                        solver
+                            .evaluate(black_box(elevation as f64), plane as f64)
+                            .unwrap(),
+                    );
+                }
+            })
+        });
+        let elevations: Vec<f32> = points.iter().map(|p| p.0).collect();
+        let planes: Vec<f32> = points.iter().map(|p| p.1).collect();
+        let mut out = vec![solver.evaluate(60.0, 30.0).unwrap(); points.len()];
+        group.bench_function("batch", |b| {
+            b.iter(|| {
+                solver
+                    .evaluate_batch(black_box(&elevations), black_box(&planes), &mut out)
+                    .unwrap();
+            })
+        });
+        group.bench_function("exact_f64", |b| {
+            b.iter(|| {
+                for &(elevation, plane) in &points {
+                    black_box(
+                        solver
+                            .evaluate_f64(black_box(elevation as f64), plane as f64)
+                            .unwrap(),
+                    );
+                }
+            })
+        });
+        group.finish();
+    }
+}
+
+fn arm(c: &mut Criterion) {
+    let solver = Solver::new(Options::default()).unwrap();
+    let directions: Vec<Vec3> = inputs(256)
+        .into_iter()
+        .map(|(e, p)| {
+            let (e, p) = ((e * 1.5).to_radians(), (p * 3.0).to_radians());
+            Vec3::new(e.sin() * p.sin(), -e.cos(), e.sin() * p.cos())
+        })
+        .collect();
+    let humeri: Vec<Quat> = directions
+        .iter()
+        .map(|d| Quat::from_rotation_arc(Vec3::NEG_Y, *d))
+        .collect();
+    let mut group = c.benchmark_group("arm");
+    group.throughput(Throughput::Elements(directions.len() as u64));
+    group.bench_function("evaluate_arm", |b| {
+        b.iter(|| {
+            for &h in &humeri {
+                black_box(solver.evaluate_arm(black_box(h)).unwrap());
+            }
+        })
+    });
+    let mut out = vec![solver.evaluate(60.0, 30.0).unwrap(); humeri.len()];
+    group.bench_function("evaluate_arm_batch", |b| {
+        b.iter(|| {
+            solver
+                .evaluate_arm_batch(black_box(&humeri), &mut out)
+                .unwrap()
+        })
+    });
+    group.bench_function("evaluate_direction", |b| {
+        b.iter(|| {
+            for &d in &directions {
+                black_box(solver.evaluate_direction(black_box(d)).unwrap());
+            }
+        })
+    });
+    group.finish();
+}
+
+fn build(c: &mut Criterion) {
+    c.bench_function("solver_new", |b| {
+        b.iter(|| black_box(Solver::new(Options::default()).unwrap()))
+    });
+}
+
+criterion_group!(benches, paper, arm, build);
+criterion_main!(benches);

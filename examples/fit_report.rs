@@ -1,0 +1,22 @@
+//! Prints how well the fast path's cell polynomials fit the exact method.
+use shoulder_ik::{Interpolation, Options, Solver};
+fn main() {
+    for interpolation in [
+        Interpolation::SeedSquad,
+        Interpolation::Slerp,
+        Interpolation::C1Squad,
+    ] {
+        let solver = Solver::new(Options {
+            interpolation,
+            ..Options::default()
+        })
+        .unwrap();
+        let fast = solver.cell_polynomials();
+        println!(
+            "{interpolation:?}: worst fit error {:.2e} rad, {} cells evaluated exactly, solver heap {} bytes",
+            fast.worst_error_rad(),
+            fast.exact_cells(),
+            solver.heap_bytes()
+        );
+    }
+}

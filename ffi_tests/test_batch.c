@@ -1,0 +1,117 @@
+/* Batch calls: equal to the single calls bit for bit, all or nothing on a bad
+ * element (nothing written, the index in the message), count 0, NULL pointers. */
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+
+#define COUNT 2000
+
+static float elevations[COUNT], planes[COUNT];
+static SikShoulderPose batch[COUNT], single[COUNT];
+static SikQuat humeri[COUNT];
+
+static SikQuat chain(const SikShoulderPose *p) {
+    Quatd q = quatd_mul(quatd_mul(quatd_from_sik(p->sc), quatd_from_sik(p->ac)), quatd_from_sik(p->gh));
+    SikQuat r;
+    r.x = (float)q.x;
+    r.y = (float)q.y;
+    r.z = (float)q.z;
+    r.w = (float)q.w;
+    return r;
+}
+
+static void fill_sentinel(SikShoulderPose *poses, size_t count) {
+    size_t i;
+    for (i = 0; i < count; ++i) poses[i] = sentinel_pose();
+}
+
+static int all_sentinel(const SikShoulderPose *poses, size_t count) {
+    size_t i;
+    for (i = 0; i < count; ++i)
+        if (!pose_is_sentinel(&poses[i])) return 0;
+    return 1;
+}
+
+int main(void) {
+    uint32_t interpolation;
+    int i;
+    for (i = 0; i < COUNT; ++i) {
+        elevations[i] = 20.0f + 110.0f * (float)((i * 0.6180339887) - (int)(i * 0.6180339887));
+        planes[i] = -10.0f + 110.0f * (float)((i * 0.7548776662) - (int)(i * 0.7548776662));
+    }
+    for (interpolation = 0; interpolation <= 2; ++interpolation) {
+        SikOptions options = sik_options_default();
+        SikSolver *solver = NULL;
+        options.interpolation = interpolation;
+        CHECK_STATUS(sik_solver_new(&options, &solver), SIK_OK);
+        CHECK_STATUS(sik_solver_evaluate_batch(solver, elevations, planes, COUNT, batch), SIK_OK);
+        for (i = 0; i < COUNT; ++i) {
+            CHECK(sik_solver_evaluate(solver, elevations[i], planes[i], &single[i]) == SIK_OK);
+            humeri[i] = chain(&single[i]);
+        }
+        CHECK(memcmp(batch, single, sizeof batch) == 0);
+        CHECK_STATUS(sik_solver_evaluate_arm_batch(solver, humeri, COUNT, batch), SIK_OK);
+        for (i = 0; i < COUNT; ++i) {
+            SikShoulderPose one;
+            CHECK(sik_solver_evaluate_arm(solver, humeri[i], &one) == SIK_OK);
+            CHECK(memcmp(&one, &batch[i], sizeof one) == 0);
+        }
+        sik_solver_free(solver);
+    }
+    {
+        SikSolver *solver = NULL;
+        SikOptions reject_options = sik_options_default();
+        SikSolver *reject = NULL;
+        float saved;
+        SikQuat zero = {0.0f, 0.0f, 0.0f, 0.0f}, saved_q;
+        CHECK_STATUS(sik_solver_new(NULL, &solver), SIK_OK);
+        /* One NaN among 2000: nothing written, the index named. */
+        saved = elevations[1234];
+        elevations[1234] = NAN;
+        fill_sentinel(batch, COUNT);
+        CHECK_STATUS(sik_solver_evaluate_batch(solver, elevations, planes, COUNT, batch), SIK_ERROR_NOT_FINITE);
+        CHECK(strstr(sik_last_error_message(), "element 1234") != NULL);
+        CHECK(all_sentinel(batch, COUNT));
+        elevations[1234] = saved;
+        /* A zero quaternion in an arm batch. */
+        saved_q = humeri[777];
+        humeri[777] = zero;
+        CHECK_STATUS(sik_solver_evaluate_arm_batch(solver, humeri, COUNT, batch), SIK_ERROR_ZERO_LENGTH);
+        CHECK(strstr(sik_last_error_message(), "element 777") != NULL);
+        CHECK(all_sentinel(batch, COUNT));
+        humeri[777] = saved_q;
+        /* A rejecting solver refuses out-of-range elements, still writing nothing. */
+        reject_options.out_of_range = SIK_OUT_OF_RANGE_REJECT;
+        CHECK_STATUS(sik_solver_new(&reject_options, &reject), SIK_OK);
+        CHECK_STATUS(sik_solver_evaluate_batch(reject, elevations, planes, COUNT, batch), SIK_ERROR_OUT_OF_RANGE);
+        CHECK(all_sentinel(batch, COUNT));
+        {
+            SikQuat hanging = {0.0f, 0.0f, 0.0f, 1.0f};
+            SikQuat two[2];
+            two[0] = humeri[0];
+            two[1] = hanging;
+            CHECK_STATUS(sik_solver_evaluate_arm_batch(reject, two, 2, batch), SIK_ERROR_OUT_OF_RANGE);
+            CHECK(strstr(sik_last_error_message(), "element 1") != NULL);
+            CHECK(all_sentinel(batch, 2));
+        }
+        /* count 0 touches nothing, even NULL. */
+        CHECK_STATUS(sik_solver_evaluate_batch(solver, NULL, NULL, 0, NULL), SIK_OK);
+        CHECK_STATUS(sik_solver_evaluate_arm_batch(solver, NULL, 0, NULL), SIK_OK);
+        /* NULL pointers otherwise. */
+        CHECK_STATUS(sik_solver_evaluate_batch(NULL, elevations, planes, 4, batch), SIK_ERROR_NULL_ARGUMENT);
+        CHECK_STATUS(sik_solver_evaluate_batch(solver, NULL, planes, 4, batch), SIK_ERROR_NULL_ARGUMENT);
+        CHECK_STATUS(sik_solver_evaluate_batch(solver, elevations, NULL, 4, batch), SIK_ERROR_NULL_ARGUMENT);
+        CHECK_STATUS(sik_solver_evaluate_batch(solver, elevations, planes, 4, NULL), SIK_ERROR_NULL_ARGUMENT);
+        CHECK_STATUS(sik_solver_evaluate_arm_batch(NULL, humeri, 4, batch), SIK_ERROR_NULL_ARGUMENT);
+        CHECK_STATUS(sik_solver_evaluate_arm_batch(solver, NULL, 4, batch), SIK_ERROR_NULL_ARGUMENT);
+        CHECK_STATUS(sik_solver_evaluate_arm_batch(solver, humeri, 4, NULL), SIK_ERROR_NULL_ARGUMENT);
+        /* An impossible count is refused before anything is read. */
+        CHECK_STATUS(sik_solver_evaluate_batch(solver, elevations, planes, SIZE_MAX, batch), SIK_ERROR_OUT_OF_RANGE);
+        sik_solver_free(reject);
+        sik_solver_free(solver);
+    }
+    printf("batch: %d elements x 3 interpolations compared bit for bit with single calls\n", COUNT);
+    return check_report("batch");
+}

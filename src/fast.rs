@@ -1,0 +1,301 @@
+//! The fast path of paper mode: per-cell polynomials.
+//!
+//! Inside one cell of the table (one elevation interval by one plane
+//! interval) every joint's quaternion is a smooth function of the two cell
+//! weights. When the solver is built, each cell's four quaternion components
+//! of each joint are interpolated by a tensor-product polynomial through
+//! Chebyshev–Lobatto samples of the exact (f64) method, in the variables
+//! `u = 2t − 1`. Evaluation is then a fixed number of multiply-adds and three
+//! normalisations, with no transcendental function, branch-free per cell and
+//! friendly to SIMD.
+//!
+//! Every cell's fit is checked against the exact method on a grid of points
+//! that were not fitted; a cell whose error exceeds [`FIT_TOLERANCE_RAD`] is
+//! marked, and the solver evaluates it exactly instead. Samples include the
+//! cell's corners, so the knots are reproduced to f32 precision.
+#![forbid(unsafe_code)]
+
+use crate::cell::Cell;
+use crate::interpolation::align_hemisphere;
+use crate::paper::PaperModel;
+use crate::rotation::angle_between;
+use glam::{DQuat, Quat};
+
+/// Samples (polynomial degree + 1) along elevation and across planes per cell.
+pub const ELEVATION_SAMPLES: usize = 4;
+pub const PLANE_SAMPLES: usize = 6;
+const TERMS: usize = ELEVATION_SAMPLES * PLANE_SAMPLES;
+/// Components per term: SC, AC, GH, each (x, y, z, w).
+const COMPONENTS: usize = 12;
+/// A cell whose fit is worse than this (radians, any joint) is evaluated exactly.
+pub const FIT_TOLERANCE_RAD: f64 = 2e-6;
+/// Check points per direction and cell (interior points between the samples).
+const CHECKS: usize = 9;
+
+/// The polynomial of one cell: `coefficients[i * PLANE_SAMPLES + j][c]` multiplies
+/// `u_e^i * u_p^j` in component `c`.
+#[derive(Clone, Debug)]
+struct CellFit {
+    coefficients: [[f32; COMPONENTS]; TERMS],
+    /// False when the fit missed the tolerance: the cell is evaluated exactly.
+    accurate: bool,
+}
+
+/// The fitted polynomials of every cell of a paper model.
+#[derive(Clone, Debug)]
+pub struct CellPolynomials {
+    elevation_cells: usize,
+    /// `cells[plane_cell * elevation_cells + elevation_cell]`.
+    cells: Vec<CellFit>,
+    /// The largest fit error found by the checks over all cells (radians).
+    worst_error_rad: f64,
+}
+
+/// Chebyshev–Lobatto points in [−1, 1], ascending.
+fn lobatto(count: usize) -> Vec<f64> {
+    (0..count)
+        .map(|k| -(std::f64::consts::PI * k as f64 / (count - 1) as f64).cos())
+        .collect()
+}
+
+/// The inverse of the Vandermonde matrix of `points`: row i gives the
+/// coefficient of u^i as a combination of the values at the points.
+fn inverse_vandermonde(points: &[f64]) -> Vec<Vec<f64>> {
+    let n = points.len();
+    // Gauss–Jordan on [V | I] with V[k][i] = points[k]^i.
+    let mut a: Vec<Vec<f64>> = points
+        .iter()
+        .enumerate()
+        .map(|(k, &u)| {
+            let mut row: Vec<f64> = (0..n).map(|i| u.powi(i as i32)).collect();
+            row.extend((0..n).map(|j| if j == k { 1.0 } else { 0.0 }));
+            row
+        })
+        .collect();
+    for column in 0..n {
+        let pivot = (column..n)
+            .max_by(|&x, &y| a[x][column].abs().total_cmp(&a[y][column].abs()))
+            .unwrap_or(column);
+        a.swap(column, pivot);
+        let divisor = a[column][column];
+        for value in a[column].iter_mut() {
+            *value /= divisor;
+        }
+        for row in 0..n {
+            if row != column {
+                let factor = a[row][column];
+                if factor != 0.0 {
+                    let pivot_row = a[column].clone();
+                    for (value, p) in a[row].iter_mut().zip(pivot_row) {
+                        *value -= factor * p;
+                    }
+                }
+            }
+        }
+    }
+    // a = [I | V⁻¹]; V⁻¹ maps values to coefficients.
+    a.into_iter().map(|row| row[n..].to_vec()).collect()
+}
+
+/// Powers 1, u, u², … of `u = 2t − 1`.
+fn powers<const N: usize>(t: f64) -> [f64; N] {
+    let u = 2.0 * t - 1.0;
+    let mut result = [1.0; N];
+    for i in 1..N {
+        result[i] = result[i - 1] * u;
+    }
+    result
+}
+
+fn normalised(components: &[f64]) -> DQuat {
+    DQuat::from_xyzw(components[0], components[1], components[2], components[3]).normalize()
+}
+
+impl CellFit {
+    /// The three joints at weights (t_e, t_p), in f64.
+    fn evaluate_f64(&self, t_elevation: f64, t_plane: f64) -> [DQuat; 3] {
+        let pe = powers::<ELEVATION_SAMPLES>(t_elevation);
+        let pp = powers::<PLANE_SAMPLES>(t_plane);
+        let mut sum = [0.0f64; COMPONENTS];
+        for (i, &we) in pe.iter().enumerate() {
+            for (j, &wp) in pp.iter().enumerate() {
+                let weight = we * wp;
+                for (s, &c) in sum
+                    .iter_mut()
+                    .zip(&self.coefficients[i * PLANE_SAMPLES + j])
+                {
+                    *s += weight * c as f64;
+                }
+            }
+        }
+        [0, 4, 8].map(|k| normalised(&sum[k..k + 4]))
+    }
+
+    /// The three joints at weights (t_e, t_p), in f32 arithmetic.
+    fn evaluate_f32(&self, t_elevation: f32, t_plane: f32) -> [Quat; 3] {
+        let (ue, up) = (2.0 * t_elevation - 1.0, 2.0 * t_plane - 1.0);
+        let mut pe = [1.0f32; ELEVATION_SAMPLES];
+        let mut pp = [1.0f32; PLANE_SAMPLES];
+        for i in 1..ELEVATION_SAMPLES {
+            pe[i] = pe[i - 1] * ue;
+        }
+        for j in 1..PLANE_SAMPLES {
+            pp[j] = pp[j - 1] * up;
+        }
+        let mut sum = [0.0f32; COMPONENTS];
+        for (i, &we) in pe.iter().enumerate() {
+            for (j, &wp) in pp.iter().enumerate() {
+                let weight = we * wp;
+                let terms = &self.coefficients[i * PLANE_SAMPLES + j];
+                for k in 0..COMPONENTS {
+                    sum[k] += weight * terms[k];
+                }
+            }
+        }
+        [0, 4, 8].map(|k| Quat::from_xyzw(sum[k], sum[k + 1], sum[k + 2], sum[k + 3]).normalize())
+    }
+}
+
+impl CellPolynomials {
+    /// Fits every cell of `paper` and checks each fit against the exact method.
+    pub fn new(paper: &PaperModel) -> CellPolynomials {
+        let elevations = paper.table().elevations_deg();
+        let planes = paper.table().planes_deg();
+        let elevation_nodes = lobatto(ELEVATION_SAMPLES);
+        let plane_nodes = lobatto(PLANE_SAMPLES);
+        let to_elevation = inverse_vandermonde(&elevation_nodes);
+        let to_plane = inverse_vandermonde(&plane_nodes);
+        let mut cells = Vec::with_capacity((elevations.len() - 1) * (planes.len() - 1));
+        let mut worst_error_rad: f64 = 0.0;
+        for plane_cell in 0..planes.len() - 1 {
+            for elevation_cell in 0..elevations.len() - 1 {
+                let at = |t_e: f64, t_p: f64| {
+                    paper.pose_in_cells(
+                        Cell {
+                            index: elevation_cell,
+                            t: t_e,
+                        },
+                        Cell {
+                            index: plane_cell,
+                            t: t_p,
+                        },
+                    )
+                };
+                // One hemisphere per joint over the cell, that of its first corner.
+                let reference = at(0.0, 0.0);
+                let mut values = vec![[0.0f64; COMPONENTS]; TERMS];
+                for (k, &ue) in elevation_nodes.iter().enumerate() {
+                    for (l, &up) in plane_nodes.iter().enumerate() {
+                        let pose = at((ue + 1.0) / 2.0, (up + 1.0) / 2.0);
+                        for joint in 0..3 {
+                            let q = align_hemisphere(reference[joint], pose[joint]);
+                            values[k * PLANE_SAMPLES + l][joint * 4..joint * 4 + 4]
+                                .copy_from_slice(&q.to_array());
+                        }
+                    }
+                }
+                // coefficients = A_e · values · A_pᵀ, per component.
+                let mut coefficients = [[0.0f32; COMPONENTS]; TERMS];
+                for i in 0..ELEVATION_SAMPLES {
+                    for j in 0..PLANE_SAMPLES {
+                        for c in 0..COMPONENTS {
+                            let mut sum = 0.0;
+                            for k in 0..ELEVATION_SAMPLES {
+                                for l in 0..PLANE_SAMPLES {
+                                    sum += to_elevation[i][k]
+                                        * values[k * PLANE_SAMPLES + l][c]
+                                        * to_plane[j][l];
+                                }
+                            }
+                            coefficients[i * PLANE_SAMPLES + j][c] = sum as f32;
+                        }
+                    }
+                }
+                let mut fit = CellFit {
+                    coefficients,
+                    accurate: true,
+                };
+                let mut cell_error: f64 = 0.0;
+                for a in 0..=CHECKS {
+                    for b in 0..=CHECKS {
+                        let (t_e, t_p) = (a as f64 / CHECKS as f64, b as f64 / CHECKS as f64);
+                        let exact = at(t_e, t_p);
+                        let fitted = fit.evaluate_f32(t_e as f32, t_p as f32);
+                        for joint in 0..3 {
+                            cell_error = cell_error
+                                .max(angle_between(exact[joint], fitted[joint].as_dquat()));
+                        }
+                    }
+                }
+                fit.accurate = cell_error <= FIT_TOLERANCE_RAD;
+                worst_error_rad = worst_error_rad.max(cell_error);
+                cells.push(fit);
+            }
+        }
+        CellPolynomials {
+            elevation_cells: elevations.len() - 1,
+            cells,
+            worst_error_rad,
+        }
+    }
+
+    fn cell(&self, elevation: Cell, plane: Cell) -> &CellFit {
+        &self.cells[plane.index * self.elevation_cells + elevation.index]
+    }
+
+    /// The pose at located cells in f32, or `None` when the cell must be evaluated exactly.
+    pub fn evaluate(&self, elevation: Cell, plane: Cell) -> Option<[Quat; 3]> {
+        let fit = self.cell(elevation, plane);
+        fit.accurate
+            .then(|| fit.evaluate_f32(elevation.t as f32, plane.t as f32))
+    }
+
+    /// The pose at located cells with f64 accumulation, or `None` as above.
+    pub fn evaluate_f64(&self, elevation: Cell, plane: Cell) -> Option<[DQuat; 3]> {
+        let fit = self.cell(elevation, plane);
+        fit.accurate.then(|| fit.evaluate_f64(elevation.t, plane.t))
+    }
+
+    /// The largest error of any cell's fit at its check points (radians),
+    /// including cells that failed the tolerance and are evaluated exactly.
+    pub fn worst_error_rad(&self) -> f64 {
+        self.worst_error_rad
+    }
+
+    /// How many cells are evaluated exactly because their fit missed the tolerance.
+    pub fn exact_cells(&self) -> usize {
+        self.cells.iter().filter(|cell| !cell.accurate).count()
+    }
+
+    /// Heap bytes held.
+    pub fn heap_bytes(&self) -> usize {
+        self.cells.capacity() * std::mem::size_of::<CellFit>()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn vandermonde_inverse_recovers_a_polynomial() {
+        let points = lobatto(6);
+        let inverse = inverse_vandermonde(&points);
+        let polynomial = [0.5, -1.0, 0.25, 2.0, -0.75, 0.1];
+        let values: Vec<f64> = points
+            .iter()
+            .map(|&u| (0..6).map(|i| polynomial[i] * u.powi(i as i32)).sum())
+            .collect();
+        for (i, row) in inverse.iter().enumerate() {
+            let coefficient: f64 = row.iter().zip(&values).map(|(a, v)| a * v).sum();
+            assert!((coefficient - polynomial[i]).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn lobatto_points_include_the_ends() {
+        let points = lobatto(4);
+        assert!((points[0] + 1.0).abs() < 1e-15 && (points[3] - 1.0).abs() < 1e-15);
+        assert!(points.windows(2).all(|w| w[0] < w[1]));
+    }
+}

@@ -1,0 +1,175 @@
+//! The fast path (per-cell polynomials) against the exact f64 method, the
+//! batch calls against the single ones, and the solver's memory.
+
+use glam::{DQuat, DVec3, Quat};
+use shoulder_ik::arm::HUMERUS_AXIS;
+use shoulder_ik::rotation::angle_between;
+use shoulder_ik::{Error, Interpolation, Joint, Options, OutOfRange, ShoulderPose, Side, Solver};
+
+const ALL_METHODS: [Interpolation; 3] = [
+    Interpolation::SeedSquad,
+    Interpolation::Slerp,
+    Interpolation::C1Squad,
+];
+
+fn solver(interpolation: Interpolation, side: Side) -> Solver {
+    Solver::new(Options {
+        interpolation,
+        side,
+        ..Options::default()
+    })
+    .unwrap()
+}
+
+#[test]
+fn fast_path_is_within_1e5_rad_of_the_exact_method() {
+    for method in ALL_METHODS {
+        for side in [Side::Right, Side::Left] {
+            let solver = solver(method, side);
+            assert_eq!(solver.cell_polynomials().exact_cells(), 0, "{method:?}");
+            let mut worst: f64 = 0.0;
+            let mut count = 0;
+            for a in 0..=180 {
+                for b in 0..=90 {
+                    // A grid a little finer than the knots, with offsets inside cells.
+                    let elevation = 30.0 + a as f64 * 0.5 + 0.123 * ((a * 7 + b) % 3) as f64;
+                    let plane = b as f64 + 0.377 * ((a + b * 5) % 3) as f64;
+                    let fast = solver.evaluate(elevation, plane).unwrap();
+                    let exact = solver.evaluate_f64(elevation, plane).unwrap();
+                    for joint in Joint::ALL {
+                        let error = angle_between(fast.joint(joint).as_dquat(), exact.joint(joint));
+                        worst = worst.max(error);
+                    }
+                    count += 1;
+                }
+            }
+            assert!(worst <= 1e-5, "{method:?} {side:?}: {worst}");
+            println!("{method:?} {side:?}: {count} inputs, fast vs f64 <= {worst:.2e} rad");
+        }
+    }
+}
+
+#[test]
+fn a_solver_fits_in_64_kib() {
+    let solver = solver(Interpolation::SeedSquad, Side::Right);
+    let bytes = std::mem::size_of::<Solver>() + solver.heap_bytes();
+    println!("solver: {bytes} bytes");
+    assert!(bytes <= 64 * 1024, "{bytes}");
+}
+
+fn inputs(count: usize) -> (Vec<f32>, Vec<f32>) {
+    let elevations = (0..count)
+        .map(|i| 20.0 + (i as f32 * 0.618).fract() * 110.0)
+        .collect();
+    let planes = (0..count)
+        .map(|i| -10.0 + (i as f32 * 0.755).fract() * 110.0)
+        .collect();
+    (elevations, planes)
+}
+
+#[test]
+fn batch_equals_single_calls() {
+    for method in ALL_METHODS {
+        let solver = solver(method, Side::Right);
+        let (elevations, planes) = inputs(1000);
+        let mut out = vec![
+            ShoulderPose {
+                sc: Quat::IDENTITY,
+                ac: Quat::IDENTITY,
+                gh: Quat::IDENTITY
+            };
+            1000
+        ];
+        solver
+            .evaluate_batch(&elevations, &planes, &mut out)
+            .unwrap();
+        for i in 0..1000 {
+            let single = solver
+                .evaluate(elevations[i] as f64, planes[i] as f64)
+                .unwrap();
+            for joint in Joint::ALL {
+                let error = angle_between(
+                    out[i].joint(joint).as_dquat(),
+                    single.joint(joint).as_dquat(),
+                );
+                assert!(error <= 1e-6);
+            }
+            assert_eq!(out[i], single);
+        }
+        let humeri: Vec<Quat> = (0..300)
+            .map(|i| {
+                let d = DVec3::new(
+                    (i as f64 * 0.7).sin(),
+                    (i as f64 * 0.3).cos(),
+                    (i as f64 * 1.1).sin(),
+                );
+                (DQuat::from_rotation_arc(HUMERUS_AXIS, d.normalize())
+                    * DQuat::from_rotation_y(i as f64))
+                .as_quat()
+            })
+            .collect();
+        let mut arm_out = out[..300].to_vec();
+        solver.evaluate_arm_batch(&humeri, &mut arm_out).unwrap();
+        for (h, pose) in humeri.iter().zip(&arm_out) {
+            assert_eq!(*pose, solver.evaluate_arm(*h).unwrap());
+        }
+    }
+}
+
+#[test]
+fn a_bad_element_fails_the_whole_batch_and_writes_nothing() {
+    let solver = solver(Interpolation::SeedSquad, Side::Right);
+    let (mut elevations, planes) = inputs(50);
+    elevations[37] = f32::NAN;
+    let sentinel = ShoulderPose {
+        sc: Quat::from_xyzw(9.0, 9.0, 9.0, 9.0),
+        ac: Quat::IDENTITY,
+        gh: Quat::IDENTITY,
+    };
+    let mut out = vec![sentinel; 50];
+    match solver.evaluate_batch(&elevations, &planes, &mut out) {
+        Err(Error::Batch { index, error }) => {
+            assert_eq!(index, 37);
+            assert!(matches!(*error, Error::NotFinite { .. }));
+        }
+        other => panic!("{other:?}"),
+    }
+    assert!(out.iter().all(|pose| *pose == sentinel));
+    assert!(matches!(
+        solver.evaluate_batch(&elevations[..3], &planes, &mut out),
+        Err(Error::BatchLengths { .. })
+    ));
+
+    let reject = Solver::new(Options {
+        out_of_range: OutOfRange::Reject,
+        ..Options::default()
+    })
+    .unwrap();
+    let (elevations, mut planes) = inputs(20);
+    let elevations: Vec<f32> = elevations.iter().map(|e| e.clamp(30.0, 120.0)).collect();
+    planes.iter_mut().for_each(|p| *p = p.clamp(0.0, 90.0));
+    planes[5] = 95.0;
+    let mut out = vec![sentinel; 20];
+    assert!(matches!(
+        reject.evaluate_batch(&elevations, &planes, &mut out),
+        Err(Error::Batch { index: 5, .. })
+    ));
+    assert!(out.iter().all(|pose| *pose == sentinel));
+
+    let mut humeri = vec![Quat::IDENTITY; 10];
+    humeri[4] = Quat::from_xyzw(0.0, 0.0, 0.0, 0.0);
+    let mut out = vec![sentinel; 10];
+    assert!(matches!(
+        solver.evaluate_arm_batch(&humeri, &mut out),
+        Err(Error::Batch { index: 4, .. })
+    ));
+    assert!(out.iter().all(|pose| *pose == sentinel));
+    // Hanging arms lie outside the data: a rejecting solver refuses the batch.
+    let mut out = vec![sentinel; 10];
+    humeri[4] = Quat::IDENTITY;
+    assert!(matches!(
+        reject.evaluate_arm_batch(&humeri, &mut out),
+        Err(Error::Batch { index: 0, .. })
+    ));
+    assert!(out.iter().all(|pose| *pose == sentinel));
+}

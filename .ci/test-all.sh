@@ -61,4 +61,8 @@ echo "== cpp_example: the viewer, headless under xvfb-run"
 cmake -S cpp_example -B "$build/example" -DCMAKE_PREFIX_PATH="$build/prefix"
 cmake --build "$build/example" -j "$jobs"
 (cd "$build/example" && ctest --output-on-failure)
+echo "== benches/glm_peer: the GLM peer agrees with the library (untimed check)"
+cmake -S benches/glm_peer -B "$build/peer" -DCMAKE_PREFIX_PATH="$build/prefix"
+cmake --build "$build/peer" -j "$jobs"
+(cd "$build/peer" && ctest --output-on-failure)
 echo "== all tests passed"

@@ -1,4 +1,5 @@
-//! Prints how well the fast path's cell polynomials fit the exact method.
+//! Prints how well the fast path's cell polynomials fit the exact method,
+//! and each solver's memory: `cargo run --release --example fit_report`.
 use shoulder_ik::{Interpolation, Options, Solver};
 fn main() {
     for interpolation in [

@@ -17,13 +17,13 @@ pub struct Cell {
 /// planes 0, 40, 90) give `t = (value − lower) / (upper − lower)`: the seed
 /// paper's `/40` and `/50`. A value exactly on an interior knot belongs to the
 /// cell that starts there (t = 0).
+#[inline]
 pub fn locate(knots: &[f64], value: f64) -> Cell {
-    let last_cell = knots.len().saturating_sub(2);
-    // Number of knots <= value, minus one, is the index of the cell's lower knot.
-    let index = knots
-        .partition_point(|&knot| knot <= value)
-        .saturating_sub(1)
-        .min(last_cell);
+    // The number of interior knots <= value is the index of the cell's lower
+    // knot. Counting (rather than a binary search) has no data-dependent
+    // branch, which is faster for the short knot lists of shoulder tables.
+    let interior = &knots[1..knots.len() - 1];
+    let index = interior.iter().filter(|&&knot| knot <= value).count();
     let (lower, upper) = (knots[index], knots[index + 1]);
     let t = ((value - lower) / (upper - lower)).clamp(0.0, 1.0);
     Cell { index, t }

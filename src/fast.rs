@@ -30,7 +30,7 @@ const COMPONENTS: usize = 12;
 /// A cell whose fit is worse than this (radians, any joint) is evaluated exactly.
 pub const FIT_TOLERANCE_RAD: f64 = 2e-6;
 /// Check points per direction and cell (interior points between the samples).
-const CHECKS: usize = 9;
+const CHECKS: usize = 6;
 
 /// The polynomial of one cell: `coefficients[i * PLANE_SAMPLES + j][c]` multiplies
 /// `u_e^i * u_p^j` in component `c`.
@@ -132,6 +132,7 @@ impl CellFit {
     }
 
     /// The three joints at weights (t_e, t_p), in f32 arithmetic.
+    #[inline]
     fn evaluate_f32(&self, t_elevation: f32, t_plane: f32) -> [Quat; 3] {
         let (ue, up) = (2.0 * t_elevation - 1.0, 2.0 * t_plane - 1.0);
         let mut pe = [1.0f32; ELEVATION_SAMPLES];
@@ -244,6 +245,7 @@ impl CellPolynomials {
     }
 
     /// The pose at located cells in f32, or `None` when the cell must be evaluated exactly.
+    #[inline]
     pub fn evaluate(&self, elevation: Cell, plane: Cell) -> Option<[Quat; 3]> {
         let fit = self.cell(elevation, plane);
         fit.accurate

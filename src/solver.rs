@@ -173,7 +173,13 @@ impl Solver {
     /// when the solver was built, within [`crate::fast::FIT_TOLERANCE_RAD`] of
     /// [`Solver::evaluate_f64`] (cells that miss it are evaluated exactly).
     pub fn evaluate(&self, elevation_deg: f64, plane_deg: f64) -> Result<ShoulderPose, Error> {
-        let (elevation, plane) = self.locate(elevation_deg, plane_deg)?;
+        self.check_range(elevation_deg, plane_deg)?;
+        Ok(self.evaluate_checked(elevation_deg, plane_deg))
+    }
+
+    /// [`Solver::evaluate`] for inputs that passed [`Solver::check_range`].
+    fn evaluate_checked(&self, elevation_deg: f64, plane_deg: f64) -> ShoulderPose {
+        let (elevation, plane) = self.paper.locate(elevation_deg, plane_deg);
         let [sc, ac, gh] = match self.fast.evaluate(elevation, plane) {
             Some(pose) => pose,
             None => self
@@ -182,14 +188,14 @@ impl Solver {
                 .map(|q| q.as_quat()),
         };
         let pose = ShoulderPose { sc, ac, gh };
-        Ok(match self.options.side {
+        match self.options.side {
             Side::Right => pose,
             Side::Left => ShoulderPose {
                 sc: mirror_sagittal(pose.sc),
                 ac: mirror_sagittal(pose.ac),
                 gh: mirror_sagittal(pose.gh),
             },
-        })
+        }
     }
 
     /// Paper mode for many inputs: `out[i]` is [`Solver::evaluate`] of
@@ -296,7 +302,7 @@ impl Solver {
         elevation_deg: f64,
         plane_deg: f64,
     ) -> Result<ShoulderPoseF64, Error> {
-        self.locate(elevation_deg, plane_deg)?;
+        self.check_range(elevation_deg, plane_deg)?;
         let [sc, ac, gh] = self.paper.pose(elevation_deg, plane_deg);
         Ok(self.for_side(ShoulderPoseF64 { sc, ac, gh }))
     }
@@ -404,6 +410,12 @@ impl Solver {
 
     /// The elevation cell and the plane cell of an input, after the range policy.
     pub fn locate(&self, elevation_deg: f64, plane_deg: f64) -> Result<(Cell, Cell), Error> {
+        self.check_range(elevation_deg, plane_deg)?;
+        Ok(self.paper.locate(elevation_deg, plane_deg))
+    }
+
+    /// The range policy: finite inputs, and inside the table for a rejecting solver.
+    pub fn check_range(&self, elevation_deg: f64, plane_deg: f64) -> Result<(), Error> {
         if !elevation_deg.is_finite() || !plane_deg.is_finite() {
             return Err(Error::NotFinite {
                 elevation_deg,
@@ -424,7 +436,7 @@ impl Solver {
                 plane_range_deg: range(planes),
             });
         }
-        Ok(self.paper.locate(elevation_deg, plane_deg))
+        Ok(())
     }
 
     /// [`Solver::joint_angles_deg`] for poses from outside: quaternions with

@@ -97,6 +97,17 @@ pub fn twist_rad(humerus_in_thorax: DQuat) -> f64 {
 
 /// `angle` wrapped into (−180, 180] degrees (or radians with `half_turn = π`).
 fn wrap(angle: f64, half_turn: f64) -> f64 {
+    // Most angles here are already in range or one turn away: skip the
+    // division of rem_euclid for them (this runs several times per sample).
+    if angle > -half_turn && angle <= half_turn {
+        return angle;
+    }
+    if angle > -3.0 * half_turn && angle <= -half_turn {
+        return angle + 2.0 * half_turn;
+    }
+    if angle > half_turn && angle <= 3.0 * half_turn {
+        return angle - 2.0 * half_turn;
+    }
     let wrapped = angle.rem_euclid(2.0 * half_turn);
     if wrapped > half_turn {
         wrapped - 2.0 * half_turn
@@ -189,6 +200,9 @@ pub struct ArmSolution {
 /// The whole-sphere extension of a paper model and its inversion.
 #[derive(Clone, Debug)]
 pub struct ArmModel {
+    /// Seeds for the inversion: the solution's offsets from the direction's
+    /// own angles on a grid over the sphere (empty until [`ArmModel::prepare_seeds`]).
+    seeds: SeedGrid,
     elevation_range: [f64; 2],
     plane_range: [f64; 2],
     /// Width of each edge plane's hold zone, and of the blend zone behind the back.
@@ -242,6 +256,7 @@ impl ArmModel {
                 .sum::<f64>()
                 / twists.len() as f64;
         ArmModel {
+            seeds: SeedGrid::default(),
             elevation_range: [low, high],
             plane_range: [planes[0], planes[planes.len() - 1]],
             hold_deg,
@@ -250,6 +265,11 @@ impl ArmModel {
             overhead_girdle: extrapolated(high - span, high, 180.0),
             rest_twist,
         }
+    }
+
+    /// Heap bytes held (the seed grid).
+    pub fn heap_bytes(&self) -> usize {
+        self.seeds.offsets.capacity() * std::mem::size_of::<[f32; 2]>()
     }
 
     /// SC and AC with the arm hanging (elevation 0), the same for every plane.
@@ -265,7 +285,12 @@ impl ArmModel {
     /// A nominal plane brought into [lowest − hold, lowest − hold + 360).
     fn wrap_plane(&self, plane_deg: f64) -> f64 {
         let start = self.plane_range[0] - self.hold_deg;
-        start + (plane_deg - start).rem_euclid(360.0)
+        let offset = plane_deg - start;
+        if (0.0..360.0).contains(&offset) {
+            plane_deg
+        } else {
+            start + offset.rem_euclid(360.0)
+        }
     }
 
     fn plane_zone(&self, plane_deg: f64) -> PlaneZone {
@@ -344,8 +369,110 @@ impl ArmModel {
         )
     }
 
-    /// Inverts the extended data map for a unit direction of the right humerus.
+    /// Tabulates the inversion on a coarse grid of directions (10 degrees,
+    /// 5.6 KB), so that later solves start close to their answer. `paper` is the surface that
+    /// [`ArmModel::solve`] will be given.
+    pub fn prepare_seeds(&mut self, paper: &impl PoseSource) {
+        let mut offsets = Vec::with_capacity(SEED_ROWS * SEED_COLUMNS);
+        for row in 0..SEED_ROWS {
+            // The poles are approached, not met, so that each column keeps its plane.
+            let elevation = (row as f64 * SEED_STEP_DEG).clamp(1e-3, 180.0 - 1e-3);
+            for column in 0..SEED_COLUMNS {
+                let plane = -180.0 + column as f64 * SEED_STEP_DEG;
+                let solution =
+                    self.solve_newton(paper, direction_from_angles_deg(elevation, plane), None);
+                offsets.push([
+                    (solution.elevation_deg - elevation) as f32,
+                    wrap(solution.plane_deg - plane, 180.0) as f32,
+                ]);
+            }
+        }
+        self.seeds = SeedGrid { offsets };
+    }
+
+    /// Inverts the extended data map for a unit direction of the right humerus:
+    /// a seed from the grid, quasi-Newton corrections starting from the grid's
+    /// inverse Jacobian (Broyden updates), and full Newton steps only where
+    /// those do not converge within [`FAST_STEPS`].
     pub fn solve(&self, paper: &impl PoseSource, direction: DVec3) -> ArmSolution {
+        let (target_elevation, target_plane) = direction_angles_deg(direction);
+        let Some(seed) = self.seeds.seed(target_elevation, target_plane) else {
+            return self.solve_newton(paper, direction, None);
+        };
+        let sin_elevation = target_elevation.to_radians().sin();
+        let (mut elevation, mut plane) = (seed.elevation_deg, self.wrap_plane(seed.plane_deg));
+        // Quasi-Newton: the grid's inverse Jacobian, improved by Broyden's
+        // update from each step's secant.
+        let mut inverse = seed.inverse_jacobian;
+        let mut previous: Option<([f64; 2], [f64; 2])> = None; // (x, r) of the last step
+        for _ in 0..FAST_STEPS {
+            let clamped = elevation.clamp(0.0, 180.0);
+            let sample = self.sample(paper, clamped, plane);
+            let (chain_elevation, chain_plane) = self.chain_angles(&sample, clamped, plane);
+            let r = [
+                target_elevation - chain_elevation,
+                wrap(target_plane - chain_plane, 180.0),
+            ];
+            let error = (r[0] * r[0] + (r[1] * sin_elevation).powi(2)).sqrt();
+            if error < FAST_TOLERANCE_DEG {
+                return self.solution(clamped, plane, &sample, error);
+            }
+            let x = [clamped, plane];
+            if let Some((last_x, last_r)) = previous {
+                // Secant: s = x − last_x, y = last_r − r (the change of G).
+                let s = [x[0] - last_x[0], wrap(x[1] - last_x[1], 180.0)];
+                let y = [last_r[0] - r[0], last_r[1] - r[1]];
+                let yy = y[0] * y[0] + y[1] * y[1];
+                if yy > 1e-30 {
+                    let hy = [
+                        inverse[0][0] * y[0] + inverse[0][1] * y[1],
+                        inverse[1][0] * y[0] + inverse[1][1] * y[1],
+                    ];
+                    for i in 0..2 {
+                        for j in 0..2 {
+                            inverse[i][j] += (s[i] - hy[i]) * y[j] / yy;
+                        }
+                    }
+                }
+            }
+            previous = Some((x, r));
+            elevation = clamped + inverse[0][0] * r[0] + inverse[0][1] * r[1];
+            plane = self.wrap_plane(plane + inverse[1][0] * r[0] + inverse[1][1] * r[1]);
+        }
+        self.solve_newton(paper, direction, Some((elevation.clamp(0.0, 180.0), plane)))
+    }
+
+    fn solution(
+        &self,
+        elevation: f64,
+        plane: f64,
+        sample: &Sample,
+        residual_deg: f64,
+    ) -> ArmSolution {
+        let [low, high] = self.elevation_range;
+        let [lowest, highest] = self.plane_range;
+        // Nodes are stored in f32, so a direction taken from a node on the
+        // table's edge may land a few 1e-6 deg outside it.
+        let tolerance = 1e-4;
+        ArmSolution {
+            elevation_deg: elevation,
+            plane_deg: plane,
+            inside_table: (low - tolerance..=high + tolerance).contains(&elevation)
+                && (lowest - tolerance..=highest + tolerance).contains(&plane),
+            girdle: sample.girdle,
+            twist_rad: sample.twist,
+            residual_deg,
+        }
+    }
+
+    /// Newton's method with finite-difference Jacobians and backtracking:
+    /// robust anywhere, from `start` or from one fixed-point step.
+    pub fn solve_newton(
+        &self,
+        paper: &impl PoseSource,
+        direction: DVec3,
+        start: Option<(f64, f64)>,
+    ) -> ArmSolution {
         let (target_elevation, target_plane) = direction_angles_deg(direction);
         let sin_elevation = target_elevation.to_radians().sin();
         // Residual in degrees of direction: the plane error counts sin(elevation) times.
@@ -360,10 +487,15 @@ impl ArmModel {
             (r_elevation * r_elevation + (r_plane * sin_elevation).powi(2)).sqrt()
         };
 
-        // Seed: one fixed-point step from the nominal reading of the direction.
-        let first = self.sample(paper, target_elevation, target_plane);
-        let mut elevation = (target_elevation - first.elevation_offset).clamp(0.0, 180.0);
-        let mut plane = self.wrap_plane(target_plane - first.plane_offset);
+        // Seed: the given start, or one fixed-point step from the nominal reading.
+        let (mut elevation, mut plane) = start.unwrap_or_else(|| {
+            let first = self.sample(paper, target_elevation, target_plane);
+            (
+                (target_elevation - first.elevation_offset).clamp(0.0, 180.0),
+                target_plane - first.plane_offset,
+            )
+        });
+        plane = self.wrap_plane(plane);
         let mut sample = self.sample(paper, elevation, plane);
         let mut error = residual(elevation, plane, &sample);
         for _ in 0..MAX_NEWTON_STEPS {
@@ -423,20 +555,74 @@ impl ArmModel {
                 scale *= 0.5;
             }
         }
-        let [low, high] = self.elevation_range;
-        let [lowest, highest] = self.plane_range;
-        // Nodes are stored in f32, so a direction taken from a node on the
-        // table's edge may land a few 1e-6 deg outside it.
-        let tolerance = 1e-4;
-        ArmSolution {
-            elevation_deg: elevation,
-            plane_deg: plane,
-            inside_table: (low - tolerance..=high + tolerance).contains(&elevation)
-                && (lowest - tolerance..=highest + tolerance).contains(&plane),
-            girdle: sample.girdle,
-            twist_rad: sample.twist,
-            residual_deg: size(error),
+        self.solution(elevation, plane, &sample, size(error))
+    }
+}
+
+/// Grid spacing (degrees) of the seeds over elevation 0..180 and plane −180..180.
+const SEED_STEP_DEG: f64 = 10.0;
+const SEED_ROWS: usize = 19;
+const SEED_COLUMNS: usize = 37;
+/// Corrections with the seed grid's Jacobian before falling back to Newton.
+const FAST_STEPS: usize = 6;
+/// Direction error (degrees) at which the fast corrections stop: 1.7e-7 rad.
+const FAST_TOLERANCE_DEG: f64 = 1e-5;
+
+/// The inversion's offsets `(θ − e, ψ − p)` at grid directions (e, p), f32.
+#[derive(Clone, Debug, Default)]
+struct SeedGrid {
+    offsets: Vec<[f32; 2]>,
+}
+
+/// A seed and the local inverse Jacobian ∂(θ, ψ)/∂(e, p) of the inversion.
+struct Seed {
+    elevation_deg: f64,
+    plane_deg: f64,
+    inverse_jacobian: [[f64; 2]; 2],
+}
+
+impl SeedGrid {
+    /// Bilinear interpolation of the offsets and their gradient at (e, p).
+    fn seed(&self, elevation_deg: f64, plane_deg: f64) -> Option<Seed> {
+        if self.offsets.is_empty() {
+            return None;
         }
+        let row_f = (elevation_deg / SEED_STEP_DEG).clamp(0.0, (SEED_ROWS - 1) as f64);
+        let column_f = ((wrap(plane_deg, 180.0) + 180.0) / SEED_STEP_DEG)
+            .clamp(0.0, (SEED_COLUMNS - 1) as f64);
+        let row = (row_f as usize).min(SEED_ROWS - 2);
+        let column = (column_f as usize).min(SEED_COLUMNS - 2);
+        let (u, v) = (row_f - row as f64, column_f - column as f64);
+        let at = |r: usize, c: usize| {
+            let o = self.offsets[r * SEED_COLUMNS + c];
+            [f64::from(o[0]), f64::from(o[1])]
+        };
+        let (o00, o01, o10, o11) = (
+            at(row, column),
+            at(row, column + 1),
+            at(row + 1, column),
+            at(row + 1, column + 1),
+        );
+        let mut offset = [0.0; 2];
+        let mut d_elevation = [0.0; 2];
+        let mut d_plane = [0.0; 2];
+        for k in 0..2 {
+            offset[k] = o00[k] * (1.0 - u) * (1.0 - v)
+                + o01[k] * (1.0 - u) * v
+                + o10[k] * u * (1.0 - v)
+                + o11[k] * u * v;
+            d_elevation[k] =
+                ((o10[k] - o00[k]) * (1.0 - v) + (o11[k] - o01[k]) * v) / SEED_STEP_DEG;
+            d_plane[k] = ((o01[k] - o00[k]) * (1.0 - u) + (o11[k] - o10[k]) * u) / SEED_STEP_DEG;
+        }
+        Some(Seed {
+            elevation_deg: elevation_deg + offset[0],
+            plane_deg: plane_deg + offset[1],
+            inverse_jacobian: [
+                [1.0 + d_elevation[0], d_plane[0]],
+                [d_elevation[1], 1.0 + d_plane[1]],
+            ],
+        })
     }
 }
 

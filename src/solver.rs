@@ -146,7 +146,11 @@ impl Solver {
     pub fn from_table(table: MotionTable, options: Options) -> Solver {
         let paper = PaperModel::new(table, options.interpolation);
         let fast = CellPolynomials::new(&paper);
-        let arm = ArmModel::new(&paper);
+        let mut arm = ArmModel::new(&paper);
+        arm.prepare_seeds(&FastPaper {
+            paper: &paper,
+            fast: &fast,
+        });
         Solver {
             options,
             paper,
@@ -293,7 +297,7 @@ impl Solver {
 
     /// Heap bytes held by the solver, besides the `Solver` value itself.
     pub fn heap_bytes(&self) -> usize {
-        self.paper.heap_bytes() + self.fast.heap_bytes()
+        self.paper.heap_bytes() + self.fast.heap_bytes() + self.arm.heap_bytes()
     }
 
     /// Paper mode evaluated exactly in f64 (the reference of the fast path).

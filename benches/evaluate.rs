@@ -115,5 +115,34 @@ fn build(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, paper, arm, build);
+/// A valid table of 2 planes and `rows_per_plane` elevations.
+fn table_text(rows_per_plane: usize) -> String {
+    let mut text = String::from(
+        "shoulder-ik-table,1\nunit,deg\njoint,SC,Y-X'-Z'',a,b,c\njoint,AC,Y-X'-Z'',d,e,f\n\
+         joint,GH,X-Z'-Y'',g,h,i\ncolumns,plane_deg,elevation_deg,a,b,c,d,e,f,g,h,i\n",
+    );
+    for plane in [0, 90] {
+        for row in 0..rows_per_plane {
+            let elevation = 180.0 * row as f64 / rows_per_plane as f64;
+            text.push_str(&format!(
+                "{plane},{elevation:.6},-30.5,-15.2,8.1,60.3,-12.4,4.4,-40.2,10.5,-55.1\n"
+            ));
+        }
+    }
+    text
+}
+
+fn parse(c: &mut Criterion) {
+    let mut group = c.benchmark_group("parse");
+    for rows in [1_000, 10_000, 100_000] {
+        let text = table_text(rows);
+        group.throughput(Throughput::Bytes(text.len() as u64));
+        group.bench_function(format!("{}_rows", 2 * rows), |b| {
+            b.iter(|| black_box(shoulder_ik::MotionTable::parse(black_box(&text)).unwrap()))
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, paper, arm, build, parse);
 criterion_main!(benches);

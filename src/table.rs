@@ -24,6 +24,11 @@ pub const EMBEDDED_TABLE: &str = include_str!("../data/ludewig2009.csv");
 const MAGIC: &str = "shoulder-ik-table";
 const FORMAT_VERSION: &str = "1";
 const PLANE_COLUMN: &str = "plane_deg";
+/// The largest table text accepted, in bytes (16 MiB: about 100,000 rows,
+/// far more than any measured table). Larger inputs are rejected before they
+/// are read, so a wrong length or a stray file cannot make the parser work
+/// for long or hold much memory.
+pub const MAX_TABLE_BYTES: usize = 16 << 20;
 const ELEVATION_COLUMN: &str = "elevation_deg";
 
 /// The three joints of the shoulder chain, in chain order.
@@ -83,6 +88,8 @@ impl AngleUnit {
 /// What is wrong with a table.
 #[derive(Clone, Debug, PartialEq)]
 pub enum TableErrorKind {
+    /// The text is longer than [`MAX_TABLE_BYTES`].
+    TooLarge { bytes: usize },
     /// The text is not UTF-8.
     NotUtf8,
     /// Nothing but blank and comment lines.
@@ -145,6 +152,10 @@ impl fmt::Display for TableErrorKind {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         use TableErrorKind::*;
         match self {
+            TooLarge { bytes } => write!(
+                f,
+                "the table is {bytes} bytes; at most {MAX_TABLE_BYTES} are accepted"
+            ),
             NotUtf8 => write!(f, "the text is not valid UTF-8"),
             Empty => write!(f, "the table is empty"),
             NotATable => write!(f, "expected the first line `{MAGIC},{FORMAT_VERSION}`"),
@@ -248,6 +259,7 @@ impl MotionTable {
 
     /// Reads a table from bytes that should be UTF-8 text.
     pub fn parse_bytes(bytes: &[u8]) -> Result<MotionTable, TableError> {
+        check_size(bytes.len())?;
         match std::str::from_utf8(bytes) {
             Ok(text) => MotionTable::parse(text),
             Err(error) => Err(TableError {
@@ -263,6 +275,7 @@ impl MotionTable {
 
     /// Reads and validates a table in the shoulder-ik format.
     pub fn parse(text: &str) -> Result<MotionTable, TableError> {
+        check_size(text.len())?;
         let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let mut lines = text
             .lines()
@@ -333,6 +346,17 @@ impl MotionTable {
         self.sequence(joint)
             .to_quat(self.angles_rad(plane_index, elevation_index, joint))
     }
+}
+
+fn check_size(bytes: usize) -> Result<(), TableError> {
+    if bytes > MAX_TABLE_BYTES {
+        return Err(TableError {
+            line: 1,
+            column: None,
+            kind: TableErrorKind::TooLarge { bytes },
+        });
+    }
+    Ok(())
 }
 
 fn parse_number(field: &str, line: usize, column: usize) -> Result<f64, TableError> {

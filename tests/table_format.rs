@@ -539,3 +539,24 @@ fn arbitrary_bytes_never_panic() {
     println!("mutated tables: {accepted} accepted, {rejected} rejected");
     assert!(rejected > 1000 && accepted > 100);
 }
+
+#[test]
+fn tables_beyond_the_size_limit_are_refused_at_once() {
+    use shoulder_ik::table::MAX_TABLE_BYTES;
+    // 64 MiB of a plausible-looking table: refused before it is read.
+    let mut huge = small_table().into_bytes();
+    let row = b"70,60,1,2,3,4,5,6,7,8,9\n";
+    while huge.len() <= 64 << 20 {
+        huge.extend_from_slice(row);
+    }
+    let error = MotionTable::parse_bytes(&huge).unwrap_err();
+    assert_eq!(error.kind, TableErrorKind::TooLarge { bytes: huge.len() });
+    assert_eq!(error.line, 1);
+    // Just at the limit the size is not the problem (the rows are).
+    huge.truncate(MAX_TABLE_BYTES);
+    let error = MotionTable::parse_bytes(&huge).unwrap_err();
+    assert!(
+        !matches!(error.kind, TableErrorKind::TooLarge { .. }),
+        "{error}"
+    );
+}

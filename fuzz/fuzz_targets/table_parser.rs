@@ -1,0 +1,23 @@
+//! Arbitrary bytes as a table: the parser must never panic, and whatever it
+//! accepts must make a solver whose evaluations are finite unit quaternions.
+#![no_main]
+
+use libfuzzer_sys::fuzz_target;
+use shoulder_ik::{MotionTable, Options, Solver};
+
+fuzz_target!(|data: &[u8]| {
+    match MotionTable::parse_bytes(data) {
+        Ok(table) => {
+            // Building a solver fits the fast path (milliseconds): only for
+            // small accepted tables, which the fuzzer finds anyway.
+            if table.planes_deg().len() * table.elevations_deg().len() <= 64 {
+                let solver = Solver::from_table(table, Options::default());
+                let pose = solver.evaluate(75.0, 45.0).expect("finite input in clamp mode");
+                for q in [pose.sc, pose.ac, pose.gh] {
+                    assert!(q.is_finite() && (q.length() - 1.0).abs() < 1e-4);
+                }
+            }
+        }
+        Err(error) => assert!(error.line >= 1),
+    }
+});

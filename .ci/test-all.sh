@@ -65,4 +65,26 @@ echo "== benches/glm_peer: the GLM peer agrees with the library (untimed check)"
 cmake -S benches/glm_peer -B "$build/peer" -DCMAKE_PREFIX_PATH="$build/prefix"
 cmake --build "$build/peer" -j "$jobs"
 (cd "$build/peer" && ctest --output-on-failure)
+echo "== fuzz smoke: each cargo-fuzz target for 15 s (when the toolchain allows it)"
+fuzz_toolchain=""
+if cargo +nightly --version >/dev/null 2>&1; then
+    fuzz_toolchain="+nightly"
+else
+    # A stable toolchain accepts the sanitizer flags with RUSTC_BOOTSTRAP.
+    export RUSTC_BOOTSTRAP=1
+fi
+if ! command -v cargo-fuzz >/dev/null 2>&1; then
+    cargo install cargo-fuzz --locked --quiet || echo "fuzz smoke skipped: cargo-fuzz could not be installed"
+fi
+if command -v cargo-fuzz >/dev/null 2>&1 && (cd fuzz && cargo $fuzz_toolchain fuzz build -O >/dev/null 2>&1); then
+    for target in table_parser paper_mode arm_mode; do
+        work="$build/fuzz/$target"
+        mkdir -p "$work"
+        (cd fuzz && cargo $fuzz_toolchain fuzz run -O "$target" "$work" "corpus/$target" -- \
+            -max_total_time=15 -max_len=4096 -print_final_stats=1 2>&1 | grep -E "stat::number_of_executed_units|Done")
+    done
+else
+    echo "fuzz smoke skipped: this toolchain cannot build the cargo-fuzz targets (see README, Guarantees)"
+fi
+unset RUSTC_BOOTSTRAP
 echo "== all tests passed"

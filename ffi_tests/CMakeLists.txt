@@ -56,6 +56,7 @@ sik_test(tables test_tables.c)
 sik_test(arm test_arm.c ARGS "${SIK_DATA_TABLE}")
 sik_test(threads test_threads.c)
 sik_test(batch test_batch.c)
+sik_test(null_arguments test_null.c)
 sik_test(static_link test_static.c LIBRARY shoulder_ik::shoulder_ik_static)
 sik_test(cpp_wrapper test_cpp_wrapper.cpp)
 target_link_libraries(cpp_wrapper PRIVATE glm::glm)
@@ -64,6 +65,12 @@ if(SIK_TEST_PKGCONFIG)
     find_package(PkgConfig REQUIRED)
     pkg_check_modules(SIK_PC REQUIRED IMPORTED_TARGET shoulder_ik)
     sik_test(pkgconfig_link test_static.c LIBRARY PkgConfig::SIK_PC)
+endif()
+
+if(SIK_VALGRIND)
+    # Races: helgrind on the 16-thread test (one solver, many readers).
+    add_test(NAME threads_helgrind
+             COMMAND "${VALGRIND_EXECUTABLE}" --tool=helgrind --error-exitcode=98 --quiet $<TARGET_FILE:threads>)
 endif()
 
 if(NOT SIK_VALGRIND AND NOT SIK_SANITIZE)

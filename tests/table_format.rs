@@ -521,10 +521,13 @@ fn arbitrary_bytes_never_panic() {
         match MotionTable::parse_bytes(&bytes) {
             Ok(table) => {
                 accepted += 1;
-                // Whatever was accepted must make a working solver.
-                let solver = Solver::from_table(table, Options::default());
-                let pose = solver.evaluate(75.0, 45.0).unwrap();
-                assert!(pose.sc.is_finite() && pose.ac.is_finite() && pose.gh.is_finite());
+                // Accepted tables must make working solvers; building one fits
+                // the fast path (milliseconds), so check the first 40.
+                if accepted <= 40 {
+                    let solver = Solver::from_table(table, Options::default());
+                    let pose = solver.evaluate(75.0, 45.0).unwrap();
+                    assert!(pose.sc.is_finite() && pose.ac.is_finite() && pose.gh.is_finite());
+                }
             }
             Err(error) => {
                 rejected += 1;

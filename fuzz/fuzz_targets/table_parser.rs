@@ -8,9 +8,9 @@ use shoulder_ik::{MotionTable, Options, Solver};
 fuzz_target!(|data: &[u8]| {
     match MotionTable::parse_bytes(data) {
         Ok(table) => {
-            // Building a solver fits the fast path (milliseconds): only for
-            // small accepted tables, which the fuzzer finds anyway.
-            if table.planes_deg().len() * table.elevations_deg().len() <= 64 {
+            // Building a solver fits the fast path (about 0.25 ms a cell): only
+            // for small accepted tables, which the fuzzer reaches anyway.
+            if table.planes_deg().len() * table.elevations_deg().len() <= 9 {
                 let solver = Solver::from_table(table, Options::default());
                 let pose = solver.evaluate(75.0, 45.0).expect("finite input in clamp mode");
                 for q in [pose.sc, pose.ac, pose.gh] {

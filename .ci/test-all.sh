@@ -38,6 +38,10 @@ echo "== clippy"
 cargo clippy --all-targets --locked -- -D warnings
 echo "== cargo test"
 cargo test --locked
+echo "== the validation report (docs/report): rustfmt, clippy, its numbers"
+cargo fmt --manifest-path docs/report/Cargo.toml -- --check
+cargo clippy --manifest-path docs/report/Cargo.toml --all-targets -- -D warnings
+cargo test --manifest-path docs/report/Cargo.toml --release
 
 echo "== library: cargo build through CMake, install to $build/prefix"
 cmake -S . -B "$build/lib" -DCMAKE_BUILD_TYPE=Release

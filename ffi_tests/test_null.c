@@ -58,6 +58,11 @@ int main(void) {
     CHECK_STATUS(sik_solver_joint_angles(solver, NULL, &angles), SIK_ERROR_NULL_ARGUMENT);
     CHECK_STATUS(sik_solver_joint_angles(solver, &pose, NULL), SIK_ERROR_NULL_ARGUMENT);
 
+    CHECK_STATUS(sik_axes_convert_quat(q, SIK_AXES_ISB, SIK_AXES_UNITY, NULL), SIK_ERROR_NULL_ARGUMENT);
+    CHECK_STATUS(sik_axes_convert_vec3(d, SIK_AXES_ISB, SIK_AXES_UNITY, NULL), SIK_ERROR_NULL_ARGUMENT);
+    CHECK_STATUS(sik_axes_convert_pose(NULL, SIK_AXES_ISB, SIK_AXES_UNITY, &pose), SIK_ERROR_NULL_ARGUMENT);
+    CHECK_STATUS(sik_axes_convert_pose(&pose, SIK_AXES_ISB, SIK_AXES_UNITY, NULL), SIK_ERROR_NULL_ARGUMENT);
+
     sik_solver_free(solver);
     return check_report("null");
 }

@@ -77,6 +77,26 @@
 #define SIK_OUT_OF_RANGE_REJECT 1
 
 /**
+ * Axes `ISB`: x anterior, y superior, z right (right-handed): the library's own.
+ */
+#define SIK_AXES_ISB 0
+
+/**
+ * Axes of Unity: x right, y up, z forward (left-handed).
+ */
+#define SIK_AXES_UNITY 1
+
+/**
+ * Axes of Unreal: x forward, y right, z up (left-handed).
+ */
+#define SIK_AXES_UNREAL 2
+
+/**
+ * Axes of glTF (and Blender's glTF export): x left, y up, z forward (right-handed).
+ */
+#define SIK_AXES_GLTF 3
+
+/**
  * The result of every fallible call. Values are explicit and append-only:
  * a value, once released, never changes meaning; new errors get new values.
  */
@@ -421,6 +441,52 @@ SikStatus sik_solver_evaluate_arm_batch(const struct SikSolver *solver,
 SikStatus sik_solver_joint_angles(const struct SikSolver *solver,
                                   const struct SikShoulderPose *pose,
                                   struct SikJointAngles *out_angles);
+
+/**
+ * Re-expresses a rotation given in one set of axes in another
+ * (`SIK_AXES_ISB`, `SIK_AXES_UNITY`, `SIK_AXES_UNREAL`, `SIK_AXES_GLTF`):
+ * `P R Pᵀ` for the axis permutation `P`, so rotating a converted vector by
+ * the converted quaternion, with the engine's own quaternion-times-vector,
+ * gives the converted rotated vector. Both (x, y, z, w). The quaternion is
+ * not normalised. Returns `SIK_OK`, `SIK_ERROR_NULL_ARGUMENT`,
+ * `SIK_ERROR_NOT_FINITE` or `SIK_ERROR_INVALID_OPTIONS` (unknown axes);
+ * `out` is untouched on failure. Thread-safe.
+ *
+ * # Safety
+ * `out` is NULL or writable.
+ */
+SikStatus sik_axes_convert_quat(struct SikQuat q,
+                                uint32_t from_axes,
+                                uint32_t to_axes,
+                                struct SikQuat *out);
+
+/**
+ * Re-expresses a vector (a direction or a position) given in one set of
+ * axes in another; see `sik_axes_convert_quat`. Metres stay metres.
+ * Returns as `sik_axes_convert_quat`. Thread-safe.
+ *
+ * # Safety
+ * `out` is NULL or writable.
+ */
+SikStatus sik_axes_convert_vec3(struct SikVec3 v,
+                                uint32_t from_axes,
+                                uint32_t to_axes,
+                                struct SikVec3 *out);
+
+/**
+ * Re-expresses the three joint rotations of a pose in other axes, each as
+ * `sik_axes_convert_quat` does. Right for a rig whose bones, in bind pose,
+ * carry the engine's axes aligned with the anatomical ones (README, rigging
+ * guide: docs/rigging.md). `out` may be `pose` itself. Returns as
+ * `sik_axes_convert_quat`. Thread-safe.
+ *
+ * # Safety
+ * `pose` is NULL or readable; `out` is NULL or writable.
+ */
+SikStatus sik_axes_convert_pose(const struct SikShoulderPose *pose,
+                                uint32_t from_axes,
+                                uint32_t to_axes,
+                                struct SikShoulderPose *out);
 
 /**
  * The message of this thread's last failed `sik_` call, NUL-terminated

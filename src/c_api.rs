@@ -9,6 +9,7 @@
 #![deny(unsafe_op_in_unsafe_fn)]
 #![allow(non_camel_case_types)]
 
+use crate::axes::{convert_quat, convert_vec3, Axes};
 use crate::error::Error;
 use crate::interpolation::Interpolation;
 use crate::solver::{Options, OutOfRange, ShoulderPose, Side, Solver};
@@ -39,6 +40,15 @@ pub const SIK_SIDE_LEFT: u32 = 1;
 pub const SIK_OUT_OF_RANGE_CLAMP: u32 = 0;
 /// `SikOptions.out_of_range`: inputs outside the table fail with `SIK_ERROR_OUT_OF_RANGE`.
 pub const SIK_OUT_OF_RANGE_REJECT: u32 = 1;
+
+/// Axes `ISB`: x anterior, y superior, z right (right-handed): the library's own.
+pub const SIK_AXES_ISB: u32 = 0;
+/// Axes of Unity: x right, y up, z forward (left-handed).
+pub const SIK_AXES_UNITY: u32 = 1;
+/// Axes of Unreal: x forward, y right, z up (left-handed).
+pub const SIK_AXES_UNREAL: u32 = 2;
+/// Axes of glTF (and Blender's glTF export): x left, y up, z forward (right-handed).
+pub const SIK_AXES_GLTF: u32 = 3;
 
 /// The result of every fallible call. Values are explicit and append-only:
 /// a value, once released, never changes meaning; new errors get new values.
@@ -723,6 +733,144 @@ pub unsafe extern "C" fn sik_solver_joint_angles(
                 gh: to_f32(angles[2]),
             })
         };
+        Ok(())
+    })
+}
+
+fn axes_from_c(value: u32, name: &str) -> Result<Axes, Failure> {
+    match value {
+        SIK_AXES_ISB => Ok(Axes::Isb),
+        SIK_AXES_UNITY => Ok(Axes::Unity),
+        SIK_AXES_UNREAL => Ok(Axes::Unreal),
+        SIK_AXES_GLTF => Ok(Axes::Gltf),
+        other => Err(Failure::new(
+            SikStatus::SIK_ERROR_INVALID_OPTIONS,
+            format!("{name} = {other} is not one of 0 (ISB), 1 (Unity), 2 (Unreal), 3 (glTF)"),
+        )),
+    }
+}
+
+fn finite(values: &[f32], name: &str) -> Result<(), Failure> {
+    if values.iter().all(|v| v.is_finite()) {
+        Ok(())
+    } else {
+        Err(Failure::new(
+            SikStatus::SIK_ERROR_NOT_FINITE,
+            format!("`{name}` has a NaN or infinite component"),
+        ))
+    }
+}
+
+fn convert_sik_quat(q: &SikQuat, from: Axes, to: Axes) -> SikQuat {
+    quat_to_c(convert_quat(Quat::from_xyzw(q.x, q.y, q.z, q.w), from, to))
+}
+
+/// Re-expresses a rotation given in one set of axes in another
+/// (`SIK_AXES_ISB`, `SIK_AXES_UNITY`, `SIK_AXES_UNREAL`, `SIK_AXES_GLTF`):
+/// `P R Pᵀ` for the axis permutation `P`, so rotating a converted vector by
+/// the converted quaternion, with the engine's own quaternion-times-vector,
+/// gives the converted rotated vector. Both (x, y, z, w). The quaternion is
+/// not normalised. Returns `SIK_OK`, `SIK_ERROR_NULL_ARGUMENT`,
+/// `SIK_ERROR_NOT_FINITE` or `SIK_ERROR_INVALID_OPTIONS` (unknown axes);
+/// `out` is untouched on failure. Thread-safe.
+///
+/// # Safety
+/// `out` is NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn sik_axes_convert_quat(
+    q: SikQuat,
+    from_axes: u32,
+    to_axes: u32,
+    out: *mut SikQuat,
+) -> SikStatus {
+    guard(|| {
+        if out.is_null() {
+            return Err(Failure::null("out"));
+        }
+        finite(&[q.x, q.y, q.z, q.w], "q")?;
+        let (from, to) = (
+            axes_from_c(from_axes, "from_axes")?,
+            axes_from_c(to_axes, "to_axes")?,
+        );
+        // SAFETY: checked non-NULL; the caller guarantees it is writable.
+        unsafe { out.write(convert_sik_quat(&q, from, to)) };
+        Ok(())
+    })
+}
+
+/// Re-expresses a vector (a direction or a position) given in one set of
+/// axes in another; see `sik_axes_convert_quat`. Metres stay metres.
+/// Returns as `sik_axes_convert_quat`. Thread-safe.
+///
+/// # Safety
+/// `out` is NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn sik_axes_convert_vec3(
+    v: SikVec3,
+    from_axes: u32,
+    to_axes: u32,
+    out: *mut SikVec3,
+) -> SikStatus {
+    guard(|| {
+        if out.is_null() {
+            return Err(Failure::null("out"));
+        }
+        finite(&[v.x, v.y, v.z], "v")?;
+        let (from, to) = (
+            axes_from_c(from_axes, "from_axes")?,
+            axes_from_c(to_axes, "to_axes")?,
+        );
+        let c = convert_vec3(Vec3::new(v.x, v.y, v.z), from, to);
+        // SAFETY: checked non-NULL; the caller guarantees it is writable.
+        unsafe {
+            out.write(SikVec3 {
+                x: c.x,
+                y: c.y,
+                z: c.z,
+            })
+        };
+        Ok(())
+    })
+}
+
+/// Re-expresses the three joint rotations of a pose in other axes, each as
+/// `sik_axes_convert_quat` does. Right for a rig whose bones, in bind pose,
+/// carry the engine's axes aligned with the anatomical ones (README, rigging
+/// guide: docs/rigging.md). `out` may be `pose` itself. Returns as
+/// `sik_axes_convert_quat`. Thread-safe.
+///
+/// # Safety
+/// `pose` is NULL or readable; `out` is NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn sik_axes_convert_pose(
+    pose: *const SikShoulderPose,
+    from_axes: u32,
+    to_axes: u32,
+    out: *mut SikShoulderPose,
+) -> SikStatus {
+    guard(|| {
+        // SAFETY: the caller guarantees `pose` is NULL or readable; it is copied at once.
+        let Some(pose) = (unsafe { pose.as_ref() }).copied() else {
+            return Err(Failure::null("pose"));
+        };
+        if out.is_null() {
+            return Err(Failure::null("out"));
+        }
+        for q in [&pose.sc, &pose.ac, &pose.gh] {
+            finite(&[q.x, q.y, q.z, q.w], "pose")?;
+        }
+        let (from, to) = (
+            axes_from_c(from_axes, "from_axes")?,
+            axes_from_c(to_axes, "to_axes")?,
+        );
+        let converted = SikShoulderPose {
+            sc: convert_sik_quat(&pose.sc, from, to),
+            ac: convert_sik_quat(&pose.ac, from, to),
+            gh: convert_sik_quat(&pose.gh, from, to),
+        };
+        // SAFETY: checked non-NULL; the caller guarantees it is writable (it may be `pose`,
+        // which was copied before).
+        unsafe { out.write(converted) };
         Ok(())
     })
 }

@@ -33,6 +33,7 @@
 //! ```
 
 pub mod arm;
+pub mod axes;
 pub mod c_api;
 pub mod cell;
 pub mod error;

@@ -13,7 +13,7 @@ root=$(pwd)
 build=${SIK_BUILD_DIR:-$root/build}
 jobs=$(nproc 2>/dev/null || echo 2)
 
-debian_packages=(cmake g++ make pkg-config valgrind binutils libglm-dev libglfw3-dev libgl-dev libgl1-mesa-dri libstb-dev xvfb xauth)
+debian_packages=(cmake g++ make pkg-config valgrind binutils libglm-dev libglfw3-dev libgl-dev libgl1-mesa-dri libstb-dev xvfb xauth mono-mcs mono-runtime)
 missing=()
 for package in "${debian_packages[@]}"; do
     dpkg -s "$package" >/dev/null 2>&1 || missing+=("$package")
@@ -65,6 +65,14 @@ echo "== cpp_example: the viewer, headless under xvfb-run"
 cmake -S cpp_example -B "$build/example" -DCMAKE_PREFIX_PATH="$build/prefix"
 cmake --build "$build/example" -j "$jobs"
 (cd "$build/example" && ctest --output-on-failure)
+echo "== bindings: C# on Mono, the Unreal module against stub engine types"
+cmake -S bindings/csharp -B "$build/csharp" -DCMAKE_PREFIX_PATH="$build/prefix"
+cmake --build "$build/csharp"
+(cd "$build/csharp" && ctest --output-on-failure)
+cmake -S bindings/unreal -B "$build/unreal" -DCMAKE_PREFIX_PATH="$build/prefix"
+cmake --build "$build/unreal" -j "$jobs"
+(cd "$build/unreal" && ctest --output-on-failure)
+
 echo "== benches/glm_peer: the GLM peer agrees with the library (untimed check)"
 cmake -S benches/glm_peer -B "$build/peer" -DCMAKE_PREFIX_PATH="$build/prefix"
 cmake --build "$build/peer" -j "$jobs"

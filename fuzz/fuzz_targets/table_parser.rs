@@ -8,9 +8,10 @@ use shoulder_ik::{MotionTable, Options, Solver};
 fuzz_target!(|data: &[u8]| {
     match MotionTable::parse_bytes(data) {
         Ok(table) => {
-            // Building a solver fits the fast path (about 0.25 ms a cell): only
-            // for small accepted tables, which the fuzzer reaches anyway.
-            if table.planes_deg().len() * table.elevations_deg().len() <= 9 {
+            // Building a solver fits the fast path and tabulates arm-mode
+            // seeds (milliseconds): only for small accepted tables, and only
+            // for one input length in 16, so that the parser is what runs fast.
+            if table.planes_deg().len() * table.elevations_deg().len() <= 9 && data.len() % 16 == 0 {
                 let solver = Solver::from_table(table, Options::default());
                 let pose = solver.evaluate(75.0, 45.0).expect("finite input in clamp mode");
                 for q in [pose.sc, pose.ac, pose.gh] {

@@ -1,0 +1,237 @@
+// C# bindings of the shoulder-ik C API (include/shoulder_ik.h), for Unity
+// (P/Invoke) and any .NET or Mono program.
+//
+// Conventions are the C API's: angles in degrees, quaternions (x, y, z, w) in
+// ISB axes (x anterior, y superior, z right, right-handed). Unity's axes are
+// x right, y up, z forward (left-handed): convert with Axes.Convert(...,
+// AxesKind.Isb, AxesKind.Unity) before handing rotations to Transforms.
+//
+// The native library: libshoulder_ik.so (Linux), shoulder_ik.dll (Windows),
+// libshoulder_ik.dylib (macOS); in Unity under Runtime/Plugins/<platform>/.
+using System;
+using System.Runtime.InteropServices;
+using System.Text;
+
+namespace ShoulderIk
+{
+    /// <summary>A unit quaternion, (x, y, z, w) like the C API.</summary>
+    [StructLayout(LayoutKind.Sequential)]
+    public struct Quat
+    {
+        public float X, Y, Z, W;
+        public Quat(float x, float y, float z, float w) { X = x; Y = y; Z = z; W = w; }
+        public override string ToString() { return string.Format("({0:F5}, {1:F5}, {2:F5}, {3:F5})", X, Y, Z, W); }
+    }
+
+    /// <summary>A 3D vector.</summary>
+    [StructLayout(LayoutKind.Sequential)]
+    public struct Vec3
+    {
+        public float X, Y, Z;
+        public Vec3(float x, float y, float z) { X = x; Y = y; Z = z; }
+    }
+
+    /// <summary>SC (clavicle in thorax), AC (scapula in clavicle), GH (humerus in scapula).</summary>
+    [StructLayout(LayoutKind.Sequential)]
+    public struct ShoulderPose
+    {
+        public Quat Sc, Ac, Gh;
+    }
+
+    /// <summary>Joint angles in degrees, in the table's Euler sequences.</summary>
+    [StructLayout(LayoutKind.Sequential)]
+    public struct JointAngles
+    {
+        public float Sc0, Sc1, Sc2, Ac0, Ac1, Ac2, Gh0, Gh1, Gh2;
+    }
+
+    public enum Interpolation : uint { SeedSquad = 0, Slerp = 1, C1Squad = 2 }
+    public enum Side : uint { Right = 0, Left = 1 }
+    public enum OutOfRange : uint { Clamp = 0, Reject = 1 }
+    public enum AxesKind : uint { Isb = 0, Unity = 1, Unreal = 2, Gltf = 3 }
+
+    /// <summary>The C API's status codes (values fixed forever).</summary>
+    public enum Status : int
+    {
+        Ok = 0,
+        NullArgument = 1,
+        NotFinite = 2,
+        OutOfRange = 3,
+        InvalidTable = 4,
+        InvalidOptions = 5,
+        InternalPanic = 6,
+        ZeroLength = 7,
+    }
+
+    [StructLayout(LayoutKind.Sequential)]
+    public struct Options
+    {
+        public Interpolation Interpolation;
+        public Side Side;
+        public OutOfRange OutOfRange;
+        public static Options Default { get { return new Options(); } }
+    }
+
+    /// <summary>A failed call: its status and the library's message.</summary>
+    public class ShoulderIkException : Exception
+    {
+        public Status Status { get; private set; }
+        public ShoulderIkException(Status status, string message) : base(status + ": " + message) { Status = status; }
+    }
+
+    /// <summary>Owns a native solver; released by Dispose or the finalizer.</summary>
+    public sealed class SolverHandle : SafeHandle
+    {
+        public SolverHandle() : base(IntPtr.Zero, true) { }
+        public override bool IsInvalid { get { return handle == IntPtr.Zero; } }
+        protected override bool ReleaseHandle() { Native.sik_solver_free(handle); return true; }
+    }
+
+    internal static class Native
+    {
+        const string Library = "shoulder_ik";
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern Status sik_solver_new(ref Options options, out SolverHandle solver);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern Status sik_solver_new_from_table(byte[] text, UIntPtr length, ref Options options, out SolverHandle solver);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern void sik_solver_free(IntPtr solver);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern Status sik_solver_evaluate(SolverHandle solver, float elevationDeg, float planeDeg, out ShoulderPose pose);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern Status sik_solver_evaluate_arm(SolverHandle solver, Quat humerusInThorax, out ShoulderPose pose);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern Status sik_solver_evaluate_direction(SolverHandle solver, Vec3 humerusAxisInThorax, out ShoulderPose pose);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern Status sik_solver_evaluate_batch(SolverHandle solver, float[] elevationDeg, float[] planeDeg, UIntPtr count, [Out] ShoulderPose[] poses);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern Status sik_solver_evaluate_arm_batch(SolverHandle solver, Quat[] humeri, UIntPtr count, [Out] ShoulderPose[] poses);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern Status sik_solver_joint_angles(SolverHandle solver, ref ShoulderPose pose, out JointAngles angles);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern Status sik_axes_convert_quat(Quat q, AxesKind from, AxesKind to, out Quat result);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern Status sik_axes_convert_vec3(Vec3 v, AxesKind from, AxesKind to, out Vec3 result);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern IntPtr sik_last_error_message();
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern uint sik_version();
+
+        /// <summary>Throws unless the status is Ok; the message is read on the failing thread.</summary>
+        internal static void Check(Status status)
+        {
+            if (status != Status.Ok) throw new ShoulderIkException(status, LastError());
+        }
+
+        internal static string LastError()
+        {
+            IntPtr text = sik_last_error_message();
+            int length = 0;
+            while (Marshal.ReadByte(text, length) != 0) length++;
+            byte[] bytes = new byte[length];
+            Marshal.Copy(text, bytes, 0, length);
+            return Encoding.UTF8.GetString(bytes);
+        }
+    }
+
+    /// <summary>
+    /// An immutable shoulder solver. Thread-safe: any number of threads may
+    /// evaluate one solver at once. Dispose it (or let the finalizer) to free it.
+    /// </summary>
+    public sealed class Solver : IDisposable
+    {
+        readonly SolverHandle handle;
+
+        /// <summary>(major &lt;&lt; 16) | (minor &lt;&lt; 8) | patch of the loaded library.</summary>
+        public static uint Version { get { return Native.sik_version(); } }
+
+        /// <summary>A solver on the table embedded in the library.</summary>
+        public Solver() : this(Options.Default) { }
+
+        public Solver(Options options)
+        {
+            Native.Check(Native.sik_solver_new(ref options, out handle));
+        }
+
+        Solver(SolverHandle handle) { this.handle = handle; }
+
+        /// <summary>A solver on a table in the shoulder-ik text format (data/README.md).</summary>
+        public static Solver FromTable(string text, Options options)
+        {
+            byte[] bytes = Encoding.UTF8.GetBytes(text);
+            SolverHandle created;
+            Native.Check(Native.sik_solver_new_from_table(bytes, (UIntPtr)bytes.Length, ref options, out created));
+            return new Solver(created);
+        }
+
+        /// <summary>Paper mode: the pose for an elevation and plane of elevation (degrees).</summary>
+        public ShoulderPose Evaluate(float elevationDeg, float planeDeg)
+        {
+            ShoulderPose pose;
+            Native.Check(Native.sik_solver_evaluate(handle, elevationDeg, planeDeg, out pose));
+            return pose;
+        }
+
+        /// <summary>Arm mode: the pose whose chain Sc * Ac * Gh is exactly the humerus orientation.</summary>
+        public ShoulderPose EvaluateArm(Quat humerusInThorax)
+        {
+            ShoulderPose pose;
+            Native.Check(Native.sik_solver_evaluate_arm(handle, humerusInThorax, out pose));
+            return pose;
+        }
+
+        /// <summary>Arm mode from the GH-to-elbow direction in thorax axes.</summary>
+        public ShoulderPose EvaluateDirection(Vec3 humerusAxisInThorax)
+        {
+            ShoulderPose pose;
+            Native.Check(Native.sik_solver_evaluate_direction(handle, humerusAxisInThorax, out pose));
+            return pose;
+        }
+
+        /// <summary>Paper mode for arrays of equal length; all or nothing (see the C API).</summary>
+        public void EvaluateBatch(float[] elevationDeg, float[] planeDeg, ShoulderPose[] poses)
+        {
+            if (elevationDeg == null || planeDeg == null || poses == null) throw new ArgumentNullException();
+            if (elevationDeg.Length != planeDeg.Length || poses.Length != elevationDeg.Length)
+                throw new ArgumentException("the arrays differ in length");
+            Native.Check(Native.sik_solver_evaluate_batch(handle, elevationDeg, planeDeg, (UIntPtr)poses.Length, poses));
+        }
+
+        /// <summary>Arm mode for an array of humerus orientations; all or nothing.</summary>
+        public void EvaluateArmBatch(Quat[] humeri, ShoulderPose[] poses)
+        {
+            if (humeri == null || poses == null) throw new ArgumentNullException();
+            if (humeri.Length != poses.Length) throw new ArgumentException("the arrays differ in length");
+            Native.Check(Native.sik_solver_evaluate_arm_batch(handle, humeri, (UIntPtr)poses.Length, poses));
+        }
+
+        /// <summary>The pose's joint angles in degrees, in the table's Euler sequences.</summary>
+        public JointAngles JointAngles(ShoulderPose pose)
+        {
+            JointAngles angles;
+            Native.Check(Native.sik_solver_joint_angles(handle, ref pose, out angles));
+            return angles;
+        }
+
+        public void Dispose() { handle.Dispose(); }
+    }
+
+    /// <summary>Re-expresses rotations and vectors between ISB and engine axes.</summary>
+    public static class Axes
+    {
+        public static Quat Convert(Quat q, AxesKind from, AxesKind to)
+        {
+            Quat result;
+            Native.Check(Native.sik_axes_convert_quat(q, from, to, out result));
+            return result;
+        }
+
+        public static Vec3 Convert(Vec3 v, AxesKind from, AxesKind to)
+        {
+            Vec3 result;
+            Native.Check(Native.sik_axes_convert_vec3(v, from, to, out result));
+            return result;
+        }
+    }
+}

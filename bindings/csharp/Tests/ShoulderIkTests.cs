@@ -1,0 +1,166 @@
+// Tests of the C# bindings on Mono against the built library: layouts,
+// nodes of the shipped table (parsed here, independently), golden values,
+// errors as exceptions, batches, arm mode and engine axes.
+// Usage: mono ShoulderIkTests.exe PATH/TO/data/ludewig2009.csv
+using System;
+using System.Collections.Generic;
+using System.IO;
+using System.Runtime.InteropServices;
+using ShoulderIk;
+
+static class ShoulderIkTests
+{
+    static int checks, failures;
+
+    static void Check(bool condition, string what)
+    {
+        checks++;
+        if (!condition) { failures++; Console.Error.WriteLine("CHECK failed: " + what); }
+    }
+
+    static void Throws(Action call, Status expected, string fragment)
+    {
+        checks++;
+        try { call(); failures++; Console.Error.WriteLine("expected " + expected); }
+        catch (ShoulderIkException e)
+        {
+            if (e.Status != expected || !e.Message.Contains(fragment))
+            { failures++; Console.Error.WriteLine("got " + e.Status + ": " + e.Message); }
+        }
+    }
+
+    // Quaternions in double, (x, y, z, w).
+    static double[] Mul(double[] a, double[] b)
+    {
+        return new double[] {
+            a[3] * b[0] + a[0] * b[3] + a[1] * b[2] - a[2] * b[1],
+            a[3] * b[1] - a[0] * b[2] + a[1] * b[3] + a[2] * b[0],
+            a[3] * b[2] + a[0] * b[1] - a[1] * b[0] + a[2] * b[3],
+            a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2] };
+    }
+
+    static double[] Axis(char axis, double degrees)
+    {
+        double h = degrees * Math.PI / 360.0, s = Math.Sin(h);
+        return new double[] { axis == 'X' ? s : 0, axis == 'Y' ? s : 0, axis == 'Z' ? s : 0, Math.Cos(h) };
+    }
+
+    static double[] D(Quat q) { return new double[] { q.X, q.Y, q.Z, q.W }; }
+
+    static double Angle(double[] a, double[] b)
+    {
+        double[] d = Mul(new double[] { -a[0], -a[1], -a[2], a[3] }, b);
+        return 2.0 * Math.Atan2(Math.Sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]), Math.Abs(d[3]));
+    }
+
+    static int Main(string[] args)
+    {
+        Check(Marshal.SizeOf(typeof(Quat)) == 16 && Marshal.SizeOf(typeof(Vec3)) == 12, "Quat and Vec3 sizes");
+        Check(Marshal.SizeOf(typeof(ShoulderPose)) == 48 && Marshal.SizeOf(typeof(Options)) == 12, "pose and options sizes");
+        Check(Marshal.SizeOf(typeof(JointAngles)) == 36, "joint angles size");
+        Check((Solver.Version >> 16) == 0 && ((Solver.Version >> 8) & 0xff) == 1, "version 0.1");
+
+        // The shipped table, read here.
+        var sequences = new Dictionary<string, string>();
+        var columns = new Dictionary<string, string[]>();
+        string[] names = null;
+        var rows = new List<double[]>();
+        foreach (string raw in File.ReadAllLines(args[0]))
+        {
+            string line = raw.Trim();
+            if (line.Length == 0 || line[0] == '#') continue;
+            string[] f = line.Split(',');
+            if (f[0] == "joint") { sequences[f[1]] = f[2]; columns[f[1]] = new[] { f[3], f[4], f[5] }; }
+            else if (f[0] == "columns") { names = new string[f.Length - 1]; Array.Copy(f, 1, names, 0, names.Length); }
+            else if (f[0] != "shoulder-ik-table" && f[0] != "unit")
+                rows.Add(Array.ConvertAll(f, v => double.Parse(v, System.Globalization.CultureInfo.InvariantCulture)));
+        }
+        Check(rows.Count == 57, "57 rows");
+        using (var solver = new Solver())
+        {
+            double worst = 0;
+            foreach (double[] row in rows)
+            {
+                ShoulderPose pose = solver.Evaluate((float)row[Array.IndexOf(names, "elevation_deg")], (float)row[Array.IndexOf(names, "plane_deg")]);
+                Quat[] got = { pose.Sc, pose.Ac, pose.Gh };
+                string[] joints = { "SC", "AC", "GH" };
+                for (int j = 0; j < 3; j++)
+                {
+                    string s = sequences[joints[j]];
+                    double[] q = Axis(s[0], row[Array.IndexOf(names, columns[joints[j]][0])]);
+                    q = Mul(q, Axis(s[2], row[Array.IndexOf(names, columns[joints[j]][1])]));
+                    q = Mul(q, Axis(s[5], row[Array.IndexOf(names, columns[joints[j]][2])]));
+                    worst = Math.Max(worst, Angle(q, D(got[j])));
+                }
+            }
+            Check(worst <= 1e-5, "nodes within 1e-5 rad, worst " + worst);
+            Console.WriteLine("csharp: 57 nodes x 3 joints, worst error " + worst.ToString("E2") + " rad");
+
+            // Golden values at scapular 90 (CONVENTIONS.md).
+            ShoulderPose golden = solver.Evaluate(90f, 40f);
+            Check(Math.Abs(golden.Gh.X + 0.3938) < 1e-4 && Math.Abs(golden.Gh.W - 0.7894) < 1e-4, "golden GH");
+            Check(Math.Abs(golden.Sc.Y + 0.2536) < 1e-4 && Math.Abs(golden.Ac.Y - 0.5227) < 1e-4, "golden SC, AC");
+            JointAngles angles = solver.JointAngles(golden);
+            Check(Math.Abs(angles.Sc0 + 32.0) < 1e-3 && Math.Abs(angles.Gh2 + 56.0) < 1e-3, "joint angles");
+
+            // Errors become exceptions with the status and the message.
+            Throws(() => solver.Evaluate(float.NaN, 40f), Status.NotFinite, "not finite");
+            Throws(() => Solver.FromTable("shoulder-ik-table,1\nunit,deg\n", Options.Default), Status.InvalidTable, "line 2");
+            Throws(() => new Solver(new Options { Interpolation = (Interpolation)9 }), Status.InvalidOptions, "interpolation");
+            Throws(() => solver.EvaluateDirection(new Vec3(0, 0, 0)), Status.ZeroLength, "zero");
+            using (var reject = new Solver(new Options { OutOfRange = OutOfRange.Reject }))
+                Throws(() => reject.Evaluate(10f, 40f), Status.OutOfRange, "outside the table");
+
+            // Batches equal single calls; a bad element writes nothing.
+            int n = 500;
+            var elevations = new float[n];
+            var planes = new float[n];
+            for (int i = 0; i < n; i++) { elevations[i] = 30f + (i * 0.618f % 1f) * 90f; planes[i] = (i * 0.755f % 1f) * 90f; }
+            var poses = new ShoulderPose[n];
+            solver.EvaluateBatch(elevations, planes, poses);
+            bool same = true;
+            for (int i = 0; i < n; i++)
+            {
+                ShoulderPose one = solver.Evaluate(elevations[i], planes[i]);
+                same &= one.Sc.Equals(poses[i].Sc) && one.Ac.Equals(poses[i].Ac) && one.Gh.Equals(poses[i].Gh);
+            }
+            Check(same, "batch equals single calls");
+            var untouched = new ShoulderPose[n];
+            elevations[123] = float.PositiveInfinity;
+            Throws(() => solver.EvaluateBatch(elevations, planes, untouched), Status.NotFinite, "element 123");
+            Check(untouched[0].Sc.W == 0 && untouched[n - 1].Gh.W == 0, "a failed batch writes nothing");
+
+            // Arm mode: the chain is the humerus asked for.
+            var humeri = new Quat[n];
+            for (int i = 0; i < n; i++)
+            {
+                double[] h = Mul(Mul(D(poses[i].Sc), D(poses[i].Ac)), D(poses[i].Gh));
+                humeri[i] = new Quat((float)h[0], (float)h[1], (float)h[2], (float)h[3]);
+            }
+            var armPoses = new ShoulderPose[n];
+            solver.EvaluateArmBatch(humeri, armPoses);
+            double worstArm = 0;
+            for (int i = 0; i < n; i++)
+                worstArm = Math.Max(worstArm, Angle(Mul(Mul(D(armPoses[i].Sc), D(armPoses[i].Ac)), D(armPoses[i].Gh)), D(humeri[i])));
+            Check(worstArm <= 2e-5, "arm chain equals input, worst " + worstArm);
+
+            // Engine axes: ISB forward is Unity +z; ISB right is Unity +x.
+            Vec3 forward = Axes.Convert(new Vec3(1, 0, 0), AxesKind.Isb, AxesKind.Unity);
+            Vec3 right = Axes.Convert(new Vec3(0, 0, 1), AxesKind.Isb, AxesKind.Unity);
+            Check(forward.Z == 1 && right.X == 1, "Unity axes");
+            Quat back = Axes.Convert(Axes.Convert(golden.Ac, AxesKind.Isb, AxesKind.Unreal), AxesKind.Unreal, AxesKind.Isb);
+            Check(Angle(D(back), D(golden.Ac)) < 1e-6, "axes round trip");
+        }
+
+        // Dispose twice is harmless; a disposed solver refuses calls.
+        var disposed = new Solver();
+        disposed.Dispose();
+        disposed.Dispose();
+        checks++;
+        try { disposed.Evaluate(60f, 20f); failures++; Console.Error.WriteLine("a disposed solver evaluated"); }
+        catch (ObjectDisposedException) { }
+
+        Console.WriteLine("csharp: " + checks + " checks, " + failures + " failed");
+        return failures == 0 ? 0 : 1;
+    }
+}

@@ -8,7 +8,7 @@ find_program(MONO_EXECUTABLE mono REQUIRED)
 set(TEST_EXE "${CMAKE_CURRENT_BINARY_DIR}/ShoulderIkTests.exe")
 add_custom_command(
     OUTPUT "${TEST_EXE}"
-    COMMAND "${MCS_EXECUTABLE}" -warnaserror+ -out:${TEST_EXE}
+    COMMAND "${MCS_EXECUTABLE}" -langversion:7.2 -warnaserror+ -out:${TEST_EXE}
             "${CMAKE_CURRENT_SOURCE_DIR}/Runtime/ShoulderIk.cs"
             "${CMAKE_CURRENT_SOURCE_DIR}/Tests/ShoulderIkTests.cs"
     DEPENDS Runtime/ShoulderIk.cs Tests/ShoulderIkTests.cs

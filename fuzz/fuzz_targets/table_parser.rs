@@ -1,24 +1,28 @@
-//! Arbitrary bytes as a table: the parser must never panic, and whatever it
-//! accepts must make a solver whose evaluations are finite unit quaternions.
+//! Arbitrary bytes as a table: the parser never panics, every rejection
+//! names a line, and whatever it accepts is a complete, ascending grid.
+//! (Building solvers from accepted tables is exercised by the mutation test
+//! in tests/table_format.rs: it takes milliseconds each, too slow to fuzz.)
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use shoulder_ik::{MotionTable, Options, Solver};
+use shoulder_ik::{Joint, MotionTable};
 
 fuzz_target!(|data: &[u8]| {
     match MotionTable::parse_bytes(data) {
         Ok(table) => {
-            // Building a solver fits the fast path and tabulates arm-mode
-            // seeds (milliseconds): only for small accepted tables, and only
-            // for one input length in 16, so that the parser is what runs fast.
-            if table.planes_deg().len() * table.elevations_deg().len() <= 9 && data.len() % 16 == 0 {
-                let solver = Solver::from_table(table, Options::default());
-                let pose = solver.evaluate(75.0, 45.0).expect("finite input in clamp mode");
-                for q in [pose.sc, pose.ac, pose.gh] {
-                    assert!(q.is_finite() && (q.length() - 1.0).abs() < 1e-4);
+            let (planes, elevations) = (table.planes_deg(), table.elevations_deg());
+            assert!(planes.len() >= 2 && elevations.len() >= 2);
+            assert!(planes.windows(2).all(|w| w[0] < w[1]));
+            assert!(elevations.windows(2).all(|w| w[0] < w[1]));
+            for p in 0..planes.len() {
+                for e in 0..elevations.len() {
+                    for joint in Joint::ALL {
+                        let q = table.rotation(p, e, joint);
+                        assert!(q.is_finite() && (q.length() - 1.0).abs() < 1e-9);
+                    }
                 }
             }
         }
-        Err(error) => assert!(error.line >= 1),
+        Err(error) => assert!(error.line >= 1 && !error.to_string().is_empty()),
     }
 });

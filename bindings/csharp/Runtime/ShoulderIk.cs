@@ -107,6 +107,11 @@ namespace ShoulderIk
         internal static extern Status sik_solver_evaluate_batch(SolverHandle solver, float[] elevationDeg, float[] planeDeg, UIntPtr count, [Out] ShoulderPose[] poses);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
         internal static extern Status sik_solver_evaluate_arm_batch(SolverHandle solver, Quat[] humeri, UIntPtr count, [Out] ShoulderPose[] poses);
+        // Span forms: the first element by reference (pinned for the call).
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, EntryPoint = "sik_solver_evaluate_batch")]
+        internal static extern Status sik_solver_evaluate_batch_ref(SolverHandle solver, ref float elevationDeg, ref float planeDeg, UIntPtr count, ref ShoulderPose poses);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, EntryPoint = "sik_solver_evaluate_arm_batch")]
+        internal static extern Status sik_solver_evaluate_arm_batch_ref(SolverHandle solver, ref Quat humeri, UIntPtr count, ref ShoulderPose poses);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
         internal static extern Status sik_solver_joint_angles(SolverHandle solver, ref ShoulderPose pose, out JointAngles angles);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
@@ -204,6 +209,26 @@ namespace ShoulderIk
             if (humeri == null || poses == null) throw new ArgumentNullException();
             if (humeri.Length != poses.Length) throw new ArgumentException("the arrays differ in length");
             Native.Check(Native.sik_solver_evaluate_arm_batch(handle, humeri, (UIntPtr)poses.Length, poses));
+        }
+
+        /// <summary>Paper mode over spans of equal length (no copies); all or nothing.</summary>
+        public void EvaluateBatch(ReadOnlySpan<float> elevationDeg, ReadOnlySpan<float> planeDeg, Span<ShoulderPose> poses)
+        {
+            if (elevationDeg.Length != planeDeg.Length || poses.Length != elevationDeg.Length)
+                throw new ArgumentException("the spans differ in length");
+            if (poses.Length == 0) return;
+            Native.Check(Native.sik_solver_evaluate_batch_ref(handle,
+                ref MemoryMarshal.GetReference(elevationDeg), ref MemoryMarshal.GetReference(planeDeg),
+                (UIntPtr)poses.Length, ref MemoryMarshal.GetReference(poses)));
+        }
+
+        /// <summary>Arm mode over spans of equal length (no copies); all or nothing.</summary>
+        public void EvaluateArmBatch(ReadOnlySpan<Quat> humeri, Span<ShoulderPose> poses)
+        {
+            if (humeri.Length != poses.Length) throw new ArgumentException("the spans differ in length");
+            if (poses.Length == 0) return;
+            Native.Check(Native.sik_solver_evaluate_arm_batch_ref(handle,
+                ref MemoryMarshal.GetReference(humeri), (UIntPtr)poses.Length, ref MemoryMarshal.GetReference(poses)));
         }
 
         /// <summary>The pose's joint angles in degrees, in the table's Euler sequences.</summary>

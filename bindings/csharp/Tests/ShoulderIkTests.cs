@@ -125,6 +125,12 @@ static class ShoulderIkTests
                 same &= one.Sc.Equals(poses[i].Sc) && one.Ac.Equals(poses[i].Ac) && one.Gh.Equals(poses[i].Gh);
             }
             Check(same, "batch equals single calls");
+            // The span form, over a slice of the arrays, writes the same poses.
+            var spanPoses = new ShoulderPose[100];
+            solver.EvaluateBatch(new ReadOnlySpan<float>(elevations, 200, 100), new ReadOnlySpan<float>(planes, 200, 100), spanPoses.AsSpan());
+            bool spanSame = true;
+            for (int i = 0; i < 100; i++) spanSame &= spanPoses[i].Gh.Equals(poses[200 + i].Gh) && spanPoses[i].Sc.Equals(poses[200 + i].Sc);
+            Check(spanSame, "span batch equals array batch");
             var untouched = new ShoulderPose[n];
             elevations[123] = float.PositiveInfinity;
             Throws(() => solver.EvaluateBatch(elevations, planes, untouched), Status.NotFinite, "element 123");
@@ -139,6 +145,9 @@ static class ShoulderIkTests
             }
             var armPoses = new ShoulderPose[n];
             solver.EvaluateArmBatch(humeri, armPoses);
+            var spanArm = new ShoulderPose[n];
+            solver.EvaluateArmBatch(new ReadOnlySpan<Quat>(humeri), new Span<ShoulderPose>(spanArm));
+            Check(spanArm[7].Ac.Equals(armPoses[7].Ac) && spanArm[n - 1].Gh.Equals(armPoses[n - 1].Gh), "span arm batch");
             double worstArm = 0;
             for (int i = 0; i < n; i++)
                 worstArm = Math.Max(worstArm, Angle(Mul(Mul(D(armPoses[i].Sc), D(armPoses[i].Ac)), D(armPoses[i].Gh)), D(humeri[i])));

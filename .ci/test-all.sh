@@ -13,18 +13,8 @@ root=$(pwd)
 build=${SIK_BUILD_DIR:-$root/build}
 jobs=$(nproc 2>/dev/null || echo 2)
 
-debian_packages=(cmake g++ make pkg-config valgrind binutils libglm-dev libglfw3-dev libgl-dev libgl1-mesa-dri libstb-dev xvfb xauth mono-mcs mono-runtime)
-missing=()
-for package in "${debian_packages[@]}"; do
-    dpkg -s "$package" >/dev/null 2>&1 || missing+=("$package")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-    echo "== installing Debian packages: ${missing[*]}"
-    sudo=""
-    [ "$(id -u)" -eq 0 ] || sudo=sudo
-    $sudo apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+bash .ci/install-debian-packages.sh cmake g++ make pkg-config valgrind binutils \
+    libglm-dev libglfw3-dev libgl-dev libgl1-mesa-dri libstb-dev xvfb xauth mono-mcs mono-runtime
 components=()
 cargo fmt --version >/dev/null 2>&1 || components+=(rustfmt)
 cargo clippy --version >/dev/null 2>&1 || components+=(clippy)

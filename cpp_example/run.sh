@@ -7,18 +7,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${SIK_BUILD_DIR:-$PWD/build}
 
-packages=(cmake g++ make pkg-config libglm-dev libglfw3-dev libgl-dev libgl1-mesa-dri libstb-dev xvfb xauth)
-missing=()
-for package in "${packages[@]}"; do
-    dpkg -s "$package" >/dev/null 2>&1 || missing+=("$package")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-    echo "== installing Debian packages: ${missing[*]}"
-    sudo=""
-    [ "$(id -u)" -eq 0 ] || sudo=sudo
-    $sudo apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+bash .ci/install-debian-packages.sh cmake g++ make pkg-config libglm-dev libglfw3-dev libgl-dev \
+    libgl1-mesa-dri libstb-dev xvfb xauth
 
 echo "== building the library and the viewer"
 cmake -S . -B "$build/lib" -DCMAKE_BUILD_TYPE=Release >/dev/null

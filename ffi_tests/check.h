@@ -98,6 +98,18 @@ static inline int quat_is_unit(SikQuat q) {
     return fabs(n - 1.0) < 1e-5;
 }
 
+/* A solver with the given options (CHECKed). */
+static inline SikSolver *make_solver(uint32_t interpolation, uint32_t side, uint32_t out_of_range) {
+    SikOptions options = sik_options_default();
+    SikSolver *solver = NULL;
+    options.interpolation = interpolation;
+    options.side = side;
+    options.out_of_range = out_of_range;
+    CHECK_STATUS(sik_solver_new(&options, &solver), SIK_OK);
+    CHECK(solver != NULL);
+    return solver;
+}
+
 /* A pose filled with a recognisable pattern, to check that failures write nothing. */
 static inline SikShoulderPose sentinel_pose(void) {
     SikShoulderPose pose;

@@ -13,16 +13,6 @@
 
 static const double deg = 3.14159265358979323846 / 180.0;
 
-static SikSolver *make_solver(uint32_t interpolation, uint32_t side, uint32_t out_of_range) {
-    SikOptions options = sik_options_default();
-    SikSolver *solver = NULL;
-    options.interpolation = interpolation;
-    options.side = side;
-    options.out_of_range = out_of_range;
-    CHECK_STATUS(sik_solver_new(&options, &solver), SIK_OK);
-    return solver;
-}
-
 static Quatd chain_of(const SikShoulderPose *pose) {
     return quatd_mul(quatd_mul(quatd_from_sik(pose->sc), quatd_from_sik(pose->ac)), quatd_from_sik(pose->gh));
 }

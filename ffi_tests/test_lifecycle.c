@@ -7,17 +7,6 @@
 
 #include "check.h"
 
-static SikSolver *make_solver(uint32_t interpolation, uint32_t side, uint32_t out_of_range) {
-    SikOptions options = sik_options_default();
-    SikSolver *solver = NULL;
-    options.interpolation = interpolation;
-    options.side = side;
-    options.out_of_range = out_of_range;
-    CHECK_STATUS(sik_solver_new(&options, &solver), SIK_OK);
-    CHECK(solver != NULL);
-    return solver;
-}
-
 static void test_version_and_names(void) {
     CHECK(sik_version() == ((SIK_VERSION_MAJOR << 16) | (SIK_VERSION_MINOR << 8) | SIK_VERSION_PATCH));
     CHECK(strcmp(sik_status_name(SIK_OK), "SIK_OK") == 0);

@@ -292,6 +292,31 @@ unsafe fn hand_out(solver: Solver, out_solver: *mut *mut SikSolver) {
     unsafe { out_solver.write(handle) };
 }
 
+/// The body of the single-pose evaluations: checks `solver` and `out_pose`,
+/// evaluates, and writes the pose only on success.
+///
+/// # Safety
+/// `solver` is NULL or a live solver; `out_pose` is NULL or writable.
+unsafe fn evaluate_into(
+    solver: *const SikSolver,
+    out_pose: *mut SikShoulderPose,
+    evaluate: impl FnOnce(&Solver) -> Result<ShoulderPose, Error>,
+) -> SikStatus {
+    guard(|| {
+        // SAFETY: the caller guarantees `solver` is NULL or a live solver.
+        let Some(handle) = (unsafe { solver.as_ref() }) else {
+            return Err(Failure::null("solver"));
+        };
+        if out_pose.is_null() {
+            return Err(Failure::null("out_pose"));
+        }
+        let pose = evaluate(&handle.solver)?;
+        // SAFETY: `out_pose` was checked non-NULL; the caller guarantees it is writable.
+        unsafe { out_pose.write(pose_to_c(&pose)) };
+        Ok(())
+    })
+}
+
 fn quat_to_c(q: Quat) -> SikQuat {
     SikQuat {
         x: q.x,
@@ -449,21 +474,12 @@ pub unsafe extern "C" fn sik_solver_evaluate(
     plane_deg: f32,
     out_pose: *mut SikShoulderPose,
 ) -> SikStatus {
-    guard(|| {
-        // SAFETY: the caller guarantees `solver` is NULL or a live solver.
-        let Some(handle) = (unsafe { solver.as_ref() }) else {
-            return Err(Failure::null("solver"));
-        };
-        if out_pose.is_null() {
-            return Err(Failure::null("out_pose"));
-        }
-        let pose = handle
-            .solver
-            .evaluate(f64::from(elevation_deg), f64::from(plane_deg))?;
-        // SAFETY: `out_pose` was checked non-NULL; the caller guarantees it is writable.
-        unsafe { out_pose.write(pose_to_c(&pose)) };
-        Ok(())
-    })
+    // SAFETY: forwarded caller guarantees on `solver` and `out_pose`.
+    unsafe {
+        evaluate_into(solver, out_pose, |solver| {
+            solver.evaluate(f64::from(elevation_deg), f64::from(plane_deg))
+        })
+    }
 }
 
 /// Arm mode: the shoulder pose for a full humerus orientation.
@@ -494,22 +510,13 @@ pub unsafe extern "C" fn sik_solver_evaluate_arm(
     humerus_in_thorax: SikQuat,
     out_pose: *mut SikShoulderPose,
 ) -> SikStatus {
-    guard(|| {
-        // SAFETY: the caller guarantees `solver` is NULL or a live solver.
-        let Some(handle) = (unsafe { solver.as_ref() }) else {
-            return Err(Failure::null("solver"));
-        };
-        if out_pose.is_null() {
-            return Err(Failure::null("out_pose"));
-        }
-        let q = humerus_in_thorax;
-        let pose = handle
-            .solver
-            .evaluate_arm(Quat::from_xyzw(q.x, q.y, q.z, q.w))?;
-        // SAFETY: `out_pose` was checked non-NULL; the caller guarantees it is writable.
-        unsafe { out_pose.write(pose_to_c(&pose)) };
-        Ok(())
-    })
+    let q = humerus_in_thorax;
+    // SAFETY: forwarded caller guarantees on `solver` and `out_pose`.
+    unsafe {
+        evaluate_into(solver, out_pose, |solver| {
+            solver.evaluate_arm(Quat::from_xyzw(q.x, q.y, q.z, q.w))
+        })
+    }
 }
 
 /// Arm mode from the direction of the humerus alone.
@@ -535,20 +542,13 @@ pub unsafe extern "C" fn sik_solver_evaluate_direction(
     humerus_axis_in_thorax: SikVec3,
     out_pose: *mut SikShoulderPose,
 ) -> SikStatus {
-    guard(|| {
-        // SAFETY: the caller guarantees `solver` is NULL or a live solver.
-        let Some(handle) = (unsafe { solver.as_ref() }) else {
-            return Err(Failure::null("solver"));
-        };
-        if out_pose.is_null() {
-            return Err(Failure::null("out_pose"));
-        }
-        let d = humerus_axis_in_thorax;
-        let pose = handle.solver.evaluate_direction(Vec3::new(d.x, d.y, d.z))?;
-        // SAFETY: `out_pose` was checked non-NULL; the caller guarantees it is writable.
-        unsafe { out_pose.write(pose_to_c(&pose)) };
-        Ok(())
-    })
+    let d = humerus_axis_in_thorax;
+    // SAFETY: forwarded caller guarantees on `solver` and `out_pose`.
+    unsafe {
+        evaluate_into(solver, out_pose, |solver| {
+            solver.evaluate_direction(Vec3::new(d.x, d.y, d.z))
+        })
+    }
 }
 
 /// Checks a batch's pointers and size; `None` when `count` is 0 (nothing to do).

@@ -343,14 +343,7 @@ impl Solver {
         &self,
         humerus_axis_in_thorax: DVec3,
     ) -> Result<ShoulderPoseF64, Error> {
-        let direction = DVec3::from_array(unit(
-            &humerus_axis_in_thorax.to_array(),
-            "humerus_axis_in_thorax",
-        )?);
-        let direction = match self.options.side {
-            Side::Right => direction,
-            Side::Left => DVec3::new(direction.x, direction.y, -direction.z),
-        };
+        let direction = self.right_side_direction(humerus_axis_in_thorax)?;
         let solution = self.solve_right(direction)?;
         let humerus = swing_from_hanging(direction) * DQuat::from_rotation_y(solution.twist_rad);
         Ok(self.for_side(pose_from(solution.girdle, humerus)))
@@ -360,14 +353,7 @@ impl Solver {
     /// side) on the data: the nominal elevation and plane whose extended data
     /// chain points along it, and whether that lies in the table.
     pub fn arm_posture(&self, humerus_axis_in_thorax: DVec3) -> Result<ArmPosture, Error> {
-        let direction = DVec3::from_array(unit(
-            &humerus_axis_in_thorax.to_array(),
-            "humerus_axis_in_thorax",
-        )?);
-        let direction = match self.options.side {
-            Side::Right => direction,
-            Side::Left => DVec3::new(direction.x, direction.y, -direction.z),
-        };
+        let direction = self.right_side_direction(humerus_axis_in_thorax)?;
         Ok(self.arm.solve(&self.fast_paper(), direction))
     }
 
@@ -392,6 +378,19 @@ impl Solver {
             });
         }
         Ok(solution)
+    }
+
+    /// A humerus direction of this solver's side, normalised, as the right
+    /// side's (mirrored across the sagittal plane for a left solver).
+    fn right_side_direction(&self, humerus_axis_in_thorax: DVec3) -> Result<DVec3, Error> {
+        let direction = DVec3::from_array(unit(
+            &humerus_axis_in_thorax.to_array(),
+            "humerus_axis_in_thorax",
+        )?);
+        Ok(match self.options.side {
+            Side::Right => direction,
+            Side::Left => DVec3::new(direction.x, direction.y, -direction.z),
+        })
     }
 
     fn to_right(&self, q: DQuat) -> DQuat {

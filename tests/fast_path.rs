@@ -173,3 +173,55 @@ fn a_bad_element_fails_the_whole_batch_and_writes_nothing() {
     ));
     assert!(out.iter().all(|pose| *pose == sentinel));
 }
+
+/// A table with huge rotations inside each cell: the polynomials cannot fit
+/// them to the tolerance, so those cells are evaluated exactly, and the fast
+/// path still agrees with the exact method everywhere.
+#[test]
+fn cells_the_polynomials_cannot_fit_are_evaluated_exactly() {
+    let mut text = String::from(
+        "shoulder-ik-table,1\nunit,deg\njoint,SC,Y-X'-Z'',a,b,c\njoint,AC,Y-X'-Z'',d,e,f\n\
+         joint,GH,X-Z'-Y'',g,h,i\ncolumns,plane_deg,elevation_deg,a,b,c,d,e,f,g,h,i\n",
+    );
+    for (plane, sign) in [(0, 1.0), (170, -1.0)] {
+        for (k, elevation) in [10, 100, 170].into_iter().enumerate() {
+            let a = sign * 80.0 * k as f64;
+            text.push_str(&format!(
+                "{plane},{elevation},{a},{},{},{},{},{a},{},{a},{}\n",
+                -a / 2.0,
+                a / 3.0,
+                -a,
+                a / 4.0,
+                a * 0.9,
+                -a / 5.0
+            ));
+        }
+    }
+    let solver = Solver::from_table_text(&text, Options::default()).unwrap();
+    let fast = solver.cell_polynomials();
+    assert!(
+        fast.exact_cells() > 0,
+        "worst fit {}",
+        fast.worst_error_rad()
+    );
+    let mut worst: f64 = 0.0;
+    for a in 0..=40 {
+        for b in 0..=40 {
+            let (elevation, plane) = (10.0 + 4.0 * a as f64, 170.0 * b as f64 / 40.0);
+            let quick = solver.evaluate(elevation, plane).unwrap();
+            let exact = solver.evaluate_f64(elevation, plane).unwrap();
+            for joint in Joint::ALL {
+                worst = worst.max(angle_between(
+                    quick.joint(joint).as_dquat(),
+                    exact.joint(joint),
+                ));
+            }
+        }
+    }
+    assert!(worst <= 1e-5, "{worst}");
+    println!(
+        "{} of 4 cells exact (worst fit {:.1e} rad); fast vs f64 <= {worst:.1e} rad",
+        fast.exact_cells(),
+        fast.worst_error_rad()
+    );
+}

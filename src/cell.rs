@@ -29,6 +29,46 @@ pub fn locate(knots: &[f64], value: f64) -> Cell {
     Cell { index, t }
 }
 
+/// Cell lookup for one knot sequence, with a shortcut for uniform spacing
+/// (the elevations of the shipped table): one division instead of a scan.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Lookup {
+    /// First knot and spacing, when all spacings are equal.
+    uniform: Option<(f64, f64)>,
+    cells: usize,
+}
+
+impl Lookup {
+    /// Analyses strictly ascending `knots` (at least two).
+    pub fn new(knots: &[f64]) -> Lookup {
+        let step = knots[1] - knots[0];
+        let uniform = knots
+            .windows(2)
+            .all(|w| w[1] - w[0] == step)
+            .then_some((knots[0], step));
+        Lookup {
+            uniform,
+            cells: knots.len() - 1,
+        }
+    }
+
+    /// Same result as [`locate`] on the knots it was made from.
+    #[inline]
+    pub fn locate(&self, knots: &[f64], value: f64) -> Cell {
+        match self.uniform {
+            Some((first, step)) => {
+                let x = ((value - first) / step).clamp(0.0, self.cells as f64);
+                let index = (x as usize).min(self.cells - 1);
+                Cell {
+                    index,
+                    t: (x - index as f64).clamp(0.0, 1.0),
+                }
+            }
+            None => locate(knots, value),
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -48,6 +88,30 @@ mod tests {
         let knots = [30.0, 35.0, 40.0];
         assert_eq!(locate(&knots, -1000.0), Cell { index: 0, t: 0.0 });
         assert_eq!(locate(&knots, 1e9), Cell { index: 1, t: 1.0 });
+    }
+
+    #[test]
+    fn uniform_lookup_agrees_with_the_scan() {
+        let elevations: Vec<f64> = (0..19).map(|i| 30.0 + 5.0 * i as f64).collect();
+        let uniform = Lookup::new(&elevations);
+        assert!(uniform.uniform.is_some());
+        let planes = [0.0, 40.0, 90.0];
+        assert!(Lookup::new(&planes).uniform.is_none());
+        for step in -100..=1400 {
+            let value = step as f64 * 0.1 + 0.003 * (step % 7) as f64;
+            let (a, b) = (
+                uniform.locate(&elevations, value),
+                locate(&elevations, value),
+            );
+            assert_eq!(a.index, b.index, "{value}");
+            assert!((a.t - b.t).abs() < 1e-12, "{value}");
+        }
+        for knot in &elevations {
+            assert_eq!(
+                uniform.locate(&elevations, *knot),
+                locate(&elevations, *knot)
+            );
+        }
     }
 
     #[test]

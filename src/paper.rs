@@ -7,7 +7,7 @@
 //! clamps to the table; range policy and the left side belong to the caller.
 #![forbid(unsafe_code)]
 
-use crate::cell::{locate, Cell};
+use crate::cell::{Cell, Lookup};
 use crate::interpolation::{
     align_hemisphere, interpolate_cell, knot_controls, slerp, Interpolation, KnotControls,
     Neighbour,
@@ -56,6 +56,8 @@ pub struct PaperModel {
     table: MotionTable,
     /// Plane-major like the table: `knots[plane * elevations + elevation][joint]`.
     knots: Vec<[StoredKnot; 3]>,
+    elevation_lookup: Lookup,
+    plane_lookup: Lookup,
 }
 
 impl PaperModel {
@@ -98,6 +100,8 @@ impl PaperModel {
         }
         PaperModel {
             interpolation,
+            elevation_lookup: Lookup::new(table.elevations_deg()),
+            plane_lookup: Lookup::new(table.planes_deg()),
             table,
             knots,
         }
@@ -116,8 +120,9 @@ impl PaperModel {
     /// The elevation cell and the plane cell of an input, clamped to the table.
     pub fn locate(&self, elevation_deg: f64, plane_deg: f64) -> (Cell, Cell) {
         (
-            locate(self.table.elevations_deg(), elevation_deg),
-            locate(self.table.planes_deg(), plane_deg),
+            self.elevation_lookup
+                .locate(self.table.elevations_deg(), elevation_deg),
+            self.plane_lookup.locate(self.table.planes_deg(), plane_deg),
         )
     }
 

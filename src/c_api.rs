@@ -662,23 +662,18 @@ pub unsafe extern "C" fn sik_solver_evaluate_arm_batch(
         // SAFETY: non-NULL and readable for `count` quaternions (caller), and
         // `count` quaternions fit an isize (checked above).
         let inputs = unsafe { std::slice::from_raw_parts(humerus_in_thorax, count) };
-        let quat = |q: &SikQuat| Quat::from_xyzw(q.x, q.y, q.z, q.w);
-        // First pass: check every element before writing any.
-        for (index, q) in inputs.iter().enumerate() {
-            handle
-                .solver
-                .check_arm(quat(q))
-                .map_err(|error| Error::Batch {
-                    index,
-                    error: Box::new(error),
-                })?;
-        }
-        for (index, q) in inputs.iter().enumerate() {
-            let pose = handle.solver.evaluate_arm(quat(q))?;
-            // SAFETY: `index < count`, `out_poses` is writable for `count`
-            // poses and does not overlap the inputs (caller).
-            unsafe { out_poses.add(index).write(pose_to_c(&pose)) };
-        }
+        handle.solver.evaluate_arm_batch_with(
+            count,
+            |index| {
+                let q = &inputs[index];
+                Quat::from_xyzw(q.x, q.y, q.z, q.w)
+            },
+            |index, pose| {
+                // SAFETY: `index < count`, `out_poses` is writable for `count`
+                // poses and does not overlap the inputs (caller).
+                unsafe { out_poses.add(index).write(pose_to_c(&pose)) }
+            },
+        )?;
         Ok(())
     })
 }

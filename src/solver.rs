@@ -253,27 +253,27 @@ impl Solver {
         out: &mut [ShoulderPose],
     ) -> Result<(), Error> {
         check_lengths(&[humerus_in_thorax.len()], out.len())?;
-        self.evaluate_arm_batch_with(humerus_in_thorax, |index, pose| out[index] = pose)
+        self.evaluate_arm_batch_with(
+            humerus_in_thorax.len(),
+            |index| humerus_in_thorax[index],
+            |index, pose| out[index] = pose,
+        )
     }
 
-    /// [`Solver::evaluate_arm_batch`] handing each result to `write(index, pose)`.
+    /// [`Solver::evaluate_arm_batch`] over `count` inputs given by
+    /// `humerus(index)`, handing each result to `write(index, pose)` in order,
+    /// only after every input passed [`Solver::check_arm`].
     pub fn evaluate_arm_batch_with(
         &self,
-        humerus_in_thorax: &[Quat],
+        count: usize,
+        humerus: impl Fn(usize) -> Quat,
         mut write: impl FnMut(usize, ShoulderPose),
     ) -> Result<(), Error> {
-        self.check_arm_batch(humerus_in_thorax)?;
-        for (index, q) in humerus_in_thorax.iter().enumerate() {
-            write(index, self.evaluate_arm(*q)?);
+        for index in 0..count {
+            self.check_arm(humerus(index)).map_err(in_batch(index))?;
         }
-        Ok(())
-    }
-
-    /// The checks of [`Solver::evaluate_arm_batch`] before anything is written:
-    /// finite, non-zero quaternions, and for a rejecting solver, inside the data.
-    pub fn check_arm_batch(&self, humerus_in_thorax: &[Quat]) -> Result<(), Error> {
-        for (index, q) in humerus_in_thorax.iter().enumerate() {
-            self.check_arm(*q).map_err(in_batch(index))?;
+        for index in 0..count {
+            write(index, self.evaluate_arm(humerus(index))?);
         }
         Ok(())
     }

@@ -445,20 +445,19 @@ impl Solver {
     /// [`Solver::joint_angles_deg`] for poses from outside: quaternions with
     /// NaN, infinite or all-zero components are an error; others are normalised.
     pub fn joint_angles_deg_checked(&self, pose: &ShoulderPose) -> Result<[[f64; 3]; 3], Error> {
-        let mut checked = *pose;
+        let mut angles = [[0.0; 3]; 3];
         for (joint, name) in Joint::ALL
             .into_iter()
             .zip(["pose.sc", "pose.ac", "pose.gh"])
         {
-            let q = pose.joint(joint).as_dquat().to_array();
-            let q = DQuat::from_array(unit(&q, name)?).as_quat();
-            match joint {
-                Joint::Sc => checked.sc = q,
-                Joint::Ac => checked.ac = q,
-                Joint::Gh => checked.gh = q,
-            }
+            let q = DQuat::from_array(unit(&pose.joint(joint).as_dquat().to_array(), name)?);
+            angles[joint.index()] = self
+                .table()
+                .sequence(joint)
+                .from_quat(q)
+                .map(f64::to_degrees);
         }
-        Ok(self.joint_angles_deg(&checked))
+        Ok(angles)
     }
 
     /// The joint angles (degrees) of a pose in the table's own Euler sequences.

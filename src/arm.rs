@@ -404,19 +404,48 @@ impl ArmModel {
         // Quasi-Newton: the grid's inverse Jacobian, improved by Broyden's
         // update from each step's secant.
         let mut inverse = seed.inverse_jacobian;
-        let mut previous: Option<([f64; 2], [f64; 2])> = None; // (x, r) of the last step
+        // (x, r) of the last step, for the secant.
+        let mut previous: Option<([f64; 2], [f64; 2])> = None;
+        // Unit tangents of the sphere at the target, along elevation and plane:
+        // inside the table the residual is the direction gap projected on
+        // them, which needs no angle of the chain (no atan2).
+        let (e, p) = (target_elevation.to_radians(), target_plane.to_radians());
+        let along_elevation = DVec3::new(e.cos() * p.sin(), e.sin(), e.cos() * p.cos());
+        let along_plane = DVec3::new(p.cos(), 0.0, -p.sin());
         for _ in 0..FAST_STEPS {
             let clamped = elevation.clamp(0.0, 180.0);
-            let sample = self.sample(paper, clamped, plane);
-            let (chain_elevation, chain_plane) = self.chain_angles(&sample, clamped, plane);
-            let r = [
-                target_elevation - chain_elevation,
-                wrap(target_plane - chain_plane, 180.0),
-            ];
-            let error = (r[0] * r[0] + (r[1] * sin_elevation).powi(2)).sqrt();
-            if error < FAST_TOLERANCE_DEG {
-                return self.solution(clamped, plane, &sample, error);
-            }
+            let r = if sin_elevation > 0.1 && self.inside_table(clamped, plane) {
+                let [sc, ac, gh] = paper.pose(clamped, plane);
+                let humerus = sc * ac * gh;
+                let gap = direction - humerus * HUMERUS_AXIS;
+                let r = [
+                    gap.dot(along_elevation).to_degrees(),
+                    (gap.dot(along_plane) / sin_elevation).to_degrees(),
+                ];
+                let error = (r[0] * r[0] + (r[1] * sin_elevation).powi(2)).sqrt();
+                if error < FAST_TOLERANCE_DEG {
+                    let sample = Sample {
+                        elevation_offset: 0.0,
+                        plane_offset: 0.0,
+                        girdle: [sc, ac],
+                        twist: twist_rad(humerus),
+                    };
+                    return self.solution(clamped, plane, &sample, error);
+                }
+                r
+            } else {
+                let sample = self.sample(paper, clamped, plane);
+                let (chain_elevation, chain_plane) = self.chain_angles(&sample, clamped, plane);
+                let r = [
+                    target_elevation - chain_elevation,
+                    wrap(target_plane - chain_plane, 180.0),
+                ];
+                let error = (r[0] * r[0] + (r[1] * sin_elevation).powi(2)).sqrt();
+                if error < FAST_TOLERANCE_DEG {
+                    return self.solution(clamped, plane, &sample, error);
+                }
+                r
+            };
             let x = [clamped, plane];
             if let Some((last_x, last_r)) = previous {
                 // Secant: s = x − last_x, y = last_r − r (the change of G).
@@ -440,6 +469,13 @@ impl ArmModel {
             plane = self.wrap_plane(plane + inverse[1][0] * r[0] + inverse[1][1] * r[1]);
         }
         self.solve_newton(paper, direction, Some((elevation.clamp(0.0, 180.0), plane)))
+    }
+
+    /// Whether a nominal point lies in the table (no extension involved).
+    fn inside_table(&self, elevation: f64, plane: f64) -> bool {
+        let [low, high] = self.elevation_range;
+        let [lowest, highest] = self.plane_range;
+        (low..=high).contains(&elevation) && (lowest..=highest).contains(&plane)
     }
 
     fn solution(

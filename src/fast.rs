@@ -113,6 +113,7 @@ fn normalised(components: &[f64]) -> DQuat {
 
 impl CellFit {
     /// The three joints at weights (t_e, t_p), in f64.
+    #[inline]
     fn evaluate_f64(&self, t_elevation: f64, t_plane: f64) -> [DQuat; 3] {
         let pe = powers::<ELEVATION_SAMPLES>(t_elevation);
         let pp = powers::<PLANE_SAMPLES>(t_plane);
@@ -120,11 +121,9 @@ impl CellFit {
         for (i, &we) in pe.iter().enumerate() {
             for (j, &wp) in pp.iter().enumerate() {
                 let weight = we * wp;
-                for (s, &c) in sum
-                    .iter_mut()
-                    .zip(&self.coefficients[i * PLANE_SAMPLES + j])
-                {
-                    *s += weight * c as f64;
+                let terms = &self.coefficients[i * PLANE_SAMPLES + j];
+                for k in 0..COMPONENTS {
+                    sum[k] += weight * f64::from(terms[k]);
                 }
             }
         }

@@ -86,6 +86,11 @@ static inline Quatd quatd_axis(char axis, double angle_rad) {
     return r;
 }
 
+/* The humerus in the thorax of a pose, sc * ac * gh, in double. */
+static inline Quatd pose_chain(const SikShoulderPose *pose) {
+    return quatd_mul(quatd_mul(quatd_from_sik(pose->sc), quatd_from_sik(pose->ac)), quatd_from_sik(pose->gh));
+}
+
 /* The angle (radians) of the rotation from a to b; q and -q are the same. */
 static inline double quatd_angle_between(Quatd a, Quatd b) {
     Quatd d = quatd_mul(quatd_conjugate(a), b);

@@ -13,10 +13,6 @@
 
 static const double deg = 3.14159265358979323846 / 180.0;
 
-static Quatd chain_of(const SikShoulderPose *pose) {
-    return quatd_mul(quatd_mul(quatd_from_sik(pose->sc), quatd_from_sik(pose->ac)), quatd_from_sik(pose->gh));
-}
-
 /* The humerus axis (GH to elbow) of an orientation: q * (0, -1, 0). */
 static void humerus_axis(Quatd q, double axis[3]) {
     Quatd v = {0.0, -1.0, 0.0, 0.0};
@@ -91,12 +87,12 @@ static void test_exact_arm(void) {
             h = orientation(d, sin(i * 2.399) * 3.0);
             CHECK_STATUS(sik_solver_evaluate_arm(solver, to_sik(h), &pose), SIK_OK);
             {
-                double error = quatd_angle_between(chain_of(&pose), quatd_from_sik(to_sik(h)));
+                double error = quatd_angle_between(pose_chain(&pose), quatd_from_sik(to_sik(h)));
                 CHECK(error <= 2e-5);
                 if (error > worst_arm) worst_arm = error;
             }
             CHECK_STATUS(sik_solver_evaluate_direction(solver, vec3(d[0], d[1], d[2]), &pose), SIK_OK);
-            humerus_axis(chain_of(&pose), axis);
+            humerus_axis(pose_chain(&pose), axis);
             {
                 double error = angle_between_vectors(axis, d);
                 CHECK(error <= 2e-5);

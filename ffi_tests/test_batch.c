@@ -13,7 +13,7 @@ static SikShoulderPose batch[COUNT], single[COUNT];
 static SikQuat humeri[COUNT];
 
 static SikQuat chain(const SikShoulderPose *p) {
-    Quatd q = quatd_mul(quatd_mul(quatd_from_sik(p->sc), quatd_from_sik(p->ac)), quatd_from_sik(p->gh));
+    Quatd q = pose_chain(p);
     SikQuat r;
     r.x = (float)q.x;
     r.y = (float)q.y;

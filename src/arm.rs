@@ -38,6 +38,7 @@
 
 use crate::interpolation::{align_hemisphere, exp_pure, log_unit, slerp};
 use crate::paper::{PaperModel, PoseSource};
+use crate::rotation::wrap_angle;
 use glam::{DQuat, DVec3};
 
 /// The humerus axis from GH to the elbow, in the humerus frame (ISB y runs from the elbow to GH).
@@ -95,27 +96,6 @@ pub fn twist_rad(humerus_in_thorax: DQuat) -> f64 {
     2.0 * twist.y.atan2(twist.w)
 }
 
-/// `angle` wrapped into (−180, 180] degrees (or radians with `half_turn = π`).
-fn wrap(angle: f64, half_turn: f64) -> f64 {
-    // Most angles here are already in range or one turn away: skip the
-    // division of rem_euclid for them (this runs several times per sample).
-    if angle > -half_turn && angle <= half_turn {
-        return angle;
-    }
-    if angle > -3.0 * half_turn && angle <= -half_turn {
-        return angle + 2.0 * half_turn;
-    }
-    if angle > half_turn && angle <= 3.0 * half_turn {
-        return angle - 2.0 * half_turn;
-    }
-    let wrapped = angle.rem_euclid(2.0 * half_turn);
-    if wrapped > half_turn {
-        wrapped - 2.0 * half_turn
-    } else {
-        wrapped
-    }
-}
-
 /// Normalised mean of nearby unit quaternions.
 fn mean_rotation(rotations: &[DQuat]) -> DQuat {
     let first = rotations[0];
@@ -154,7 +134,7 @@ impl Sample {
         Sample {
             elevation_offset: mix(self.elevation_offset, other.elevation_offset),
             plane_offset: self.plane_offset
-                + wrap(other.plane_offset - self.plane_offset, 180.0) * weight,
+                + wrap_angle(other.plane_offset - self.plane_offset, 180.0) * weight,
             girdle: [0, 1].map(|i| {
                 slerp(
                     self.girdle[i],
@@ -162,7 +142,7 @@ impl Sample {
                     weight,
                 )
             }),
-            twist: self.twist + wrap(other.twist - self.twist, std::f64::consts::PI) * weight,
+            twist: self.twist + wrap_angle(other.twist - self.twist, std::f64::consts::PI) * weight,
         }
     }
 }
@@ -252,7 +232,7 @@ impl ArmModel {
         let rest_twist = twists[0]
             + twists
                 .iter()
-                .map(|&t| wrap(t - twists[0], std::f64::consts::PI))
+                .map(|&t| wrap_angle(t - twists[0], std::f64::consts::PI))
                 .sum::<f64>()
                 / twists.len() as f64;
         ArmModel {
@@ -315,7 +295,7 @@ impl ArmModel {
         let (elevation, plane) = direction_angles_deg(humerus * HUMERUS_AXIS);
         Sample {
             elevation_offset: elevation - elevation_deg,
-            plane_offset: wrap(plane - plane_deg, 180.0),
+            plane_offset: wrap_angle(plane - plane_deg, 180.0),
             girdle: [sc, ac],
             twist: twist_rad(humerus),
         }
@@ -383,7 +363,7 @@ impl ArmModel {
                     self.solve_newton(paper, direction_from_angles_deg(elevation, plane), None);
                 offsets.push([
                     (solution.elevation_deg - elevation) as f32,
-                    wrap(solution.plane_deg - plane, 180.0) as f32,
+                    wrap_angle(solution.plane_deg - plane, 180.0) as f32,
                 ]);
             }
         }
@@ -438,7 +418,7 @@ impl ArmModel {
                 let (chain_elevation, chain_plane) = self.chain_angles(&sample, clamped, plane);
                 let r = [
                     target_elevation - chain_elevation,
-                    wrap(target_plane - chain_plane, 180.0),
+                    wrap_angle(target_plane - chain_plane, 180.0),
                 ];
                 let error = (r[0] * r[0] + (r[1] * sin_elevation).powi(2)).sqrt();
                 if error < FAST_TOLERANCE_DEG {
@@ -449,7 +429,7 @@ impl ArmModel {
             let x = [clamped, plane];
             if let Some((last_x, last_r)) = previous {
                 // Secant: s = x − last_x, y = last_r − r (the change of G).
-                let s = [x[0] - last_x[0], wrap(x[1] - last_x[1], 180.0)];
+                let s = [x[0] - last_x[0], wrap_angle(x[1] - last_x[1], 180.0)];
                 let y = [last_r[0] - r[0], last_r[1] - r[1]];
                 let yy = y[0] * y[0] + y[1] * y[1];
                 if yy > 1e-30 {
@@ -516,7 +496,7 @@ impl ArmModel {
             let (chain_elevation, chain_plane) = self.chain_angles(sample, elevation, plane);
             (
                 target_elevation - chain_elevation,
-                wrap(target_plane - chain_plane, 180.0),
+                wrap_angle(target_plane - chain_plane, 180.0),
             )
         };
         let size = |(r_elevation, r_plane): (f64, f64)| {
@@ -555,8 +535,8 @@ impl ArmModel {
                     (error.0 - d_plane.0) / JACOBIAN_STEP_DEG,
                 ],
                 [
-                    wrap(error.1 - d_elevation.1, 180.0) / step_elevation,
-                    wrap(error.1 - d_plane.1, 180.0) / JACOBIAN_STEP_DEG,
+                    wrap_angle(error.1 - d_elevation.1, 180.0) / step_elevation,
+                    wrap_angle(error.1 - d_plane.1, 180.0) / JACOBIAN_STEP_DEG,
                 ],
             ];
             let determinant = j[0][0] * j[1][1] - j[0][1] * j[1][0];
@@ -624,7 +604,7 @@ impl SeedGrid {
             return None;
         }
         let row_f = (elevation_deg / SEED_STEP_DEG).clamp(0.0, (SEED_ROWS - 1) as f64);
-        let column_f = ((wrap(plane_deg, 180.0) + 180.0) / SEED_STEP_DEG)
+        let column_f = ((wrap_angle(plane_deg, 180.0) + 180.0) / SEED_STEP_DEG)
             .clamp(0.0, (SEED_COLUMNS - 1) as f64);
         let row = (row_f as usize).min(SEED_ROWS - 2);
         let column = (column_f as usize).min(SEED_COLUMNS - 2);

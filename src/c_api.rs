@@ -292,6 +292,15 @@ unsafe fn hand_out(solver: Solver, out_solver: *mut *mut SikSolver) {
     unsafe { out_solver.write(handle) };
 }
 
+/// The solver behind a handle, or the NULL-argument failure.
+///
+/// # Safety
+/// `solver` is NULL or a live solver, which outlives the returned reference.
+unsafe fn solver_ref<'a>(solver: *const SikSolver) -> Result<&'a SikSolver, Failure> {
+    // SAFETY: the caller guarantees `solver` is NULL or a live solver.
+    unsafe { solver.as_ref() }.ok_or_else(|| Failure::null("solver"))
+}
+
 /// The body of the single-pose evaluations: checks `solver` and `out_pose`,
 /// evaluates, and writes the pose only on success.
 ///
@@ -303,10 +312,8 @@ unsafe fn evaluate_into(
     evaluate: impl FnOnce(&Solver) -> Result<ShoulderPose, Error>,
 ) -> SikStatus {
     guard(|| {
-        // SAFETY: the caller guarantees `solver` is NULL or a live solver.
-        let Some(handle) = (unsafe { solver.as_ref() }) else {
-            return Err(Failure::null("solver"));
-        };
+        // SAFETY: forwarded caller guarantee on `solver`.
+        let handle = unsafe { solver_ref(solver) }?;
         if out_pose.is_null() {
             return Err(Failure::null("out_pose"));
         }
@@ -594,10 +601,8 @@ pub unsafe extern "C" fn sik_solver_evaluate_batch(
     out_poses: *mut SikShoulderPose,
 ) -> SikStatus {
     guard(|| {
-        // SAFETY: the caller guarantees `solver` is NULL or a live solver.
-        let Some(handle) = (unsafe { solver.as_ref() }) else {
-            return Err(Failure::null("solver"));
-        };
+        // SAFETY: forwarded caller guarantee on `solver`.
+        let handle = unsafe { solver_ref(solver) }?;
         let pointers = [
             (elevation_deg.cast::<u8>(), "elevation_deg"),
             (plane_deg.cast::<u8>(), "plane_deg"),
@@ -648,10 +653,8 @@ pub unsafe extern "C" fn sik_solver_evaluate_arm_batch(
     out_poses: *mut SikShoulderPose,
 ) -> SikStatus {
     guard(|| {
-        // SAFETY: the caller guarantees `solver` is NULL or a live solver.
-        let Some(handle) = (unsafe { solver.as_ref() }) else {
-            return Err(Failure::null("solver"));
-        };
+        // SAFETY: forwarded caller guarantee on `solver`.
+        let handle = unsafe { solver_ref(solver) }?;
         let pointers = [
             (humerus_in_thorax.cast::<u8>(), "humerus_in_thorax"),
             (out_poses.cast_const().cast::<u8>(), "out_poses"),
@@ -702,10 +705,8 @@ pub unsafe extern "C" fn sik_solver_joint_angles(
     out_angles: *mut SikJointAngles,
 ) -> SikStatus {
     guard(|| {
-        // SAFETY: the caller guarantees `solver` is NULL or a live solver.
-        let Some(handle) = (unsafe { solver.as_ref() }) else {
-            return Err(Failure::null("solver"));
-        };
+        // SAFETY: forwarded caller guarantee on `solver`.
+        let handle = unsafe { solver_ref(solver) }?;
         // SAFETY: the caller guarantees `pose` is NULL or readable.
         let Some(pose) = (unsafe { pose.as_ref() }) else {
             return Err(Failure::null("pose"));

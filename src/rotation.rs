@@ -197,19 +197,33 @@ fn rotation_matrix(q: DQuat) -> [[f64; 3]; 3] {
 pub fn humerothoracic_deg(humerus_in_thorax: DQuat) -> [f64; 3] {
     let [plane, elevation, axial] = EulerSequence::YXY.from_quat(humerus_in_thorax);
     // (a, b, c) and (a + 180, -b, c + 180) are the same rotation.
-    let wrap = |angle: f64| {
-        let wrapped = angle.rem_euclid(std::f64::consts::TAU);
-        if wrapped > std::f64::consts::PI {
-            wrapped - std::f64::consts::TAU
-        } else {
-            wrapped
-        }
-    };
+    let wrap = |angle: f64| wrap_angle(angle, std::f64::consts::PI);
     [
         wrap(plane + std::f64::consts::PI).to_degrees(),
         elevation.to_degrees(),
         wrap(axial + std::f64::consts::PI).to_degrees(),
     ]
+}
+
+/// `angle` wrapped into (−half_turn, half_turn]: half_turn 180 for degrees, π for radians.
+pub fn wrap_angle(angle: f64, half_turn: f64) -> f64 {
+    // Most angles are already in range or one turn away: skip the division
+    // of rem_euclid for them (arm mode calls this several times per sample).
+    if angle > -half_turn && angle <= half_turn {
+        return angle;
+    }
+    if angle > -3.0 * half_turn && angle <= -half_turn {
+        return angle + 2.0 * half_turn;
+    }
+    if angle > half_turn && angle <= 3.0 * half_turn {
+        return angle - 2.0 * half_turn;
+    }
+    let wrapped = angle.rem_euclid(2.0 * half_turn);
+    if wrapped > half_turn {
+        wrapped - 2.0 * half_turn
+    } else {
+        wrapped
+    }
 }
 
 /// The mirror image across the sagittal plane, for the left side:

@@ -36,10 +36,11 @@
 //! where the swing takes the sagittal plane's limit.
 #![forbid(unsafe_code)]
 
+use crate::cell::Lookup;
 use crate::interpolation::{align_hemisphere, exp_pure, log_unit, slerp};
 use crate::paper::{PaperModel, PoseSource};
 use crate::rotation::wrap_angle;
-use glam::{DQuat, DVec3};
+use glam::{DQuat, DVec3, Quat};
 
 /// The humerus axis from GH to the elbow, in the humerus frame (ISB y runs from the elbow to GH).
 pub const HUMERUS_AXIS: DVec3 = DVec3::NEG_Y;
@@ -62,6 +63,53 @@ pub fn direction_angles_deg(direction: DVec3) -> (f64, f64) {
     let elevation = horizontal.atan2(-direction.y).to_degrees();
     let plane = direction.x.atan2(direction.z).to_degrees();
     (elevation, plane)
+}
+
+/// [`direction_angles_deg`] within 1.1e-4 deg, without a libm call: where
+/// the inversion only needs a seed.
+fn approximate_direction_angles_deg(direction: DVec3) -> (f64, f64) {
+    let horizontal = (direction.x * direction.x + direction.z * direction.z).sqrt();
+    (
+        approximate_atan2(horizontal, -direction.y).to_degrees(),
+        approximate_atan2(direction.x, direction.z).to_degrees(),
+    )
+}
+
+/// `atan2(y, x)` within 1.8e-6 rad: an odd polynomial of degree 11 for
+/// atan on [0, 1] (least squares on 400 Chebyshev points of [0, 1], fitted
+/// for this crate), extended to every quadrant by symmetry. 0 for (0, 0).
+fn approximate_atan2(y: f64, x: f64) -> f64 {
+    const COEFFICIENTS: [f64; 6] = [
+        0.999_979_834_0,
+        -0.332_655_482_8,
+        0.193_670_316_7,
+        -0.116_651_117_6,
+        0.052_823_489_1,
+        -0.011_770_500_4,
+    ];
+    let (ax, ay) = (x.abs(), y.abs());
+    let (small, large) = if ay > ax { (ax, ay) } else { (ay, ax) };
+    if large == 0.0 {
+        return 0.0;
+    }
+    let ratio = small / large;
+    let square = ratio * ratio;
+    let mut angle = COEFFICIENTS[5];
+    for &coefficient in COEFFICIENTS[..5].iter().rev() {
+        angle = angle * square + coefficient;
+    }
+    angle *= ratio;
+    if ay > ax {
+        angle = std::f64::consts::FRAC_PI_2 - angle;
+    }
+    if x < 0.0 {
+        angle = std::f64::consts::PI - angle;
+    }
+    if y < 0.0 {
+        -angle
+    } else {
+        angle
+    }
 }
 
 /// The unit direction of humerothoracic angles in degrees (inverse of [`direction_angles_deg`]).
@@ -183,6 +231,9 @@ pub struct ArmModel {
     /// Seeds for the inversion: the solution's offsets from the direction's
     /// own angles on a grid over the sphere (empty until [`ArmModel::prepare_seeds`]).
     seeds: SeedGrid,
+    /// The data chain's offsets on a grid inside the table, for first guesses
+    /// there (empty until [`ArmModel::prepare_seeds`]).
+    nominal: NominalGrid,
     elevation_range: [f64; 2],
     plane_range: [f64; 2],
     /// Width of each edge plane's hold zone, and of the blend zone behind the back.
@@ -237,6 +288,7 @@ impl ArmModel {
                 / twists.len() as f64;
         ArmModel {
             seeds: SeedGrid::default(),
+            nominal: NominalGrid::lines(elevations, planes),
             elevation_range: [low, high],
             plane_range: [planes[0], planes[planes.len() - 1]],
             hold_deg,
@@ -249,7 +301,7 @@ impl ArmModel {
 
     /// Heap bytes held (the seed grid).
     pub fn heap_bytes(&self) -> usize {
-        self.seeds.offsets.capacity() * std::mem::size_of::<[f32; 2]>()
+        self.seeds.offsets.capacity() * std::mem::size_of::<[f32; 2]>() + self.nominal.heap_bytes()
     }
 
     /// SC and AC with the arm hanging (elevation 0), the same for every plane.
@@ -368,6 +420,17 @@ impl ArmModel {
             }
         }
         self.seeds = SeedGrid { offsets };
+        let mut nominal = std::mem::take(&mut self.nominal);
+        let mut offsets =
+            Vec::with_capacity(nominal.planes_deg.len() * nominal.elevations_deg.len());
+        for &plane in &nominal.planes_deg {
+            for &elevation in &nominal.elevations_deg {
+                let sample = self.measured(paper, elevation, plane);
+                offsets.push([sample.elevation_offset as f32, sample.plane_offset as f32]);
+            }
+        }
+        nominal.offsets = offsets;
+        self.nominal = nominal;
     }
 
     /// Inverts the extended data map for a unit direction of the right humerus:
@@ -375,10 +438,27 @@ impl ArmModel {
     /// inverse Jacobian (Broyden updates), and full Newton steps only where
     /// those do not converge within [`FAST_STEPS`].
     pub fn solve(&self, paper: &impl PoseSource, direction: DVec3) -> ArmSolution {
-        let (target_elevation, target_plane) = direction_angles_deg(direction);
-        let Some(seed) = self.seeds.seed(target_elevation, target_plane) else {
+        self.solve_with(paper, direction, true)
+    }
+
+    /// [`ArmModel::solve`] for callers that need only the girdle: inside the
+    /// table, the humerus's twist is not computed and `twist_rad` is NaN.
+    pub fn solve_girdle(&self, paper: &impl PoseSource, direction: DVec3) -> ArmSolution {
+        self.solve_with(paper, direction, false)
+    }
+
+    fn solve_with(&self, paper: &impl PoseSource, direction: DVec3, twist: bool) -> ArmSolution {
+        // The seed needs the direction's angles only roughly: f32 will do.
+        let (seed_elevation, seed_plane) = approximate_direction_angles_deg(direction);
+        if let Some(guess) = self.nominal.first_guess(seed_elevation, seed_plane) {
+            if let Some(solution) = self.solve_inside(paper, direction, guess, twist) {
+                return solution;
+            }
+        }
+        let Some(seed) = self.seeds.seed(seed_elevation, seed_plane) else {
             return self.solve_newton(paper, direction, None);
         };
+        let (target_elevation, target_plane) = direction_angles_deg(direction);
         let sin_elevation = target_elevation.to_radians().sin();
         let (mut elevation, mut plane) = (seed.elevation_deg, self.wrap_plane(seed.plane_deg));
         // Quasi-Newton: the grid's inverse Jacobian, improved by Broyden's
@@ -449,6 +529,113 @@ impl ArmModel {
             plane = self.wrap_plane(plane + inverse[1][0] * r[0] + inverse[1][1] * r[1]);
         }
         self.solve_newton(paper, direction, Some((elevation.clamp(0.0, 180.0), plane)))
+    }
+
+    /// Newton's method inside the table with the surface's own derivatives
+    /// ([`PoseSource::pose_jet`]): one surface evaluation per step. Once the
+    /// direction error is below [`FINISH_RAD`], the last step lands within
+    /// about its square of the answer, so the girdle there is taken to first
+    /// order from the same evaluation instead of a new one (when the step
+    /// stays in its cell; across a knot the surface may bend, so it samples
+    /// again). `None` when the source has no derivatives, the direction is
+    /// near a pole, or the iterates leave the table: the caller takes over.
+    fn solve_inside(
+        &self,
+        paper: &impl PoseSource,
+        direction: DVec3,
+        (mut elevation, mut plane): (f64, f64),
+        twist: bool,
+    ) -> Option<ArmSolution> {
+        // Unit tangents of the sphere at the target along elevation and plane,
+        // from the components: cos e = −y, sin e = h, sin p = x/h, cos p = z/h.
+        let horizontal = (direction.x * direction.x + direction.z * direction.z).sqrt();
+        if horizontal < 0.1 {
+            return None;
+        }
+        let along_elevation = DVec3::new(
+            -direction.y * direction.x / horizontal,
+            horizontal,
+            -direction.y * direction.z / horizontal,
+        );
+        let along_plane = DVec3::new(direction.z / horizontal, 0.0, -direction.x / horizontal);
+        let (target, along_elevation, along_plane) = (
+            direction.as_vec3(),
+            along_elevation.as_vec3(),
+            along_plane.as_vec3(),
+        );
+        for _ in 0..INSIDE_STEPS {
+            if !self.inside_table(elevation, plane) {
+                return None;
+            }
+            let (jet, [elevation_cell, plane_cell]) = paper.pose_jet(elevation, plane)?;
+            let [sc, ac, gh] = jet.value;
+            let (girdle, humerus_in_clavicle) = (sc * ac, ac * gh);
+            let chain = girdle * gh;
+            let length_squared = chain.length_squared();
+            let unit = chain * length_squared.sqrt().recip();
+            let pointing = unit * HUMERUS_AXIS.as_vec3();
+            let gap = target - pointing;
+            let r = [gap.dot(along_elevation), gap.dot(along_plane)];
+            // d(chain) by the product rule; the humerus axis turns with the
+            // angular velocity 2·vec(d(chain)·chain*)/|chain|².
+            let chain_derivative =
+                |d: &[Quat; 3]| d[0] * humerus_in_clavicle + sc * d[1] * gh + girdle * d[2];
+            let (chain_e, chain_p) = (
+                chain_derivative(&jet.d_elevation),
+                chain_derivative(&jet.d_plane),
+            );
+            let turn = |d: Quat| {
+                let omega = (d * chain.conjugate()).xyz() * (2.0 / length_squared);
+                omega.cross(pointing)
+            };
+            let (moved_e, moved_p) = (turn(chain_e), turn(chain_p));
+            let j = [
+                [moved_e.dot(along_elevation), moved_p.dot(along_elevation)],
+                [moved_e.dot(along_plane), moved_p.dot(along_plane)],
+            ]
+            .map(|row| row.map(f64::from));
+            let r = r.map(f64::from);
+            let determinant = j[0][0] * j[1][1] - j[0][1] * j[1][0];
+            if determinant.is_nan() || determinant.abs() <= 1e-12 {
+                return None;
+            }
+            let step = [
+                (j[1][1] * r[0] - j[0][1] * r[1]) / determinant,
+                (j[0][0] * r[1] - j[1][0] * r[0]) / determinant,
+            ];
+            let (next_elevation, next_plane) = (elevation + step[0], plane + step[1]);
+            let error = (r[0] * r[0] + r[1] * r[1]).sqrt();
+            if error < FINISH_RAD
+                && self.inside_table(next_elevation, next_plane)
+                && (elevation_cell[0]..=elevation_cell[1]).contains(&next_elevation)
+                && (plane_cell[0]..=plane_cell[1]).contains(&next_plane)
+            {
+                let (step_e, step_p) = (step[0] as f32, step[1] as f32);
+                let at = |value: Quat, d_e: Quat, d_p: Quat| {
+                    (value + d_e * step_e + d_p * step_p).normalize().as_dquat()
+                };
+                let sample = Sample {
+                    elevation_offset: 0.0,
+                    plane_offset: 0.0,
+                    girdle: [0, 1].map(|k| at(jet.value[k], jet.d_elevation[k], jet.d_plane[k])),
+                    twist: if twist {
+                        twist_rad(at(chain, chain_e, chain_p))
+                    } else {
+                        f64::NAN
+                    },
+                };
+                // The error left after the step is of the order of error², far below this.
+                return Some(self.solution(
+                    next_elevation,
+                    next_plane,
+                    &sample,
+                    error.to_degrees(),
+                ));
+            }
+            elevation = next_elevation;
+            plane = next_plane;
+        }
+        None
     }
 
     /// Whether a nominal point lies in the table (no extension involved).
@@ -581,8 +768,126 @@ const SEED_ROWS: usize = 19;
 const SEED_COLUMNS: usize = 37;
 /// Corrections with the seed grid's Jacobian before falling back to Newton.
 const FAST_STEPS: usize = 6;
+/// Newton steps inside the table before the general iteration takes over.
+const INSIDE_STEPS: usize = 4;
+/// Direction error (radians) below which one more Newton step is final: the
+/// error after it is about the square of this (quadratic convergence).
+const FINISH_RAD: f64 = 1e-3;
 /// Direction error (degrees) at which the fast corrections stop: 1.7e-7 rad.
 const FAST_TOLERANCE_DEG: f64 = 1e-5;
+
+/// Largest spacing (degrees) of the nominal grid inside each table cell.
+const NOMINAL_STEP_DEG: f64 = 5.0;
+/// Newton steps on the nominal grid's bilinear model for a first guess, and
+/// the step (degrees) that ends them: the model itself is only about 0.01°
+/// from the data.
+const GUESS_STEPS: usize = 6;
+const GUESS_TOLERANCE_DEG: f64 = 0.05;
+
+/// The data chain's humerus angles minus the nominal angles, `(e − θ, p − ψ)`,
+/// on a grid of nominal points inside the table whose lines include every
+/// knot (each cell split into parts of at most [`NOMINAL_STEP_DEG`]), so no
+/// grid cell straddles a knot, where the data surface may bend. Solving
+/// `x + offsets(x) = target` on its bilinear model costs no surface
+/// evaluation and lands within about 1e-4 rad of the answer.
+#[derive(Clone, Debug, Default)]
+struct NominalGrid {
+    elevations_deg: Vec<f64>,
+    planes_deg: Vec<f64>,
+    elevation_lookup: Option<Lookup>,
+    plane_lookup: Option<Lookup>,
+    /// `offsets[plane_line * elevations_deg.len() + elevation_line]`, degrees.
+    offsets: Vec<[f32; 2]>,
+}
+
+impl NominalGrid {
+    /// The grid lines for a table's knots (no offsets yet).
+    fn lines(elevations: &[f64], planes: &[f64]) -> NominalGrid {
+        let subdivide = |knots: &[f64]| {
+            let mut lines = vec![knots[0]];
+            for pair in knots.windows(2) {
+                let parts = ((pair[1] - pair[0]) / NOMINAL_STEP_DEG).ceil().max(1.0) as usize;
+                lines.extend(
+                    (1..=parts).map(|k| pair[0] + (pair[1] - pair[0]) * k as f64 / parts as f64),
+                );
+            }
+            lines
+        };
+        let (elevations_deg, planes_deg) = (subdivide(elevations), subdivide(planes));
+        NominalGrid {
+            elevation_lookup: Some(Lookup::new(&elevations_deg)),
+            plane_lookup: Some(Lookup::new(&planes_deg)),
+            elevations_deg,
+            planes_deg,
+            offsets: Vec::new(),
+        }
+    }
+
+    fn heap_bytes(&self) -> usize {
+        (self.elevations_deg.capacity() + self.planes_deg.capacity()) * 8
+            + self.offsets.capacity() * std::mem::size_of::<[f32; 2]>()
+    }
+
+    /// The nominal point whose bilinear offsets reach the target angles
+    /// (degrees), by Newton's method on the model; `None` when the grid is
+    /// empty or the point is not inside the table.
+    fn first_guess(&self, target_elevation: f64, target_plane: f64) -> Option<(f64, f64)> {
+        let (Some(elevation_lookup), Some(plane_lookup)) =
+            (self.elevation_lookup, self.plane_lookup)
+        else {
+            return None;
+        };
+        if self.offsets.is_empty() {
+            return None;
+        }
+        let rows = self.elevations_deg.len();
+        let inside =
+            |value: f64, lines: &[f64]| (lines[0]..=lines[lines.len() - 1]).contains(&value);
+        let (mut elevation, mut plane) = (target_elevation, target_plane);
+        for _ in 0..GUESS_STEPS {
+            let e = elevation_lookup.locate(&self.elevations_deg, elevation);
+            let p = plane_lookup.locate(&self.planes_deg, plane);
+            let at = |row: usize, line: usize| {
+                let o = self.offsets[line * rows + row];
+                [f64::from(o[0]), f64::from(o[1])]
+            };
+            let (o00, o10, o01, o11) = (
+                at(e.index, p.index),
+                at(e.index + 1, p.index),
+                at(e.index, p.index + 1),
+                at(e.index + 1, p.index + 1),
+            );
+            let width_e = self.elevations_deg[e.index + 1] - self.elevations_deg[e.index];
+            let width_p = self.planes_deg[p.index + 1] - self.planes_deg[p.index];
+            let (u, v) = (e.t, p.t);
+            let mut residual = [elevation - target_elevation, plane - target_plane];
+            let mut jacobian = [[1.0, 0.0], [0.0, 1.0]];
+            for k in 0..2 {
+                residual[k] += o00[k] * (1.0 - u) * (1.0 - v)
+                    + o10[k] * u * (1.0 - v)
+                    + o01[k] * (1.0 - u) * v
+                    + o11[k] * u * v;
+                jacobian[k][0] += ((o10[k] - o00[k]) * (1.0 - v) + (o11[k] - o01[k]) * v) / width_e;
+                jacobian[k][1] += ((o01[k] - o00[k]) * (1.0 - u) + (o11[k] - o10[k]) * u) / width_p;
+            }
+            let determinant = jacobian[0][0] * jacobian[1][1] - jacobian[0][1] * jacobian[1][0];
+            if determinant.is_nan() || determinant.abs() <= 1e-6 {
+                return None;
+            }
+            let step = [
+                (jacobian[1][1] * residual[0] - jacobian[0][1] * residual[1]) / determinant,
+                (jacobian[0][0] * residual[1] - jacobian[1][0] * residual[0]) / determinant,
+            ];
+            elevation -= step[0];
+            plane -= step[1];
+            if step[0].abs() + step[1].abs() < GUESS_TOLERANCE_DEG {
+                break;
+            }
+        }
+        (inside(elevation, &self.elevations_deg) && inside(plane, &self.planes_deg))
+            .then_some((elevation, plane))
+    }
+}
 
 /// The inversion's offsets `(θ − e, ψ − p)` at grid directions (e, p), f32.
 #[derive(Clone, Debug, Default)]
@@ -619,17 +924,19 @@ impl SeedGrid {
             at(row + 1, column),
             at(row + 1, column + 1),
         );
-        let mut offset = [0.0; 2];
         let mut d_elevation = [0.0; 2];
         let mut d_plane = [0.0; 2];
+        for k in 0..2 {
+            d_elevation[k] =
+                ((o10[k] - o00[k]) * (1.0 - v) + (o11[k] - o01[k]) * v) / SEED_STEP_DEG;
+            d_plane[k] = ((o01[k] - o00[k]) * (1.0 - u) + (o11[k] - o10[k]) * u) / SEED_STEP_DEG;
+        }
+        let mut offset = [0.0; 2];
         for k in 0..2 {
             offset[k] = o00[k] * (1.0 - u) * (1.0 - v)
                 + o01[k] * (1.0 - u) * v
                 + o10[k] * u * (1.0 - v)
                 + o11[k] * u * v;
-            d_elevation[k] =
-                ((o10[k] - o00[k]) * (1.0 - v) + (o11[k] - o01[k]) * v) / SEED_STEP_DEG;
-            d_plane[k] = ((o01[k] - o00[k]) * (1.0 - u) + (o11[k] - o10[k]) * u) / SEED_STEP_DEG;
         }
         Some(Seed {
             elevation_deg: elevation_deg + offset[0],
@@ -646,6 +953,22 @@ impl SeedGrid {
 mod tests {
     use super::*;
     use crate::rotation::angle_between;
+
+    #[test]
+    fn approximate_atan2_is_within_its_bound() {
+        let mut worst: f64 = 0.0;
+        for k in 0..100_000 {
+            let angle = -std::f64::consts::PI + k as f64 * 2.0 * std::f64::consts::PI / 99_999.0;
+            for radius in [1e-3, 1.0, 7.5] {
+                let (y, x) = (radius * angle.sin(), radius * angle.cos());
+                worst = worst.max((approximate_atan2(y, x) - y.atan2(x)).abs());
+            }
+        }
+        assert!(worst < 1.9e-6, "{worst}");
+        assert!(worst > 1e-7, "the bound is tight: {worst}");
+        assert_eq!(approximate_atan2(0.0, 0.0), 0.0);
+        assert_eq!(approximate_atan2(0.0, 2.0), 0.0);
+    }
 
     #[test]
     fn direction_angles_round_trip() {

@@ -17,26 +17,27 @@
 
 use crate::cell::Cell;
 use crate::interpolation::align_hemisphere;
-use crate::paper::PaperModel;
+use crate::paper::{PaperModel, PoseJet};
 use crate::rotation::angle_between;
-use glam::{DQuat, Quat};
+use glam::{DQuat, DVec4, Quat, Vec4};
 
 /// Samples (polynomial degree + 1) along elevation and across planes per cell.
 pub const ELEVATION_SAMPLES: usize = 4;
 pub const PLANE_SAMPLES: usize = 6;
 const TERMS: usize = ELEVATION_SAMPLES * PLANE_SAMPLES;
-/// Components per term: SC, AC, GH, each (x, y, z, w).
-const COMPONENTS: usize = 12;
+/// Joints per term: SC, AC, GH, each a quaternion (x, y, z, w).
+const JOINTS: usize = 3;
+const COMPONENTS: usize = 4 * JOINTS;
 /// A cell whose fit is worse than this (radians, any joint) is evaluated exactly.
 pub const FIT_TOLERANCE_RAD: f64 = 2e-6;
 /// Check points per direction and cell (interior points between the samples).
 const CHECKS: usize = 6;
 
-/// The polynomial of one cell: `coefficients[i * PLANE_SAMPLES + j][c]` multiplies
-/// `u_e^i * u_p^j` in component `c`.
+/// The polynomial of one cell: `coefficients[i * PLANE_SAMPLES + j][joint]`
+/// multiplies `u_e^i * u_p^j` in that joint's quaternion (x, y, z, w).
 #[derive(Clone, Debug)]
 struct CellFit {
-    coefficients: [[f32; COMPONENTS]; TERMS],
+    coefficients: [[Vec4; JOINTS]; TERMS],
     /// False when the fit missed the tolerance: the cell is evaluated exactly.
     accurate: bool,
 }
@@ -107,52 +108,128 @@ fn powers<const N: usize>(t: f64) -> [f64; N] {
     result
 }
 
-fn normalised(components: &[f64]) -> DQuat {
-    DQuat::from_xyzw(components[0], components[1], components[2], components[3]).normalize()
+/// Powers of `u = 2t − 1` in f32, and their derivatives in `t` divided by `width`.
+#[inline]
+fn powers_f32<const N: usize>(t: f32, width: f32) -> ([f32; N], [f32; N]) {
+    let u = 2.0 * t - 1.0;
+    let (mut power, mut derivative) = ([1.0f32; N], [0.0f32; N]);
+    for i in 1..N {
+        power[i] = power[i - 1] * u;
+        derivative[i] = 2.0 * i as f32 * power[i - 1] / width;
+    }
+    (power, derivative)
 }
 
 impl CellFit {
     /// The three joints at weights (t_e, t_p), in f64.
     #[inline]
     fn evaluate_f64(&self, t_elevation: f64, t_plane: f64) -> [DQuat; 3] {
+        self.evaluate_raw_f64(t_elevation, t_plane)
+            .map(DQuat::normalize)
+    }
+
+    /// The polynomials' values at weights (t_e, t_p), in f64, not normalised.
+    #[inline]
+    fn evaluate_raw_f64(&self, t_elevation: f64, t_plane: f64) -> [DQuat; 3] {
         let pe = powers::<ELEVATION_SAMPLES>(t_elevation);
         let pp = powers::<PLANE_SAMPLES>(t_plane);
-        let mut sum = [0.0f64; COMPONENTS];
+        let mut sum = [DVec4::ZERO; JOINTS];
         for (i, &we) in pe.iter().enumerate() {
             for (j, &wp) in pp.iter().enumerate() {
                 let weight = we * wp;
                 let terms = &self.coefficients[i * PLANE_SAMPLES + j];
-                for k in 0..COMPONENTS {
-                    sum[k] += weight * f64::from(terms[k]);
+                for joint in 0..JOINTS {
+                    sum[joint] += terms[joint].as_dvec4() * weight;
                 }
             }
         }
-        [0, 4, 8].map(|k| normalised(&sum[k..k + 4]))
+        sum.map(DQuat::from_vec4)
+    }
+
+    /// Row `i` of the tensor sum, `Σ_j weights[j] · C_ij`, for every `i`:
+    /// one joint at a time, four independent accumulations of six terms
+    /// each, which stay in registers.
+    #[inline]
+    fn rows(&self, weights: &[f32; PLANE_SAMPLES]) -> [[Vec4; JOINTS]; ELEVATION_SAMPLES] {
+        let mut rows = [[Vec4::ZERO; JOINTS]; ELEVATION_SAMPLES];
+        for joint in 0..JOINTS {
+            for (row, terms) in rows
+                .iter_mut()
+                .zip(self.coefficients.chunks_exact(PLANE_SAMPLES))
+            {
+                let mut sum = Vec4::ZERO;
+                for (term, &weight) in terms.iter().zip(weights) {
+                    sum += term[joint] * weight;
+                }
+                row[joint] = sum;
+            }
+        }
+        rows
+    }
+
+    /// [`CellFit::rows`] for two sets of weights in one pass over the coefficients.
+    #[inline]
+    fn row_pairs(
+        &self,
+        weights: &[f32; PLANE_SAMPLES],
+        other: &[f32; PLANE_SAMPLES],
+    ) -> [[[Vec4; JOINTS]; ELEVATION_SAMPLES]; 2] {
+        let mut rows = [[[Vec4::ZERO; JOINTS]; ELEVATION_SAMPLES]; 2];
+        for joint in 0..JOINTS {
+            for (i, terms) in self.coefficients.chunks_exact(PLANE_SAMPLES).enumerate() {
+                let (mut sum, mut other_sum) = (Vec4::ZERO, Vec4::ZERO);
+                for ((term, &weight), &other_weight) in terms.iter().zip(weights).zip(other) {
+                    sum += term[joint] * weight;
+                    other_sum += term[joint] * other_weight;
+                }
+                rows[0][i][joint] = sum;
+                rows[1][i][joint] = other_sum;
+            }
+        }
+        rows
+    }
+
+    /// `Σ_i weights[i] · rows[i]`.
+    #[inline]
+    fn combine(
+        rows: &[[Vec4; JOINTS]; ELEVATION_SAMPLES],
+        weights: &[f32; ELEVATION_SAMPLES],
+    ) -> [Quat; JOINTS] {
+        let mut sum = [Vec4::ZERO; JOINTS];
+        for (row, &weight) in rows.iter().zip(weights) {
+            for joint in 0..JOINTS {
+                sum[joint] += row[joint] * weight;
+            }
+        }
+        sum.map(Quat::from_vec4)
     }
 
     /// The three joints at weights (t_e, t_p), in f32 arithmetic.
     #[inline]
     fn evaluate_f32(&self, t_elevation: f32, t_plane: f32) -> [Quat; 3] {
-        let (ue, up) = (2.0 * t_elevation - 1.0, 2.0 * t_plane - 1.0);
-        let mut pe = [1.0f32; ELEVATION_SAMPLES];
-        let mut pp = [1.0f32; PLANE_SAMPLES];
-        for i in 1..ELEVATION_SAMPLES {
-            pe[i] = pe[i - 1] * ue;
+        self.value_f32(t_elevation, t_plane).map(Quat::normalize)
+    }
+
+    /// The polynomials' values at weights (t_e, t_p), in f32, not normalised.
+    #[inline]
+    fn value_f32(&self, t_elevation: f32, t_plane: f32) -> [Quat; 3] {
+        let (pe, _) = powers_f32::<ELEVATION_SAMPLES>(t_elevation, 1.0);
+        let (pp, _) = powers_f32::<PLANE_SAMPLES>(t_plane, 1.0);
+        Self::combine(&self.rows(&pp), &pe)
+    }
+
+    /// Values (not normalised) and derivatives per degree at (t_e, t_p) of a
+    /// cell `widths_deg` wide, in f32 arithmetic.
+    #[inline]
+    fn jet_f32(&self, t_elevation: f32, t_plane: f32, widths_deg: [f32; 2]) -> PoseJet {
+        let (pe, de) = powers_f32::<ELEVATION_SAMPLES>(t_elevation, widths_deg[0]);
+        let (pp, dp) = powers_f32::<PLANE_SAMPLES>(t_plane, widths_deg[1]);
+        let [rows, plane_rows] = self.row_pairs(&pp, &dp);
+        PoseJet {
+            value: Self::combine(&rows, &pe),
+            d_elevation: Self::combine(&rows, &de),
+            d_plane: Self::combine(&plane_rows, &pe),
         }
-        for j in 1..PLANE_SAMPLES {
-            pp[j] = pp[j - 1] * up;
-        }
-        let mut sum = [0.0f32; COMPONENTS];
-        for (i, &we) in pe.iter().enumerate() {
-            for (j, &wp) in pp.iter().enumerate() {
-                let weight = we * wp;
-                let terms = &self.coefficients[i * PLANE_SAMPLES + j];
-                for k in 0..COMPONENTS {
-                    sum[k] += weight * terms[k];
-                }
-            }
-        }
-        [0, 4, 8].map(|k| Quat::from_xyzw(sum[k], sum[k + 1], sum[k + 2], sum[k + 3]).normalize())
     }
 }
 
@@ -195,7 +272,7 @@ impl CellPolynomials {
                     }
                 }
                 // coefficients = A_e · values · A_pᵀ, per component.
-                let mut coefficients = [[0.0f32; COMPONENTS]; TERMS];
+                let mut coefficients = [[Vec4::ZERO; JOINTS]; TERMS];
                 for i in 0..ELEVATION_SAMPLES {
                     for j in 0..PLANE_SAMPLES {
                         for c in 0..COMPONENTS {
@@ -207,7 +284,7 @@ impl CellPolynomials {
                                         * to_plane[j][l];
                                 }
                             }
-                            coefficients[i * PLANE_SAMPLES + j][c] = sum as f32;
+                            coefficients[i * PLANE_SAMPLES + j][c / 4][c % 4] = sum as f32;
                         }
                     }
                 }
@@ -257,6 +334,29 @@ impl CellPolynomials {
         fit.accurate.then(|| fit.evaluate_f64(elevation.t, plane.t))
     }
 
+    /// The polynomials' values (f32, not normalised) at located cells, or
+    /// `None` when the cell is evaluated exactly.
+    #[inline]
+    pub fn value(&self, elevation: Cell, plane: Cell) -> Option<[Quat; 3]> {
+        let fit = self.cell(elevation, plane);
+        fit.accurate
+            .then(|| fit.value_f32(elevation.t as f32, plane.t as f32))
+    }
+
+    /// The polynomials' values and derivatives per degree at located cells
+    /// of the given widths (degrees), or `None` when the cell is evaluated exactly.
+    #[inline]
+    pub fn jet(&self, elevation: Cell, plane: Cell, widths_deg: [f64; 2]) -> Option<PoseJet> {
+        let fit = self.cell(elevation, plane);
+        fit.accurate.then(|| {
+            fit.jet_f32(
+                elevation.t as f32,
+                plane.t as f32,
+                widths_deg.map(|w| w as f32),
+            )
+        })
+    }
+
     /// The largest error of any cell's fit at its check points (radians),
     /// including cells that failed the tolerance and are evaluated exactly.
     pub fn worst_error_rad(&self) -> f64 {
@@ -277,6 +377,51 @@ impl CellPolynomials {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::interpolation::Interpolation;
+    use crate::table::MotionTable;
+
+    #[test]
+    fn jet_values_and_derivatives_match_the_polynomial() {
+        for method in [Interpolation::SeedSquad, Interpolation::Slerp] {
+            let paper = PaperModel::new(MotionTable::embedded().unwrap(), method);
+            let fast = CellPolynomials::new(&paper);
+            let mut worst_value: f64 = 0.0;
+            let mut worst_derivative: f64 = 0.0;
+            for step in 0..200 {
+                let cell = |index: usize, t: f64| Cell { index, t };
+                let (ie, ip) = (step % 18, step % 2);
+                let (te, tp) = (
+                    (step as f64 * 0.618).fract() * 0.98 + 0.01,
+                    (step as f64 * 0.7549).fract() * 0.98 + 0.01,
+                );
+                let jet = fast.jet(cell(ie, te), cell(ip, tp), [1.0, 1.0]).unwrap();
+                let h = 1e-4;
+                let f = |a: f64, b: f64| fast.cells[ip * 18 + ie].evaluate_raw_f64(a, b);
+                let (at, e_up, e_down, p_up, p_down) = (
+                    f(te, tp),
+                    f(te + h, tp),
+                    f(te - h, tp),
+                    f(te, tp + h),
+                    f(te, tp - h),
+                );
+                for joint in 0..3 {
+                    let d_e = (e_up[joint] - e_down[joint]) / (2.0 * h);
+                    let d_p = (p_up[joint] - p_down[joint]) / (2.0 * h);
+                    let gap = |a: Quat, b: DQuat| (a.as_dquat() - b).length();
+                    worst_value = worst_value.max(gap(jet.value[joint], at[joint]));
+                    // Relative to the size of the derivative, which is around 0.05..1 per cell.
+                    worst_derivative = worst_derivative
+                        .max(gap(jet.d_elevation[joint], d_e) / (1.0 + d_e.length()))
+                        .max(gap(jet.d_plane[joint], d_p) / (1.0 + d_p.length()));
+                }
+            }
+            assert!(worst_value < 1e-6, "{method:?}: value {worst_value}");
+            assert!(
+                worst_derivative < 1e-5,
+                "{method:?}: derivative {worst_derivative}"
+            );
+        }
+    }
 
     #[test]
     fn vandermonde_inverse_recovers_a_polynomial() {

@@ -36,11 +36,36 @@ impl StoredKnot {
     }
 }
 
+/// SC, AC, GH near one point of the data surface, as a polynomial surface
+/// gives them cheaply (f32): values (near unit, not normalised) and
+/// derivatives per degree of nominal elevation and plane, all in the
+/// hemispheres of one cell, so that first-order sums `value + derivative *
+/// step` are meaningful.
+#[derive(Clone, Copy, Debug)]
+pub struct PoseJet {
+    pub value: [Quat; 3],
+    pub d_elevation: [Quat; 3],
+    pub d_plane: [Quat; 3],
+}
+
 /// Anything that gives the right side's SC, AC, GH for a nominal (elevation,
 /// plane) in degrees, clamped to its table: the exact paper model, or its
 /// fast polynomial form.
 pub trait PoseSource {
     fn pose(&self, elevation_deg: f64, plane_deg: f64) -> [DQuat; 3];
+
+    /// The pose with its derivatives at a point inside the table, and the
+    /// bounds `[[elevation low, high], [plane low, high]]` (degrees) of the
+    /// cell they hold for, where the source has them cheaply; `None`
+    /// otherwise (the default).
+    fn pose_jet(&self, _elevation_deg: f64, _plane_deg: f64) -> Option<(PoseJet, [[f64; 2]; 2])> {
+        None
+    }
+
+    /// Only the values of [`PoseSource::pose_jet`] (f32, not normalised).
+    fn pose_value(&self, _elevation_deg: f64, _plane_deg: f64) -> Option<[Quat; 3]> {
+        None
+    }
 }
 
 impl PoseSource for PaperModel {
@@ -124,6 +149,15 @@ impl PaperModel {
                 .locate(self.table.elevations_deg(), elevation_deg),
             self.plane_lookup.locate(self.table.planes_deg(), plane_deg),
         )
+    }
+
+    /// The bounds `[low, high]` (degrees) of an elevation cell and a plane cell.
+    pub fn cell_bounds_deg(&self, elevation: Cell, plane: Cell) -> [[f64; 2]; 2] {
+        let bounds = |knots: &[f64], cell: Cell| [knots[cell.index], knots[cell.index + 1]];
+        [
+            bounds(self.table.elevations_deg(), elevation),
+            bounds(self.table.planes_deg(), plane),
+        ]
     }
 
     /// SC, AC, GH of the right side at (elevation, plane) in degrees, clamped to the table.

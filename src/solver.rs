@@ -11,7 +11,7 @@ use crate::cell::Cell;
 use crate::error::Error;
 use crate::fast::CellPolynomials;
 use crate::interpolation::Interpolation;
-use crate::paper::{PaperModel, PoseSource};
+use crate::paper::{PaperModel, PoseJet, PoseSource};
 use crate::rotation::{mirror_sagittal, mirror_sagittal_f64, EulerSequence};
 use crate::table::{Joint, MotionTable};
 use glam::{DQuat, DVec3, Quat, Vec3};
@@ -126,6 +126,20 @@ impl PoseSource for FastPaper<'_> {
             .evaluate_f64(elevation, plane)
             .unwrap_or_else(|| self.paper.pose_in_cells(elevation, plane))
     }
+
+    fn pose_jet(&self, elevation_deg: f64, plane_deg: f64) -> Option<(PoseJet, [[f64; 2]; 2])> {
+        let (elevation, plane) = self.paper.locate(elevation_deg, plane_deg);
+        let bounds = self.paper.cell_bounds_deg(elevation, plane);
+        let jet = self
+            .fast
+            .jet(elevation, plane, bounds.map(|[low, high]| high - low))?;
+        Some((jet, bounds))
+    }
+
+    fn pose_value(&self, elevation_deg: f64, plane_deg: f64) -> Option<[Quat; 3]> {
+        let (elevation, plane) = self.paper.locate(elevation_deg, plane_deg);
+        self.fast.value(elevation, plane)
+    }
 }
 
 /// Where arm mode found a humerus direction on the data (see [`Solver::arm_posture`]).
@@ -228,14 +242,16 @@ impl Solver {
         mut write: impl FnMut(usize, ShoulderPose),
     ) -> Result<(), Error> {
         check_lengths(&[elevation_deg.len()], plane_deg.len())?;
+        // Validation first (cheap: finiteness, and the range for a rejecting
+        // solver), then evaluation without checking again.
         for (index, (&elevation, &plane)) in elevation_deg.iter().zip(plane_deg).enumerate() {
-            self.locate(f64::from(elevation), f64::from(plane))
+            self.check_range(f64::from(elevation), f64::from(plane))
                 .map_err(in_batch(index))?;
         }
         for (index, (&elevation, &plane)) in elevation_deg.iter().zip(plane_deg).enumerate() {
             write(
                 index,
-                self.evaluate(f64::from(elevation), f64::from(plane))?,
+                self.evaluate_checked(f64::from(elevation), f64::from(plane)),
             );
         }
         Ok(())
@@ -325,7 +341,7 @@ impl Solver {
         let components = humerus_in_thorax.to_array();
         let humerus = DQuat::from_array(unit(&components, "humerus_in_thorax")?);
         let humerus = self.to_right(humerus);
-        let solution = self.solve_right(humerus * HUMERUS_AXIS)?;
+        let solution = self.solve_right(humerus * HUMERUS_AXIS, false)?;
         Ok(self.for_side(pose_from(solution.girdle, humerus)))
     }
 
@@ -344,7 +360,7 @@ impl Solver {
         humerus_axis_in_thorax: DVec3,
     ) -> Result<ShoulderPoseF64, Error> {
         let direction = self.right_side_direction(humerus_axis_in_thorax)?;
-        let solution = self.solve_right(direction)?;
+        let solution = self.solve_right(direction, true)?;
         let humerus = swing_from_hanging(direction) * DQuat::from_rotation_y(solution.twist_rad);
         Ok(self.for_side(pose_from(solution.girdle, humerus)))
     }
@@ -369,8 +385,13 @@ impl Solver {
         &self.arm
     }
 
-    fn solve_right(&self, direction: DVec3) -> Result<ArmSolution, Error> {
-        let solution = self.arm.solve(&self.fast_paper(), direction);
+    /// Arm mode's inversion for a right-side direction, with the twist if asked.
+    fn solve_right(&self, direction: DVec3, twist: bool) -> Result<ArmSolution, Error> {
+        let solution = if twist {
+            self.arm.solve(&self.fast_paper(), direction)
+        } else {
+            self.arm.solve_girdle(&self.fast_paper(), direction)
+        };
         if self.options.out_of_range == OutOfRange::Reject && !solution.inside_table {
             return Err(Error::OutsideData {
                 elevation_deg: solution.elevation_deg,

@@ -370,3 +370,46 @@ fn with_the_c1_squad_the_girdle_is_c1_inside_the_data() {
     println!("largest change of girdle angular velocity between samples 0.125 deg apart: C1 squad {c1:.4}, slerp {slerp:.4} (deg/deg per deg)");
     assert!(c1 * 10.0 < slerp, "C1 {c1} vs slerp {slerp}");
 }
+
+/// Arm mode's girdle against the same inversion done exactly: the exact f64
+/// paper method as the surface and full Newton steps to 1e-10 deg (an
+/// `ArmModel` without seeds), over data-chain humeri and the whole sphere.
+#[test]
+fn arm_mode_is_within_1e5_rad_of_the_exact_inversion() {
+    use shoulder_ik::arm::ArmModel;
+    use shoulder_ik::paper::PaperModel;
+    for method in ALL_METHODS {
+        let solver = solver(method);
+        let exact_paper = PaperModel::new(MotionTable::embedded().unwrap(), method);
+        let exact = ArmModel::new(&exact_paper);
+        let mut directions: Vec<DVec3> = (0..2000)
+            .map(|step| {
+                let elevation = 30.0 + (step as f64 * 0.618_034).fract() * 90.0;
+                let plane = (step as f64 * 0.754_878).fract() * 90.0;
+                solver
+                    .evaluate_f64(elevation, plane)
+                    .unwrap()
+                    .humerus_in_thorax()
+                    * HUMERUS_AXIS
+            })
+            .collect();
+        let data_chains = directions.len();
+        directions.extend(sphere(2000));
+        let mut worst = [0.0f64; 2];
+        for (index, d) in directions.iter().enumerate() {
+            let reference = exact.solve(&exact_paper, *d);
+            let pose = solver.evaluate_direction_f64(*d).unwrap();
+            let error = angle_between(pose.sc, reference.girdle[0])
+                .max(angle_between(pose.ac, reference.girdle[1]));
+            let group = usize::from(index >= data_chains);
+            worst[group] = worst[group].max(error);
+        }
+        println!(
+            "{method:?}: girdle vs exact inversion <= {:.1e} rad ({data_chains} data-chain directions), <= {:.1e} rad (2006 over the sphere)",
+            worst[0], worst[1]
+        );
+        // Inside the data the fit tolerance bounds it; the limit everywhere.
+        assert!(worst[0] <= FIT_TOLERANCE_RAD, "{method:?}: {}", worst[0]);
+        assert!(worst[1] <= 1e-5, "{method:?}: {}", worst[1]);
+    }
+}

@@ -782,7 +782,7 @@ const NOMINAL_STEP_DEG: f64 = 5.0;
 /// the step (degrees) that ends them: the model itself is only about 0.01°
 /// from the data.
 const GUESS_STEPS: usize = 6;
-const GUESS_TOLERANCE_DEG: f64 = 0.05;
+const GUESS_TOLERANCE_DEG: f64 = 0.5;
 
 /// The data chain's humerus angles minus the nominal angles, `(e − θ, p − ψ)`,
 /// on a grid of nominal points inside the table whose lines include every

@@ -40,7 +40,7 @@ use crate::cell::Lookup;
 use crate::interpolation::{align_hemisphere, exp_pure, log_unit, slerp};
 use crate::paper::{PaperModel, PoseSource};
 use crate::rotation::wrap_angle;
-use glam::{DQuat, DVec3, Quat};
+use glam::{DQuat, DVec3, Quat, Vec3};
 
 /// The humerus axis from GH to the elbow, in the humerus frame (ISB y runs from the elbow to GH).
 pub const HUMERUS_AXIS: DVec3 = DVec3::NEG_Y;
@@ -65,8 +65,53 @@ pub fn direction_angles_deg(direction: DVec3) -> (f64, f64) {
     (elevation, plane)
 }
 
-/// [`direction_angles_deg`] within 1.1e-4 deg, without a libm call: where
-/// the inversion only needs a seed.
+/// The humerus axis ([`HUMERUS_AXIS`], −y) turned by a quaternion that need
+/// not be unit, `q·a·q* / |q|²`, in closed form; and `1/|q|²`.
+#[inline]
+fn turned_axis(q: Quat) -> (Vec3, f32) {
+    let inverse_length_squared = q.length_squared().recip();
+    let turned = Vec3::new(
+        2.0 * (q.w * q.z - q.x * q.y),
+        q.x * q.x + q.z * q.z - q.w * q.w - q.y * q.y,
+        -2.0 * (q.y * q.z + q.w * q.x),
+    );
+    (turned * inverse_length_squared, inverse_length_squared)
+}
+
+/// The derivative of [`turned_axis`] when `q` moves by `dq`, given its value
+/// `axis` and `1/|q|²` at `q`.
+#[inline]
+fn turned_axis_velocity(q: Quat, dq: Quat, axis: Vec3, inverse_length_squared: f32) -> Vec3 {
+    let moved = Vec3::new(
+        2.0 * (dq.w * q.z + q.w * dq.z - dq.x * q.y - q.x * dq.y),
+        2.0 * (q.x * dq.x + q.z * dq.z - q.w * dq.w - q.y * dq.y),
+        -2.0 * (dq.y * q.z + q.y * dq.z + dq.w * q.x + q.w * dq.x),
+    );
+    (moved - axis * (2.0 * q.dot(dq))) * inverse_length_squared
+}
+
+/// The unit tangents of the sphere at a unit direction along elevation and
+/// along the plane of elevation, and the sine of the elevation, from the
+/// components (cos e = −y, sin e = h, sin p = x/h, cos p = z/h). At the poles,
+/// where the plane is undefined, the tangents are zero.
+fn sphere_tangents(direction: DVec3) -> (DVec3, DVec3, f64) {
+    let horizontal = (direction.x * direction.x + direction.z * direction.z).sqrt();
+    if horizontal == 0.0 {
+        return (DVec3::ZERO, DVec3::ZERO, 0.0);
+    }
+    let (sin_plane, cos_plane) = (direction.x / horizontal, direction.z / horizontal);
+    (
+        DVec3::new(
+            -direction.y * sin_plane,
+            horizontal,
+            -direction.y * cos_plane,
+        ),
+        DVec3::new(cos_plane, 0.0, -sin_plane),
+        horizontal,
+    )
+}
+
+/// [`direction_angles_deg`] within 1e-7 deg, without a libm call.
 fn approximate_direction_angles_deg(direction: DVec3) -> (f64, f64) {
     let horizontal = (direction.x * direction.x + direction.z * direction.z).sqrt();
     (
@@ -75,17 +120,21 @@ fn approximate_direction_angles_deg(direction: DVec3) -> (f64, f64) {
     )
 }
 
-/// `atan2(y, x)` within 1.8e-6 rad: an odd polynomial of degree 11 for
-/// atan on [0, 1] (least squares on 400 Chebyshev points of [0, 1], fitted
+/// `atan2(y, x)` within 1.4e-9 rad: an odd polynomial of degree 19 for
+/// atan on [0, 1] (least squares on 600 Chebyshev points of [0, 1], fitted
 /// for this crate), extended to every quadrant by symmetry. 0 for (0, 0).
 fn approximate_atan2(y: f64, x: f64) -> f64 {
-    const COEFFICIENTS: [f64; 6] = [
-        0.999_979_834_0,
-        -0.332_655_482_8,
-        0.193_670_316_7,
-        -0.116_651_117_6,
-        0.052_823_489_1,
-        -0.011_770_500_4,
+    const COEFFICIENTS: [f64; 10] = [
+        0.999_999_977_636_841,
+        -0.333_331_506_236_734_4,
+        0.199_958_026_689_192_4,
+        -0.142_416_033_641_211_86,
+        0.108_520_500_338_550_72,
+        -0.081_447_208_968_422_9,
+        0.053_931_567_583_300_345,
+        -0.027_463_749_397_890_983,
+        0.009_044_044_924_887_779,
+        -0.001_397_455_938_283_440_9,
     ];
     let (ax, ay) = (x.abs(), y.abs());
     let (small, large) = if ay > ax { (ax, ay) } else { (ay, ax) };
@@ -94,8 +143,8 @@ fn approximate_atan2(y: f64, x: f64) -> f64 {
     }
     let ratio = small / large;
     let square = ratio * ratio;
-    let mut angle = COEFFICIENTS[5];
-    for &coefficient in COEFFICIENTS[..5].iter().rev() {
+    let mut angle = COEFFICIENTS[COEFFICIENTS.len() - 1];
+    for &coefficient in COEFFICIENTS[..COEFFICIENTS.len() - 1].iter().rev() {
         angle = angle * square + coefficient;
     }
     angle *= ratio;
@@ -221,7 +270,11 @@ pub struct ArmSolution {
     pub girdle: [DQuat; 2],
     /// The data's twist of the humerus about its axis (radians), see [`twist_rad`].
     pub twist_rad: f64,
-    /// The remaining angle (degrees) between the extended chain's humerus and the direction.
+    /// The angle (degrees) between the direction and the extended chain's
+    /// humerus at (elevation, plane), as measured by [`ArmModel::posture`].
+    /// From [`ArmModel::solve`] it is the error of the last surface
+    /// evaluation, which for a final Newton step inside the table is taken
+    /// before that step: a bound, about the square root of the error left.
     pub residual_deg: f64,
 }
 
@@ -342,15 +395,79 @@ impl ArmModel {
 
     /// The data at a nominal point inside the table.
     fn measured(&self, paper: &impl PoseSource, elevation_deg: f64, plane_deg: f64) -> Sample {
-        let [sc, ac, gh] = paper.pose(elevation_deg, plane_deg);
+        let [sc, ac, gh] = match paper.pose_value(elevation_deg, plane_deg) {
+            Some(values) => values.map(|q| q.normalize().as_dquat()),
+            None => paper.pose(elevation_deg, plane_deg),
+        };
         let humerus = sc * ac * gh;
-        let (elevation, plane) = direction_angles_deg(humerus * HUMERUS_AXIS);
+        let (elevation, plane) = approximate_direction_angles_deg(humerus * HUMERUS_AXIS);
         Sample {
             elevation_offset: elevation - elevation_deg,
             plane_offset: wrap_angle(plane - plane_deg, 180.0),
             girdle: [sc, ac],
             twist: twist_rad(humerus),
         }
+    }
+
+    /// The data chain's angle offsets at a nominal point inside the table,
+    /// from the source's cheap values where it has them.
+    fn measured_offsets(
+        &self,
+        paper: &impl PoseSource,
+        elevation_deg: f64,
+        plane_deg: f64,
+    ) -> [f64; 2] {
+        let direction = match paper.pose_value(elevation_deg, plane_deg) {
+            Some([sc, ac, gh]) => turned_axis(sc * ac * gh).0.as_dvec3(),
+            None => {
+                let [sc, ac, gh] = paper.pose(elevation_deg, plane_deg);
+                sc * ac * gh * HUMERUS_AXIS
+            }
+        };
+        let (elevation, plane) = approximate_direction_angles_deg(direction);
+        [
+            elevation - elevation_deg,
+            wrap_angle(plane - plane_deg, 180.0),
+        ]
+    }
+
+    /// The offsets of [`ArmModel::sample`] alone, which is all the iteration
+    /// needs: no girdle blends, no twist.
+    fn sample_offsets(
+        &self,
+        paper: &impl PoseSource,
+        elevation_deg: f64,
+        plane_deg: f64,
+    ) -> [f64; 2] {
+        let [low, high] = self.elevation_range;
+        let [lowest, highest] = self.plane_range;
+        let clamped = elevation_deg.clamp(low, high);
+        let [elevation_offset, plane_offset] = match self.plane_zone(plane_deg) {
+            PlaneZone::Inside(plane) => self.measured_offsets(paper, clamped, plane),
+            PlaneZone::Lowest => self.measured_offsets(paper, clamped, lowest),
+            PlaneZone::Highest => self.measured_offsets(paper, clamped, highest),
+            PlaneZone::Between(weight) => {
+                let from = self.measured_offsets(paper, clamped, highest);
+                let to = self.measured_offsets(paper, clamped, lowest);
+                [
+                    from[0] + (to[0] - from[0]) * weight,
+                    from[1] + wrap_angle(to[1] - from[1], 180.0) * weight,
+                ]
+            }
+        };
+        // The rest and overhead poses have no elevation offset and keep the plane's.
+        let elevation_weight = if elevation_deg < low {
+            if low > 0.0 {
+                (elevation_deg / low).max(0.0)
+            } else {
+                1.0
+            }
+        } else if elevation_deg > high && high < 180.0 {
+            1.0 - ((elevation_deg - high) / (180.0 - high)).min(1.0)
+        } else {
+            1.0
+        };
+        [elevation_offset * elevation_weight, plane_offset]
     }
 
     /// The extended data at any nominal (θ, ψ): θ in [0, 180], ψ any angle.
@@ -422,9 +539,9 @@ impl ArmModel {
         self.seeds = SeedGrid { offsets };
         let mut nominal = std::mem::take(&mut self.nominal);
         let mut offsets =
-            Vec::with_capacity(nominal.planes_deg.len() * nominal.elevations_deg.len());
-        for &plane in &nominal.planes_deg {
-            for &elevation in &nominal.elevations_deg {
+            Vec::with_capacity(nominal.planes.lines.len() * nominal.elevations.lines.len());
+        for &plane in &nominal.planes.lines {
+            for &elevation in &nominal.elevations.lines {
                 let sample = self.measured(paper, elevation, plane);
                 offsets.push([sample.elevation_offset as f32, sample.plane_offset as f32]);
             }
@@ -441,6 +558,19 @@ impl ArmModel {
         self.solve_with(paper, direction, true)
     }
 
+    /// [`ArmModel::solve`] with `residual_deg` measured at the answer, by one
+    /// more evaluation of the extended surface.
+    pub fn posture(&self, paper: &impl PoseSource, direction: DVec3) -> ArmSolution {
+        let mut solution = self.solve(paper, direction);
+        let (elevation, plane) = (solution.elevation_deg, solution.plane_deg);
+        let sample = self.sample(paper, elevation, plane);
+        let (chain_elevation, chain_plane) = self.chain_angles(&sample, elevation, plane);
+        solution.residual_deg = direction_from_angles_deg(chain_elevation, chain_plane)
+            .angle_between(direction)
+            .to_degrees();
+        solution
+    }
+
     /// [`ArmModel::solve`] for callers that need only the girdle: inside the
     /// table, the humerus's twist is not computed and `twist_rad` is NaN.
     pub fn solve_girdle(&self, paper: &impl PoseSource, direction: DVec3) -> ArmSolution {
@@ -449,17 +579,16 @@ impl ArmModel {
 
     fn solve_with(&self, paper: &impl PoseSource, direction: DVec3, twist: bool) -> ArmSolution {
         // The seed needs the direction's angles only roughly: f32 will do.
-        let (seed_elevation, seed_plane) = approximate_direction_angles_deg(direction);
-        if let Some(guess) = self.nominal.first_guess(seed_elevation, seed_plane) {
+        let (target_elevation, target_plane) = approximate_direction_angles_deg(direction);
+        if let Some(guess) = self.nominal.first_guess(target_elevation, target_plane) {
             if let Some(solution) = self.solve_inside(paper, direction, guess, twist) {
                 return solution;
             }
         }
-        let Some(seed) = self.seeds.seed(seed_elevation, seed_plane) else {
+        let Some(seed) = self.seeds.seed(target_elevation, target_plane) else {
             return self.solve_newton(paper, direction, None);
         };
-        let (target_elevation, target_plane) = direction_angles_deg(direction);
-        let sin_elevation = target_elevation.to_radians().sin();
+        let (along_elevation, along_plane, sin_elevation) = sphere_tangents(direction);
         let (mut elevation, mut plane) = (seed.elevation_deg, self.wrap_plane(seed.plane_deg));
         // Quasi-Newton: the grid's inverse Jacobian, improved by Broyden's
         // update from each step's secant.
@@ -469,9 +598,6 @@ impl ArmModel {
         // Unit tangents of the sphere at the target, along elevation and plane:
         // inside the table the residual is the direction gap projected on
         // them, which needs no angle of the chain (no atan2).
-        let (e, p) = (target_elevation.to_radians(), target_plane.to_radians());
-        let along_elevation = DVec3::new(e.cos() * p.sin(), e.sin(), e.cos() * p.cos());
-        let along_plane = DVec3::new(p.cos(), 0.0, -p.sin());
         for _ in 0..FAST_STEPS {
             let clamped = elevation.clamp(0.0, 180.0);
             let r = if sin_elevation > 0.1 && self.inside_table(clamped, plane) {
@@ -494,14 +620,14 @@ impl ArmModel {
                 }
                 r
             } else {
-                let sample = self.sample(paper, clamped, plane);
-                let (chain_elevation, chain_plane) = self.chain_angles(&sample, clamped, plane);
+                let [elevation_offset, plane_offset] = self.sample_offsets(paper, clamped, plane);
                 let r = [
-                    target_elevation - chain_elevation,
-                    wrap_angle(target_plane - chain_plane, 180.0),
+                    target_elevation - (clamped + elevation_offset),
+                    wrap_angle(target_plane - (plane + plane_offset), 180.0),
                 ];
                 let error = (r[0] * r[0] + (r[1] * sin_elevation).powi(2)).sqrt();
                 if error < FAST_TOLERANCE_DEG {
+                    let sample = self.sample(paper, clamped, plane);
                     return self.solution(clamped, plane, &sample, error);
                 }
                 r
@@ -546,18 +672,10 @@ impl ArmModel {
         (mut elevation, mut plane): (f64, f64),
         twist: bool,
     ) -> Option<ArmSolution> {
-        // Unit tangents of the sphere at the target along elevation and plane,
-        // from the components: cos e = −y, sin e = h, sin p = x/h, cos p = z/h.
-        let horizontal = (direction.x * direction.x + direction.z * direction.z).sqrt();
+        let (along_elevation, along_plane, horizontal) = sphere_tangents(direction);
         if horizontal < 0.1 {
             return None;
         }
-        let along_elevation = DVec3::new(
-            -direction.y * direction.x / horizontal,
-            horizontal,
-            -direction.y * direction.z / horizontal,
-        );
-        let along_plane = DVec3::new(direction.z / horizontal, 0.0, -direction.x / horizontal);
         let (target, along_elevation, along_plane) = (
             direction.as_vec3(),
             along_elevation.as_vec3(),
@@ -571,24 +689,18 @@ impl ArmModel {
             let [sc, ac, gh] = jet.value;
             let (girdle, humerus_in_clavicle) = (sc * ac, ac * gh);
             let chain = girdle * gh;
-            let length_squared = chain.length_squared();
-            let unit = chain * length_squared.sqrt().recip();
-            let pointing = unit * HUMERUS_AXIS.as_vec3();
+            let (pointing, inverse_length_squared) = turned_axis(chain);
             let gap = target - pointing;
             let r = [gap.dot(along_elevation), gap.dot(along_plane)];
-            // d(chain) by the product rule; the humerus axis turns with the
-            // angular velocity 2·vec(d(chain)·chain*)/|chain|².
+            // d(chain) by the product rule, then how the axis moves with it.
             let chain_derivative =
                 |d: &[Quat; 3]| d[0] * humerus_in_clavicle + sc * d[1] * gh + girdle * d[2];
             let (chain_e, chain_p) = (
                 chain_derivative(&jet.d_elevation),
                 chain_derivative(&jet.d_plane),
             );
-            let turn = |d: Quat| {
-                let omega = (d * chain.conjugate()).xyz() * (2.0 / length_squared);
-                omega.cross(pointing)
-            };
-            let (moved_e, moved_p) = (turn(chain_e), turn(chain_p));
+            let moved = |d: Quat| turned_axis_velocity(chain, d, pointing, inverse_length_squared);
+            let (moved_e, moved_p) = (moved(chain_e), moved(chain_p));
             let j = [
                 [moved_e.dot(along_elevation), moved_p.dot(along_elevation)],
                 [moved_e.dot(along_plane), moved_p.dot(along_plane)],
@@ -772,7 +884,7 @@ const FAST_STEPS: usize = 6;
 const INSIDE_STEPS: usize = 4;
 /// Direction error (radians) below which one more Newton step is final: the
 /// error after it is about the square of this (quadratic convergence).
-const FINISH_RAD: f64 = 1e-3;
+const FINISH_RAD: f64 = 5e-4;
 /// Direction error (degrees) at which the fast corrections stop: 1.7e-7 rad.
 const FAST_TOLERANCE_DEG: f64 = 1e-5;
 
@@ -783,48 +895,94 @@ const NOMINAL_STEP_DEG: f64 = 5.0;
 /// from the data.
 const GUESS_STEPS: usize = 6;
 const GUESS_TOLERANCE_DEG: f64 = 0.5;
+/// How far (degrees) outside the table a guess may wander before it is given up.
+const GUESS_MARGIN_DEG: f64 = 5.0;
+
+/// One axis of the nominal grid: its lines, and for evenly spaced lines (the
+/// shipped table's) the spacing's reciprocal, so that locating a value costs
+/// a multiplication instead of a division or a scan.
+#[derive(Clone, Debug, Default)]
+struct GridAxis {
+    lines: Vec<f64>,
+    lookup: Option<Lookup>,
+    /// First line, and the reciprocal of the spacing, when it is even.
+    even: Option<(f64, f64)>,
+}
+
+impl GridAxis {
+    /// The knots with every cell split into equal parts of at most [`NOMINAL_STEP_DEG`].
+    fn new(knots: &[f64]) -> GridAxis {
+        let mut lines = vec![knots[0]];
+        for pair in knots.windows(2) {
+            let parts = ((pair[1] - pair[0]) / NOMINAL_STEP_DEG).ceil().max(1.0) as usize;
+            lines.extend(
+                (1..=parts).map(|k| pair[0] + (pair[1] - pair[0]) * k as f64 / parts as f64),
+            );
+        }
+        let step = lines[1] - lines[0];
+        let even = lines
+            .windows(2)
+            .all(|w| ((w[1] - w[0]) - step).abs() <= 1e-9 * step)
+            .then_some((lines[0], 1.0 / step));
+        GridAxis {
+            lookup: Some(Lookup::new(&lines)),
+            lines,
+            even,
+        }
+    }
+
+    /// The grid cell of a value (clamped to the axis), the weight in it, and
+    /// the reciprocal of its width.
+    #[inline(always)]
+    fn locate(&self, value: f64) -> (usize, f64, f64) {
+        let cells = self.lines.len() - 1;
+        match (self.even, self.lookup) {
+            (Some((first, inverse_step)), _) => {
+                let x = ((value - first) * inverse_step).clamp(0.0, cells as f64);
+                let index = (x as usize).min(cells - 1);
+                (index, x - index as f64, inverse_step)
+            }
+            (None, Some(lookup)) => {
+                let cell = lookup.locate(&self.lines, value);
+                let width = self.lines[cell.index + 1] - self.lines[cell.index];
+                (cell.index, cell.t, 1.0 / width)
+            }
+            (None, None) => (0, 0.0, 0.0),
+        }
+    }
+
+    /// Whether a value lies within `margin` of the axis's lines.
+    fn covers(&self, value: f64, margin: f64) -> bool {
+        (self.lines[0] - margin..=self.lines[self.lines.len() - 1] + margin).contains(&value)
+    }
+}
 
 /// The data chain's humerus angles minus the nominal angles, `(e − θ, p − ψ)`,
 /// on a grid of nominal points inside the table whose lines include every
 /// knot (each cell split into parts of at most [`NOMINAL_STEP_DEG`]), so no
 /// grid cell straddles a knot, where the data surface may bend. Solving
 /// `x + offsets(x) = target` on its bilinear model costs no surface
-/// evaluation and lands within about 1e-4 rad of the answer.
+/// evaluation and lands within about 1e-3 rad of the answer.
 #[derive(Clone, Debug, Default)]
 struct NominalGrid {
-    elevations_deg: Vec<f64>,
-    planes_deg: Vec<f64>,
-    elevation_lookup: Option<Lookup>,
-    plane_lookup: Option<Lookup>,
-    /// `offsets[plane_line * elevations_deg.len() + elevation_line]`, degrees.
+    elevations: GridAxis,
+    planes: GridAxis,
+    /// `offsets[plane_line * elevation lines + elevation_line]`, degrees.
     offsets: Vec<[f32; 2]>,
 }
 
 impl NominalGrid {
     /// The grid lines for a table's knots (no offsets yet).
     fn lines(elevations: &[f64], planes: &[f64]) -> NominalGrid {
-        let subdivide = |knots: &[f64]| {
-            let mut lines = vec![knots[0]];
-            for pair in knots.windows(2) {
-                let parts = ((pair[1] - pair[0]) / NOMINAL_STEP_DEG).ceil().max(1.0) as usize;
-                lines.extend(
-                    (1..=parts).map(|k| pair[0] + (pair[1] - pair[0]) * k as f64 / parts as f64),
-                );
-            }
-            lines
-        };
-        let (elevations_deg, planes_deg) = (subdivide(elevations), subdivide(planes));
         NominalGrid {
-            elevation_lookup: Some(Lookup::new(&elevations_deg)),
-            plane_lookup: Some(Lookup::new(&planes_deg)),
-            elevations_deg,
-            planes_deg,
+            elevations: GridAxis::new(elevations),
+            planes: GridAxis::new(planes),
             offsets: Vec::new(),
         }
     }
 
     fn heap_bytes(&self) -> usize {
-        (self.elevations_deg.capacity() + self.planes_deg.capacity()) * 8
+        (self.elevations.lines.capacity() + self.planes.lines.capacity()) * 8
             + self.offsets.capacity() * std::mem::size_of::<[f32; 2]>()
     }
 
@@ -832,34 +990,24 @@ impl NominalGrid {
     /// (degrees), by Newton's method on the model; `None` when the grid is
     /// empty or the point is not inside the table.
     fn first_guess(&self, target_elevation: f64, target_plane: f64) -> Option<(f64, f64)> {
-        let (Some(elevation_lookup), Some(plane_lookup)) =
-            (self.elevation_lookup, self.plane_lookup)
-        else {
-            return None;
-        };
         if self.offsets.is_empty() {
             return None;
         }
-        let rows = self.elevations_deg.len();
-        let inside =
-            |value: f64, lines: &[f64]| (lines[0]..=lines[lines.len() - 1]).contains(&value);
+        let rows = self.elevations.lines.len();
         let (mut elevation, mut plane) = (target_elevation, target_plane);
         for _ in 0..GUESS_STEPS {
-            let e = elevation_lookup.locate(&self.elevations_deg, elevation);
-            let p = plane_lookup.locate(&self.planes_deg, plane);
+            let (row, u, inverse_width_e) = self.elevations.locate(elevation);
+            let (line, v, inverse_width_p) = self.planes.locate(plane);
             let at = |row: usize, line: usize| {
                 let o = self.offsets[line * rows + row];
                 [f64::from(o[0]), f64::from(o[1])]
             };
             let (o00, o10, o01, o11) = (
-                at(e.index, p.index),
-                at(e.index + 1, p.index),
-                at(e.index, p.index + 1),
-                at(e.index + 1, p.index + 1),
+                at(row, line),
+                at(row + 1, line),
+                at(row, line + 1),
+                at(row + 1, line + 1),
             );
-            let width_e = self.elevations_deg[e.index + 1] - self.elevations_deg[e.index];
-            let width_p = self.planes_deg[p.index + 1] - self.planes_deg[p.index];
-            let (u, v) = (e.t, p.t);
             let mut residual = [elevation - target_elevation, plane - target_plane];
             let mut jacobian = [[1.0, 0.0], [0.0, 1.0]];
             for k in 0..2 {
@@ -867,24 +1015,33 @@ impl NominalGrid {
                     + o10[k] * u * (1.0 - v)
                     + o01[k] * (1.0 - u) * v
                     + o11[k] * u * v;
-                jacobian[k][0] += ((o10[k] - o00[k]) * (1.0 - v) + (o11[k] - o01[k]) * v) / width_e;
-                jacobian[k][1] += ((o01[k] - o00[k]) * (1.0 - u) + (o11[k] - o10[k]) * u) / width_p;
+                jacobian[k][0] +=
+                    ((o10[k] - o00[k]) * (1.0 - v) + (o11[k] - o01[k]) * v) * inverse_width_e;
+                jacobian[k][1] +=
+                    ((o01[k] - o00[k]) * (1.0 - u) + (o11[k] - o10[k]) * u) * inverse_width_p;
             }
             let determinant = jacobian[0][0] * jacobian[1][1] - jacobian[0][1] * jacobian[1][0];
             if determinant.is_nan() || determinant.abs() <= 1e-6 {
                 return None;
             }
+            let inverse = 1.0 / determinant;
             let step = [
-                (jacobian[1][1] * residual[0] - jacobian[0][1] * residual[1]) / determinant,
-                (jacobian[0][0] * residual[1] - jacobian[1][0] * residual[0]) / determinant,
+                (jacobian[1][1] * residual[0] - jacobian[0][1] * residual[1]) * inverse,
+                (jacobian[0][0] * residual[1] - jacobian[1][0] * residual[0]) * inverse,
             ];
             elevation -= step[0];
             plane -= step[1];
             if step[0].abs() + step[1].abs() < GUESS_TOLERANCE_DEG {
                 break;
             }
+            // Far outside the table, the answer is not in it: stop early.
+            if !(self.elevations.covers(elevation, GUESS_MARGIN_DEG)
+                && self.planes.covers(plane, GUESS_MARGIN_DEG))
+            {
+                return None;
+            }
         }
-        (inside(elevation, &self.elevations_deg) && inside(plane, &self.planes_deg))
+        (self.elevations.covers(elevation, 0.0) && self.planes.covers(plane, 0.0))
             .then_some((elevation, plane))
     }
 }
@@ -955,6 +1112,20 @@ mod tests {
     use crate::rotation::angle_between;
 
     #[test]
+    fn the_turned_axis_and_its_velocity_in_closed_form() {
+        let q = Quat::from_xyzw(0.3, -0.5, 0.2, 0.8) * 1.7;
+        let dq = Quat::from_xyzw(-0.1, 0.4, 0.25, -0.3);
+        let (axis, inverse) = turned_axis(q);
+        let expected = q.normalize() * HUMERUS_AXIS.as_vec3();
+        assert!((axis - expected).length() < 1e-6);
+        assert!((inverse - 1.0 / q.length_squared()).abs() < 1e-6);
+        let h = 1e-3;
+        let numeric = (turned_axis(q + dq * h).0 - turned_axis(q - dq * h).0) / (2.0 * h);
+        let velocity = turned_axis_velocity(q, dq, axis, inverse);
+        assert!((velocity - numeric).length() < 1e-4, "{velocity} {numeric}");
+    }
+
+    #[test]
     fn approximate_atan2_is_within_its_bound() {
         let mut worst: f64 = 0.0;
         for k in 0..100_000 {
@@ -964,8 +1135,8 @@ mod tests {
                 worst = worst.max((approximate_atan2(y, x) - y.atan2(x)).abs());
             }
         }
-        assert!(worst < 1.9e-6, "{worst}");
-        assert!(worst > 1e-7, "the bound is tight: {worst}");
+        assert!(worst < 1.4e-9, "{worst}");
+        assert!(worst > 1e-10, "the bound is tight: {worst}");
         assert_eq!(approximate_atan2(0.0, 0.0), 0.0);
         assert_eq!(approximate_atan2(0.0, 2.0), 0.0);
     }

@@ -370,7 +370,7 @@ impl Solver {
     /// chain points along it, and whether that lies in the table.
     pub fn arm_posture(&self, humerus_axis_in_thorax: DVec3) -> Result<ArmPosture, Error> {
         let direction = self.right_side_direction(humerus_axis_in_thorax)?;
-        Ok(self.arm.solve(&self.fast_paper(), direction))
+        Ok(self.arm.posture(&self.fast_paper(), direction))
     }
 
     fn fast_paper(&self) -> FastPaper<'_> {

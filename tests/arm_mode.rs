@@ -109,7 +109,10 @@ fn each_node_chain_returns_the_node_girdle() {
                 );
                 // The solver stores nodes in f32: a few 1e-6 deg of posture.
                 assert!((posture.elevation_deg - elevation).abs() < 1e-4);
-                assert!((posture.plane_deg - plane).abs() < 1e-4);
+                assert!(
+                    (posture.plane_deg - plane).abs() < 1e-4,
+                    "{method:?} ({elevation}, {plane}): {posture:?}"
+                );
             }
         }
     }
@@ -119,6 +122,7 @@ fn each_node_chain_returns_the_node_girdle() {
 #[test]
 fn inside_the_data_the_girdle_is_the_data_at_the_inverted_posture() {
     let mut tried = 0;
+    let mut worst_residual: f64 = 0.0;
     for method in ALL_METHODS {
         let solver = solver(method);
         for step in 0..300 {
@@ -136,8 +140,12 @@ fn inside_the_data_the_girdle_is_the_data_at_the_inverted_posture() {
             // The nominal angles are not the humerus's own angles.
             let (chain_elevation, chain_plane) = direction_angles_deg(humerus * HUMERUS_AXIS);
             let posture = solver.arm_posture(humerus * HUMERUS_AXIS).unwrap();
+            worst_residual = worst_residual.max(posture.residual_deg);
             assert!((posture.elevation_deg - elevation).abs() < 1e-4);
-            assert!((posture.plane_deg - plane).abs() < 1e-4);
+            assert!(
+                (posture.plane_deg - plane).abs() < 1e-4,
+                "{method:?} ({elevation}, {plane}): {posture:?}"
+            );
             if step == 0 {
                 println!(
                     "{method:?}: nominal ({elevation:.2}, {plane:.2}) has its humerus at ({chain_elevation:.2}, {chain_plane:.2})"
@@ -147,6 +155,9 @@ fn inside_the_data_the_girdle_is_the_data_at_the_inverted_posture() {
         }
     }
     assert_eq!(tried, 900);
+    // The f32 surface's own noise is a few 1e-6 deg.
+    println!("{tried} postures: direction residual <= {worst_residual:.1e} deg");
+    assert!(worst_residual < 1e-4, "{worst_residual}");
 }
 
 #[test]

@@ -37,7 +37,7 @@
 #![forbid(unsafe_code)]
 
 use crate::cell::Lookup;
-use crate::interpolation::{align_hemisphere, exp_pure, log_unit, slerp};
+use crate::interpolation::{align_hemisphere, exp_pure, log_unit};
 use crate::paper::{PaperModel, PoseSource};
 use crate::rotation::wrap_angle;
 use glam::{DQuat, DVec3, Quat, Vec3};
@@ -63,6 +63,38 @@ pub fn direction_angles_deg(direction: DVec3) -> (f64, f64) {
     let elevation = horizontal.atan2(-direction.y).to_degrees();
     let plane = direction.x.atan2(direction.z).to_degrees();
     (elevation, plane)
+}
+
+/// Spherical linear interpolation of unit quaternions for the extension's
+/// blends, without libm calls: the arc from [`approximate_atan2`] (1.4e-9
+/// rad) and sines from their Taylor series to degree 15 (6.1e-12 on [0, π/2]).
+/// Agrees with [`crate::interpolation::slerp`] within 3e-9 rad.
+fn blend_slerp(from: DQuat, to: DQuat, t: f64) -> DQuat {
+    let arc = 2.0 * approximate_atan2((from - to).length(), (from + to).length());
+    if arc < 1e-6 {
+        return (from * (1.0 - t) + to * t).normalize();
+    }
+    let sin_arc = taylor_sin(arc);
+    let weight_from = taylor_sin((1.0 - t) * arc) / sin_arc;
+    let weight_to = taylor_sin(t * arc) / sin_arc;
+    (from * weight_from + to * weight_to).normalize()
+}
+
+/// `sin(x)` for x in [0, π], by the Taylor series to degree 15 about 0 after
+/// folding x into [0, π/2] (error below 6.1e-12).
+fn taylor_sin(x: f64) -> f64 {
+    let x = if x > std::f64::consts::FRAC_PI_2 {
+        std::f64::consts::PI - x
+    } else {
+        x
+    };
+    let square = x * x;
+    // Horner over the terms x^(2k+1) / (2k+1)! for k = 7 down to 0.
+    let mut sum = 1.0;
+    for k in (1..=7).rev() {
+        sum = 1.0 - sum * square / ((2 * k) * (2 * k + 1)) as f64;
+    }
+    x * sum
 }
 
 /// The humerus axis ([`HUMERUS_AXIS`], −y) turned by a quaternion that need
@@ -233,7 +265,7 @@ impl Sample {
             plane_offset: self.plane_offset
                 + wrap_angle(other.plane_offset - self.plane_offset, 180.0) * weight,
             girdle: [0, 1].map(|i| {
-                slerp(
+                blend_slerp(
                     self.girdle[i],
                     align_hemisphere(self.girdle[i], other.girdle[i]),
                     weight,
@@ -393,8 +425,15 @@ impl ArmModel {
         }
     }
 
-    /// The data at a nominal point inside the table.
-    fn measured(&self, paper: &impl PoseSource, elevation_deg: f64, plane_deg: f64) -> Sample {
+    /// The data at a nominal point inside the table; the twist only if asked
+    /// (NaN otherwise).
+    fn measured(
+        &self,
+        paper: &impl PoseSource,
+        elevation_deg: f64,
+        plane_deg: f64,
+        twist: bool,
+    ) -> Sample {
         let [sc, ac, gh] = match paper.pose_value(elevation_deg, plane_deg) {
             Some(values) => values.map(|q| q.normalize().as_dquat()),
             None => paper.pose(elevation_deg, plane_deg),
@@ -405,7 +444,7 @@ impl ArmModel {
             elevation_offset: elevation - elevation_deg,
             plane_offset: wrap_angle(plane - plane_deg, 180.0),
             girdle: [sc, ac],
-            twist: twist_rad(humerus),
+            twist: if twist { twist_rad(humerus) } else { f64::NAN },
         }
     }
 
@@ -470,18 +509,25 @@ impl ArmModel {
         [elevation_offset * elevation_weight, plane_offset]
     }
 
-    /// The extended data at any nominal (θ, ψ): θ in [0, 180], ψ any angle.
-    fn sample(&self, paper: &impl PoseSource, elevation_deg: f64, plane_deg: f64) -> Sample {
+    /// The extended data at any nominal (θ, ψ): θ in [0, 180], ψ any angle;
+    /// the twist only if asked (NaN otherwise).
+    fn sample(
+        &self,
+        paper: &impl PoseSource,
+        elevation_deg: f64,
+        plane_deg: f64,
+        twist: bool,
+    ) -> Sample {
         let [low, high] = self.elevation_range;
         let [lowest, highest] = self.plane_range;
         let clamped = elevation_deg.clamp(low, high);
         let mut sample = match self.plane_zone(plane_deg) {
-            PlaneZone::Inside(plane) => self.measured(paper, clamped, plane),
-            PlaneZone::Lowest => self.measured(paper, clamped, lowest),
-            PlaneZone::Highest => self.measured(paper, clamped, highest),
+            PlaneZone::Inside(plane) => self.measured(paper, clamped, plane, twist),
+            PlaneZone::Lowest => self.measured(paper, clamped, lowest, twist),
+            PlaneZone::Highest => self.measured(paper, clamped, highest, twist),
             PlaneZone::Between(weight) => self
-                .measured(paper, clamped, highest)
-                .blend(&self.measured(paper, clamped, lowest), weight),
+                .measured(paper, clamped, highest, twist)
+                .blend(&self.measured(paper, clamped, lowest, twist), weight),
         };
         if elevation_deg < low {
             // From the rest pose at 0 to the data at the lowest elevation.
@@ -542,7 +588,7 @@ impl ArmModel {
             Vec::with_capacity(nominal.planes.lines.len() * nominal.elevations.lines.len());
         for &plane in &nominal.planes.lines {
             for &elevation in &nominal.elevations.lines {
-                let sample = self.measured(paper, elevation, plane);
+                let sample = self.measured(paper, elevation, plane, false);
                 offsets.push([sample.elevation_offset as f32, sample.plane_offset as f32]);
             }
         }
@@ -563,7 +609,7 @@ impl ArmModel {
     pub fn posture(&self, paper: &impl PoseSource, direction: DVec3) -> ArmSolution {
         let mut solution = self.solve(paper, direction);
         let (elevation, plane) = (solution.elevation_deg, solution.plane_deg);
-        let sample = self.sample(paper, elevation, plane);
+        let sample = self.sample(paper, elevation, plane, false);
         let (chain_elevation, chain_plane) = self.chain_angles(&sample, elevation, plane);
         solution.residual_deg = direction_from_angles_deg(chain_elevation, chain_plane)
             .angle_between(direction)
@@ -627,7 +673,7 @@ impl ArmModel {
                 ];
                 let error = (r[0] * r[0] + (r[1] * sin_elevation).powi(2)).sqrt();
                 if error < FAST_TOLERANCE_DEG {
-                    let sample = self.sample(paper, clamped, plane);
+                    let sample = self.sample(paper, clamped, plane, twist);
                     return self.solution(clamped, plane, &sample, error);
                 }
                 r
@@ -804,14 +850,14 @@ impl ArmModel {
 
         // Seed: the given start, or one fixed-point step from the nominal reading.
         let (mut elevation, mut plane) = start.unwrap_or_else(|| {
-            let first = self.sample(paper, target_elevation, target_plane);
+            let first = self.sample(paper, target_elevation, target_plane, true);
             (
                 (target_elevation - first.elevation_offset).clamp(0.0, 180.0),
                 target_plane - first.plane_offset,
             )
         });
         plane = self.wrap_plane(plane);
-        let mut sample = self.sample(paper, elevation, plane);
+        let mut sample = self.sample(paper, elevation, plane, true);
         let mut error = residual(elevation, plane, &sample);
         for _ in 0..MAX_NEWTON_STEPS {
             if size(error) < DIRECTION_TOLERANCE_DEG {
@@ -823,8 +869,8 @@ impl ArmModel {
             } else {
                 JACOBIAN_STEP_DEG
             };
-            let moved_elevation = self.sample(paper, elevation + step_elevation, plane);
-            let moved_plane = self.sample(paper, elevation, plane + JACOBIAN_STEP_DEG);
+            let moved_elevation = self.sample(paper, elevation + step_elevation, plane, true);
+            let moved_plane = self.sample(paper, elevation, plane + JACOBIAN_STEP_DEG, true);
             let d_elevation = residual(elevation + step_elevation, plane, &moved_elevation);
             let d_plane = residual(elevation, plane + JACOBIAN_STEP_DEG, &moved_plane);
             // Residual derivatives are minus the chain-angle derivatives.
@@ -858,7 +904,7 @@ impl ArmModel {
             loop {
                 let next_elevation = (elevation + scale * delta_elevation).clamp(0.0, 180.0);
                 let next_plane = self.wrap_plane(plane + scale * delta_plane);
-                let next_sample = self.sample(paper, next_elevation, next_plane);
+                let next_sample = self.sample(paper, next_elevation, next_plane, true);
                 let next_error = residual(next_elevation, next_plane, &next_sample);
                 if size(next_error) < size(error) || scale < 1e-3 {
                     elevation = next_elevation;
@@ -885,8 +931,9 @@ const INSIDE_STEPS: usize = 4;
 /// Direction error (radians) below which one more Newton step is final: the
 /// error after it is about the square of this (quadratic convergence).
 const FINISH_RAD: f64 = 5e-4;
-/// Direction error (degrees) at which the fast corrections stop: 1.7e-7 rad.
-const FAST_TOLERANCE_DEG: f64 = 1e-5;
+/// Direction error (degrees) at which the fast corrections stop: 5.2e-7 rad,
+/// a few times the f32 surface's own noise.
+const FAST_TOLERANCE_DEG: f64 = 3e-5;
 
 /// Largest spacing (degrees) of the nominal grid inside each table cell.
 const NOMINAL_STEP_DEG: f64 = 5.0;
@@ -1110,6 +1157,24 @@ impl SeedGrid {
 mod tests {
     use super::*;
     use crate::rotation::angle_between;
+
+    #[test]
+    fn blend_slerp_agrees_with_slerp() {
+        assert!((0..=1000)
+            .map(|k| k as f64 * std::f64::consts::PI / 1000.0)
+            .all(|x| (taylor_sin(x) - x.sin()).abs() < 6.1e-12));
+        let mut worst: f64 = 0.0;
+        for k in 0..500 {
+            let a = DQuat::from_euler(glam::EulerRot::YXZ, 0.1 * k as f64, 0.3, -0.2);
+            let b = DQuat::from_euler(glam::EulerRot::YXZ, -0.7, 0.013 * k as f64, 1.1);
+            let b = align_hemisphere(a, b);
+            for t in [0.0, 0.1, 0.5, 0.77, 1.0] {
+                let fast = blend_slerp(a, b, t);
+                worst = worst.max(angle_between(fast, crate::interpolation::slerp(a, b, t)));
+            }
+        }
+        assert!(worst < 3e-9, "{worst}");
+    }
 
     #[test]
     fn the_turned_axis_and_its_velocity_in_closed_form() {

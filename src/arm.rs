@@ -970,7 +970,8 @@ impl GridAxis {
         let even = lines
             .windows(2)
             .all(|w| ((w[1] - w[0]) - step).abs() <= 1e-9 * step)
-            .then_some((lines[0], 1.0 / step));
+            .then_some((lines[0], 1.0 / step))
+            .filter(|_| lines.len() < i32::MAX as usize);
         GridAxis {
             lookup: Some(Lookup::new(&lines)),
             lines,
@@ -986,8 +987,9 @@ impl GridAxis {
         match (self.even, self.lookup) {
             (Some((first, inverse_step)), _) => {
                 let x = ((value - first) * inverse_step).clamp(0.0, cells as f64);
-                let index = (x as usize).min(cells - 1);
-                (index, x - index as f64, inverse_step)
+                // Through i32, whose conversions are single instructions.
+                let index = (x as i32).min(cells as i32 - 1);
+                (index as usize, x - f64::from(index), inverse_step)
             }
             (None, Some(lookup)) => {
                 let cell = lookup.locate(&self.lines, value);

@@ -45,7 +45,8 @@ impl Lookup {
         let uniform = knots
             .windows(2)
             .all(|w| w[1] - w[0] == step)
-            .then_some((knots[0], step));
+            .then_some((knots[0], step))
+            .filter(|_| knots.len() < i32::MAX as usize);
         Lookup {
             uniform,
             cells: knots.len() - 1,
@@ -58,10 +59,12 @@ impl Lookup {
         match self.uniform {
             Some((first, step)) => {
                 let x = ((value - first) / step).clamp(0.0, self.cells as f64);
-                let index = (x as usize).min(self.cells - 1);
+                // Through i32, whose conversions are single instructions (the
+                // cell count is far below i32::MAX; see `Lookup::new`).
+                let index = (x as i32).min(self.cells as i32 - 1);
                 Cell {
-                    index,
-                    t: (x - index as f64).clamp(0.0, 1.0),
+                    index: index as usize,
+                    t: (x - f64::from(index)).clamp(0.0, 1.0),
                 }
             }
             None => locate(knots, value),

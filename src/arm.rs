@@ -386,7 +386,8 @@ impl ArmModel {
 
     /// Heap bytes held (the seed grid).
     pub fn heap_bytes(&self) -> usize {
-        self.seeds.offsets.capacity() * std::mem::size_of::<[f32; 2]>() + self.nominal.heap_bytes()
+        self.seeds.offsets.capacity() * std::mem::size_of::<FixedOffsets>()
+            + self.nominal.heap_bytes()
     }
 
     /// SC and AC with the arm hanging (elevation 0), the same for every plane.
@@ -576,10 +577,10 @@ impl ArmModel {
                 let plane = -180.0 + column as f64 * SEED_STEP_DEG;
                 let solution =
                     self.solve_newton(paper, direction_from_angles_deg(elevation, plane), None);
-                offsets.push([
-                    (solution.elevation_deg - elevation) as f32,
-                    wrap_angle(solution.plane_deg - plane, 180.0) as f32,
-                ]);
+                offsets.push(FixedOffsets::new([
+                    solution.elevation_deg - elevation,
+                    wrap_angle(solution.plane_deg - plane, 180.0),
+                ]));
             }
         }
         self.seeds = SeedGrid { offsets };
@@ -589,7 +590,10 @@ impl ArmModel {
         for &plane in &nominal.planes.lines {
             for &elevation in &nominal.elevations.lines {
                 let sample = self.measured(paper, elevation, plane, false);
-                offsets.push([sample.elevation_offset as f32, sample.plane_offset as f32]);
+                offsets.push(FixedOffsets::new([
+                    sample.elevation_offset,
+                    sample.plane_offset,
+                ]));
             }
         }
         nominal.offsets = offsets;
@@ -1016,8 +1020,8 @@ impl GridAxis {
 struct NominalGrid {
     elevations: GridAxis,
     planes: GridAxis,
-    /// `offsets[plane_line * elevation lines + elevation_line]`, degrees.
-    offsets: Vec<[f32; 2]>,
+    /// `offsets[plane_line * elevation lines + elevation_line]`.
+    offsets: Vec<FixedOffsets>,
 }
 
 impl NominalGrid {
@@ -1032,7 +1036,7 @@ impl NominalGrid {
 
     fn heap_bytes(&self) -> usize {
         (self.elevations.lines.capacity() + self.planes.lines.capacity()) * 8
-            + self.offsets.capacity() * std::mem::size_of::<[f32; 2]>()
+            + self.offsets.capacity() * std::mem::size_of::<FixedOffsets>()
     }
 
     /// The nominal point whose bilinear offsets reach the target angles
@@ -1047,10 +1051,7 @@ impl NominalGrid {
         for _ in 0..GUESS_STEPS {
             let (row, u, inverse_width_e) = self.elevations.locate(elevation);
             let (line, v, inverse_width_p) = self.planes.locate(plane);
-            let at = |row: usize, line: usize| {
-                let o = self.offsets[line * rows + row];
-                [f64::from(o[0]), f64::from(o[1])]
-            };
+            let at = |row: usize, line: usize| self.offsets[line * rows + row].degrees();
             let (o00, o10, o01, o11) = (
                 at(row, line),
                 at(row + 1, line),
@@ -1095,10 +1096,31 @@ impl NominalGrid {
     }
 }
 
-/// The inversion's offsets `(θ − e, ψ − p)` at grid directions (e, p), f32.
+/// A pair of angle offsets for the arm grids, in thousandths of a degree:
+/// within ±32.767° (larger offsets saturate: the guess is then poorer and
+/// the iterations after it take longer, nothing else), to 0.0005°, which is
+/// far finer than the grids interpolate. Half the size of two f32.
+#[derive(Clone, Copy, Debug, Default)]
+struct FixedOffsets([i16; 2]);
+
+impl FixedOffsets {
+    const UNIT_DEG: f64 = 1e-3;
+
+    fn new(degrees: [f64; 2]) -> FixedOffsets {
+        // `as` saturates, and NaN becomes 0.
+        FixedOffsets(degrees.map(|d| (d / Self::UNIT_DEG).round() as i16))
+    }
+
+    #[inline]
+    fn degrees(self) -> [f64; 2] {
+        self.0.map(|units| f64::from(units) * Self::UNIT_DEG)
+    }
+}
+
+/// The inversion's offsets `(θ − e, ψ − p)` at grid directions (e, p).
 #[derive(Clone, Debug, Default)]
 struct SeedGrid {
-    offsets: Vec<[f32; 2]>,
+    offsets: Vec<FixedOffsets>,
 }
 
 /// A seed and the local inverse Jacobian ∂(θ, ψ)/∂(e, p) of the inversion.
@@ -1120,10 +1142,7 @@ impl SeedGrid {
         let row = (row_f as usize).min(SEED_ROWS - 2);
         let column = (column_f as usize).min(SEED_COLUMNS - 2);
         let (u, v) = (row_f - row as f64, column_f - column as f64);
-        let at = |r: usize, c: usize| {
-            let o = self.offsets[r * SEED_COLUMNS + c];
-            [f64::from(o[0]), f64::from(o[1])]
-        };
+        let at = |r: usize, c: usize| self.offsets[r * SEED_COLUMNS + c].degrees();
         let (o00, o01, o10, o11) = (
             at(row, column),
             at(row, column + 1),
@@ -1159,6 +1178,16 @@ impl SeedGrid {
 mod tests {
     use super::*;
     use crate::rotation::angle_between;
+
+    #[test]
+    fn fixed_offsets_round_to_a_thousandth_and_saturate() {
+        let back = FixedOffsets::new([1.23456, -17.0004]).degrees();
+        assert!((back[0] - 1.235).abs() < 1e-12 && (back[1] + 17.0).abs() < 1e-12);
+        assert_eq!(
+            FixedOffsets::new([100.0, f64::NAN]).degrees(),
+            [32.767, 0.0]
+        );
+    }
 
     #[test]
     fn blend_slerp_agrees_with_slerp() {

@@ -590,10 +590,7 @@ impl ArmModel {
         for &plane in &nominal.planes.lines {
             for &elevation in &nominal.elevations.lines {
                 let sample = self.measured(paper, elevation, plane, false);
-                offsets.push(FixedOffsets::new([
-                    sample.elevation_offset,
-                    sample.plane_offset,
-                ]));
+                offsets.push([sample.elevation_offset as f32, sample.plane_offset as f32]);
             }
         }
         nominal.offsets = offsets;
@@ -1020,8 +1017,10 @@ impl GridAxis {
 struct NominalGrid {
     elevations: GridAxis,
     planes: GridAxis,
-    /// `offsets[plane_line * elevation lines + elevation_line]`.
-    offsets: Vec<FixedOffsets>,
+    /// `offsets[plane_line * elevation lines + elevation_line]`, degrees (f32:
+    /// this grid is read on every solve inside the table, where converting
+    /// fixed point costs more than the memory it saves).
+    offsets: Vec<[f32; 2]>,
 }
 
 impl NominalGrid {
@@ -1036,7 +1035,7 @@ impl NominalGrid {
 
     fn heap_bytes(&self) -> usize {
         (self.elevations.lines.capacity() + self.planes.lines.capacity()) * 8
-            + self.offsets.capacity() * std::mem::size_of::<FixedOffsets>()
+            + self.offsets.capacity() * std::mem::size_of::<[f32; 2]>()
     }
 
     /// The nominal point whose bilinear offsets reach the target angles
@@ -1051,7 +1050,7 @@ impl NominalGrid {
         for _ in 0..GUESS_STEPS {
             let (row, u, inverse_width_e) = self.elevations.locate(elevation);
             let (line, v, inverse_width_p) = self.planes.locate(plane);
-            let at = |row: usize, line: usize| self.offsets[line * rows + row].degrees();
+            let at = |row: usize, line: usize| self.offsets[line * rows + row].map(f64::from);
             let (o00, o10, o01, o11) = (
                 at(row, line),
                 at(row + 1, line),

@@ -38,6 +38,8 @@ const CHECKS: usize = 6;
 #[derive(Clone, Debug)]
 struct CellFit {
     coefficients: [[Vec4; JOINTS]; TERMS],
+    /// False when the fit missed the tolerance: the cell is evaluated exactly.
+    accurate: bool,
 }
 
 /// The fitted polynomials of every cell of a paper model.
@@ -46,9 +48,6 @@ pub struct CellPolynomials {
     elevation_cells: usize,
     /// `cells[plane_cell * elevation_cells + elevation_cell]`.
     cells: Vec<CellFit>,
-    /// Per cell, false when its fit missed the tolerance: it is evaluated
-    /// exactly. (Kept apart so that the 16-byte-aligned fits carry no padding.)
-    accurate: Vec<bool>,
     /// The largest fit error found by the checks over all cells (radians).
     worst_error_rad: f64,
 }
@@ -244,7 +243,6 @@ impl CellPolynomials {
         let to_elevation = inverse_vandermonde(&elevation_nodes);
         let to_plane = inverse_vandermonde(&plane_nodes);
         let mut cells = Vec::with_capacity((elevations.len() - 1) * (planes.len() - 1));
-        let mut accurate = Vec::with_capacity(cells.capacity());
         let mut worst_error_rad: f64 = 0.0;
         for plane_cell in 0..planes.len() - 1 {
             for elevation_cell in 0..elevations.len() - 1 {
@@ -290,7 +288,10 @@ impl CellPolynomials {
                         }
                     }
                 }
-                let fit = CellFit { coefficients };
+                let mut fit = CellFit {
+                    coefficients,
+                    accurate: true,
+                };
                 let mut cell_error: f64 = 0.0;
                 for a in 0..=CHECKS {
                     for b in 0..=CHECKS {
@@ -303,7 +304,7 @@ impl CellPolynomials {
                         }
                     }
                 }
-                accurate.push(cell_error <= FIT_TOLERANCE_RAD);
+                fit.accurate = cell_error <= FIT_TOLERANCE_RAD;
                 worst_error_rad = worst_error_rad.max(cell_error);
                 cells.push(fit);
             }
@@ -311,44 +312,43 @@ impl CellPolynomials {
         CellPolynomials {
             elevation_cells: elevations.len() - 1,
             cells,
-            accurate,
             worst_error_rad,
         }
     }
 
-    /// The fit of a cell, if it is accurate.
-    #[inline]
-    fn cell(&self, elevation: Cell, plane: Cell) -> Option<&CellFit> {
-        let index = plane.index * self.elevation_cells + elevation.index;
-        self.accurate[index].then(|| &self.cells[index])
+    fn cell(&self, elevation: Cell, plane: Cell) -> &CellFit {
+        &self.cells[plane.index * self.elevation_cells + elevation.index]
     }
 
     /// The pose at located cells in f32, or `None` when the cell must be evaluated exactly.
     #[inline]
     pub fn evaluate(&self, elevation: Cell, plane: Cell) -> Option<[Quat; 3]> {
-        self.cell(elevation, plane)
-            .map(|fit| fit.evaluate_f32(elevation.t as f32, plane.t as f32))
+        let fit = self.cell(elevation, plane);
+        fit.accurate
+            .then(|| fit.evaluate_f32(elevation.t as f32, plane.t as f32))
     }
 
     /// The pose at located cells with f64 accumulation, or `None` as above.
     pub fn evaluate_f64(&self, elevation: Cell, plane: Cell) -> Option<[DQuat; 3]> {
-        self.cell(elevation, plane)
-            .map(|fit| fit.evaluate_f64(elevation.t, plane.t))
+        let fit = self.cell(elevation, plane);
+        fit.accurate.then(|| fit.evaluate_f64(elevation.t, plane.t))
     }
 
     /// The polynomials' values (f32, not normalised) at located cells, or
     /// `None` when the cell is evaluated exactly.
     #[inline]
     pub fn value(&self, elevation: Cell, plane: Cell) -> Option<[Quat; 3]> {
-        self.cell(elevation, plane)
-            .map(|fit| fit.value_f32(elevation.t as f32, plane.t as f32))
+        let fit = self.cell(elevation, plane);
+        fit.accurate
+            .then(|| fit.value_f32(elevation.t as f32, plane.t as f32))
     }
 
     /// The polynomials' values and derivatives per degree at located cells
     /// of the given widths (degrees), or `None` when the cell is evaluated exactly.
     #[inline]
     pub fn jet(&self, elevation: Cell, plane: Cell, widths_deg: [f64; 2]) -> Option<PoseJet> {
-        self.cell(elevation, plane).map(|fit| {
+        let fit = self.cell(elevation, plane);
+        fit.accurate.then(|| {
             fit.jet_f32(
                 elevation.t as f32,
                 plane.t as f32,
@@ -365,12 +365,12 @@ impl CellPolynomials {
 
     /// How many cells are evaluated exactly because their fit missed the tolerance.
     pub fn exact_cells(&self) -> usize {
-        self.accurate.iter().filter(|&&accurate| !accurate).count()
+        self.cells.iter().filter(|cell| !cell.accurate).count()
     }
 
     /// Heap bytes held.
     pub fn heap_bytes(&self) -> usize {
-        self.cells.capacity() * std::mem::size_of::<CellFit>() + self.accurate.capacity()
+        self.cells.capacity() * std::mem::size_of::<CellFit>()
     }
 }
 

@@ -594,6 +594,7 @@ impl ArmModel {
             }
         }
         nominal.offsets = offsets;
+        nominal.image = nominal.image_bounds();
         self.nominal = nominal;
     }
 
@@ -1021,15 +1022,37 @@ struct NominalGrid {
     /// this grid is read on every solve inside the table, where converting
     /// fixed point costs more than the memory it saves).
     offsets: Vec<[f32; 2]>,
+    /// The chain angles' range over the grid, `[[elevation low, high], [plane
+    /// low, high]]` (degrees), widened by [`GUESS_MARGIN_DEG`]: targets
+    /// outside it cannot be inside the table.
+    image: [[f64; 2]; 2],
 }
 
 impl NominalGrid {
+    /// The range of the chain angles over the grid's nodes, widened by the margin.
+    fn image_bounds(&self) -> [[f64; 2]; 2] {
+        let mut image = [[f64::INFINITY, f64::NEG_INFINITY]; 2];
+        let rows = self.elevations.lines.len();
+        for (index, offsets) in self.offsets.iter().enumerate() {
+            let nominal = [
+                self.elevations.lines[index % rows],
+                self.planes.lines[index / rows],
+            ];
+            for k in 0..2 {
+                let angle = nominal[k] + f64::from(offsets[k]);
+                image[k] = [image[k][0].min(angle), image[k][1].max(angle)];
+            }
+        }
+        image.map(|[low, high]| [low - GUESS_MARGIN_DEG, high + GUESS_MARGIN_DEG])
+    }
+
     /// The grid lines for a table's knots (no offsets yet).
     fn lines(elevations: &[f64], planes: &[f64]) -> NominalGrid {
         NominalGrid {
             elevations: GridAxis::new(elevations),
             planes: GridAxis::new(planes),
             offsets: Vec::new(),
+            image: [[0.0; 2]; 2],
         }
     }
 
@@ -1042,7 +1065,10 @@ impl NominalGrid {
     /// (degrees), by Newton's method on the model; `None` when the grid is
     /// empty or the point is not inside the table.
     fn first_guess(&self, target_elevation: f64, target_plane: f64) -> Option<(f64, f64)> {
-        if self.offsets.is_empty() {
+        let within = |value: f64, [low, high]: [f64; 2]| (low..=high).contains(&value);
+        if self.offsets.is_empty()
+            || !(within(target_elevation, self.image[0]) && within(target_plane, self.image[1]))
+        {
             return None;
         }
         let rows = self.elevations.lines.len();

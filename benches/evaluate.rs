@@ -71,35 +71,57 @@ fn paper(c: &mut Criterion) {
 
 fn arm(c: &mut Criterion) {
     let solver = Solver::new(Options::default()).unwrap();
-    let directions: Vec<Vec3> = inputs(256)
+    // Humeri of the data chain (inside the table): what retargeting measured
+    // motion gives; and humeri in every direction (a Fibonacci sphere with a
+    // spread of axial rotations), most of them in the extension.
+    let data_chain: Vec<Quat> = inputs(1024)
         .into_iter()
         .map(|(e, p)| {
-            let (e, p) = ((e * 1.5).to_radians(), (p * 3.0).to_radians());
-            Vec3::new(e.sin() * p.sin(), -e.cos(), e.sin() * p.cos())
+            let pose = solver
+                .evaluate_f64(
+                    f64::from(e).clamp(30.0, 120.0),
+                    f64::from(p).clamp(0.0, 90.0),
+                )
+                .unwrap();
+            pose.humerus_in_thorax().as_quat()
         })
         .collect();
-    let humeri: Vec<Quat> = directions
+    let golden = std::f32::consts::PI * (3.0 - 5f32.sqrt());
+    let directions: Vec<Vec3> = (0..1024)
+        .map(|i| {
+            let y = 1.0 - 2.0 * (i as f32 + 0.5) / 1024.0;
+            let radius = (1.0 - y * y).sqrt();
+            let angle = golden * i as f32;
+            Vec3::new(radius * angle.cos(), y, radius * angle.sin())
+        })
+        .collect();
+    let sphere: Vec<Quat> = directions
         .iter()
-        .map(|d| Quat::from_rotation_arc(Vec3::NEG_Y, *d))
+        .enumerate()
+        .map(|(i, d)| {
+            Quat::from_rotation_arc(Vec3::NEG_Y, *d) * Quat::from_rotation_y((i as f32 * 2.4).sin())
+        })
         .collect();
     let mut group = c.benchmark_group("arm");
-    group.throughput(Throughput::Elements(directions.len() as u64));
-    group.bench_function("evaluate_arm", |b| {
-        b.iter(|| {
-            for &h in &humeri {
-                black_box(solver.evaluate_arm(black_box(h)).unwrap());
-            }
-        })
-    });
-    let mut out = vec![solver.evaluate(60.0, 30.0).unwrap(); humeri.len()];
-    group.bench_function("evaluate_arm_batch", |b| {
+    group.throughput(Throughput::Elements(1024));
+    for (name, humeri) in [("data_chain", &data_chain), ("sphere", &sphere)] {
+        group.bench_function(format!("evaluate_arm_{name}"), |b| {
+            b.iter(|| {
+                for &h in humeri {
+                    black_box(solver.evaluate_arm(black_box(h)).unwrap());
+                }
+            })
+        });
+    }
+    let mut out = vec![solver.evaluate(60.0, 30.0).unwrap(); data_chain.len()];
+    group.bench_function("evaluate_arm_batch_data_chain", |b| {
         b.iter(|| {
             solver
-                .evaluate_arm_batch(black_box(&humeri), &mut out)
+                .evaluate_arm_batch(black_box(&data_chain), &mut out)
                 .unwrap()
         })
     });
-    group.bench_function("evaluate_direction", |b| {
+    group.bench_function("evaluate_direction_sphere", |b| {
         b.iter(|| {
             for &d in &directions {
                 black_box(solver.evaluate_direction(black_box(d)).unwrap());

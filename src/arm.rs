@@ -435,10 +435,9 @@ impl ArmModel {
         plane_deg: f64,
         twist: bool,
     ) -> Sample {
-        let [sc, ac, gh] = match paper.pose_value(elevation_deg, plane_deg) {
-            Some(values) => values.map(|q| q.normalize().as_dquat()),
-            None => paper.pose(elevation_deg, plane_deg),
-        };
+        // In f64: samples are taken where accuracy counts (answers, grids,
+        // full Newton steps); iterations use `measured_offsets`.
+        let [sc, ac, gh] = paper.pose(elevation_deg, plane_deg);
         let humerus = sc * ac * gh;
         let (elevation, plane) = approximate_direction_angles_deg(humerus * HUMERUS_AXIS);
         Sample {
@@ -729,10 +728,10 @@ impl ArmModel {
             along_elevation.as_vec3(),
             along_plane.as_vec3(),
         );
+        // An iterate that steps out of the table is put back on its edge; a
+        // second step out in a row means the answer lies outside.
+        let mut on_edge = false;
         for _ in 0..INSIDE_STEPS {
-            if !self.inside_table(elevation, plane) {
-                return None;
-            }
             let (jet, [elevation_cell, plane_cell]) = paper.pose_jet(elevation, plane)?;
             let [sc, ac, gh] = jet.value;
             let (girdle, humerus_in_clavicle) = (sc * ac, ac * gh);
@@ -765,10 +764,14 @@ impl ArmModel {
             ];
             let (next_elevation, next_plane) = (elevation + step[0], plane + step[1]);
             let error = (r[0] * r[0] + r[1] * r[1]).sqrt();
+            // Within a hair of the cell (the polynomial continues smoothly; at
+            // the table's edge the extension differs by < 1e-8 rad there).
+            let near = |value: f64, [low, high]: [f64; 2]| {
+                (low - EDGE_TOLERANCE_DEG..=high + EDGE_TOLERANCE_DEG).contains(&value)
+            };
             if error < FINISH_RAD
-                && self.inside_table(next_elevation, next_plane)
-                && (elevation_cell[0]..=elevation_cell[1]).contains(&next_elevation)
-                && (plane_cell[0]..=plane_cell[1]).contains(&next_plane)
+                && near(next_elevation, elevation_cell)
+                && near(next_plane, plane_cell)
             {
                 let (step_e, step_p) = (step[0] as f32, step[1] as f32);
                 let at = |value: Quat, d_e: Quat, d_p: Quat| {
@@ -792,8 +795,22 @@ impl ArmModel {
                     error.to_degrees(),
                 ));
             }
-            elevation = next_elevation;
-            plane = next_plane;
+            let [low, high] = self.elevation_range;
+            let [lowest, highest] = self.plane_range;
+            let clamped = (
+                next_elevation.clamp(low, high),
+                next_plane.clamp(lowest, highest),
+            );
+            let overshoot = (clamped.0 - next_elevation).abs() + (clamped.1 - next_plane).abs();
+            if overshoot > EDGE_TOLERANCE_DEG {
+                if on_edge {
+                    return None;
+                }
+                on_edge = true;
+            } else {
+                on_edge = false;
+            }
+            (elevation, plane) = clamped;
         }
         None
     }
@@ -928,6 +945,12 @@ const SEED_ROWS: usize = 19;
 const SEED_COLUMNS: usize = 37;
 /// Corrections with the seed grid's Jacobian before falling back to Newton.
 const FAST_STEPS: usize = 6;
+/// How far (degrees) past a cell's or the table's edge a Newton step may
+/// land and still count as inside: above the f32 surface's noise (a few
+/// 1e-6 deg), so that answers on the edge (the data's edge nodes) stay on
+/// the fast path; there the extension differs from the polynomial's
+/// continuation by about 1e-6 rad per 1e-4 deg.
+const EDGE_TOLERANCE_DEG: f64 = 1e-4;
 /// Newton steps inside the table before the general iteration takes over.
 const INSIDE_STEPS: usize = 4;
 /// Direction error (radians) below which one more Newton step is final: the
@@ -944,6 +967,8 @@ const NOMINAL_STEP_DEG: f64 = 5.0;
 /// from the data.
 const GUESS_STEPS: usize = 6;
 const GUESS_TOLERANCE_DEG: f64 = 0.5;
+/// How far (degrees) outside the table a final guess may lie to be put on its edge.
+const GUESS_EDGE_DEG: f64 = 0.5;
 /// How far (degrees) outside the table a guess may wander before it is given up.
 const GUESS_MARGIN_DEG: f64 = 5.0;
 
@@ -1000,6 +1025,11 @@ impl GridAxis {
             }
             (None, None) => (0, 0.0, 0.0),
         }
+    }
+
+    /// A value clamped to the axis's lines.
+    fn clamp(&self, value: f64) -> f64 {
+        value.clamp(self.lines[0], self.lines[self.lines.len() - 1])
     }
 
     /// Whether a value lies within `margin` of the axis's lines.
@@ -1116,8 +1146,11 @@ impl NominalGrid {
                 return None;
             }
         }
-        (self.elevations.covers(elevation, 0.0) && self.planes.covers(plane, 0.0))
-            .then_some((elevation, plane))
+        // A guess just outside is put on the table's edge: answers on the edge
+        // (the data's own edge nodes) are common, and the model is coarse.
+        (self.elevations.covers(elevation, GUESS_EDGE_DEG)
+            && self.planes.covers(plane, GUESS_EDGE_DEG))
+        .then(|| (self.elevations.clamp(elevation), self.planes.clamp(plane)))
     }
 }
 

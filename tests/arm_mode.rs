@@ -393,10 +393,19 @@ fn arm_mode_is_within_1e5_rad_of_the_exact_inversion() {
         let solver = solver(method);
         let exact_paper = PaperModel::new(MotionTable::embedded().unwrap(), method);
         let exact = ArmModel::new(&exact_paper);
+        // Inside the table, and on its four edges (the edge nodes' own
+        // answers lie on the edge, where the inversion must not leave it).
         let mut directions: Vec<DVec3> = (0..2000)
             .map(|step| {
-                let elevation = 30.0 + (step as f64 * 0.618_034).fract() * 90.0;
-                let plane = (step as f64 * 0.754_878).fract() * 90.0;
+                let mut elevation = 30.0 + (step as f64 * 0.618_034).fract() * 90.0;
+                let mut plane = (step as f64 * 0.754_878).fract() * 90.0;
+                match step % 10 {
+                    0 => elevation = 30.0,
+                    1 => elevation = 120.0,
+                    2 => plane = 0.0,
+                    3 => plane = 90.0,
+                    _ => {}
+                }
                 solver
                     .evaluate_f64(elevation, plane)
                     .unwrap()

@@ -212,6 +212,23 @@ int main(int argc, char **argv) {
             for (size_t i = 0; i < arm_count; ++i) sik_solver_evaluate_arm(solver.get(), humeri[i], &arm[i]);
         },
         arm_count, repeats);
+    std::vector<SikShoulderPose> arm_batch(arm_count), sphere(arm_count);
+    const double arm_batch_ns = best_ns_per_item(
+        [&] { sik::check(sik_solver_evaluate_arm_batch(solver.get(), humeri.data(), arm_count, arm_batch.data())); },
+        arm_count, repeats);
+    // Humeri in every direction: uniformly random rotations (normalised
+    // Gaussian 4-vectors), so most lie outside the data, in the extension.
+    std::normal_distribution<float> gaussian;
+    std::vector<SikQuat> sphere_humeri(arm_count);
+    for (auto &q : sphere_humeri) {
+        const glm::quat r = glm::normalize(glm::quat(gaussian(random), gaussian(random), gaussian(random), gaussian(random)));
+        q = sik::from_glm(r);
+    }
+    const double sphere_ns = best_ns_per_item(
+        [&] {
+            for (size_t i = 0; i < arm_count; ++i) sik_solver_evaluate_arm(solver.get(), sphere_humeri[i], &sphere[i]);
+        },
+        arm_count, repeats);
 
     // Same method, same data: the peer and the library agree.
     float worst = 0.0f, worst_batch = 0.0f, worst_arm = 0.0f;
@@ -224,6 +241,9 @@ int main(int argc, char **argv) {
     for (size_t i = 0; i < arm_count; ++i) {
         const sik::GlmPose a = sik::to_glm(arm[i]);
         worst_arm = std::max(worst_arm, angle_between(a.humerus_in_thorax(), sik::to_glm(humeri[i])));
+        const sik::GlmPose b = sik::to_glm(sphere[i]);
+        worst_arm = std::max(worst_arm, angle_between(b.humerus_in_thorax(), sik::to_glm(sphere_humeri[i])));
+        worst_batch = std::max(worst_batch, std::memcmp(&arm[i], &arm_batch[i], sizeof arm[i]) == 0 ? 0.0f : 1.0f);
     }
     sink = worst;
 
@@ -235,7 +255,10 @@ int main(int argc, char **argv) {
                 peer_ns / batch_ns);
     std::printf("arm mode, %zu humeri from the data chain:\n", arm_count);
     std::printf("  %-40s %9.1f ns/evaluation\n", "sik_solver_evaluate_arm", arm_ns);
-    std::printf("agreement: library vs GLM peer <= %.2e rad (limit 1e-4); batch identical to single: %s; "
+    std::printf("  %-40s %9.1f ns/evaluation\n", "sik_solver_evaluate_arm_batch", arm_batch_ns);
+    std::printf("arm mode, %zu uniformly random humeri (every direction):\n", arm_count);
+    std::printf("  %-40s %9.1f ns/evaluation\n", "sik_solver_evaluate_arm", sphere_ns);
+    std::printf("agreement: library vs GLM peer <= %.2e rad (limit 1e-4); batches identical to single calls: %s; "
                 "arm chain vs input <= %.2e rad\n",
                 worst, worst_batch == 0.0f ? "yes" : "NO", worst_arm);
     const bool ok = worst <= 1e-4f && worst_batch == 0.0f && worst_arm <= 2e-5f;

@@ -131,7 +131,8 @@ fn sphere_tangents(direction: DVec3) -> (DVec3, DVec3, f64) {
     if horizontal == 0.0 {
         return (DVec3::ZERO, DVec3::ZERO, 0.0);
     }
-    let (sin_plane, cos_plane) = (direction.x / horizontal, direction.z / horizontal);
+    let inverse = 1.0 / horizontal;
+    let (sin_plane, cos_plane) = (direction.x * inverse, direction.z * inverse);
     (
         DVec3::new(
             -direction.y * sin_plane,
@@ -758,9 +759,10 @@ impl ArmModel {
             if determinant.is_nan() || determinant.abs() <= 1e-12 {
                 return None;
             }
+            let inverse = 1.0 / determinant;
             let step = [
-                (j[1][1] * r[0] - j[0][1] * r[1]) / determinant,
-                (j[0][0] * r[1] - j[1][0] * r[0]) / determinant,
+                (j[1][1] * r[0] - j[0][1] * r[1]) * inverse,
+                (j[0][0] * r[1] - j[1][0] * r[0]) * inverse,
             ];
             let (next_elevation, next_plane) = (elevation + step[0], plane + step[1]);
             let error = (r[0] * r[0] + r[1] * r[1]).sqrt();

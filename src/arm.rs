@@ -66,11 +66,11 @@ pub fn direction_angles_deg(direction: DVec3) -> (f64, f64) {
 }
 
 /// Spherical linear interpolation of unit quaternions for the extension's
-/// blends, without libm calls: the arc from [`approximate_atan2`] (1.4e-9
+/// blends, without libm calls: the arc from [`PRECISE_ATAN`] (1.4e-9
 /// rad) and sines from their Taylor series to degree 15 (6.1e-12 on [0, π/2]).
 /// Agrees with [`crate::interpolation::slerp`] within 3e-9 rad.
 fn blend_slerp(from: DQuat, to: DQuat, t: f64) -> DQuat {
-    let arc = 2.0 * approximate_atan2((from - to).length(), (from + to).length());
+    let arc = 2.0 * approximate_atan2((from - to).length(), (from + to).length(), &PRECISE_ATAN);
     if arc < 1e-6 {
         return (from * (1.0 - t) + to * t).normalize();
     }
@@ -144,31 +144,45 @@ fn sphere_tangents(direction: DVec3) -> (DVec3, DVec3, f64) {
     )
 }
 
-/// [`direction_angles_deg`] within 1e-7 deg, without a libm call.
-fn approximate_direction_angles_deg(direction: DVec3) -> (f64, f64) {
+/// An odd polynomial of degree 19 for atan on [0, 1], within 1.4e-9 rad
+/// (least squares on 600 Chebyshev points of [0, 1], fitted for this crate).
+const PRECISE_ATAN: [f64; 10] = [
+    0.999_999_977_636_841,
+    -0.333_331_506_236_734_4,
+    0.199_958_026_689_192_4,
+    -0.142_416_033_641_211_86,
+    0.108_520_500_338_550_72,
+    -0.081_447_208_968_422_9,
+    0.053_931_567_583_300_345,
+    -0.027_463_749_397_890_983,
+    0.009_044_044_924_887_779,
+    -0.001_397_455_938_283_440_9,
+];
+
+/// Degree 11, within 1.8e-6 rad (400 points): enough for a first guess.
+const SEED_ATAN: [f64; 6] = [
+    0.999_979_834_0,
+    -0.332_655_482_8,
+    0.193_670_316_7,
+    -0.116_651_117_6,
+    0.052_823_489_1,
+    -0.011_770_500_4,
+];
+
+/// [`direction_angles_deg`] without a libm call, with the atan polynomial
+/// given ([`PRECISE_ATAN`]: within 1e-7 deg).
+fn approximate_direction_angles_deg(direction: DVec3, atan: &[f64]) -> (f64, f64) {
     let horizontal = (direction.x * direction.x + direction.z * direction.z).sqrt();
     (
-        approximate_atan2(horizontal, -direction.y).to_degrees(),
-        approximate_atan2(direction.x, direction.z).to_degrees(),
+        approximate_atan2(horizontal, -direction.y, atan).to_degrees(),
+        approximate_atan2(direction.x, direction.z, atan).to_degrees(),
     )
 }
 
-/// `atan2(y, x)` within 1.4e-9 rad: an odd polynomial of degree 19 for
-/// atan on [0, 1] (least squares on 600 Chebyshev points of [0, 1], fitted
-/// for this crate), extended to every quadrant by symmetry. 0 for (0, 0).
-fn approximate_atan2(y: f64, x: f64) -> f64 {
-    const COEFFICIENTS: [f64; 10] = [
-        0.999_999_977_636_841,
-        -0.333_331_506_236_734_4,
-        0.199_958_026_689_192_4,
-        -0.142_416_033_641_211_86,
-        0.108_520_500_338_550_72,
-        -0.081_447_208_968_422_9,
-        0.053_931_567_583_300_345,
-        -0.027_463_749_397_890_983,
-        0.009_044_044_924_887_779,
-        -0.001_397_455_938_283_440_9,
-    ];
+/// `atan2(y, x)` from an odd polynomial for atan on [0, 1] (coefficients of
+/// x, x³, x⁵, …), extended to every quadrant by symmetry. 0 for (0, 0).
+#[inline]
+fn approximate_atan2(y: f64, x: f64, atan: &[f64]) -> f64 {
     let (ax, ay) = (x.abs(), y.abs());
     let (small, large) = if ay > ax { (ax, ay) } else { (ay, ax) };
     if large == 0.0 {
@@ -176,8 +190,8 @@ fn approximate_atan2(y: f64, x: f64) -> f64 {
     }
     let ratio = small / large;
     let square = ratio * ratio;
-    let mut angle = COEFFICIENTS[COEFFICIENTS.len() - 1];
-    for &coefficient in COEFFICIENTS[..COEFFICIENTS.len() - 1].iter().rev() {
+    let mut angle = atan[atan.len() - 1];
+    for &coefficient in atan[..atan.len() - 1].iter().rev() {
         angle = angle * square + coefficient;
     }
     angle *= ratio;
@@ -440,7 +454,8 @@ impl ArmModel {
         // full Newton steps); iterations use `measured_offsets`.
         let [sc, ac, gh] = paper.pose(elevation_deg, plane_deg);
         let humerus = sc * ac * gh;
-        let (elevation, plane) = approximate_direction_angles_deg(humerus * HUMERUS_AXIS);
+        let (elevation, plane) =
+            approximate_direction_angles_deg(humerus * HUMERUS_AXIS, &PRECISE_ATAN);
         Sample {
             elevation_offset: elevation - elevation_deg,
             plane_offset: wrap_angle(plane - plane_deg, 180.0),
@@ -464,7 +479,7 @@ impl ArmModel {
                 sc * ac * gh * HUMERUS_AXIS
             }
         };
-        let (elevation, plane) = approximate_direction_angles_deg(direction);
+        let (elevation, plane) = approximate_direction_angles_deg(direction, &PRECISE_ATAN);
         [
             elevation - elevation_deg,
             wrap_angle(plane - plane_deg, 180.0),
@@ -626,13 +641,16 @@ impl ArmModel {
     }
 
     fn solve_with(&self, paper: &impl PoseSource, direction: DVec3, twist: bool) -> ArmSolution {
-        // The seed needs the direction's angles only roughly: f32 will do.
-        let (target_elevation, target_plane) = approximate_direction_angles_deg(direction);
-        if let Some(guess) = self.nominal.first_guess(target_elevation, target_plane) {
+        // A first guess needs the direction's angles only roughly.
+        let (rough_elevation, rough_plane) =
+            approximate_direction_angles_deg(direction, &SEED_ATAN);
+        if let Some(guess) = self.nominal.first_guess(rough_elevation, rough_plane) {
             if let Some(solution) = self.solve_inside(paper, direction, guess, twist) {
                 return solution;
             }
         }
+        let (target_elevation, target_plane) =
+            approximate_direction_angles_deg(direction, &PRECISE_ATAN);
         let Some(seed) = self.seeds.seed(target_elevation, target_plane) else {
             return self.solve_newton(paper, direction, None);
         };
@@ -1282,19 +1300,25 @@ mod tests {
     }
 
     #[test]
-    fn approximate_atan2_is_within_its_bound() {
-        let mut worst: f64 = 0.0;
-        for k in 0..100_000 {
-            let angle = -std::f64::consts::PI + k as f64 * 2.0 * std::f64::consts::PI / 99_999.0;
-            for radius in [1e-3, 1.0, 7.5] {
-                let (y, x) = (radius * angle.sin(), radius * angle.cos());
-                worst = worst.max((approximate_atan2(y, x) - y.atan2(x)).abs());
+    fn approximate_atan2_is_within_its_bounds() {
+        for (atan, bound, floor) in [
+            (&PRECISE_ATAN[..], 1.4e-9, 1e-10),
+            (&SEED_ATAN[..], 1.9e-6, 1e-7),
+        ] {
+            let mut worst: f64 = 0.0;
+            for k in 0..100_000 {
+                let angle =
+                    -std::f64::consts::PI + k as f64 * 2.0 * std::f64::consts::PI / 99_999.0;
+                for radius in [1e-3, 1.0, 7.5] {
+                    let (y, x) = (radius * angle.sin(), radius * angle.cos());
+                    worst = worst.max((approximate_atan2(y, x, atan) - y.atan2(x)).abs());
+                }
             }
+            assert!(worst < bound, "{worst}");
+            assert!(worst > floor, "the bound is tight: {worst}");
+            assert_eq!(approximate_atan2(0.0, 0.0, atan), 0.0);
+            assert_eq!(approximate_atan2(0.0, 2.0, atan), 0.0);
         }
-        assert!(worst < 1.4e-9, "{worst}");
-        assert!(worst > 1e-10, "the bound is tight: {worst}");
-        assert_eq!(approximate_atan2(0.0, 0.0), 0.0);
-        assert_eq!(approximate_atan2(0.0, 2.0), 0.0);
     }
 
     #[test]

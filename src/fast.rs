@@ -112,10 +112,11 @@ fn powers<const N: usize>(t: f64) -> [f64; N] {
 #[inline]
 fn powers_f32<const N: usize>(t: f32, width: f32) -> ([f32; N], [f32; N]) {
     let u = 2.0 * t - 1.0;
+    let scale = 2.0 / width;
     let (mut power, mut derivative) = ([1.0f32; N], [0.0f32; N]);
     for i in 1..N {
         power[i] = power[i - 1] * u;
-        derivative[i] = 2.0 * i as f32 * power[i - 1] / width;
+        derivative[i] = i as f32 * scale * power[i - 1];
     }
     (power, derivative)
 }

@@ -524,7 +524,13 @@ fn unit<const N: usize>(components: &[f64; N], input: &'static str) -> Result<[f
     if components.iter().any(|c| !c.is_finite()) {
         return Err(Error::NotFiniteInput { input });
     }
-    // Scale by the largest component first so that squaring cannot overflow or underflow.
+    // Usual lengths: one square root, nothing to fear from squaring.
+    let length_squared: f64 = components.iter().map(|c| c * c).sum();
+    if (1e-200..1e200).contains(&length_squared) {
+        let inverse = length_squared.sqrt().recip();
+        return Ok(components.map(|c| c * inverse));
+    }
+    // Otherwise scale by the largest component first so that squaring cannot overflow or underflow.
     let largest = components.iter().fold(0.0f64, |m, c| m.max(c.abs()));
     if largest == 0.0 {
         return Err(Error::ZeroLength { input });

@@ -610,6 +610,7 @@ impl ArmModel {
         }
         nominal.offsets = offsets;
         nominal.image = nominal.image_bounds();
+        nominal.inverse = nominal.affine_inverse();
         self.nominal = nominal;
     }
 
@@ -983,10 +984,12 @@ const FAST_TOLERANCE_DEG: f64 = 3e-5;
 /// Largest spacing (degrees) of the nominal grid inside each table cell.
 const NOMINAL_STEP_DEG: f64 = 5.0;
 /// Newton steps on the nominal grid's bilinear model for a first guess, and
-/// the step (degrees) that ends them: the model itself is only about 0.01°
-/// from the data.
+/// the step (degrees) that ends them. From the affine start a degree or two
+/// away, one step lands within a few hundredths of a degree (the error goes
+/// as the step squared), about as close as the model itself is to the data;
+/// the Newton steps on the surface that follow do the rest.
 const GUESS_STEPS: usize = 6;
-const GUESS_TOLERANCE_DEG: f64 = 0.5;
+const GUESS_TOLERANCE_DEG: f64 = 5.0;
 /// How far (degrees) outside the table a final guess may lie to be put on its edge.
 const GUESS_EDGE_DEG: f64 = 0.5;
 /// How far (degrees) outside the table a guess may wander before it is given up.
@@ -1076,9 +1079,60 @@ struct NominalGrid {
     /// low, high]]` (degrees), widened by [`GUESS_MARGIN_DEG`]: targets
     /// outside it cannot be inside the table.
     image: [[f64; 2]; 2],
+    /// The affine map from chain angles to nominal angles that fits the grid
+    /// best (least squares): `nominal ≈ inverse[k][0] * e + inverse[k][1] * p
+    /// + inverse[k][2]`, where the guess starts, a degree or two from it.
+    inverse: [[f64; 3]; 2],
 }
 
 impl NominalGrid {
+    /// The least-squares affine map from the nodes' chain angles to their
+    /// nominal angles (normal equations, 3 × 3).
+    fn affine_inverse(&self) -> [[f64; 3]; 2] {
+        let rows = self.elevations.lines.len();
+        let mut normal = [[0.0f64; 3]; 3];
+        let mut right = [[0.0f64; 3]; 2];
+        for (index, offsets) in self.offsets.iter().enumerate() {
+            let nominal = [
+                self.elevations.lines[index % rows],
+                self.planes.lines[index / rows],
+            ];
+            let chain = [
+                nominal[0] + f64::from(offsets[0]),
+                nominal[1] + f64::from(offsets[1]),
+                1.0,
+            ];
+            for a in 0..3 {
+                for b in 0..3 {
+                    normal[a][b] += chain[a] * chain[b];
+                }
+                for k in 0..2 {
+                    right[k][a] += chain[a] * nominal[k];
+                }
+            }
+        }
+        // Cramer's rule on the symmetric 3 × 3 system, for each output.
+        let determinant = |m: &[[f64; 3]; 3]| {
+            m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+                - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+                + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+        };
+        let whole = determinant(&normal);
+        if whole.abs() < 1e-12 || !whole.is_finite() {
+            // No fit (a degenerate grid): start at the target itself.
+            return [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
+        }
+        right.map(|b| {
+            [0, 1, 2].map(|column| {
+                let mut m = normal;
+                for (row, value) in b.iter().enumerate() {
+                    m[row][column] = *value;
+                }
+                determinant(&m) / whole
+            })
+        })
+    }
+
     /// The range of the chain angles over the grid's nodes, widened by the margin.
     fn image_bounds(&self) -> [[f64; 2]; 2] {
         let mut image = [[f64::INFINITY, f64::NEG_INFINITY]; 2];
@@ -1103,6 +1157,7 @@ impl NominalGrid {
             planes: GridAxis::new(planes),
             offsets: Vec::new(),
             image: [[0.0; 2]; 2],
+            inverse: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
         }
     }
 
@@ -1122,7 +1177,11 @@ impl NominalGrid {
             return None;
         }
         let rows = self.elevations.lines.len();
-        let (mut elevation, mut plane) = (target_elevation, target_plane);
+        let start = |k: usize| {
+            let [a, b, c] = self.inverse[k];
+            a * target_elevation + b * target_plane + c
+        };
+        let (mut elevation, mut plane) = (start(0), start(1));
         for _ in 0..GUESS_STEPS {
             let (row, u, inverse_width_e) = self.elevations.locate(elevation);
             let (line, v, inverse_width_p) = self.planes.locate(plane);

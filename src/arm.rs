@@ -258,6 +258,16 @@ fn extrapolate(from: DQuat, at: DQuat, factor: f64) -> DQuat {
     at * exp_pure(step * factor)
 }
 
+/// Which values of the surface a sample is taken from: the polynomials' f32
+/// values where the source has them (answers: the precision of the fast
+/// path), or the source's f64 pose (grids, and full Newton steps, which
+/// converge far below f32's noise).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Values {
+    F32,
+    F64,
+}
+
 /// What the extended data gives at one nominal (θ, ψ).
 #[derive(Clone, Copy, Debug)]
 struct Sample {
@@ -449,10 +459,12 @@ impl ArmModel {
         elevation_deg: f64,
         plane_deg: f64,
         twist: bool,
+        values: Values,
     ) -> Sample {
-        // In f64: samples are taken where accuracy counts (answers, grids,
-        // full Newton steps); iterations use `measured_offsets`.
-        let [sc, ac, gh] = paper.pose(elevation_deg, plane_deg);
+        let [sc, ac, gh] = match (values, paper.pose_value(elevation_deg, plane_deg)) {
+            (Values::F32, Some(quats)) => quats.map(|q| q.normalize().as_dquat()),
+            _ => paper.pose(elevation_deg, plane_deg),
+        };
         let humerus = sc * ac * gh;
         let (elevation, plane) =
             approximate_direction_angles_deg(humerus * HUMERUS_AXIS, &PRECISE_ATAN);
@@ -533,17 +545,21 @@ impl ArmModel {
         elevation_deg: f64,
         plane_deg: f64,
         twist: bool,
+        values: Values,
     ) -> Sample {
         let [low, high] = self.elevation_range;
         let [lowest, highest] = self.plane_range;
         let clamped = elevation_deg.clamp(low, high);
         let mut sample = match self.plane_zone(plane_deg) {
-            PlaneZone::Inside(plane) => self.measured(paper, clamped, plane, twist),
-            PlaneZone::Lowest => self.measured(paper, clamped, lowest, twist),
-            PlaneZone::Highest => self.measured(paper, clamped, highest, twist),
-            PlaneZone::Between(weight) => self
-                .measured(paper, clamped, highest, twist)
-                .blend(&self.measured(paper, clamped, lowest, twist), weight),
+            PlaneZone::Inside(plane) => self.measured(paper, clamped, plane, twist, values),
+            PlaneZone::Lowest => self.measured(paper, clamped, lowest, twist, values),
+            PlaneZone::Highest => self.measured(paper, clamped, highest, twist, values),
+            PlaneZone::Between(weight) => {
+                self.measured(paper, clamped, highest, twist, values).blend(
+                    &self.measured(paper, clamped, lowest, twist, values),
+                    weight,
+                )
+            }
         };
         if elevation_deg < low {
             // From the rest pose at 0 to the data at the lowest elevation.
@@ -604,7 +620,7 @@ impl ArmModel {
             Vec::with_capacity(nominal.planes.lines.len() * nominal.elevations.lines.len());
         for &plane in &nominal.planes.lines {
             for &elevation in &nominal.elevations.lines {
-                let sample = self.measured(paper, elevation, plane, false);
+                let sample = self.measured(paper, elevation, plane, false, Values::F64);
                 offsets.push([sample.elevation_offset as f32, sample.plane_offset as f32]);
             }
         }
@@ -627,7 +643,7 @@ impl ArmModel {
     pub fn posture(&self, paper: &impl PoseSource, direction: DVec3) -> ArmSolution {
         let mut solution = self.solve(paper, direction);
         let (elevation, plane) = (solution.elevation_deg, solution.plane_deg);
-        let sample = self.sample(paper, elevation, plane, false);
+        let sample = self.sample(paper, elevation, plane, false, Values::F32);
         let (chain_elevation, chain_plane) = self.chain_angles(&sample, elevation, plane);
         solution.residual_deg = direction_from_angles_deg(chain_elevation, chain_plane)
             .angle_between(direction)
@@ -694,7 +710,7 @@ impl ArmModel {
                 ];
                 let error = (r[0] * r[0] + (r[1] * sin_elevation).powi(2)).sqrt();
                 if error < FAST_TOLERANCE_DEG {
-                    let sample = self.sample(paper, clamped, plane, twist);
+                    let sample = self.sample(paper, clamped, plane, twist, Values::F32);
                     return self.solution(clamped, plane, &sample, error);
                 }
                 r
@@ -890,14 +906,14 @@ impl ArmModel {
 
         // Seed: the given start, or one fixed-point step from the nominal reading.
         let (mut elevation, mut plane) = start.unwrap_or_else(|| {
-            let first = self.sample(paper, target_elevation, target_plane, true);
+            let first = self.sample(paper, target_elevation, target_plane, true, Values::F64);
             (
                 (target_elevation - first.elevation_offset).clamp(0.0, 180.0),
                 target_plane - first.plane_offset,
             )
         });
         plane = self.wrap_plane(plane);
-        let mut sample = self.sample(paper, elevation, plane, true);
+        let mut sample = self.sample(paper, elevation, plane, true, Values::F64);
         let mut error = residual(elevation, plane, &sample);
         for _ in 0..MAX_NEWTON_STEPS {
             if size(error) < DIRECTION_TOLERANCE_DEG {
@@ -909,8 +925,15 @@ impl ArmModel {
             } else {
                 JACOBIAN_STEP_DEG
             };
-            let moved_elevation = self.sample(paper, elevation + step_elevation, plane, true);
-            let moved_plane = self.sample(paper, elevation, plane + JACOBIAN_STEP_DEG, true);
+            let moved_elevation =
+                self.sample(paper, elevation + step_elevation, plane, true, Values::F64);
+            let moved_plane = self.sample(
+                paper,
+                elevation,
+                plane + JACOBIAN_STEP_DEG,
+                true,
+                Values::F64,
+            );
             let d_elevation = residual(elevation + step_elevation, plane, &moved_elevation);
             let d_plane = residual(elevation, plane + JACOBIAN_STEP_DEG, &moved_plane);
             // Residual derivatives are minus the chain-angle derivatives.
@@ -944,7 +967,7 @@ impl ArmModel {
             loop {
                 let next_elevation = (elevation + scale * delta_elevation).clamp(0.0, 180.0);
                 let next_plane = self.wrap_plane(plane + scale * delta_plane);
-                let next_sample = self.sample(paper, next_elevation, next_plane, true);
+                let next_sample = self.sample(paper, next_elevation, next_plane, true, Values::F64);
                 let next_error = residual(next_elevation, next_plane, &next_sample);
                 if size(next_error) < size(error) || scale < 1e-3 {
                     elevation = next_elevation;

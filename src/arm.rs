@@ -6,7 +6,8 @@
 //! 73°. So the girdle for a requested arm direction `d` is found by inverting
 //! the data map `G(θ, ψ) = direction of SC·AC·GH at nominal (θ, ψ)`: Newton's
 //! method on the interpolated surface solves `G(θ, ψ) = d`, and the girdle is
-//! the data's SC and AC at that (θ, ψ).
+//! the data's SC and AC at that (θ, ψ). (How it is kept fast: see
+//! [`ArmModel::solve`]; the README's Performance section has the numbers.)
 //!
 //! Outside the table, `G` and the girdle are extended to every direction
 //! (a model choice; nothing was measured there):
@@ -596,8 +597,10 @@ impl ArmModel {
         )
     }
 
-    /// Tabulates the inversion on a coarse grid of directions (10 degrees,
-    /// 5.6 KB), so that later solves start close to their answer. `paper` is the surface that
+    /// Tabulates the inversion on a coarse grid of directions over the
+    /// sphere (10 degrees, 2.8 KB) and the data chain's offsets on the inner
+    /// grid (5 degrees, 2.9 KB on the shipped table), so that later solves
+    /// start close to their answer. `paper` is the surface that
     /// [`ArmModel::solve`] will be given.
     pub fn prepare_seeds(&mut self, paper: &impl PoseSource) {
         let mut offsets = Vec::with_capacity(SEED_ROWS * SEED_COLUMNS);
@@ -630,10 +633,13 @@ impl ArmModel {
         self.nominal = nominal;
     }
 
-    /// Inverts the extended data map for a unit direction of the right humerus:
-    /// a seed from the grid, quasi-Newton corrections starting from the grid's
-    /// inverse Jacobian (Broyden updates), and full Newton steps only where
-    /// those do not converge within [`FAST_STEPS`].
+    /// Inverts the extended data map for a unit direction of the right humerus.
+    /// Inside the table: a first guess on the inner grid's model, then Newton
+    /// steps with the surface's own derivatives. Elsewhere (or where those
+    /// leave the table): a seed from the sphere's grid, quasi-Newton
+    /// corrections starting from the grid's inverse Jacobian (Broyden
+    /// updates), and full Newton steps only where those do not converge
+    /// within a few steps.
     pub fn solve(&self, paper: &impl PoseSource, direction: DVec3) -> ArmSolution {
         self.solve_with(paper, direction, true)
     }

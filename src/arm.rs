@@ -66,6 +66,38 @@ pub fn direction_angles_deg(direction: DVec3) -> (f64, f64) {
     (elevation, plane)
 }
 
+/// The solution of the 2 × 2 system `jacobian · step = residual`, or `None`
+/// when the determinant is NaN or at most `smallest` in size.
+#[inline]
+fn solve_2x2(jacobian: [[f64; 2]; 2], residual: [f64; 2], smallest: f64) -> Option<[f64; 2]> {
+    let determinant = jacobian[0][0] * jacobian[1][1] - jacobian[0][1] * jacobian[1][0];
+    if determinant.is_nan() || determinant.abs() <= smallest {
+        return None;
+    }
+    let inverse = 1.0 / determinant;
+    Some([
+        (jacobian[1][1] * residual[0] - jacobian[0][1] * residual[1]) * inverse,
+        (jacobian[0][0] * residual[1] - jacobian[1][0] * residual[0]) * inverse,
+    ])
+}
+
+/// Bilinear interpolation of offset pairs at the corners of a grid cell
+/// (`o_ab`: `a` along the first axis, `b` along the second) at weights (u, v):
+/// the value, and its derivatives in u and in v.
+#[inline]
+fn bilinear([o00, o10, o01, o11]: [[f64; 2]; 4], u: f64, v: f64) -> ([f64; 2], [f64; 2], [f64; 2]) {
+    let (mut value, mut d_u, mut d_v) = ([0.0; 2], [0.0; 2], [0.0; 2]);
+    for k in 0..2 {
+        value[k] = o00[k] * (1.0 - u) * (1.0 - v)
+            + o10[k] * u * (1.0 - v)
+            + o01[k] * (1.0 - u) * v
+            + o11[k] * u * v;
+        d_u[k] = (o10[k] - o00[k]) * (1.0 - v) + (o11[k] - o01[k]) * v;
+        d_v[k] = (o01[k] - o00[k]) * (1.0 - u) + (o11[k] - o10[k]) * u;
+    }
+    (value, d_u, d_v)
+}
+
 /// Spherical linear interpolation of unit quaternions for the extension's
 /// blends, without libm calls: the arc from [`PRECISE_ATAN`] (1.4e-9
 /// rad) and sines from their Taylor series to degree 15 (6.1e-12 on [0, π/2]).
@@ -796,15 +828,7 @@ impl ArmModel {
             ]
             .map(|row| row.map(f64::from));
             let r = r.map(f64::from);
-            let determinant = j[0][0] * j[1][1] - j[0][1] * j[1][0];
-            if determinant.is_nan() || determinant.abs() <= 1e-12 {
-                return None;
-            }
-            let inverse = 1.0 / determinant;
-            let step = [
-                (j[1][1] * r[0] - j[0][1] * r[1]) * inverse,
-                (j[0][0] * r[1] - j[1][0] * r[0]) * inverse,
-            ];
+            let step = solve_2x2(j, r, 1e-12)?;
             let (next_elevation, next_plane) = (elevation + step[0], plane + step[1]);
             let error = (r[0] * r[0] + r[1] * r[1]).sqrt();
             // Within a hair of the cell (the polynomial continues smoothly; at
@@ -1215,33 +1239,22 @@ impl NominalGrid {
             let (row, u, inverse_width_e) = self.elevations.locate(elevation);
             let (line, v, inverse_width_p) = self.planes.locate(plane);
             let at = |row: usize, line: usize| self.offsets[line * rows + row].map(f64::from);
-            let (o00, o10, o01, o11) = (
+            let corners = [
                 at(row, line),
                 at(row + 1, line),
                 at(row, line + 1),
                 at(row + 1, line + 1),
-            );
-            let mut residual = [elevation - target_elevation, plane - target_plane];
-            let mut jacobian = [[1.0, 0.0], [0.0, 1.0]];
-            for k in 0..2 {
-                residual[k] += o00[k] * (1.0 - u) * (1.0 - v)
-                    + o10[k] * u * (1.0 - v)
-                    + o01[k] * (1.0 - u) * v
-                    + o11[k] * u * v;
-                jacobian[k][0] +=
-                    ((o10[k] - o00[k]) * (1.0 - v) + (o11[k] - o01[k]) * v) * inverse_width_e;
-                jacobian[k][1] +=
-                    ((o01[k] - o00[k]) * (1.0 - u) + (o11[k] - o10[k]) * u) * inverse_width_p;
-            }
-            let determinant = jacobian[0][0] * jacobian[1][1] - jacobian[0][1] * jacobian[1][0];
-            if determinant.is_nan() || determinant.abs() <= 1e-6 {
-                return None;
-            }
-            let inverse = 1.0 / determinant;
-            let step = [
-                (jacobian[1][1] * residual[0] - jacobian[0][1] * residual[1]) * inverse,
-                (jacobian[0][0] * residual[1] - jacobian[1][0] * residual[0]) * inverse,
             ];
+            let (offset, d_u, d_v) = bilinear(corners, u, v);
+            let residual = [
+                elevation + offset[0] - target_elevation,
+                plane + offset[1] - target_plane,
+            ];
+            let jacobian = [
+                [1.0 + d_u[0] * inverse_width_e, d_v[0] * inverse_width_p],
+                [d_u[1] * inverse_width_e, 1.0 + d_v[1] * inverse_width_p],
+            ];
+            let step = solve_2x2(jacobian, residual, 1e-6)?;
             elevation -= step[0];
             plane -= step[1];
             if step[0].abs() + step[1].abs() < GUESS_TOLERANCE_DEG {
@@ -1309,26 +1322,17 @@ impl SeedGrid {
         let column = (column_f as usize).min(SEED_COLUMNS - 2);
         let (u, v) = (row_f - row as f64, column_f - column as f64);
         let at = |r: usize, c: usize| self.offsets[r * SEED_COLUMNS + c].degrees();
-        let (o00, o01, o10, o11) = (
+        let corners = [
             at(row, column),
-            at(row, column + 1),
             at(row + 1, column),
+            at(row, column + 1),
             at(row + 1, column + 1),
+        ];
+        let (offset, d_u, d_v) = bilinear(corners, u, v);
+        let (d_elevation, d_plane) = (
+            d_u.map(|d| d / SEED_STEP_DEG),
+            d_v.map(|d| d / SEED_STEP_DEG),
         );
-        let mut d_elevation = [0.0; 2];
-        let mut d_plane = [0.0; 2];
-        for k in 0..2 {
-            d_elevation[k] =
-                ((o10[k] - o00[k]) * (1.0 - v) + (o11[k] - o01[k]) * v) / SEED_STEP_DEG;
-            d_plane[k] = ((o01[k] - o00[k]) * (1.0 - u) + (o11[k] - o10[k]) * u) / SEED_STEP_DEG;
-        }
-        let mut offset = [0.0; 2];
-        for k in 0..2 {
-            offset[k] = o00[k] * (1.0 - u) * (1.0 - v)
-                + o01[k] * (1.0 - u) * v
-                + o10[k] * u * (1.0 - v)
-                + o11[k] * u * v;
-        }
         Some(Seed {
             elevation_deg: elevation_deg + offset[0],
             plane_deg: plane_deg + offset[1],

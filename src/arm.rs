@@ -291,6 +291,15 @@ fn extrapolate(from: DQuat, at: DQuat, factor: f64) -> DQuat {
     at * exp_pure(step * factor)
 }
 
+/// The data chain's angle offsets at a nominal point and their derivatives
+/// per degree of nominal elevation and plane.
+#[derive(Clone, Copy, Debug)]
+struct OffsetsJet {
+    offsets: [f64; 2],
+    d_elevation: [f64; 2],
+    d_plane: [f64; 2],
+}
+
 /// Which values of the surface a sample is taken from: the polynomials' f32
 /// values where the source has them (answers: the precision of the fast
 /// path), or the source's f64 pose (grids, and full Newton steps, which
@@ -710,6 +719,15 @@ impl ArmModel {
             return self.solve_newton(paper, direction, None);
         };
         let (along_elevation, along_plane, sin_elevation) = sphere_tangents(direction);
+        if let Some(solution) = self.solve_extended(
+            paper,
+            (target_elevation, target_plane),
+            sin_elevation,
+            &seed,
+            twist,
+        ) {
+            return solution;
+        }
         let (mut elevation, mut plane) = (seed.elevation_deg, self.wrap_plane(seed.plane_deg));
         // Quasi-Newton: the grid's inverse Jacobian, improved by Broyden's
         // update from each step's secant.
@@ -776,6 +794,179 @@ impl ArmModel {
             plane = self.wrap_plane(plane + inverse[1][0] * r[0] + inverse[1][1] * r[1]);
         }
         self.solve_newton(paper, direction, Some((elevation.clamp(0.0, 180.0), plane)))
+    }
+
+    /// The data chain's angle offsets at a nominal point inside the table and
+    /// their derivatives there (per degree), from the source's jet; `None`
+    /// where it has none.
+    fn measured_offsets_jet(
+        &self,
+        paper: &impl PoseSource,
+        elevation_deg: f64,
+        plane_deg: f64,
+    ) -> Option<OffsetsJet> {
+        let (jet, _) = paper.pose_jet(elevation_deg, plane_deg)?;
+        let [sc, ac, gh] = jet.value;
+        let (girdle, humerus_in_clavicle) = (sc * ac, ac * gh);
+        let chain = girdle * gh;
+        let (pointing, inverse_length_squared) = turned_axis(chain);
+        let chain_derivative =
+            |d: &[Quat; 3]| d[0] * humerus_in_clavicle + sc * d[1] * gh + girdle * d[2];
+        let moved = |d: &[Quat; 3]| {
+            turned_axis_velocity(chain, chain_derivative(d), pointing, inverse_length_squared)
+                .as_dvec3()
+        };
+        let pointing = pointing.as_dvec3();
+        let (angle_elevation, angle_plane) =
+            approximate_direction_angles_deg(pointing, &PRECISE_ATAN);
+        // The angles move with the direction along the sphere's tangents
+        // (radians per degree of nominal angle, then degrees).
+        let (along_elevation, along_plane, horizontal) = sphere_tangents(pointing);
+        if horizontal < 1e-6 {
+            return None;
+        }
+        let rate = |d: DVec3| {
+            [
+                d.dot(along_elevation).to_degrees(),
+                (d.dot(along_plane) / horizontal).to_degrees(),
+            ]
+        };
+        let (by_elevation, by_plane) = (rate(moved(&jet.d_elevation)), rate(moved(&jet.d_plane)));
+        Some(OffsetsJet {
+            offsets: [
+                angle_elevation - elevation_deg,
+                wrap_angle(angle_plane - plane_deg, 180.0),
+            ],
+            d_elevation: [by_elevation[0] - 1.0, by_elevation[1]],
+            d_plane: [by_plane[0], by_plane[1] - 1.0],
+        })
+    }
+
+    /// The extended chain's angles at any nominal point and their Jacobian
+    /// (rows: chain elevation, chain plane; columns: nominal elevation,
+    /// plane), by the chain rule through the extension: the clamp of the
+    /// elevation, the plane zones, the blends into the rest and overhead poses.
+    fn extended_angles_jet(
+        &self,
+        paper: &impl PoseSource,
+        elevation_deg: f64,
+        plane_deg: f64,
+    ) -> Option<([f64; 2], [[f64; 2]; 2])> {
+        let [low, high] = self.elevation_range;
+        let [lowest, highest] = self.plane_range;
+        let clamped = elevation_deg.clamp(low, high);
+        // d(clamped)/d(elevation).
+        let follows = if (low..=high).contains(&elevation_deg) {
+            1.0
+        } else {
+            0.0
+        };
+        let (offsets, d_elevation, d_plane) = match self.plane_zone(plane_deg) {
+            PlaneZone::Inside(plane) => {
+                let jet = self.measured_offsets_jet(paper, clamped, plane)?;
+                (
+                    jet.offsets,
+                    jet.d_elevation.map(|d| d * follows),
+                    jet.d_plane,
+                )
+            }
+            PlaneZone::Lowest | PlaneZone::Highest => {
+                let edge = if matches!(self.plane_zone(plane_deg), PlaneZone::Lowest) {
+                    lowest
+                } else {
+                    highest
+                };
+                let jet = self.measured_offsets_jet(paper, clamped, edge)?;
+                (jet.offsets, jet.d_elevation.map(|d| d * follows), [0.0; 2])
+            }
+            PlaneZone::Between(weight) => {
+                let from = self.measured_offsets_jet(paper, clamped, highest)?;
+                let to = self.measured_offsets_jet(paper, clamped, lowest)?;
+                let gap = [
+                    to.offsets[0] - from.offsets[0],
+                    wrap_angle(to.offsets[1] - from.offsets[1], 180.0),
+                ];
+                // The smoothstep's slope in the plane.
+                let s = ((self.wrap_plane(plane_deg) - highest - self.hold_deg) / self.blend_deg)
+                    .clamp(0.0, 1.0);
+                let slope = 6.0 * s * (1.0 - s) / self.blend_deg;
+                (
+                    [
+                        from.offsets[0] + gap[0] * weight,
+                        from.offsets[1] + gap[1] * weight,
+                    ],
+                    [0, 1].map(|k| {
+                        (from.d_elevation[k] * (1.0 - weight) + to.d_elevation[k] * weight)
+                            * follows
+                    }),
+                    [gap[0] * slope, gap[1] * slope],
+                )
+            }
+        };
+        // The elevation offset fades into the rest and overhead poses.
+        let (weight, d_weight) = if elevation_deg < low && low > 0.0 {
+            ((elevation_deg / low).max(0.0), 1.0 / low)
+        } else if elevation_deg > high && high < 180.0 {
+            (
+                1.0 - ((elevation_deg - high) / (180.0 - high)).min(1.0),
+                -1.0 / (180.0 - high),
+            )
+        } else {
+            (1.0, 0.0)
+        };
+        Some((
+            [elevation_deg + offsets[0] * weight, plane_deg + offsets[1]],
+            [
+                [
+                    1.0 + d_weight * offsets[0] + weight * d_elevation[0],
+                    weight * d_plane[0],
+                ],
+                [d_elevation[1], 1.0 + d_plane[1]],
+            ],
+        ))
+    }
+
+    /// Newton's method on the extended map with the surface's own
+    /// derivatives, from the seed: usually one step, then one sample at the
+    /// answer that checks the residual and gives the girdle. `None` when the
+    /// source has no derivatives or the steps do not converge quickly: the
+    /// quasi-Newton iteration takes over.
+    fn solve_extended(
+        &self,
+        paper: &impl PoseSource,
+        (target_elevation, target_plane): (f64, f64),
+        sin_elevation: f64,
+        seed: &Seed,
+        twist: bool,
+    ) -> Option<ArmSolution> {
+        let size = |r: [f64; 2]| (r[0] * r[0] + (r[1] * sin_elevation).powi(2)).sqrt();
+        let (mut elevation, mut plane) = (
+            seed.elevation_deg.clamp(0.0, 180.0),
+            self.wrap_plane(seed.plane_deg),
+        );
+        for _ in 0..EXTENDED_STEPS {
+            let (angles, jacobian) = self.extended_angles_jet(paper, elevation, plane)?;
+            let r = [
+                target_elevation - angles[0],
+                wrap_angle(target_plane - angles[1], 180.0),
+            ];
+            let step = solve_2x2(jacobian, r, 1e-9)?;
+            elevation = (elevation + step[0]).clamp(0.0, 180.0);
+            plane = self.wrap_plane(plane + step[1]);
+            if size(r) < EXTENDED_FINISH_DEG {
+                // Check the answer on the surface itself, and take the girdle there.
+                let sample = self.sample(paper, elevation, plane, twist, Values::F32);
+                let (chain_elevation, chain_plane) = self.chain_angles(&sample, elevation, plane);
+                let error = size([
+                    target_elevation - chain_elevation,
+                    wrap_angle(target_plane - chain_plane, 180.0),
+                ]);
+                if error < FAST_TOLERANCE_DEG {
+                    return Some(self.solution(elevation, plane, &sample, error));
+                }
+            }
+        }
+        None
     }
 
     /// Newton's method inside the table with the surface's own derivatives
@@ -1025,6 +1216,11 @@ const FAST_STEPS: usize = 6;
 /// the fast path; there the extension differs from the polynomial's
 /// continuation by about 1e-6 rad per 1e-4 deg.
 const EDGE_TOLERANCE_DEG: f64 = 1e-4;
+/// Newton steps on the extended map before the quasi-Newton iteration takes
+/// over, and the direction error (degrees) below which a step is checked on
+/// the surface (after it, about the square of this in radians is left).
+const EXTENDED_STEPS: usize = 3;
+const EXTENDED_FINISH_DEG: f64 = 0.05;
 /// Newton steps inside the table before the general iteration takes over.
 const INSIDE_STEPS: usize = 4;
 /// Direction error (radians) below which one more Newton step is final: the

@@ -677,10 +677,11 @@ impl ArmModel {
     /// Inverts the extended data map for a unit direction of the right humerus.
     /// Inside the table: a first guess on the inner grid's model, then Newton
     /// steps with the surface's own derivatives. Elsewhere (or where those
-    /// leave the table): a seed from the sphere's grid, quasi-Newton
-    /// corrections starting from the grid's inverse Jacobian (Broyden
-    /// updates), and full Newton steps only where those do not converge
-    /// within a few steps.
+    /// leave the table): a seed from the sphere's grid, Newton steps on the
+    /// extended map with those derivatives carried through the extension;
+    /// where they do not converge at once, quasi-Newton corrections from the
+    /// grid's inverse Jacobian (Broyden updates), and full finite-difference
+    /// Newton steps only where those do not converge within a few steps.
     pub fn solve(&self, paper: &impl PoseSource, direction: DVec3) -> ArmSolution {
         self.solve_with(paper, direction, true)
     }

@@ -699,8 +699,9 @@ impl ArmModel {
         solution
     }
 
-    /// [`ArmModel::solve`] for callers that need only the girdle: inside the
-    /// table, the humerus's twist is not computed and `twist_rad` is NaN.
+    /// [`ArmModel::solve`] for callers that need only the girdle: the
+    /// humerus's twist is not computed, and `twist_rad` is NaN (except from
+    /// the rare full Newton fallback, which computes it anyway).
     pub fn solve_girdle(&self, paper: &impl PoseSource, direction: DVec3) -> ArmSolution {
         self.solve_with(paper, direction, false)
     }

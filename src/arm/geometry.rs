@@ -219,15 +219,23 @@ pub(super) fn solve_2x2(
     ])
 }
 
-/// Bilinear interpolation of offset pairs at the corners of a grid cell
-/// (`o_ab`: `a` along the first axis, `b` along the second) at weights (u, v):
-/// the value, and its derivatives in u and in v.
+/// Bilinear interpolation of offset pairs over the grid cell whose first
+/// corner is `(row, column)`, with `at(row, column)` giving a node's pair,
+/// at weights (u along rows, v along columns): the value, and its
+/// derivatives in u and in v.
 #[inline]
 pub(super) fn bilinear(
-    [o00, o10, o01, o11]: [[f64; 2]; 4],
+    at: impl Fn(usize, usize) -> [f64; 2],
+    (row, column): (usize, usize),
     u: f64,
     v: f64,
 ) -> ([f64; 2], [f64; 2], [f64; 2]) {
+    let (o00, o10, o01, o11) = (
+        at(row, column),
+        at(row + 1, column),
+        at(row, column + 1),
+        at(row + 1, column + 1),
+    );
     let (mut value, mut d_u, mut d_v) = ([0.0; 2], [0.0; 2], [0.0; 2]);
     for k in 0..2 {
         value[k] = o00[k] * (1.0 - u) * (1.0 - v)

@@ -228,13 +228,7 @@ impl NominalGrid {
             let (row, u, inverse_width_e) = self.elevations.locate(elevation);
             let (line, v, inverse_width_p) = self.planes.locate(plane);
             let at = |row: usize, line: usize| self.offsets[line * rows + row].map(f64::from);
-            let corners = [
-                at(row, line),
-                at(row + 1, line),
-                at(row, line + 1),
-                at(row + 1, line + 1),
-            ];
-            let (offset, d_u, d_v) = bilinear(corners, u, v);
+            let (offset, d_u, d_v) = bilinear(at, (row, line), u, v);
             let residual = [
                 elevation + offset[0] - target_elevation,
                 plane + offset[1] - target_plane,
@@ -311,13 +305,7 @@ impl SeedGrid {
         let column = (column_f as usize).min(SEED_COLUMNS - 2);
         let (u, v) = (row_f - row as f64, column_f - column as f64);
         let at = |r: usize, c: usize| self.offsets[r * SEED_COLUMNS + c].degrees();
-        let corners = [
-            at(row, column),
-            at(row + 1, column),
-            at(row, column + 1),
-            at(row + 1, column + 1),
-        ];
-        let (offset, d_u, d_v) = bilinear(corners, u, v);
+        let (offset, d_u, d_v) = bilinear(at, (row, column), u, v);
         let (d_elevation, d_plane) = (
             d_u.map(|d| d / SEED_STEP_DEG),
             d_v.map(|d| d / SEED_STEP_DEG),

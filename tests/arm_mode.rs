@@ -433,3 +433,129 @@ fn arm_mode_is_within_1e5_rad_of_the_exact_inversion() {
         assert!(worst[1] <= 1e-5, "{method:?}: {}", worst[1]);
     }
 }
+
+/// A variant of the shipped table: rows kept where `keep(plane, elevation)`,
+/// their knots relabelled by `relabel`.
+fn variant_table(
+    keep: impl Fn(f64, f64) -> bool,
+    relabel: impl Fn(f64, f64) -> (f64, f64),
+) -> String {
+    let mut text = String::new();
+    for line in shoulder_ik::table::EMBEDDED_TABLE.lines() {
+        let fields: Vec<&str> = line.split(',').collect();
+        match (
+            fields.first().and_then(|f| f.parse::<f64>().ok()),
+            fields.get(1).and_then(|f| f.parse::<f64>().ok()),
+        ) {
+            (Some(plane), Some(elevation)) => {
+                if keep(plane, elevation) {
+                    let (plane, elevation) = relabel(plane, elevation);
+                    text.push_str(&format!("{plane},{elevation},{}\n", fields[2..].join(",")));
+                }
+            }
+            _ => {
+                text.push_str(line);
+                text.push('\n');
+            }
+        }
+    }
+    text
+}
+
+/// Arm mode on tables of other shapes than the shipped one (uneven knots,
+/// two planes 90° apart, planes beyond the frontal and sagittal ones): the
+/// chain is the input and the girdle is the exact inversion's.
+#[test]
+fn arm_mode_works_on_other_tables() {
+    use shoulder_ik::arm::ArmModel;
+    use shoulder_ik::paper::PaperModel;
+    let uneven = |e: f64| match e as i64 {
+        35 => 34.0,
+        50 => 47.0,
+        90 => 88.0,
+        100 => 101.0,
+        other => other as f64,
+    };
+    let tables = [
+        (
+            "uneven elevations",
+            variant_table(
+                |_, e| [30.0, 35.0, 50.0, 70.0, 90.0, 100.0, 120.0].contains(&e),
+                |p, e| (p, uneven(e)),
+            ),
+        ),
+        (
+            "planes 0 and 90",
+            variant_table(|p, _| p != 40.0, |p, e| (p, e)),
+        ),
+        (
+            "planes -20, 40, 110",
+            variant_table(
+                |_, _| true,
+                |p, e| {
+                    (
+                        if p == 0.0 {
+                            -20.0
+                        } else if p == 90.0 {
+                            110.0
+                        } else {
+                            p
+                        },
+                        e,
+                    )
+                },
+            ),
+        ),
+    ];
+    for (name, text) in &tables {
+        let table = MotionTable::parse(text).unwrap();
+        for method in ALL_METHODS {
+            let solver = Solver::from_table_text(
+                text,
+                Options {
+                    interpolation: method,
+                    ..Options::default()
+                },
+            )
+            .unwrap();
+            let exact_paper = PaperModel::new(table.clone(), method);
+            let exact = ArmModel::new(&exact_paper);
+            let [low, high] = [
+                table.elevations_deg()[0],
+                table.elevations_deg()[table.elevations_deg().len() - 1],
+            ];
+            let [lowest, highest] = [
+                table.planes_deg()[0],
+                table.planes_deg()[table.planes_deg().len() - 1],
+            ];
+            let mut directions: Vec<DVec3> = (0..400)
+                .map(|step| {
+                    let elevation = low + (step as f64 * 0.618_034).fract() * (high - low);
+                    let plane = lowest + (step as f64 * 0.754_878).fract() * (highest - lowest);
+                    solver
+                        .evaluate_f64(elevation, plane)
+                        .unwrap()
+                        .humerus_in_thorax()
+                        * HUMERUS_AXIS
+                })
+                .collect();
+            directions.extend(sphere(400));
+            let (mut worst_girdle, mut worst_chain) = (0.0f64, 0.0f64);
+            for d in &directions {
+                let humerus = DQuat::from_rotation_arc(HUMERUS_AXIS, *d);
+                let pose = solver.evaluate_arm_f64(humerus).unwrap();
+                worst_chain = worst_chain.max(angle_between(pose.sc * pose.ac * pose.gh, humerus));
+                let reference = exact.solve(&exact_paper, *d);
+                worst_girdle = worst_girdle
+                    .max(angle_between(pose.sc, reference.girdle[0]))
+                    .max(angle_between(pose.ac, reference.girdle[1]));
+            }
+            println!(
+                "{name}, {method:?}: {} directions, girdle vs exact inversion <= {worst_girdle:.1e} rad, chain vs input <= {worst_chain:.1e} rad",
+                directions.len()
+            );
+            assert!(worst_girdle <= 1e-5, "{name} {method:?}: {worst_girdle}");
+            assert!(worst_chain <= 1e-12, "{name} {method:?}: {worst_chain}");
+        }
+    }
+}

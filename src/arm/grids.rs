@@ -8,11 +8,10 @@ use super::geometry::{bilinear, solve_2x2};
 use crate::cell::Lookup;
 use crate::rotation::wrap_angle;
 
-/// Grid spacing (degrees) of the seeds over elevation 0..180 and plane −180..180.
+/// Grid spacing (degrees) of the seeds over elevation 0..180 and plane
+/// −180..180, and the grid's rows and columns.
 pub(super) const SEED_STEP_DEG: f64 = 10.0;
-
 pub(super) const SEED_ROWS: usize = 19;
-
 pub(super) const SEED_COLUMNS: usize = 37;
 
 /// Largest spacing (degrees) of the nominal grid inside each table cell.
@@ -24,7 +23,6 @@ pub(super) const NOMINAL_STEP_DEG: f64 = 5.0;
 /// as the step squared), about as close as the model itself is to the data;
 /// the Newton steps on the surface that follow do the rest.
 pub(super) const GUESS_STEPS: usize = 6;
-
 pub(super) const GUESS_TOLERANCE_DEG: f64 = 5.0;
 
 /// How far (degrees) outside the table a final guess may lie to be put on its edge.

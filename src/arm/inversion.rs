@@ -15,9 +15,9 @@ use crate::paper::PoseSource;
 use crate::rotation::wrap_angle;
 use glam::{DVec3, Quat};
 
-/// Newton stops when the direction error is below this (degrees).
+/// Full Newton stops when the direction error is below this (degrees), or
+/// after this many steps.
 const DIRECTION_TOLERANCE_DEG: f64 = 1e-10;
-
 const MAX_NEWTON_STEPS: usize = 40;
 
 /// Finite-difference step (degrees of nominal angle) for the Newton Jacobian.
@@ -37,7 +37,6 @@ const EDGE_TOLERANCE_DEG: f64 = 1e-4;
 /// over, and the direction error (degrees) below which a step is checked on
 /// the surface (after it, about the square of this in radians is left).
 const EXTENDED_STEPS: usize = 3;
-
 const EXTENDED_FINISH_DEG: f64 = 0.05;
 
 /// Newton steps inside the table before the general iteration takes over.
@@ -123,9 +122,8 @@ impl ArmModel {
         let mut inverse = seed.inverse_jacobian;
         // (x, r) of the last step, for the secant.
         let mut previous: Option<([f64; 2], [f64; 2])> = None;
-        // Unit tangents of the sphere at the target, along elevation and plane:
-        // inside the table the residual is the direction gap projected on
-        // them, which needs no angle of the chain (no atan2).
+        // Inside the table the residual is the direction gap projected on the
+        // sphere's tangents at the target, which needs no angle of the chain.
         for _ in 0..FAST_STEPS {
             let clamped = elevation.clamp(0.0, 180.0);
             let r = if sin_elevation > 0.1 && self.inside_table(clamped, plane) {

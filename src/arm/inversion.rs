@@ -10,7 +10,7 @@ use super::geometry::{
     SEED_ATAN,
 };
 use super::grids::Seed;
-use super::{ArmModel, ArmSolution, PlaneZone, Sample, Values};
+use super::{ArmModel, ArmSolution, DataPlanes, Sample, Values};
 use crate::paper::PoseSource;
 use crate::rotation::wrap_angle;
 use glam::{DVec3, Quat};
@@ -248,35 +248,25 @@ impl ArmModel {
         } else {
             0.0
         };
-        let (offsets, d_elevation, d_plane) = match self.plane_zone(plane_deg) {
-            PlaneZone::Inside(plane) => {
+        let (offsets, d_elevation, d_plane) = match self.data_planes(plane_deg) {
+            DataPlanes::One {
+                plane,
+                follows: follows_plane,
+            } => {
                 let jet = self.measured_offsets_jet(paper, clamped, plane)?;
                 (
                     jet.offsets,
                     jet.d_elevation.map(|d| d * follows),
-                    jet.d_plane,
+                    if follows_plane { jet.d_plane } else { [0.0; 2] },
                 )
             }
-            PlaneZone::Lowest | PlaneZone::Highest => {
-                let edge = if matches!(self.plane_zone(plane_deg), PlaneZone::Lowest) {
-                    lowest
-                } else {
-                    highest
-                };
-                let jet = self.measured_offsets_jet(paper, clamped, edge)?;
-                (jet.offsets, jet.d_elevation.map(|d| d * follows), [0.0; 2])
-            }
-            PlaneZone::Between(weight) => {
+            DataPlanes::Two { weight, slope } => {
                 let from = self.measured_offsets_jet(paper, clamped, highest)?;
                 let to = self.measured_offsets_jet(paper, clamped, lowest)?;
                 let gap = [
                     to.offsets[0] - from.offsets[0],
                     wrap_angle(to.offsets[1] - from.offsets[1], 180.0),
                 ];
-                // The smoothstep's slope in the plane.
-                let s = ((self.wrap_plane(plane_deg) - highest - self.hold_deg) / self.blend_deg)
-                    .clamp(0.0, 1.0);
-                let slope = 6.0 * s * (1.0 - s) / self.blend_deg;
                 (
                     [
                         from.offsets[0] + gap[0] * weight,
@@ -291,16 +281,7 @@ impl ArmModel {
             }
         };
         // The elevation offset fades into the rest and overhead poses.
-        let (weight, d_weight) = if elevation_deg < low && low > 0.0 {
-            ((elevation_deg / low).max(0.0), 1.0 / low)
-        } else if elevation_deg > high && high < 180.0 {
-            (
-                1.0 - ((elevation_deg - high) / (180.0 - high)).min(1.0),
-                -1.0 / (180.0 - high),
-            )
-        } else {
-            (1.0, 0.0)
-        };
+        let (weight, d_weight) = self.elevation_weight(elevation_deg);
         Some((
             [elevation_deg + offsets[0] * weight, plane_deg + offsets[1]],
             [

@@ -119,15 +119,17 @@ impl Sample {
     }
 }
 
-/// Where a nominal plane of elevation lies relative to the table's planes.
-enum PlaneZone {
-    /// Within the table's planes.
-    Inside(f64),
-    /// In the hold zone of the lowest (first) or highest (last) plane.
-    Lowest,
-    Highest,
-    /// Behind the back: from the highest plane (weight 0) to the lowest (weight 1).
-    Between(f64),
+/// Where the extension reads the data for a nominal plane of elevation.
+#[derive(Clone, Copy, Debug)]
+enum DataPlanes {
+    /// One plane of the table: the nominal plane itself when it lies within
+    /// the table's planes (`follows`: it moves with the nominal plane), or
+    /// the nearest edge plane in that plane's hold zone.
+    One { plane: f64, follows: bool },
+    /// Behind the back: the highest plane blended into the lowest by a
+    /// smoothstep `weight` (0 at the highest), which changes by `slope` per
+    /// degree of nominal plane.
+    Two { weight: f64, slope: f64 },
 }
 
 /// The result of inverting the data map for one direction.
@@ -254,18 +256,48 @@ impl ArmModel {
         }
     }
 
-    fn plane_zone(&self, plane_deg: f64) -> PlaneZone {
+    fn data_planes(&self, plane_deg: f64) -> DataPlanes {
         let plane = self.wrap_plane(plane_deg);
         let [lowest, highest] = self.plane_range;
         if plane < lowest {
-            PlaneZone::Lowest
+            DataPlanes::One {
+                plane: lowest,
+                follows: false,
+            }
         } else if plane <= highest {
-            PlaneZone::Inside(plane)
+            DataPlanes::One {
+                plane,
+                follows: true,
+            }
         } else if plane <= highest + self.hold_deg {
-            PlaneZone::Highest
+            DataPlanes::One {
+                plane: highest,
+                follows: false,
+            }
         } else {
             let t = ((plane - highest - self.hold_deg) / self.blend_deg).clamp(0.0, 1.0);
-            PlaneZone::Between(t * t * (3.0 - 2.0 * t))
+            DataPlanes::Two {
+                weight: t * t * (3.0 - 2.0 * t),
+                slope: 6.0 * t * (1.0 - t) / self.blend_deg,
+            }
+        }
+    }
+
+    /// How much of the data's elevation offset is kept at a nominal
+    /// elevation (1 within the table's elevations, fading linearly to 0 at
+    /// the rest pose below and the overhead pose above, which have none), and
+    /// its change per degree.
+    fn elevation_weight(&self, elevation_deg: f64) -> (f64, f64) {
+        let [low, high] = self.elevation_range;
+        if elevation_deg < low && low > 0.0 {
+            ((elevation_deg / low).max(0.0), 1.0 / low)
+        } else if elevation_deg > high && high < 180.0 {
+            (
+                1.0 - ((elevation_deg - high) / (180.0 - high)).min(1.0),
+                -1.0 / (180.0 - high),
+            )
+        } else {
+            (1.0, 0.0)
         }
     }
 
@@ -327,11 +359,9 @@ impl ArmModel {
         let [low, high] = self.elevation_range;
         let [lowest, highest] = self.plane_range;
         let clamped = elevation_deg.clamp(low, high);
-        let [elevation_offset, plane_offset] = match self.plane_zone(plane_deg) {
-            PlaneZone::Inside(plane) => self.measured_offsets(paper, clamped, plane),
-            PlaneZone::Lowest => self.measured_offsets(paper, clamped, lowest),
-            PlaneZone::Highest => self.measured_offsets(paper, clamped, highest),
-            PlaneZone::Between(weight) => {
+        let [elevation_offset, plane_offset] = match self.data_planes(plane_deg) {
+            DataPlanes::One { plane, .. } => self.measured_offsets(paper, clamped, plane),
+            DataPlanes::Two { weight, .. } => {
                 let from = self.measured_offsets(paper, clamped, highest);
                 let to = self.measured_offsets(paper, clamped, lowest);
                 [
@@ -341,17 +371,7 @@ impl ArmModel {
             }
         };
         // The rest and overhead poses have no elevation offset and keep the plane's.
-        let elevation_weight = if elevation_deg < low {
-            if low > 0.0 {
-                (elevation_deg / low).max(0.0)
-            } else {
-                1.0
-            }
-        } else if elevation_deg > high && high < 180.0 {
-            1.0 - ((elevation_deg - high) / (180.0 - high)).min(1.0)
-        } else {
-            1.0
-        };
+        let (elevation_weight, _) = self.elevation_weight(elevation_deg);
         [elevation_offset * elevation_weight, plane_offset]
     }
 
@@ -368,40 +388,34 @@ impl ArmModel {
         let [low, high] = self.elevation_range;
         let [lowest, highest] = self.plane_range;
         let clamped = elevation_deg.clamp(low, high);
-        let mut sample = match self.plane_zone(plane_deg) {
-            PlaneZone::Inside(plane) => self.measured(paper, clamped, plane, twist, values),
-            PlaneZone::Lowest => self.measured(paper, clamped, lowest, twist, values),
-            PlaneZone::Highest => self.measured(paper, clamped, highest, twist, values),
-            PlaneZone::Between(weight) => {
+        let mut sample = match self.data_planes(plane_deg) {
+            DataPlanes::One { plane, .. } => self.measured(paper, clamped, plane, twist, values),
+            DataPlanes::Two { weight, .. } => {
                 self.measured(paper, clamped, highest, twist, values).blend(
                     &self.measured(paper, clamped, lowest, twist, values),
                     weight,
                 )
             }
         };
+        // Below the table, from the rest pose at 0 to the data at the lowest
+        // elevation; above it, from the data to the overhead pose at 180.
+        let (weight, _) = self.elevation_weight(elevation_deg);
         if elevation_deg < low {
-            // From the rest pose at 0 to the data at the lowest elevation.
-            let weight = if low > 0.0 { elevation_deg / low } else { 1.0 };
             let rest = Sample {
                 elevation_offset: 0.0,
                 plane_offset: sample.plane_offset,
                 girdle: self.rest_girdle,
                 twist: self.rest_twist,
             };
-            sample = rest.blend(&sample, weight.max(0.0));
+            sample = rest.blend(&sample, weight);
         } else if elevation_deg > high {
-            let weight = if high < 180.0 {
-                (elevation_deg - high) / (180.0 - high)
-            } else {
-                0.0
-            };
             let overhead = Sample {
                 elevation_offset: 0.0,
                 plane_offset: sample.plane_offset,
                 girdle: self.overhead_girdle,
                 twist: sample.twist,
             };
-            sample = sample.blend(&overhead, weight.min(1.0));
+            sample = sample.blend(&overhead, 1.0 - weight);
         }
         sample
     }

@@ -336,7 +336,9 @@ impl Solver {
             .map(ShoulderPose::from)
     }
 
-    /// [`Solver::evaluate_arm`] in f64.
+    /// [`Solver::evaluate_arm`] in f64. The chain closes on the input in f64
+    /// arithmetic (GH = (SC·AC)⁻¹·H); the girdle is the fast path's (f32
+    /// polynomial values, within about 5e-7 rad of the exact inversion).
     pub fn evaluate_arm_f64(&self, humerus_in_thorax: DQuat) -> Result<ShoulderPoseF64, Error> {
         let components = humerus_in_thorax.to_array();
         let humerus = DQuat::from_array(unit(&components, "humerus_in_thorax")?);
@@ -354,7 +356,8 @@ impl Solver {
             .map(ShoulderPose::from)
     }
 
-    /// [`Solver::evaluate_direction`] in f64.
+    /// [`Solver::evaluate_direction`] in f64, with the girdle's precision as
+    /// in [`Solver::evaluate_arm_f64`].
     pub fn evaluate_direction_f64(
         &self,
         humerus_axis_in_thorax: DVec3,

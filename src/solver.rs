@@ -338,7 +338,8 @@ impl Solver {
 
     /// [`Solver::evaluate_arm`] in f64. The chain closes on the input in f64
     /// arithmetic (GH = (SC·AC)⁻¹·H); the girdle is the fast path's (f32
-    /// polynomial values, within about 5e-7 rad of the exact inversion).
+    /// polynomial values: within the fit tolerance of the exact inversion,
+    /// 4.5e-7 rad measured on the shipped table).
     pub fn evaluate_arm_f64(&self, humerus_in_thorax: DQuat) -> Result<ShoulderPoseF64, Error> {
         let components = humerus_in_thorax.to_array();
         let humerus = DQuat::from_array(unit(&components, "humerus_in_thorax")?);

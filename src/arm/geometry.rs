@@ -191,11 +191,21 @@ pub(super) fn taylor_sin(x: f64) -> f64 {
     } else {
         x
     };
+    // 1 / ((2k)(2k + 1)) for k = 1..=7, so that Horner's scheme over the
+    // terms x^(2k+1) / (2k+1)! needs no division.
+    const RATIOS: [f64; 7] = [
+        1.0 / 6.0,
+        1.0 / 20.0,
+        1.0 / 42.0,
+        1.0 / 72.0,
+        1.0 / 110.0,
+        1.0 / 156.0,
+        1.0 / 210.0,
+    ];
     let square = x * x;
-    // Horner over the terms x^(2k+1) / (2k+1)! for k = 7 down to 0.
     let mut sum = 1.0;
-    for k in (1..=7).rev() {
-        sum = 1.0 - sum * square / ((2 * k) * (2 * k + 1)) as f64;
+    for ratio in RATIOS.iter().rev() {
+        sum = 1.0 - sum * square * ratio;
     }
     x * sum
 }

@@ -249,8 +249,13 @@ impl ArmModel {
     fn wrap_plane(&self, plane_deg: f64) -> f64 {
         let start = self.plane_range[0] - self.hold_deg;
         let offset = plane_deg - start;
+        // Most planes are in range or one turn away: no division for them.
         if (0.0..360.0).contains(&offset) {
             plane_deg
+        } else if (-360.0..0.0).contains(&offset) {
+            plane_deg + 360.0
+        } else if (360.0..720.0).contains(&offset) {
+            plane_deg - 360.0
         } else {
             start + offset.rem_euclid(360.0)
         }

@@ -10,7 +10,7 @@ use super::geometry::{
     SEED_ATAN,
 };
 use super::grids::Seed;
-use super::{ArmModel, ArmSolution, DataPlanes, Sample, Values};
+use super::{ArmModel, ArmSolution, DataPlanes, OffsetsJet, Sample, Values};
 use crate::paper::PoseSource;
 use crate::rotation::wrap_angle;
 use glam::{DVec3, Quat};
@@ -49,15 +49,6 @@ const FINISH_RAD: f64 = 5e-4;
 /// Direction error (degrees) at which the fast corrections stop: 5.2e-7 rad,
 /// a few times the f32 surface's own noise.
 const FAST_TOLERANCE_DEG: f64 = 3e-5;
-
-/// The data chain's angle offsets at a nominal point and their derivatives
-/// per degree of nominal elevation and plane.
-#[derive(Clone, Copy, Debug)]
-struct OffsetsJet {
-    offsets: [f64; 2],
-    d_elevation: [f64; 2],
-    d_plane: [f64; 2],
-}
 
 impl ArmModel {
     /// Inverts the extended data map for a unit direction of the right humerus.
@@ -186,12 +177,15 @@ impl ArmModel {
     /// The data chain's angle offsets at a nominal point inside the table and
     /// their derivatives there (per degree), from the source's jet; `None`
     /// where it has none.
-    fn measured_offsets_jet(
+    pub(super) fn measured_offsets_jet(
         &self,
         paper: &impl PoseSource,
         elevation_deg: f64,
         plane_deg: f64,
     ) -> Option<OffsetsJet> {
+        if let Some(corner) = self.corner(elevation_deg, plane_deg) {
+            return corner.offsets;
+        }
         let (jet, _) = paper.pose_jet(elevation_deg, plane_deg)?;
         let [sc, ac, gh] = jet.value;
         let (girdle, humerus_in_clavicle) = (sc * ac, ac * gh);

@@ -76,6 +76,28 @@ fn extrapolate(from: DQuat, at: DQuat, factor: f64) -> DQuat {
     at * exp_pure(step * factor)
 }
 
+/// The data chain's angle offsets at a nominal point and their derivatives
+/// per degree of nominal elevation and plane.
+#[derive(Clone, Copy, Debug)]
+struct OffsetsJet {
+    offsets: [f64; 2],
+    d_elevation: [f64; 2],
+    d_plane: [f64; 2],
+}
+
+/// The data at a corner of the table, where the extension reads it for every
+/// direction whose elevation and plane both lie outside the table (most
+/// hanging and overhead arms): taken once, when the seeds are prepared.
+#[derive(Clone, Copy, Debug)]
+struct Corner {
+    elevation_deg: f64,
+    plane_deg: f64,
+    /// The sample from the f32 values, with the twist.
+    sample: Sample,
+    /// The offsets and their derivatives from the source's jet, if it has one.
+    offsets: Option<OffsetsJet>,
+}
+
 /// Which values of the surface a sample is taken from: the polynomials' f32
 /// values where the source has them (answers: the precision of the fast
 /// path), or the source's f64 pose (grids, and full Newton steps, which
@@ -172,6 +194,8 @@ pub struct ArmModel {
     rest_girdle: [DQuat; 2],
     overhead_girdle: [DQuat; 2],
     rest_twist: f64,
+    /// The data at the table's four corners (empty until [`ArmModel::prepare_seeds`]).
+    corners: Vec<Corner>,
 }
 
 impl ArmModel {
@@ -226,13 +250,23 @@ impl ArmModel {
             rest_girdle: extrapolated(low + span, low, 0.0),
             overhead_girdle: extrapolated(high - span, high, 180.0),
             rest_twist,
+            corners: Vec::new(),
         }
+    }
+
+    /// The cached data at a corner of the table, if (elevation, plane) is one.
+    #[inline]
+    fn corner(&self, elevation_deg: f64, plane_deg: f64) -> Option<&Corner> {
+        self.corners
+            .iter()
+            .find(|c| c.elevation_deg == elevation_deg && c.plane_deg == plane_deg)
     }
 
     /// Heap bytes held (the seed grid).
     pub fn heap_bytes(&self) -> usize {
         self.seeds.offsets.capacity() * std::mem::size_of::<FixedOffsets>()
             + self.nominal.heap_bytes()
+            + self.corners.capacity() * std::mem::size_of::<Corner>()
     }
 
     /// SC and AC with the arm hanging (elevation 0), the same for every plane.
@@ -316,6 +350,15 @@ impl ArmModel {
         twist: bool,
         values: Values,
     ) -> Sample {
+        if values == Values::F32 {
+            if let Some(corner) = self.corner(elevation_deg, plane_deg) {
+                let mut sample = corner.sample;
+                if !twist {
+                    sample.twist = f64::NAN;
+                }
+                return sample;
+            }
+        }
         let [sc, ac, gh] = match (values, paper.pose_value(elevation_deg, plane_deg)) {
             (Values::F32, Some(quats)) => quats.map(|q| q.normalize().as_dquat()),
             _ => paper.pose(elevation_deg, plane_deg),
@@ -339,6 +382,9 @@ impl ArmModel {
         elevation_deg: f64,
         plane_deg: f64,
     ) -> [f64; 2] {
+        if let Some(corner) = self.corner(elevation_deg, plane_deg) {
+            return [corner.sample.elevation_offset, corner.sample.plane_offset];
+        }
         let direction = match paper.pose_value(elevation_deg, plane_deg) {
             Some([sc, ac, gh]) => turned_axis(sc * ac * gh).0.as_dvec3(),
             None => {
@@ -467,6 +513,18 @@ impl ArmModel {
         nominal.image = nominal.image_bounds();
         nominal.inverse = nominal.affine_inverse();
         self.nominal = nominal;
+        let mut corners = Vec::with_capacity(4);
+        for elevation_deg in self.elevation_range {
+            for plane_deg in self.plane_range {
+                corners.push(Corner {
+                    elevation_deg,
+                    plane_deg,
+                    sample: self.measured(paper, elevation_deg, plane_deg, true, Values::F32),
+                    offsets: self.measured_offsets_jet(paper, elevation_deg, plane_deg),
+                });
+            }
+        }
+        self.corners = corners;
     }
 }
 

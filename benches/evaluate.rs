@@ -102,9 +102,26 @@ fn arm(c: &mut Criterion) {
             Quat::from_rotation_arc(Vec3::NEG_Y, *d) * Quat::from_rotation_y((i as f32 * 2.4).sin())
         })
         .collect();
+    // Hanging arms, the commonest pose in animation: elevation 5..25 deg,
+    // every plane (below the data, in the extension).
+    let hanging: Vec<Quat> = inputs(1024)
+        .into_iter()
+        .map(|(e, p)| {
+            let (e, p) = (
+                (5.0 + (e - 25.0) / 5.0).to_radians(),
+                (p * 3.6).to_radians(),
+            );
+            let d = Vec3::new(e.sin() * p.sin(), -e.cos(), e.sin() * p.cos());
+            Quat::from_rotation_arc(Vec3::NEG_Y, d)
+        })
+        .collect();
     let mut group = c.benchmark_group("arm");
     group.throughput(Throughput::Elements(1024));
-    for (name, humeri) in [("data_chain", &data_chain), ("sphere", &sphere)] {
+    for (name, humeri) in [
+        ("data_chain", &data_chain),
+        ("sphere", &sphere),
+        ("hanging", &hanging),
+    ] {
         group.bench_function(format!("evaluate_arm_{name}"), |b| {
             b.iter(|| {
                 for &h in humeri {

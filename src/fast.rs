@@ -17,7 +17,7 @@
 
 use crate::cell::Cell;
 use crate::interpolation::align_hemisphere;
-use crate::paper::{PaperModel, PoseJet};
+use crate::paper::{Derivatives, PaperModel, PoseJet};
 use crate::rotation::angle_between;
 use glam::{DQuat, DVec4, Quat, Vec4};
 
@@ -222,15 +222,73 @@ impl CellFit {
     /// Values (not normalised) and derivatives per degree at (t_e, t_p) of a
     /// cell `widths_deg` wide, in f32 arithmetic.
     #[inline]
-    fn jet_f32(&self, t_elevation: f32, t_plane: f32, widths_deg: [f32; 2]) -> PoseJet {
+    fn jet_f32(
+        &self,
+        t_elevation: f32,
+        t_plane: f32,
+        widths_deg: [f32; 2],
+        derivatives: Derivatives,
+    ) -> PoseJet {
         let (pe, de) = powers_f32::<ELEVATION_SAMPLES>(t_elevation, widths_deg[0]);
         let (pp, dp) = powers_f32::<PLANE_SAMPLES>(t_plane, widths_deg[1]);
-        let [rows, plane_rows] = self.row_pairs(&pp, &dp);
-        PoseJet {
-            value: Self::combine(&rows, &pe),
-            d_elevation: Self::combine(&rows, &de),
-            d_plane: Self::combine(&plane_rows, &pe),
+        let zero = [Quat::from_vec4(Vec4::ZERO); JOINTS];
+        match derivatives {
+            Derivatives::Both => {
+                let [rows, plane_rows] = self.row_pairs(&pp, &dp);
+                PoseJet {
+                    value: Self::combine(&rows, &pe),
+                    d_elevation: Self::combine(&rows, &de),
+                    d_plane: Self::combine(&plane_rows, &pe),
+                }
+            }
+            Derivatives::Elevation => {
+                let rows = self.rows(&pp);
+                PoseJet {
+                    value: Self::combine(&rows, &pe),
+                    d_elevation: Self::combine(&rows, &de),
+                    d_plane: zero,
+                }
+            }
+            Derivatives::Plane => {
+                let columns = self.columns(&pe);
+                PoseJet {
+                    value: Self::combine_columns(&columns, &pp),
+                    d_elevation: zero,
+                    d_plane: Self::combine_columns(&columns, &dp),
+                }
+            }
         }
+    }
+
+    /// Column `j` of the tensor sum, `Σ_i weights[i] · C_ij`, for every `j`.
+    #[inline]
+    fn columns(&self, weights: &[f32; ELEVATION_SAMPLES]) -> [[Vec4; JOINTS]; PLANE_SAMPLES] {
+        let mut columns = [[Vec4::ZERO; JOINTS]; PLANE_SAMPLES];
+        for joint in 0..JOINTS {
+            for (j, column) in columns.iter_mut().enumerate() {
+                let mut sum = Vec4::ZERO;
+                for (i, &weight) in weights.iter().enumerate() {
+                    sum += self.coefficients[i * PLANE_SAMPLES + j][joint] * weight;
+                }
+                column[joint] = sum;
+            }
+        }
+        columns
+    }
+
+    /// `Σ_j weights[j] · columns[j]`.
+    #[inline]
+    fn combine_columns(
+        columns: &[[Vec4; JOINTS]; PLANE_SAMPLES],
+        weights: &[f32; PLANE_SAMPLES],
+    ) -> [Quat; JOINTS] {
+        let mut sum = [Vec4::ZERO; JOINTS];
+        for (column, &weight) in columns.iter().zip(weights) {
+            for joint in 0..JOINTS {
+                sum[joint] += column[joint] * weight;
+            }
+        }
+        sum.map(Quat::from_vec4)
     }
 }
 
@@ -344,16 +402,24 @@ impl CellPolynomials {
             .then(|| fit.value_f32(elevation.t as f32, plane.t as f32))
     }
 
-    /// The polynomials' values and derivatives per degree at located cells
-    /// of the given widths (degrees), or `None` when the cell is evaluated exactly.
+    /// The polynomials' values and the derivatives asked for (per degree) at
+    /// located cells of the given widths (degrees), or `None` when the cell
+    /// is evaluated exactly.
     #[inline]
-    pub fn jet(&self, elevation: Cell, plane: Cell, widths_deg: [f64; 2]) -> Option<PoseJet> {
+    pub fn jet(
+        &self,
+        elevation: Cell,
+        plane: Cell,
+        widths_deg: [f64; 2],
+        derivatives: Derivatives,
+    ) -> Option<PoseJet> {
         let fit = self.cell(elevation, plane);
         fit.accurate.then(|| {
             fit.jet_f32(
                 elevation.t as f32,
                 plane.t as f32,
                 widths_deg.map(|w| w as f32),
+                derivatives,
             )
         })
     }
@@ -395,7 +461,27 @@ mod tests {
                     (step as f64 * 0.618).fract() * 0.98 + 0.01,
                     (step as f64 * 0.7549).fract() * 0.98 + 0.01,
                 );
-                let jet = fast.jet(cell(ie, te), cell(ip, tp), [1.0, 1.0]).unwrap();
+                let jet = fast
+                    .jet(cell(ie, te), cell(ip, tp), [1.0, 1.0], Derivatives::Both)
+                    .unwrap();
+                // The single-derivative jets agree with the full one.
+                for (derivatives, check) in [
+                    (Derivatives::Elevation, 0usize),
+                    (Derivatives::Plane, 1usize),
+                ] {
+                    let single = fast
+                        .jet(cell(ie, te), cell(ip, tp), [1.0, 1.0], derivatives)
+                        .unwrap();
+                    for joint in 0..3 {
+                        let (a, b) = if check == 0 {
+                            (single.d_elevation[joint], jet.d_elevation[joint])
+                        } else {
+                            (single.d_plane[joint], jet.d_plane[joint])
+                        };
+                        assert!((a - b).length() < 1e-5);
+                        assert!((single.value[joint] - jet.value[joint]).length() < 1e-6);
+                    }
+                }
                 let h = 1e-4;
                 let f = |a: f64, b: f64| fast.cells[ip * 18 + ie].evaluate_raw_f64(a, b);
                 let (at, e_up, e_down, p_up, p_down) = (

@@ -48,17 +48,31 @@ pub struct PoseJet {
     pub d_plane: [Quat; 3],
 }
 
+/// Which derivatives a [`PoseJet`] must carry; the other is left zero, which
+/// costs about half of both.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Derivatives {
+    Both,
+    Elevation,
+    Plane,
+}
+
 /// Anything that gives the right side's SC, AC, GH for a nominal (elevation,
 /// plane) in degrees, clamped to its table: the exact paper model, or its
 /// fast polynomial form.
 pub trait PoseSource {
     fn pose(&self, elevation_deg: f64, plane_deg: f64) -> [DQuat; 3];
 
-    /// The pose with its derivatives at a point inside the table, and the
-    /// bounds `[[elevation low, high], [plane low, high]]` (degrees) of the
-    /// cell they hold for, where the source has them cheaply; `None`
+    /// The pose with the derivatives asked for at a point inside the table,
+    /// and the bounds `[[elevation low, high], [plane low, high]]` (degrees)
+    /// of the cell they hold for, where the source has them cheaply; `None`
     /// otherwise (the default).
-    fn pose_jet(&self, _elevation_deg: f64, _plane_deg: f64) -> Option<(PoseJet, [[f64; 2]; 2])> {
+    fn pose_jet(
+        &self,
+        _elevation_deg: f64,
+        _plane_deg: f64,
+        _derivatives: Derivatives,
+    ) -> Option<(PoseJet, [[f64; 2]; 2])> {
         None
     }
 

@@ -11,7 +11,7 @@ use crate::cell::Cell;
 use crate::error::Error;
 use crate::fast::CellPolynomials;
 use crate::interpolation::Interpolation;
-use crate::paper::{PaperModel, PoseJet, PoseSource};
+use crate::paper::{Derivatives, PaperModel, PoseJet, PoseSource};
 use crate::rotation::{mirror_sagittal, mirror_sagittal_f64, EulerSequence};
 use crate::table::{Joint, MotionTable};
 use glam::{DQuat, DVec3, Quat, Vec3};
@@ -127,12 +127,16 @@ impl PoseSource for FastPaper<'_> {
             .unwrap_or_else(|| self.paper.pose_in_cells(elevation, plane))
     }
 
-    fn pose_jet(&self, elevation_deg: f64, plane_deg: f64) -> Option<(PoseJet, [[f64; 2]; 2])> {
+    fn pose_jet(
+        &self,
+        elevation_deg: f64,
+        plane_deg: f64,
+        derivatives: Derivatives,
+    ) -> Option<(PoseJet, [[f64; 2]; 2])> {
         let (elevation, plane) = self.paper.locate(elevation_deg, plane_deg);
         let bounds = self.paper.cell_bounds_deg(elevation, plane);
-        let jet = self
-            .fast
-            .jet(elevation, plane, bounds.map(|[low, high]| high - low))?;
+        let widths = bounds.map(|[low, high]| high - low);
+        let jet = self.fast.jet(elevation, plane, widths, derivatives)?;
         Some((jet, bounds))
     }
 

@@ -11,7 +11,7 @@ use super::geometry::{
 };
 use super::grids::Seed;
 use super::{ArmModel, ArmSolution, DataPlanes, OffsetsJet, Sample, Values};
-use crate::paper::PoseSource;
+use crate::paper::{Derivatives, PoseSource};
 use crate::rotation::wrap_angle;
 use glam::{DVec3, Quat};
 
@@ -175,18 +175,19 @@ impl ArmModel {
     }
 
     /// The data chain's angle offsets at a nominal point inside the table and
-    /// their derivatives there (per degree), from the source's jet; `None`
-    /// where it has none.
+    /// the derivatives asked for there (per degree; the other is zero), from
+    /// the source's jet; `None` where it has none.
     pub(super) fn measured_offsets_jet(
         &self,
         paper: &impl PoseSource,
         elevation_deg: f64,
         plane_deg: f64,
+        derivatives: Derivatives,
     ) -> Option<OffsetsJet> {
         if let Some(corner) = self.corner(elevation_deg, plane_deg) {
             return corner.offsets;
         }
-        let (jet, _) = paper.pose_jet(elevation_deg, plane_deg)?;
+        let (jet, _) = paper.pose_jet(elevation_deg, plane_deg, derivatives)?;
         let [sc, ac, gh] = jet.value;
         let (girdle, humerus_in_clavicle) = (sc * ac, ac * gh);
         let chain = girdle * gh;
@@ -212,14 +213,30 @@ impl ArmModel {
                 (d.dot(along_plane) / horizontal).to_degrees(),
             ]
         };
-        let (by_elevation, by_plane) = (rate(moved(&jet.d_elevation)), rate(moved(&jet.d_plane)));
+        let (wants_elevation, wants_plane) = match derivatives {
+            Derivatives::Both => (true, true),
+            Derivatives::Elevation => (true, false),
+            Derivatives::Plane => (false, true),
+        };
+        let d_elevation = if wants_elevation {
+            let by_elevation = rate(moved(&jet.d_elevation));
+            [by_elevation[0] - 1.0, by_elevation[1]]
+        } else {
+            [0.0; 2]
+        };
+        let d_plane = if wants_plane {
+            let by_plane = rate(moved(&jet.d_plane));
+            [by_plane[0], by_plane[1] - 1.0]
+        } else {
+            [0.0; 2]
+        };
         Some(OffsetsJet {
             offsets: [
                 angle_elevation - elevation_deg,
                 wrap_angle(angle_plane - plane_deg, 180.0),
             ],
-            d_elevation: [by_elevation[0] - 1.0, by_elevation[1]],
-            d_plane: [by_plane[0], by_plane[1] - 1.0],
+            d_elevation,
+            d_plane,
         })
     }
 
@@ -242,12 +259,19 @@ impl ArmModel {
         } else {
             0.0
         };
+        // Only the derivatives the extension passes on are computed.
+        let needed = |plane_follows: bool| match (follows > 0.0, plane_follows) {
+            (true, false) => Derivatives::Elevation,
+            (false, true) => Derivatives::Plane,
+            _ => Derivatives::Both,
+        };
         let (offsets, d_elevation, d_plane) = match self.data_planes(plane_deg) {
             DataPlanes::One {
                 plane,
                 follows: follows_plane,
             } => {
-                let jet = self.measured_offsets_jet(paper, clamped, plane)?;
+                let jet =
+                    self.measured_offsets_jet(paper, clamped, plane, needed(follows_plane))?;
                 (
                     jet.offsets,
                     jet.d_elevation.map(|d| d * follows),
@@ -255,8 +279,8 @@ impl ArmModel {
                 )
             }
             DataPlanes::Two { weight, slope } => {
-                let from = self.measured_offsets_jet(paper, clamped, highest)?;
-                let to = self.measured_offsets_jet(paper, clamped, lowest)?;
+                let from = self.measured_offsets_jet(paper, clamped, highest, needed(false))?;
+                let to = self.measured_offsets_jet(paper, clamped, lowest, needed(false))?;
                 let gap = [
                     to.offsets[0] - from.offsets[0],
                     wrap_angle(to.offsets[1] - from.offsets[1], 180.0),
@@ -359,7 +383,8 @@ impl ArmModel {
         // second step out in a row means the answer lies outside.
         let mut on_edge = false;
         for _ in 0..INSIDE_STEPS {
-            let (jet, [elevation_cell, plane_cell]) = paper.pose_jet(elevation, plane)?;
+            let (jet, [elevation_cell, plane_cell]) =
+                paper.pose_jet(elevation, plane, Derivatives::Both)?;
             let [sc, ac, gh] = jet.value;
             let (girdle, humerus_in_clavicle) = (sc * ac, ac * gh);
             let chain = girdle * gh;

@@ -46,7 +46,7 @@ pub use geometry::{
 };
 
 use crate::interpolation::{align_hemisphere, exp_pure, log_unit};
-use crate::paper::{PaperModel, PoseSource};
+use crate::paper::{Derivatives, PaperModel, PoseSource};
 use crate::rotation::wrap_angle;
 use geometry::{approximate_direction_angles_deg, blend_slerp, turned_axis, PRECISE_ATAN};
 use glam::DQuat;
@@ -520,7 +520,12 @@ impl ArmModel {
                     elevation_deg,
                     plane_deg,
                     sample: self.measured(paper, elevation_deg, plane_deg, true, Values::F32),
-                    offsets: self.measured_offsets_jet(paper, elevation_deg, plane_deg),
+                    offsets: self.measured_offsets_jet(
+                        paper,
+                        elevation_deg,
+                        plane_deg,
+                        Derivatives::Both,
+                    ),
                 });
             }
         }

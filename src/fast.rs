@@ -150,7 +150,7 @@ impl CellFit {
     /// Row `i` of the tensor sum, `Σ_j weights[j] · C_ij`, for every `i`:
     /// one joint at a time, four independent accumulations of six terms
     /// each, which stay in registers.
-    #[inline]
+    #[inline(always)]
     fn rows(&self, weights: &[f32; PLANE_SAMPLES]) -> [[Vec4; JOINTS]; ELEVATION_SAMPLES] {
         let mut rows = [[Vec4::ZERO; JOINTS]; ELEVATION_SAMPLES];
         for joint in 0..JOINTS {
@@ -191,7 +191,7 @@ impl CellFit {
     }
 
     /// `Σ_i weights[i] · rows[i]`.
-    #[inline]
+    #[inline(always)]
     fn combine(
         rows: &[[Vec4; JOINTS]; ELEVATION_SAMPLES],
         weights: &[f32; ELEVATION_SAMPLES],
@@ -206,13 +206,13 @@ impl CellFit {
     }
 
     /// The three joints at weights (t_e, t_p), in f32 arithmetic.
-    #[inline]
+    #[inline(always)]
     fn evaluate_f32(&self, t_elevation: f32, t_plane: f32) -> [Quat; 3] {
         self.value_f32(t_elevation, t_plane).map(Quat::normalize)
     }
 
     /// The polynomials' values at weights (t_e, t_p), in f32, not normalised.
-    #[inline]
+    #[inline(always)]
     fn value_f32(&self, t_elevation: f32, t_plane: f32) -> [Quat; 3] {
         let (pe, _) = powers_f32::<ELEVATION_SAMPLES>(t_elevation, 1.0);
         let (pp, _) = powers_f32::<PLANE_SAMPLES>(t_plane, 1.0);

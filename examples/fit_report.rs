@@ -2,11 +2,7 @@
 //! and each solver's memory: `cargo run --release --example fit_report`.
 use shoulder_ik::{Interpolation, Options, Solver};
 fn main() {
-    for interpolation in [
-        Interpolation::SeedSquad,
-        Interpolation::Slerp,
-        Interpolation::C1Squad,
-    ] {
+    for interpolation in Interpolation::ALL {
         let solver = Solver::new(Options {
             interpolation,
             ..Options::default()

@@ -29,6 +29,15 @@ pub enum Interpolation {
     C1Squad,
 }
 
+impl Interpolation {
+    /// Every method, in the order of their C values (0, 1, 2).
+    pub const ALL: [Interpolation; 3] = [
+        Interpolation::SeedSquad,
+        Interpolation::Slerp,
+        Interpolation::C1Squad,
+    ];
+}
+
 /// The two control quaternions of one knot: `incoming` shapes the cell that
 /// ends at the knot, `outgoing` the cell that starts there.
 #[derive(Clone, Copy, Debug, PartialEq)]

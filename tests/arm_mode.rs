@@ -6,12 +6,6 @@ use shoulder_ik::fast::FIT_TOLERANCE_RAD;
 use shoulder_ik::rotation::{angle_between, mirror_sagittal, EulerSequence};
 use shoulder_ik::{Error, Interpolation, Joint, MotionTable, Options, OutOfRange, Side, Solver};
 
-const ALL_METHODS: [Interpolation; 3] = [
-    Interpolation::SeedSquad,
-    Interpolation::Slerp,
-    Interpolation::C1Squad,
-];
-
 fn solver(interpolation: Interpolation) -> Solver {
     Solver::new(Options {
         interpolation,
@@ -59,7 +53,7 @@ fn the_arm_ends_exactly_where_asked() {
     let mut worst_arm: f64 = 0.0;
     let mut worst_direction: f64 = 0.0;
     let mut cases = 0;
-    for method in ALL_METHODS {
+    for method in Interpolation::ALL {
         let solver = solver(method);
         for humerus in orientations(1500) {
             let pose = solver.evaluate_arm(humerus.as_quat()).unwrap();
@@ -87,7 +81,7 @@ fn the_arm_ends_exactly_where_asked() {
 fn each_node_chain_returns_the_node_girdle() {
     let table = MotionTable::embedded().unwrap();
     let mut worst: f64 = 0.0;
-    for method in ALL_METHODS {
+    for method in Interpolation::ALL {
         let solver = solver(method);
         for (plane_index, &plane) in table.planes_deg().iter().enumerate() {
             for (elevation_index, &elevation) in table.elevations_deg().iter().enumerate() {
@@ -123,7 +117,7 @@ fn each_node_chain_returns_the_node_girdle() {
 fn inside_the_data_the_girdle_is_the_data_at_the_inverted_posture() {
     let mut tried = 0;
     let mut worst_residual: f64 = 0.0;
-    for method in ALL_METHODS {
+    for method in Interpolation::ALL {
         let solver = solver(method);
         for step in 0..300 {
             let elevation = 30.0 + (step as f64 * 0.618_034).fract() * 90.0;
@@ -163,7 +157,7 @@ fn inside_the_data_the_girdle_is_the_data_at_the_inverted_posture() {
 #[test]
 fn the_girdle_is_continuous_over_the_whole_sphere() {
     let step = 0.1f64.to_radians();
-    for method in ALL_METHODS {
+    for method in Interpolation::ALL {
         let solver = solver(method);
         let mut worst: f64 = 0.0;
         let mut worst_at = DVec3::ZERO;
@@ -314,7 +308,7 @@ fn inputs_are_normalised_or_rejected() {
 
 #[test]
 fn left_side_mirrors_arm_mode() {
-    for method in ALL_METHODS {
+    for method in Interpolation::ALL {
         let right = solver(method);
         let left = Solver::new(Options {
             interpolation: method,
@@ -389,7 +383,7 @@ fn with_the_c1_squad_the_girdle_is_c1_inside_the_data() {
 fn arm_mode_is_within_1e5_rad_of_the_exact_inversion() {
     use shoulder_ik::arm::ArmModel;
     use shoulder_ik::paper::PaperModel;
-    for method in ALL_METHODS {
+    for method in Interpolation::ALL {
         let solver = solver(method);
         let exact_paper = PaperModel::new(MotionTable::embedded().unwrap(), method);
         let exact = ArmModel::new(&exact_paper);
@@ -509,7 +503,7 @@ fn arm_mode_works_on_other_tables() {
     ];
     for (name, text) in &tables {
         let table = MotionTable::parse(text).unwrap();
-        for method in ALL_METHODS {
+        for method in Interpolation::ALL {
             let solver = Solver::from_table_text(
                 text,
                 Options {

@@ -6,12 +6,6 @@ use shoulder_ik::arm::HUMERUS_AXIS;
 use shoulder_ik::rotation::angle_between;
 use shoulder_ik::{Error, Interpolation, Joint, Options, OutOfRange, ShoulderPose, Side, Solver};
 
-const ALL_METHODS: [Interpolation; 3] = [
-    Interpolation::SeedSquad,
-    Interpolation::Slerp,
-    Interpolation::C1Squad,
-];
-
 fn solver(interpolation: Interpolation, side: Side) -> Solver {
     Solver::new(Options {
         interpolation,
@@ -23,7 +17,7 @@ fn solver(interpolation: Interpolation, side: Side) -> Solver {
 
 #[test]
 fn fast_path_is_within_1e5_rad_of_the_exact_method() {
-    for method in ALL_METHODS {
+    for method in Interpolation::ALL {
         for side in [Side::Right, Side::Left] {
             let solver = solver(method, side);
             assert_eq!(solver.cell_polynomials().exact_cells(), 0, "{method:?}");
@@ -69,7 +63,7 @@ fn inputs(count: usize) -> (Vec<f32>, Vec<f32>) {
 
 #[test]
 fn batch_equals_single_calls() {
-    for method in ALL_METHODS {
+    for method in Interpolation::ALL {
         let solver = solver(method, Side::Right);
         let (elevations, planes) = inputs(1000);
         let mut out = vec![

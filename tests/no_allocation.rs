@@ -42,11 +42,7 @@ fn allocations() -> usize {
 #[test]
 fn evaluate_never_allocates() {
     let mut calls = 0;
-    for interpolation in [
-        Interpolation::SeedSquad,
-        Interpolation::Slerp,
-        Interpolation::C1Squad,
-    ] {
+    for interpolation in Interpolation::ALL {
         for side in [Side::Right, Side::Left] {
             for out_of_range in [OutOfRange::Clamp, OutOfRange::Reject] {
                 let solver = Solver::new(Options {

@@ -8,12 +8,6 @@ use shoulder_ik::{
     Error, EulerSequence, Interpolation, Joint, MotionTable, Options, OutOfRange, Side, Solver,
 };
 
-const ALL_METHODS: [Interpolation; 3] = [
-    Interpolation::SeedSquad,
-    Interpolation::Slerp,
-    Interpolation::C1Squad,
-];
-
 fn solver(interpolation: Interpolation) -> Solver {
     Solver::new(Options {
         interpolation,
@@ -38,7 +32,7 @@ fn every_node_is_reproduced_by_every_interpolation() {
     let table = MotionTable::embedded().unwrap();
     let mut worst: f64 = 0.0;
     let mut nodes = 0;
-    for method in ALL_METHODS {
+    for method in Interpolation::ALL {
         let solver = solver(method);
         for (plane_index, &plane) in table.planes_deg().iter().enumerate() {
             for (elevation_index, &elevation) in table.elevations_deg().iter().enumerate() {
@@ -200,7 +194,7 @@ fn continuity_at_every_knot() {
     let table = MotionTable::embedded().unwrap();
     let step = 1e-4;
     let mut checked = 0;
-    for method in ALL_METHODS {
+    for method in Interpolation::ALL {
         let solver = solver(method);
         let mut worst: f64 = 0.0;
         let mut check = |a: (f64, f64), b: (f64, f64)| {

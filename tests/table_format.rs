@@ -56,11 +56,7 @@ fn small_uneven_table_works() {
     let table = MotionTable::parse(&small_table()).unwrap();
     assert_eq!(table.planes_deg(), &[0.0, 70.0]);
     assert_eq!(table.elevations_deg(), &[20.0, 50.0, 60.0]);
-    for method in [
-        Interpolation::SeedSquad,
-        Interpolation::Slerp,
-        Interpolation::C1Squad,
-    ] {
+    for method in Interpolation::ALL {
         let solver = Solver::from_table_text(
             &small_table(),
             Options {

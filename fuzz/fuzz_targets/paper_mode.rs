@@ -10,7 +10,7 @@ fn solvers() -> &'static Vec<Solver> {
     static SOLVERS: OnceLock<Vec<Solver>> = OnceLock::new();
     SOLVERS.get_or_init(|| {
         let mut all = Vec::new();
-        for interpolation in [Interpolation::SeedSquad, Interpolation::Slerp, Interpolation::C1Squad] {
+        for interpolation in Interpolation::ALL {
             for side in [Side::Right, Side::Left] {
                 for out_of_range in [OutOfRange::Clamp, OutOfRange::Reject] {
                     all.push(Solver::new(Options { interpolation, side, out_of_range }).unwrap());

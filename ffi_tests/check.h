@@ -58,6 +58,15 @@ static inline Quatd quatd_from_sik(SikQuat q) {
     return r;
 }
 
+static inline SikQuat quatd_to_sik(Quatd q) {
+    SikQuat r;
+    r.x = (float)q.x;
+    r.y = (float)q.y;
+    r.z = (float)q.z;
+    r.w = (float)q.w;
+    return r;
+}
+
 static inline Quatd quatd_mul(Quatd a, Quatd b) {
     Quatd r;
     r.w = a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z;

@@ -37,15 +37,6 @@ static void sphere_direction(int i, int n, double d[3]) {
     d[2] = r * sin(a);
 }
 
-static SikQuat to_sik(Quatd q) {
-    SikQuat r;
-    r.x = (float)q.x;
-    r.y = (float)q.y;
-    r.z = (float)q.z;
-    r.w = (float)q.w;
-    return r;
-}
-
 static SikVec3 vec3(double x, double y, double z) {
     SikVec3 v;
     v.x = (float)x;
@@ -85,9 +76,9 @@ static void test_exact_arm(void) {
             Quatd h;
             sphere_direction(i, 600, d);
             h = orientation(d, sin(i * 2.399) * 3.0);
-            CHECK_STATUS(sik_solver_evaluate_arm(solver, to_sik(h), &pose), SIK_OK);
+            CHECK_STATUS(sik_solver_evaluate_arm(solver, quatd_to_sik(h), &pose), SIK_OK);
             {
-                double error = quatd_angle_between(pose_chain(&pose), quatd_from_sik(to_sik(h)));
+                double error = quatd_angle_between(pose_chain(&pose), quatd_from_sik(quatd_to_sik(h)));
                 CHECK(error <= 2e-5);
                 if (error > worst_arm) worst_arm = error;
             }
@@ -115,7 +106,7 @@ static void test_nodes(const Table *table) {
             Quatd h = quatd_mul(quatd_mul(sc, ac), node_rotation(table, row, 2));
             SikShoulderPose pose;
             double e_sc, e_ac;
-            CHECK_STATUS(sik_solver_evaluate_arm(solver, to_sik(h), &pose), SIK_OK);
+            CHECK_STATUS(sik_solver_evaluate_arm(solver, quatd_to_sik(h), &pose), SIK_OK);
             e_sc = quatd_angle_between(quatd_from_sik(pose.sc), sc) / deg;
             e_ac = quatd_angle_between(quatd_from_sik(pose.ac), ac) / deg;
             CHECK(e_sc <= 0.05 && e_ac <= 0.05);
@@ -175,7 +166,7 @@ static void test_inputs(void) {
     SikSolver *solver = make_solver(SIK_INTERPOLATION_SEED_SQUAD, SIK_SIDE_RIGHT, SIK_OUT_OF_RANGE_CLAMP);
     double d[3] = {0.3, -0.2, 0.9};
     Quatd h = orientation(d, 0.4);
-    SikQuat q = to_sik(h), scaled = q, zero = {0.0f, 0.0f, 0.0f, 0.0f}, bad = q;
+    SikQuat q = quatd_to_sik(h), scaled = q, zero = {0.0f, 0.0f, 0.0f, 0.0f}, bad = q;
     SikShoulderPose reference, pose = sentinel_pose();
     const float non_finite[] = {NAN, INFINITY, -INFINITY};
     size_t i;
@@ -221,7 +212,7 @@ static void test_left_side(void) {
         const SikQuat *rq = &r.sc, *lq = &l.sc;
         int j;
         sphere_direction(i, 200, d);
-        q = to_sik(orientation(d, i * 0.1));
+        q = quatd_to_sik(orientation(d, i * 0.1));
         mirrored = q;
         mirrored.x = -q.x;
         mirrored.y = -q.y;

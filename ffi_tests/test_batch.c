@@ -12,16 +12,6 @@ static float elevations[COUNT], planes[COUNT];
 static SikShoulderPose batch[COUNT], single[COUNT];
 static SikQuat humeri[COUNT];
 
-static SikQuat chain(const SikShoulderPose *p) {
-    Quatd q = pose_chain(p);
-    SikQuat r;
-    r.x = (float)q.x;
-    r.y = (float)q.y;
-    r.z = (float)q.z;
-    r.w = (float)q.w;
-    return r;
-}
-
 static void fill_sentinel(SikShoulderPose *poses, size_t count) {
     size_t i;
     for (i = 0; i < count; ++i) poses[i] = sentinel_pose();
@@ -49,7 +39,7 @@ int main(void) {
         CHECK_STATUS(sik_solver_evaluate_batch(solver, elevations, planes, COUNT, batch), SIK_OK);
         for (i = 0; i < COUNT; ++i) {
             CHECK(sik_solver_evaluate(solver, elevations[i], planes[i], &single[i]) == SIK_OK);
-            humeri[i] = chain(&single[i]);
+            humeri[i] = quatd_to_sik(pose_chain(&single[i]));
         }
         CHECK(memcmp(batch, single, sizeof batch) == 0);
         CHECK_STATUS(sik_solver_evaluate_arm_batch(solver, humeri, COUNT, batch), SIK_OK);

@@ -34,10 +34,10 @@ pub(super) const GUESS_MARGIN_DEG: f64 = 5.0;
 /// One axis of the nominal grid: its lines, and for evenly spaced lines (the
 /// shipped table's) the spacing's reciprocal, so that locating a value costs
 /// a multiplication instead of a division or a scan.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug)]
 pub(super) struct GridAxis {
     pub(super) lines: Vec<f64>,
-    pub(super) lookup: Option<Lookup>,
+    pub(super) lookup: Lookup,
     /// First line, and the reciprocal of the spacing, when it is even.
     pub(super) even: Option<(f64, f64)>,
 }
@@ -59,7 +59,7 @@ impl GridAxis {
             .then_some((lines[0], 1.0 / step))
             .filter(|_| lines.len() < i32::MAX as usize);
         GridAxis {
-            lookup: Some(Lookup::new(&lines)),
+            lookup: Lookup::new(&lines),
             lines,
             even,
         }
@@ -70,19 +70,18 @@ impl GridAxis {
     #[inline(always)]
     pub(super) fn locate(&self, value: f64) -> (usize, f64, f64) {
         let cells = self.lines.len() - 1;
-        match (self.even, self.lookup) {
-            (Some((first, inverse_step)), _) => {
+        match self.even {
+            Some((first, inverse_step)) => {
                 let x = ((value - first) * inverse_step).clamp(0.0, cells as f64);
                 // Through i32, whose conversions are single instructions.
                 let index = (x as i32).min(cells as i32 - 1);
                 (index as usize, x - f64::from(index), inverse_step)
             }
-            (None, Some(lookup)) => {
-                let cell = lookup.locate(&self.lines, value);
+            None => {
+                let cell = self.lookup.locate(&self.lines, value);
                 let width = self.lines[cell.index + 1] - self.lines[cell.index];
                 (cell.index, cell.t, 1.0 / width)
             }
-            (None, None) => (0, 0.0, 0.0),
         }
     }
 
@@ -103,7 +102,7 @@ impl GridAxis {
 /// grid cell straddles a knot, where the data surface may bend. Solving
 /// `x + offsets(x) = target` on its bilinear model costs no surface
 /// evaluation and lands within about 1e-3 rad of the answer.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug)]
 pub(super) struct NominalGrid {
     pub(super) elevations: GridAxis,
     pub(super) planes: GridAxis,

@@ -500,19 +500,17 @@ impl ArmModel {
             }
         }
         self.seeds = SeedGrid { offsets };
-        let mut nominal = std::mem::take(&mut self.nominal);
-        let mut offsets =
-            Vec::with_capacity(nominal.planes.lines.len() * nominal.elevations.lines.len());
-        for &plane in &nominal.planes.lines {
-            for &elevation in &nominal.elevations.lines {
+        let (elevations, planes) = (&self.nominal.elevations.lines, &self.nominal.planes.lines);
+        let mut offsets = Vec::with_capacity(planes.len() * elevations.len());
+        for &plane in planes {
+            for &elevation in elevations {
                 let sample = self.measured(paper, elevation, plane, false, Values::F64);
                 offsets.push([sample.elevation_offset as f32, sample.plane_offset as f32]);
             }
         }
-        nominal.offsets = offsets;
-        nominal.image = nominal.image_bounds();
-        nominal.inverse = nominal.affine_inverse();
-        self.nominal = nominal;
+        self.nominal.offsets = offsets;
+        self.nominal.image = self.nominal.image_bounds();
+        self.nominal.inverse = self.nominal.affine_inverse();
         let mut corners = Vec::with_capacity(4);
         for elevation_deg in self.elevation_range {
             for plane_deg in self.plane_range {

@@ -19,7 +19,16 @@ include(CMakePackageConfigHelpers)
 
 find_program(CARGO_EXECUTABLE cargo HINTS "$ENV{HOME}/.cargo/bin" REQUIRED)
 
-set(SIK_SONAME "libshoulder_ik.so.${PROJECT_VERSION_MAJOR}")
+# The ABI version: the major version from 1.0 on, 0.<minor> before (build.rs
+# gives the library the same SONAME).
+if(PROJECT_VERSION_MAJOR EQUAL 0)
+    set(SIK_ABI_VERSION "0.${PROJECT_VERSION_MINOR}")
+    set(SIK_VERSION_COMPATIBILITY SameMinorVersion)
+else()
+    set(SIK_ABI_VERSION "${PROJECT_VERSION_MAJOR}")
+    set(SIK_VERSION_COMPATIBILITY SameMajorVersion)
+endif()
+set(SIK_SONAME "libshoulder_ik.so.${SIK_ABI_VERSION}")
 set(SIK_SHARED_FILE "libshoulder_ik.so.${PROJECT_VERSION}")
 set(SIK_CARGO_TARGET_DIR "${CMAKE_CURRENT_BINARY_DIR}/cargo")
 set(SIK_CARGO_OUT "${SIK_CARGO_TARGET_DIR}/release")
@@ -28,7 +37,7 @@ set(SIK_INCLUDE_DIR "${CMAKE_CURRENT_BINARY_DIR}/${CMAKE_INSTALL_INCLUDEDIR}")
 # What a static link of a Rust library needs besides libc (rustc --print native-static-libs).
 set(SIK_STATIC_LIBS "gcc_s;util;rt;pthread;m;dl")
 
-file(GLOB SIK_RUST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.rs")
+file(GLOB_RECURSE SIK_RUST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.rs")
 add_custom_command(
     OUTPUT "${SIK_LIB_DIR}/${SIK_SHARED_FILE}" "${SIK_LIB_DIR}/libshoulder_ik.a"
            "${SIK_INCLUDE_DIR}/shoulder_ik.h" "${SIK_INCLUDE_DIR}/shoulder_ik.hpp"
@@ -53,7 +62,7 @@ add_custom_target(shoulder_ik_cargo ALL DEPENDS "${SIK_LIB_DIR}/${SIK_SHARED_FIL
 
 # Package configuration: one template, for the build tree and for the install tree.
 write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/shoulder_ikConfigVersion.cmake"
-    VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMajorVersion)
+    VERSION "${PROJECT_VERSION}" COMPATIBILITY ${SIK_VERSION_COMPATIBILITY})
 set(SIK_CONFIG_LIB_DIR "${SIK_LIB_DIR}")
 set(SIK_CONFIG_INCLUDE_DIR "${SIK_INCLUDE_DIR}")
 configure_package_config_file(cmake/shoulder_ikConfig.cmake.in

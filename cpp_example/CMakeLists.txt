@@ -8,7 +8,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
-find_package(shoulder_ik 0.1 CONFIG REQUIRED)
+find_package(shoulder_ik 0.2 CONFIG REQUIRED)
 find_package(glm CONFIG REQUIRED)
 find_package(glfw3 3.3 CONFIG REQUIRED)
 set(OpenGL_GL_PREFERENCE GLVND)

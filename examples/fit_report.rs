@@ -8,11 +8,11 @@ fn main() {
             ..Options::default()
         })
         .unwrap();
-        let fast = solver.cell_polynomials();
+        let fast = solver.fast_path_report();
         println!(
             "{interpolation:?}: worst fit error {:.2e} rad, {} cells evaluated exactly, solver heap {} bytes",
-            fast.worst_error_rad(),
-            fast.exact_cells(),
+            fast.paper_worst_error_rad,
+            fast.paper_exact_cells,
             solver.heap_bytes()
         );
     }

@@ -6,9 +6,10 @@
 //! Usage: cargo run --release --example girdle_map -- [OUTPUT.svg]
 
 use glam::DQuat;
-use shoulder_ik::arm::{direction_angles_deg, direction_from_angles_deg, HUMERUS_AXIS};
-use shoulder_ik::rotation::{angle_between, EulerSequence};
-use shoulder_ik::{Options, Solver};
+use shoulder_ik::{
+    angle_between, direction_angles_deg, direction_from_angles_deg, EulerSequence, Options, Solver,
+    HUMERUS_AXIS,
+};
 use std::fmt::Write as _;
 
 /// Map resolution in degrees of direction.
@@ -172,7 +173,7 @@ fn main() {
         .nth(1)
         .unwrap_or_else(|| "docs/girdle_map.svg".into());
     let solver = Solver::new(Options::default()).expect("embedded table");
-    let [rest_sc, rest_ac] = solver.arm_model().rest_girdle();
+    let [rest_sc, rest_ac] = solver.rest_girdle();
     let rest = rest_sc * rest_ac;
     let rows = (180.0 / CELL_DEG) as usize;
     let columns = (360.0 / CELL_DEG) as usize;

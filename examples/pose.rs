@@ -4,7 +4,7 @@
 //! Usage: cargo run --release --example pose -- [ELEVATION_DEG [PLANE_DEG [squad|slerp|c1] [right|left]]]
 //! Defaults: elevation 90, plane 40 (the scapular plane), the seed's squad, right side.
 
-use shoulder_ik::rotation::{humerothoracic_deg, mirror_sagittal_f64};
+use shoulder_ik::{humerothoracic_deg, mirror_sagittal_f64};
 use shoulder_ik::{Interpolation, Joint, Options, Side, Solver};
 use std::process::ExitCode;
 

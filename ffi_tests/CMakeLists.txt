@@ -10,7 +10,7 @@ option(SIK_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(SIK_VALGRIND "Run the tests under valgrind memcheck" OFF)
 option(SIK_TEST_PKGCONFIG "Also link a test through pkg-config" ON)
 
-find_package(shoulder_ik 0.1 CONFIG REQUIRED)
+find_package(shoulder_ik 0.2 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(glm CONFIG REQUIRED)
 
@@ -58,6 +58,11 @@ sik_test(threads test_threads.c)
 sik_test(batch test_batch.c)
 sik_test(null_arguments test_null.c)
 sik_test(axes test_axes.c)
+sik_test(hardening test_hardening.c)
+if(NOT SIK_VALGRIND AND NOT SIK_SANITIZE)
+    # Interposes malloc, which the sanitizers and valgrind do themselves.
+    sik_test(allocation test_alloc.c)
+endif()
 sik_test(static_link test_static.c LIBRARY shoulder_ik::shoulder_ik_static)
 sik_test(cpp_wrapper test_cpp_wrapper.cpp)
 target_link_libraries(cpp_wrapper PRIVATE glm::glm)
@@ -78,5 +83,6 @@ if(NOT SIK_VALGRIND AND NOT SIK_SANITIZE)
     get_target_property(SIK_SONAME shoulder_ik::shoulder_ik IMPORTED_SONAME)
     add_test(NAME exported_symbols
              COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.sh"
-                     $<TARGET_FILE:shoulder_ik::shoulder_ik> "${SIK_SONAME}")
+                     $<TARGET_FILE:shoulder_ik::shoulder_ik> "${SIK_SONAME}"
+                     "${CMAKE_CURRENT_SOURCE_DIR}/../include/shoulder_ik.h")
 endif()

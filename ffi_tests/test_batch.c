@@ -98,7 +98,7 @@ int main(void) {
         CHECK_STATUS(sik_solver_evaluate_arm_batch(solver, NULL, 4, batch), SIK_ERROR_NULL_ARGUMENT);
         CHECK_STATUS(sik_solver_evaluate_arm_batch(solver, humeri, 4, NULL), SIK_ERROR_NULL_ARGUMENT);
         /* An impossible count is refused before anything is read. */
-        CHECK_STATUS(sik_solver_evaluate_batch(solver, elevations, planes, SIZE_MAX, batch), SIK_ERROR_OUT_OF_RANGE);
+        CHECK_STATUS(sik_solver_evaluate_batch(solver, elevations, planes, SIZE_MAX, batch), SIK_ERROR_INVALID_ARGUMENT);
         sik_solver_free(reject);
         sik_solver_free(solver);
     }

@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <vector>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -50,7 +52,7 @@ static glm::vec3 rotate(const SikQuat &q, const glm::vec3 &v) {
 int main() {
     const sik::Solver solver;
     const SikShoulderPose pose = solver.evaluate(90.0f, 40.0f);
-    // CONVENTIONS.md golden GH at scapular 90 deg.
+    // docs/conventions.md's reference GH at scapular 90 deg.
     CHECK(std::fabs(pose.gh.x + 0.3938f) <= 1e-4f && std::fabs(pose.gh.w - 0.7894f) <= 1e-4f);
 
     // The angles come back in the table's sequences: SC -32.0, -15.5, 15.2; GH -56.0, 5.6, -56.0.
@@ -109,6 +111,44 @@ int main() {
     const SikShoulderPose direction_pose = solver.evaluate_direction(sik::from_glm(glm::vec3(1.0f, 0.0f, 0.0f)));
     const glm::vec3 axis = sik::to_glm(direction_pose).humerus_in_thorax() * glm::vec3(0.0f, -1.0f, 0.0f);
     CHECK(glm::length(axis - glm::vec3(1.0f, 0.0f, 0.0f)) < 1e-5f);
+
+    // Batches equal the single calls and are all or nothing.
+    {
+        const std::vector<float> elevations{35.0f, 60.0f, 90.0f}, planes{0.0f, 40.0f, 85.0f};
+        const std::vector<SikShoulderPose> poses = solver.evaluate_batch(elevations, planes);
+        CHECK(poses.size() == 3);
+        for (std::size_t i = 0; i < poses.size(); ++i) {
+            const SikShoulderPose single = solver.evaluate(elevations[i], planes[i]);
+            CHECK(std::memcmp(&single, &poses[i], sizeof single) == 0);
+        }
+        check_throws([&] { solver.evaluate_batch(elevations, std::vector<float>{1.0f}); },
+                     SIK_ERROR_INVALID_ARGUMENT, "differ in length");
+        check_throws([&] { solver.evaluate_batch({30.0f, std::nanf("")}, {0.0f, 0.0f}); }, SIK_ERROR_NOT_FINITE,
+                     "element 1");
+        const std::vector<SikQuat> humeri{sik::from_glm(humerus), SikQuat{0.0f, 0.0f, 0.0f, 1.0f}};
+        const std::vector<SikShoulderPose> arms = solver.evaluate_arm_batch(humeri);
+        const SikShoulderPose single = solver.evaluate_arm(humeri[1]);
+        CHECK(arms.size() == 2 && std::memcmp(&single, &arms[1], sizeof single) == 0);
+    }
+
+    // Axes: Unity's x is ISB's z (right), Unreal's z is ISB's y (up).
+    {
+        const SikVec3 right = sik::convert(SikVec3{0.0f, 0.0f, 1.0f}, sik::Axes::Isb, sik::Axes::Unity);
+        CHECK(right.x == 1.0f && right.y == 0.0f && right.z == 0.0f);
+        const SikVec3 up = sik::convert(SikVec3{0.0f, 1.0f, 0.0f}, sik::Axes::Isb, sik::Axes::Unreal);
+        CHECK(up.z == 1.0f);
+        const SikShoulderPose there = sik::convert(pose, sik::Axes::Isb, sik::Axes::Gltf);
+        const SikShoulderPose back_again = sik::convert(there, sik::Axes::Gltf, sik::Axes::Isb);
+        CHECK(std::fabs(back_again.sc.x - pose.sc.x) < 1e-6f && std::fabs(back_again.gh.w - pose.gh.w) < 1e-6f);
+        const SikQuat unity = sik::convert(pose.sc, sik::Axes::Isb, sik::Axes::Unity);
+        CHECK(unity.w == pose.sc.w);
+        check_throws([&] { sik::convert(pose.sc, static_cast<sik::Axes>(7), sik::Axes::Isb); },
+                     SIK_ERROR_INVALID_OPTIONS, "from_axes");
+    }
+
+    // The version check: this header and the loaded library agree.
+    CHECK(sik::library_is_compatible());
+    sik::check_library_version();
 
     std::printf("cpp_wrapper: %d checks, %d failed\n", checks, failures);
     return failures == 0 ? 0 : 1;

@@ -10,7 +10,7 @@
 static_assert(sizeof(SikQuat) == 16 && offsetof(SikQuat, w) == 12, "SikQuat layout");
 static_assert(sizeof(SikVec3) == 12 && offsetof(SikVec3, z) == 8, "SikVec3 layout");
 static_assert(sizeof(SikShoulderPose) == 48 && offsetof(SikShoulderPose, gh) == 32, "pose layout");
-static_assert(sizeof(SikOptions) == 12 && offsetof(SikOptions, out_of_range) == 8, "options layout");
+static_assert(sizeof(SikOptions) == 16 && offsetof(SikOptions, out_of_range) == 12, "options layout");
 static_assert(sizeof(SikStatus) == 4, "SikStatus is an int32_t");
 static_assert(std::is_standard_layout<SikShoulderPose>::value && std::is_trivially_copyable<SikShoulderPose>::value,
               "SikShoulderPose is plain data");

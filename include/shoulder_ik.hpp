@@ -1,9 +1,11 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 // shoulder-ik: header-only C++17 wrapper of the C API (shoulder_ik.h).
 //
 // - sik::Solver owns a SikSolver (RAII, move-only) and is as thread-safe as
 //   the C solver: any number of threads may call its const methods at once.
 // - Every failing call throws sik::Error, which carries the SikStatus and the
-//   library's message.
+//   library's message; so does a library whose ABI differs from this header's
+//   (status SIK_ERROR_INVALID_ARGUMENT).
 // - With GLM available (and SIK_NO_GLM not defined), sik::to_glm and
 //   sik::from_glm convert quaternions and vectors. They exist because of one
 //   pitfall: glm::quat's constructor takes the scalar FIRST, glm::quat(w, x,
@@ -15,11 +17,13 @@
 
 #include "shoulder_ik.h"
 
+#include <cstddef>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #if !defined(SIK_NO_GLM) && defined(__has_include)
 #if __has_include(<glm/gtc/quaternion.hpp>)
@@ -53,6 +57,12 @@ enum class Interpolation : std::uint32_t {
 };
 enum class Side : std::uint32_t { Right = SIK_SIDE_RIGHT, Left = SIK_SIDE_LEFT };
 enum class OutOfRange : std::uint32_t { Clamp = SIK_OUT_OF_RANGE_CLAMP, Reject = SIK_OUT_OF_RANGE_REJECT };
+enum class Axes : std::uint32_t {
+    Isb = SIK_AXES_ISB,
+    Unity = SIK_AXES_UNITY,
+    Unreal = SIK_AXES_UNREAL,
+    Gltf = SIK_AXES_GLTF,
+};
 
 /// Options of a solver; the defaults are sik_options_default()'s.
 struct Options {
@@ -72,12 +82,55 @@ struct Options {
 /// The library's version: (major << 16) | (minor << 8) | patch.
 inline std::uint32_t version() noexcept { return sik_version(); }
 
+/// Whether the loaded library keeps the ABI of this header: the same major
+/// version and at least its minor (from 1.0 on), the same minor before 1.0
+/// (where a minor version may break the ABI).
+inline bool library_is_compatible() noexcept {
+    const std::uint32_t v = sik_version();
+    const std::uint32_t major = v >> 16, minor = (v >> 8) & 0xffu;
+    if (major != SIK_VERSION_MAJOR) return false;
+    return SIK_VERSION_MAJOR == 0 ? minor == SIK_VERSION_MINOR : minor >= SIK_VERSION_MINOR;
+}
+
+/// Throws sik::Error unless library_is_compatible().
+inline void check_library_version() {
+    if (!library_is_compatible()) {
+        const std::uint32_t v = sik_version();
+        throw Error(SIK_ERROR_INVALID_ARGUMENT,
+                    "the loaded library " + std::to_string(v >> 16) + "." + std::to_string((v >> 8) & 0xffu) + "." +
+                        std::to_string(v & 0xffu) + " does not keep the ABI of shoulder_ik.h " +
+                        std::to_string(SIK_VERSION_MAJOR) + "." + std::to_string(SIK_VERSION_MINOR) + "." +
+                        std::to_string(SIK_VERSION_PATCH));
+    }
+}
+
+/// A rotation given in `from` axes, expressed in `to` axes (sik_axes_convert_quat).
+inline SikQuat convert(SikQuat q, Axes from, Axes to) {
+    SikQuat out;
+    check(sik_axes_convert_quat(q, static_cast<std::uint32_t>(from), static_cast<std::uint32_t>(to), &out));
+    return out;
+}
+
+/// A vector given in `from` axes, expressed in `to` axes (sik_axes_convert_vec3).
+inline SikVec3 convert(SikVec3 v, Axes from, Axes to) {
+    SikVec3 out;
+    check(sik_axes_convert_vec3(v, static_cast<std::uint32_t>(from), static_cast<std::uint32_t>(to), &out));
+    return out;
+}
+
+/// A pose's three rotations expressed in other axes (sik_axes_convert_pose).
+inline SikShoulderPose convert(const SikShoulderPose &pose, Axes from, Axes to) {
+    SikShoulderPose out;
+    check(sik_axes_convert_pose(&pose, static_cast<std::uint32_t>(from), static_cast<std::uint32_t>(to), &out));
+    return out;
+}
+
 /// An immutable shoulder solver. Angles in degrees, quaternions (x, y, z, w),
 /// ISB frames; see shoulder_ik.h for the conventions of every call.
 class Solver {
 public:
     /// A solver on the embedded table. Throws sik::Error, also when the
-    /// loaded library's major version differs from this header's.
+    /// loaded library does not keep this header's ABI.
     explicit Solver(const Options &options = Options()) {
         check_library_version();
         const SikOptions c_options = options.to_c();
@@ -126,6 +179,37 @@ public:
         return pose;
     }
 
+    /// Paper mode for many inputs, all or nothing (sik_solver_evaluate_batch):
+    /// `out` gets `count` poses; nothing is written on failure.
+    void evaluate_batch(const float *elevation_deg, const float *plane_deg, std::size_t count,
+                        SikShoulderPose *out) const {
+        check(sik_solver_evaluate_batch(handle_, elevation_deg, plane_deg, count, out));
+    }
+
+    /// Paper mode for many inputs into a new vector; throws sik::Error (with
+    /// SIK_ERROR_INVALID_ARGUMENT) when the two inputs differ in length.
+    std::vector<SikShoulderPose> evaluate_batch(const std::vector<float> &elevation_deg,
+                                                const std::vector<float> &plane_deg) const {
+        if (elevation_deg.size() != plane_deg.size()) {
+            throw Error(SIK_ERROR_INVALID_ARGUMENT, "elevation_deg and plane_deg differ in length");
+        }
+        std::vector<SikShoulderPose> out(elevation_deg.size());
+        evaluate_batch(elevation_deg.data(), plane_deg.data(), out.size(), out.data());
+        return out;
+    }
+
+    /// Arm mode for many humeri, all or nothing (sik_solver_evaluate_arm_batch).
+    void evaluate_arm_batch(const SikQuat *humerus_in_thorax, std::size_t count, SikShoulderPose *out) const {
+        check(sik_solver_evaluate_arm_batch(handle_, humerus_in_thorax, count, out));
+    }
+
+    /// Arm mode for many humeri into a new vector.
+    std::vector<SikShoulderPose> evaluate_arm_batch(const std::vector<SikQuat> &humerus_in_thorax) const {
+        std::vector<SikShoulderPose> out(humerus_in_thorax.size());
+        evaluate_arm_batch(humerus_in_thorax.data(), out.size(), out.data());
+        return out;
+    }
+
     /// The joint angles of a pose (degrees) in the table's Euler sequences.
     SikJointAngles joint_angles(const SikShoulderPose &pose) const {
         SikJointAngles angles;
@@ -138,12 +222,6 @@ public:
 
 private:
     explicit Solver(SikSolver *handle) noexcept : handle_(handle) {}
-
-    static void check_library_version() {
-        if ((sik_version() >> 16) != SIK_VERSION_MAJOR) {
-            throw std::runtime_error("shoulder-ik: the loaded library's major version differs from shoulder_ik.h");
-        }
-    }
 
     SikSolver *handle_ = nullptr;
 };

@@ -15,7 +15,6 @@
 //! a converted vector by the converted quaternion gives the converted result
 //! of the rotation in ISB axes — in every engine, with the engine's own
 //! quaternion-times-vector (tested).
-#![forbid(unsafe_code)]
 
 use glam::{Mat3, Quat, Vec3};
 
@@ -33,6 +32,7 @@ pub enum Axes {
 }
 
 impl Axes {
+    /// Every set of axes, in the order of their C values (0..3).
     pub const ALL: [Axes; 4] = [Axes::Isb, Axes::Unity, Axes::Unreal, Axes::Gltf];
 
     /// `P`: the matrix taking ISB coordinates to these axes.

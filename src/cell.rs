@@ -1,12 +1,21 @@
 //! Which cell of a knot sequence a value falls in, and where inside it.
-#![forbid(unsafe_code)]
 
 /// The cell `[knots[index], knots[index + 1]]` and the weight
 /// `t = (value − knots[index]) / (knots[index + 1] − knots[index])` in [0, 1].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Cell {
+    /// The index of the cell's lower knot.
     pub index: usize,
+    /// Where the value lies between the two knots, in [0, 1].
     pub t: f64,
+}
+
+impl Cell {
+    /// The cell of `value` among strictly ascending `knots` (at least two),
+    /// clamped to the first or last cell: what paper mode interpolates in.
+    pub fn locate(knots: &[f64], value: f64) -> Cell {
+        locate(knots, value)
+    }
 }
 
 /// Locates `value` among strictly ascending `knots` (at least two). Values
@@ -18,7 +27,7 @@ pub struct Cell {
 /// paper's `/40` and `/50`. A value exactly on an interior knot belongs to the
 /// cell that starts there (t = 0).
 #[inline]
-pub fn locate(knots: &[f64], value: f64) -> Cell {
+pub(crate) fn locate(knots: &[f64], value: f64) -> Cell {
     // The number of interior knots <= value is the index of the cell's lower
     // knot. Counting (rather than a binary search) has no data-dependent
     // branch, which is faster for the short knot lists of shoulder tables.
@@ -32,7 +41,7 @@ pub fn locate(knots: &[f64], value: f64) -> Cell {
 /// Cell lookup for one knot sequence, with a shortcut for uniform spacing
 /// (the elevations of the shipped table): one division instead of a scan.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Lookup {
+pub(crate) struct Lookup {
     /// First knot and spacing, when all spacings are equal.
     uniform: Option<(f64, f64)>,
     cells: usize,
@@ -40,7 +49,7 @@ pub struct Lookup {
 
 impl Lookup {
     /// Analyses strictly ascending `knots` (at least two).
-    pub fn new(knots: &[f64]) -> Lookup {
+    pub(crate) fn new(knots: &[f64]) -> Lookup {
         let step = knots[1] - knots[0];
         let uniform = knots
             .windows(2)
@@ -55,7 +64,7 @@ impl Lookup {
 
     /// Same result as [`locate`] on the knots it was made from.
     #[inline]
-    pub fn locate(&self, knots: &[f64], value: f64) -> Cell {
+    pub(crate) fn locate(&self, knots: &[f64], value: f64) -> Cell {
         match self.uniform {
             Some((first, step)) => {
                 let x = ((value - first) / step).clamp(0.0, self.cells as f64);

@@ -1,5 +1,4 @@
 //! The errors of the Rust API (the C API maps each to a status code).
-#![forbid(unsafe_code)]
 
 use crate::table::TableError;
 use std::fmt;
@@ -8,27 +7,70 @@ use std::fmt;
 #[derive(Clone, Debug, PartialEq)]
 pub enum Error {
     /// An input was NaN or infinite.
-    NotFinite { elevation_deg: f64, plane_deg: f64 },
+    NotFinite {
+        /// The elevation given (degrees).
+        elevation_deg: f64,
+        /// The plane of elevation given (degrees).
+        plane_deg: f64,
+    },
     /// An input lies outside the table and the solver was built to reject such inputs.
     OutOfRange {
+        /// The elevation given (degrees).
         elevation_deg: f64,
+        /// The plane of elevation given (degrees).
         plane_deg: f64,
+        /// The table's elevations, lowest and highest (degrees).
         elevation_range_deg: [f64; 2],
+        /// The table's planes, lowest and highest (degrees).
         plane_range_deg: [f64; 2],
     },
     /// The table text was rejected.
     InvalidTable(TableError),
     /// A quaternion or vector input had a NaN or infinite component.
-    NotFiniteInput { input: &'static str },
+    NotFiniteInput {
+        /// The input's name, as the API documents it.
+        input: &'static str,
+    },
     /// A quaternion or vector input was zero and cannot be normalised.
-    ZeroLength { input: &'static str },
+    ZeroLength {
+        /// The input's name, as the API documents it.
+        input: &'static str,
+    },
     /// Arm mode in a solver that rejects inputs outside the data: the girdle
     /// for this direction would come from the extension, not the table.
-    OutsideData { elevation_deg: f64, plane_deg: f64 },
+    OutsideData {
+        /// The nominal elevation the direction inverts to (degrees).
+        elevation_deg: f64,
+        /// The nominal plane of elevation it inverts to (degrees).
+        plane_deg: f64,
+    },
     /// One element of a batch call was invalid; nothing was written.
-    Batch { index: usize, error: Box<Error> },
+    Batch {
+        /// The first invalid element.
+        index: usize,
+        /// What is wrong with it.
+        error: Box<Error>,
+    },
     /// The slices of a batch call differ in length.
-    BatchLengths { inputs: Vec<usize>, outputs: usize },
+    BatchLengths {
+        /// The lengths of the input slices.
+        inputs: Vec<usize>,
+        /// The length of the output slice.
+        outputs: usize,
+    },
+    /// A rig description cannot describe a rig: `field` names the part of
+    /// the description, `problem` says what is wrong with it.
+    InvalidRig {
+        /// The field of the description, as the C struct names it (`clavicle.position`).
+        field: &'static str,
+        /// What is wrong with it.
+        problem: String,
+    },
+    /// A blend weight was outside 0..1 (NaN is [`Error::NotFiniteInput`]).
+    InvalidWeight {
+        /// The weight given.
+        weight: f64,
+    },
 }
 
 impl fmt::Display for Error {
@@ -65,6 +107,10 @@ impl fmt::Display for Error {
                 f,
                 "batch slices differ in length: inputs {inputs:?}, outputs {outputs}"
             ),
+            Error::InvalidRig { field, problem } => write!(f, "rig `{field}`: {problem}"),
+            Error::InvalidWeight { weight } => {
+                write!(f, "weight {weight} is outside 0..1")
+            }
             Error::OutsideData {
                 elevation_deg,
                 plane_deg,

@@ -13,7 +13,6 @@
 //! that were not fitted; a cell whose error exceeds [`FIT_TOLERANCE_RAD`] is
 //! marked, and the solver evaluates it exactly instead. Samples include the
 //! cell's corners, so the knots are reproduced to f32 precision.
-#![forbid(unsafe_code)]
 
 use crate::cell::Cell;
 use crate::interpolation::align_hemisphere;
@@ -22,14 +21,14 @@ use crate::rotation::angle_between;
 use glam::{DQuat, DVec4, Quat, Vec4};
 
 /// Samples (polynomial degree + 1) along elevation and across planes per cell.
-pub const ELEVATION_SAMPLES: usize = 4;
-pub const PLANE_SAMPLES: usize = 6;
+pub(crate) const ELEVATION_SAMPLES: usize = 4;
+pub(crate) const PLANE_SAMPLES: usize = 6;
 const TERMS: usize = ELEVATION_SAMPLES * PLANE_SAMPLES;
 /// Joints per term: SC, AC, GH, each a quaternion (x, y, z, w).
 const JOINTS: usize = 3;
 const COMPONENTS: usize = 4 * JOINTS;
 /// A cell whose fit is worse than this (radians, any joint) is evaluated exactly.
-pub const FIT_TOLERANCE_RAD: f64 = 2e-6;
+pub(crate) const FIT_TOLERANCE_RAD: f64 = 2e-6;
 /// Check points per direction and cell (interior points between the samples).
 const CHECKS: usize = 6;
 
@@ -44,7 +43,7 @@ struct CellFit {
 
 /// The fitted polynomials of every cell of a paper model.
 #[derive(Clone, Debug)]
-pub struct CellPolynomials {
+pub(crate) struct CellPolynomials {
     elevation_cells: usize,
     /// `cells[plane_cell * elevation_cells + elevation_cell]`.
     cells: Vec<CellFit>,
@@ -294,7 +293,7 @@ impl CellFit {
 
 impl CellPolynomials {
     /// Fits every cell of `paper` and checks each fit against the exact method.
-    pub fn new(paper: &PaperModel) -> CellPolynomials {
+    pub(crate) fn new(paper: &PaperModel) -> CellPolynomials {
         let elevations = paper.table().elevations_deg();
         let planes = paper.table().planes_deg();
         let elevation_nodes = lobatto(ELEVATION_SAMPLES);
@@ -381,14 +380,14 @@ impl CellPolynomials {
 
     /// The pose at located cells in f32, or `None` when the cell must be evaluated exactly.
     #[inline]
-    pub fn evaluate(&self, elevation: Cell, plane: Cell) -> Option<[Quat; 3]> {
+    pub(crate) fn evaluate(&self, elevation: Cell, plane: Cell) -> Option<[Quat; 3]> {
         let fit = self.cell(elevation, plane);
         fit.accurate
             .then(|| fit.evaluate_f32(elevation.t as f32, plane.t as f32))
     }
 
     /// The pose at located cells with f64 accumulation, or `None` as above.
-    pub fn evaluate_f64(&self, elevation: Cell, plane: Cell) -> Option<[DQuat; 3]> {
+    pub(crate) fn evaluate_f64(&self, elevation: Cell, plane: Cell) -> Option<[DQuat; 3]> {
         let fit = self.cell(elevation, plane);
         fit.accurate.then(|| fit.evaluate_f64(elevation.t, plane.t))
     }
@@ -396,7 +395,7 @@ impl CellPolynomials {
     /// The polynomials' values (f32, not normalised) at located cells, or
     /// `None` when the cell is evaluated exactly.
     #[inline]
-    pub fn value(&self, elevation: Cell, plane: Cell) -> Option<[Quat; 3]> {
+    pub(crate) fn value(&self, elevation: Cell, plane: Cell) -> Option<[Quat; 3]> {
         let fit = self.cell(elevation, plane);
         fit.accurate
             .then(|| fit.value_f32(elevation.t as f32, plane.t as f32))
@@ -406,7 +405,7 @@ impl CellPolynomials {
     /// located cells of the given widths (degrees), or `None` when the cell
     /// is evaluated exactly.
     #[inline]
-    pub fn jet(
+    pub(crate) fn jet(
         &self,
         elevation: Cell,
         plane: Cell,
@@ -426,17 +425,22 @@ impl CellPolynomials {
 
     /// The largest error of any cell's fit at its check points (radians),
     /// including cells that failed the tolerance and are evaluated exactly.
-    pub fn worst_error_rad(&self) -> f64 {
+    pub(crate) fn worst_error_rad(&self) -> f64 {
         self.worst_error_rad
     }
 
     /// How many cells are evaluated exactly because their fit missed the tolerance.
-    pub fn exact_cells(&self) -> usize {
+    pub(crate) fn cell_count(&self) -> usize {
+        self.cells.len()
+    }
+
+    /// The number of cells that are evaluated exactly (their fit missed the tolerance).
+    pub(crate) fn exact_cells(&self) -> usize {
         self.cells.iter().filter(|cell| !cell.accurate).count()
     }
 
     /// Heap bytes held.
-    pub fn heap_bytes(&self) -> usize {
+    pub(crate) fn heap_bytes(&self) -> usize {
         self.cells.capacity() * std::mem::size_of::<CellFit>()
     }
 }

@@ -6,7 +6,6 @@
 //! neighbours). None of these functions flips a sign on its own: squad's inner
 //! slerps must follow the geometric arcs between the given quaternions, not
 //! the shortest ones, or the curve would change between cells.
-#![forbid(unsafe_code)]
 
 use glam::{DQuat, DVec3};
 
@@ -41,7 +40,7 @@ impl Interpolation {
 /// The two control quaternions of one knot: `incoming` shapes the cell that
 /// ends at the knot, `outgoing` the cell that starts there.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct KnotControls {
+pub(crate) struct KnotControls {
     pub incoming: DQuat,
     pub outgoing: DQuat,
 }
@@ -49,7 +48,7 @@ pub struct KnotControls {
 /// A neighbouring knot: its quaternion and its distance from the knot in
 /// parameter units (degrees for this library), always positive.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Neighbour {
+pub(crate) struct Neighbour {
     pub rotation: DQuat,
     pub spacing: f64,
 }
@@ -58,13 +57,30 @@ pub struct Neighbour {
 /// where both agree to far better than f64 noise on the angle.
 const SMALL_ANGLE: f64 = 1e-9;
 
+/// Within this of π (radians of 4-vector arc) two quaternions count as
+/// antipodal: the sine that divides the slerp weights is then below about
+/// 1e-7, where the formula loses the arc's plane to rounding.
+const ANTIPODAL_GAP: f64 = 1e-7;
+
 /// Spherical linear interpolation along the arc from `from` to `to` (no sign flip).
-pub fn slerp(from: DQuat, to: DQuat, t: f64) -> DQuat {
+///
+/// Antipodal inputs (`to = −from`, which squad's inner slerp can meet on a
+/// table that turns a joint by half a turn between knots) have no one arc:
+/// the path then runs through a fixed quaternion perpendicular to `from`,
+/// so the result stays finite (docs/conventions.md, "Half-turns between
+/// neighbours").
+pub(crate) fn slerp(from: DQuat, to: DQuat, t: f64) -> DQuat {
     // The angle between the two unit 4-vectors, from the chord lengths:
     // accurate near 0 and near π, unlike acos of the dot product.
     let arc = 2.0 * (from - to).length().atan2((from + to).length());
     if arc < SMALL_ANGLE {
         return (from * (1.0 - t) + to * t).normalize();
+    }
+    if std::f64::consts::PI - arc < ANTIPODAL_GAP {
+        // (−y, x, −w, z) is perpendicular to (x, y, z, w) as a 4-vector.
+        let perpendicular = DQuat::from_xyzw(-from.y, from.x, -from.w, from.z);
+        let angle = t * std::f64::consts::PI;
+        return (from * angle.cos() + perpendicular * angle.sin()).normalize();
     }
     let sin_arc = arc.sin();
     let weight_from = ((1.0 - t) * arc).sin() / sin_arc;
@@ -73,7 +89,7 @@ pub fn slerp(from: DQuat, to: DQuat, t: f64) -> DQuat {
 }
 
 /// The logarithm of a unit quaternion: the axis times half the rotation angle.
-pub fn log_unit(q: DQuat) -> DVec3 {
+pub(crate) fn log_unit(q: DQuat) -> DVec3 {
     let vector = q.xyz();
     let sin_half = vector.length();
     if sin_half < SMALL_ANGLE {
@@ -83,7 +99,7 @@ pub fn log_unit(q: DQuat) -> DVec3 {
 }
 
 /// The exponential of a pure quaternion given by its vector part (inverse of [`log_unit`]).
-pub fn exp_pure(vector: DVec3) -> DQuat {
+pub(crate) fn exp_pure(vector: DVec3) -> DQuat {
     let half_angle = vector.length();
     if half_angle < SMALL_ANGLE {
         return DQuat::from_xyzw(vector.x, vector.y, vector.z, 1.0).normalize();
@@ -99,12 +115,12 @@ pub fn exp_pure(vector: DVec3) -> DQuat {
 
 /// Shoemake's spherical quadrangle:
 /// `slerp(slerp(q0, q1, t), slerp(s0, s1, t), 2t(1 − t))`.
-pub fn squad(q0: DQuat, q1: DQuat, s0: DQuat, s1: DQuat, t: f64) -> DQuat {
+pub(crate) fn squad(q0: DQuat, q1: DQuat, s0: DQuat, s1: DQuat, t: f64) -> DQuat {
     slerp(slerp(q0, q1, t), slerp(s0, s1, t), 2.0 * t * (1.0 - t))
 }
 
 /// `q` or `-q`, whichever lies in the hemisphere of `reference` (non-negative dot product).
-pub fn align_hemisphere(reference: DQuat, q: DQuat) -> DQuat {
+pub(crate) fn align_hemisphere(reference: DQuat, q: DQuat) -> DQuat {
     if reference.dot(q) < 0.0 {
         -q
     } else {
@@ -115,7 +131,7 @@ pub fn align_hemisphere(reference: DQuat, q: DQuat) -> DQuat {
 /// The controls of the knot `rotation` between its neighbours. At either end
 /// of a sequence (a missing neighbour) both controls equal the knot itself,
 /// the seed's end condition `s = q`.
-pub fn knot_controls(
+pub(crate) fn knot_controls(
     method: Interpolation,
     previous: Option<Neighbour>,
     rotation: DQuat,
@@ -154,7 +170,7 @@ pub fn knot_controls(
 }
 
 /// The value inside the cell from knot `start` to knot `end` at `t` in [0, 1].
-pub fn interpolate_cell(
+pub(crate) fn interpolate_cell(
     method: Interpolation,
     start: DQuat,
     start_controls: &KnotControls,

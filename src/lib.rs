@@ -17,12 +17,25 @@
 //!   (abduction), 40 = scapular plane, 90 = sagittal plane (flexion).
 //! - Table angles: SC and AC intrinsic Y-X'-Z'', GH intrinsic X-Z'-Y''.
 //!
-//! The data flows one way through small modules: [`table`] (the measured
-//! grid and its text format) → [`rotation`] (Euler sequences to quaternions)
-//! → [`interpolation`] (slerp, squad) → [`paper`] (paper mode) → [`arm`]
-//! (inversion of the data map over the sphere) → [`solver`] (options, left
-//! side, validation) → [`c_api`]
-//! (the C ABI, the only module with `unsafe`; the others `forbid` it).
+//! The data flows one way through small private modules: `table` (the
+//! measured grid and its text format) → `rotation` (Euler sequences to
+//! quaternions) → `cell` and `interpolation` (knot lookup; slerp, squad) →
+//! `paper` (paper mode) → `fast` (paper mode's per-cell polynomials) → `arm`
+//! (the inversion of the data map over the sphere) → `solver` (options, left
+//! side, validation) → `rig` (game skeletons) → `c_api` (the C ABI). `axes`
+//! (engine coordinate axes) stands beside them. The README's "Architecture"
+//! section walks through them.
+//!
+//! `unsafe` is denied in the whole crate and allowed in `c_api` alone.
+//!
+//! ## The public API
+//! Everything public is re-exported here or lives in [`axes`]:
+//! the [`Solver`] with its [`Options`] ([`Interpolation`], [`Side`],
+//! [`OutOfRange`]), the poses it returns ([`ShoulderPose`],
+//! [`ShoulderPoseF64`], [`ArmPosture`]), its [`Error`]s, the table
+//! ([`MotionTable`], [`Joint`], [`EulerSequence`], [`TableError`]), and a few
+//! geometric helpers ([`angle_between`], [`direction_angles_deg`],
+//! [`humerothoracic_deg`], ...).
 //!
 //! ```
 //! use shoulder_ik::{Options, Solver};
@@ -32,20 +45,32 @@
 //! assert!((humerus_in_thorax.length() - 1.0).abs() < 1e-5);
 //! ```
 
-pub mod arm;
-pub mod axes;
-pub mod c_api;
-pub mod cell;
-pub mod error;
-pub mod fast;
-pub mod interpolation;
-pub mod paper;
-pub mod rotation;
-pub mod solver;
-pub mod table;
+#![deny(unsafe_code)]
+#![warn(missing_docs, unreachable_pub)]
 
+mod arm;
+pub mod axes;
+mod c_api;
+mod cell;
+mod error;
+mod fast;
+mod interpolation;
+mod paper;
+mod rotation;
+mod solver;
+mod table;
+
+pub use arm::{direction_angles_deg, direction_from_angles_deg, swing_from_hanging, HUMERUS_AXIS};
+pub use cell::Cell;
 pub use error::Error;
 pub use interpolation::Interpolation;
-pub use rotation::EulerSequence;
-pub use solver::{Options, OutOfRange, ShoulderPose, ShoulderPoseF64, Side, Solver};
-pub use table::{Joint, MotionTable, TableError, TableErrorKind};
+pub use rotation::{
+    angle_between, humerothoracic_deg, mirror_sagittal, mirror_sagittal_f64, Axis, EulerSequence,
+};
+pub use solver::{
+    ArmPosture, FastPathReport, Options, OutOfRange, ShoulderPose, ShoulderPoseF64, Side, Solver,
+};
+pub use table::{
+    Joint, MotionTable, TableError, TableErrorKind, EMBEDDED_TABLE, MAX_TABLE_BYTES,
+    MAX_TABLE_NODES,
+};

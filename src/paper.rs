@@ -5,7 +5,6 @@
 //! Built once: nodes converted and their controls along elevation computed in
 //! f64, stored as f32. Evaluation is in f64, allocates nothing, and always
 //! clamps to the table; range policy and the left side belong to the caller.
-#![forbid(unsafe_code)]
 
 use crate::cell::{Cell, Lookup};
 use crate::interpolation::{
@@ -42,7 +41,7 @@ impl StoredKnot {
 /// hemispheres of one cell, so that first-order sums `value + derivative *
 /// step` are meaningful.
 #[derive(Clone, Copy, Debug)]
-pub struct PoseJet {
+pub(crate) struct PoseJet {
     pub value: [Quat; 3],
     pub d_elevation: [Quat; 3],
     pub d_plane: [Quat; 3],
@@ -51,7 +50,7 @@ pub struct PoseJet {
 /// Which derivatives a [`PoseJet`] must carry; the other is left zero, which
 /// costs about half of both.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Derivatives {
+pub(crate) enum Derivatives {
     Both,
     Elevation,
     Plane,
@@ -60,7 +59,7 @@ pub enum Derivatives {
 /// Anything that gives the right side's SC, AC, GH for a nominal (elevation,
 /// plane) in degrees, clamped to its table: the exact paper model, or its
 /// fast polynomial form.
-pub trait PoseSource {
+pub(crate) trait PoseSource {
     fn pose(&self, elevation_deg: f64, plane_deg: f64) -> [DQuat; 3];
 
     /// The pose with the derivatives asked for at a point inside the table,
@@ -90,7 +89,7 @@ impl PoseSource for PaperModel {
 
 /// The table with its precomputed controls, for one interpolation method.
 #[derive(Clone, Debug)]
-pub struct PaperModel {
+pub(crate) struct PaperModel {
     interpolation: Interpolation,
     table: MotionTable,
     /// Plane-major like the table: `knots[plane * elevations + elevation][joint]`.
@@ -101,7 +100,7 @@ pub struct PaperModel {
 
 impl PaperModel {
     /// Converts the nodes and precomputes their controls along elevation.
-    pub fn new(table: MotionTable, interpolation: Interpolation) -> PaperModel {
+    pub(crate) fn new(table: MotionTable, interpolation: Interpolation) -> PaperModel {
         let elevations = table.elevations_deg();
         let mut knots = Vec::with_capacity(table.planes_deg().len() * elevations.len());
         for plane_index in 0..table.planes_deg().len() {
@@ -147,17 +146,12 @@ impl PaperModel {
     }
 
     /// The table this model interpolates.
-    pub fn table(&self) -> &MotionTable {
+    pub(crate) fn table(&self) -> &MotionTable {
         &self.table
     }
 
-    /// The interpolation method.
-    pub fn interpolation(&self) -> Interpolation {
-        self.interpolation
-    }
-
     /// The elevation cell and the plane cell of an input, clamped to the table.
-    pub fn locate(&self, elevation_deg: f64, plane_deg: f64) -> (Cell, Cell) {
+    pub(crate) fn locate(&self, elevation_deg: f64, plane_deg: f64) -> (Cell, Cell) {
         (
             self.elevation_lookup
                 .locate(self.table.elevations_deg(), elevation_deg),
@@ -166,7 +160,7 @@ impl PaperModel {
     }
 
     /// The bounds `[low, high]` (degrees) of an elevation cell and a plane cell.
-    pub fn cell_bounds_deg(&self, elevation: Cell, plane: Cell) -> [[f64; 2]; 2] {
+    pub(crate) fn cell_bounds_deg(&self, elevation: Cell, plane: Cell) -> [[f64; 2]; 2] {
         let bounds = |knots: &[f64], cell: Cell| [knots[cell.index], knots[cell.index + 1]];
         [
             bounds(self.table.elevations_deg(), elevation),
@@ -175,18 +169,18 @@ impl PaperModel {
     }
 
     /// SC, AC, GH of the right side at (elevation, plane) in degrees, clamped to the table.
-    pub fn pose(&self, elevation_deg: f64, plane_deg: f64) -> [DQuat; 3] {
+    pub(crate) fn pose(&self, elevation_deg: f64, plane_deg: f64) -> [DQuat; 3] {
         let (elevation, plane) = self.locate(elevation_deg, plane_deg);
         self.pose_in_cells(elevation, plane)
     }
 
     /// SC, AC, GH of the right side at already located cells.
-    pub fn pose_in_cells(&self, elevation: Cell, plane: Cell) -> [DQuat; 3] {
+    pub(crate) fn pose_in_cells(&self, elevation: Cell, plane: Cell) -> [DQuat; 3] {
         Joint::ALL.map(|joint| self.across_planes(joint, elevation, plane))
     }
 
     /// Heap bytes held (the table and the stored knots).
-    pub fn heap_bytes(&self) -> usize {
+    pub(crate) fn heap_bytes(&self) -> usize {
         self.table.heap_bytes() + self.knots.capacity() * std::mem::size_of::<[StoredKnot; 3]>()
     }
 

@@ -7,7 +7,6 @@
 //! rotation about the already rotated axis, i.e. post-multiplied); quaternions
 //! are (x, y, z, w) with `q_axis(angle) = (sin(angle/2) * axis, cos(angle/2))`.
 //! All conversions are computed in f64.
-#![forbid(unsafe_code)]
 
 use glam::{DQuat, DVec3, Quat};
 use std::fmt;
@@ -15,8 +14,11 @@ use std::fmt;
 /// A coordinate axis of a segment frame.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Axis {
+    /// The frame's x axis (anterior in ISB frames).
     X,
+    /// The frame's y axis (superior).
     Y,
+    /// The frame's z axis (lateral, to the right).
     Z,
 }
 
@@ -206,7 +208,7 @@ pub fn humerothoracic_deg(humerus_in_thorax: DQuat) -> [f64; 3] {
 }
 
 /// `angle` wrapped into (−half_turn, half_turn]: half_turn 180 for degrees, π for radians.
-pub fn wrap_angle(angle: f64, half_turn: f64) -> f64 {
+pub(crate) fn wrap_angle(angle: f64, half_turn: f64) -> f64 {
     // Most angles are already in range or one turn away: skip the division
     // of rem_euclid for them (arm mode calls this several times per sample).
     if angle > -half_turn && angle <= half_turn {

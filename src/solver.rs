@@ -4,7 +4,6 @@
 //!
 //! Built once, immutable afterwards, so one solver can be shared by any number
 //! of threads. Evaluation allocates nothing.
-#![forbid(unsafe_code)]
 
 use crate::arm::{swing_from_hanging, ArmModel, ArmSolution, HUMERUS_AXIS};
 use crate::cell::Cell;
@@ -21,9 +20,16 @@ use glam::{DQuat, DVec3, Quat, Vec3};
 /// right-handed axes (x anterior, y superior, z to the body's right).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Side {
+    /// The right shoulder, as measured.
     #[default]
     Right,
+    /// The left shoulder: the right one's mirror image.
     Left,
+}
+
+impl Side {
+    /// Both sides, in the order of their C values (0, 1).
+    pub const ALL: [Side; 2] = [Side::Right, Side::Left];
 }
 
 /// What to do with inputs outside the table's knots.
@@ -38,11 +44,19 @@ pub enum OutOfRange {
     Reject,
 }
 
+impl OutOfRange {
+    /// Both policies, in the order of their C values (0, 1).
+    pub const ALL: [OutOfRange; 2] = [OutOfRange::Clamp, OutOfRange::Reject];
+}
+
 /// How a solver is built. The default is the seed's squad, right side, clamping.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct Options {
+    /// How the table is interpolated (both directions).
     pub interpolation: Interpolation,
+    /// Which shoulder the solver poses.
     pub side: Side,
+    /// What happens to inputs outside the table.
     pub out_of_range: OutOfRange,
 }
 
@@ -62,8 +76,11 @@ pub struct ShoulderPose {
 /// [`ShoulderPose`] in f64: the solver's own precision before the final rounding.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ShoulderPoseF64 {
+    /// Sternoclavicular: clavicle in thorax.
     pub sc: DQuat,
+    /// Acromioclavicular: scapula in clavicle.
     pub ac: DQuat,
+    /// Glenohumeral: humerus in scapula.
     pub gh: DQuat,
 }
 
@@ -149,7 +166,25 @@ impl PoseSource for FastPaper<'_> {
 /// Where arm mode found a humerus direction on the data (see [`Solver::arm_posture`]).
 pub type ArmPosture = ArmSolution;
 
+/// How well a solver's fast path fits the exact method ([`Solver::fast_path_report`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FastPathReport {
+    /// Paper mode's table cells.
+    pub paper_cells: usize,
+    /// Cells whose polynomial missed [`Solver::FAST_PATH_TOLERANCE_RAD`] on
+    /// its check points, which are evaluated exactly instead.
+    pub paper_exact_cells: usize,
+    /// The largest error found on the check points (radians, any joint).
+    pub paper_worst_error_rad: f64,
+}
+
 impl Solver {
+    /// The fast path's accuracy: paper mode's [`Solver::evaluate`] is within
+    /// this angle (radians, each joint) of [`Solver::evaluate_f64`], and arm
+    /// mode's girdle within it of [`Solver::evaluate_direction_exact`] for
+    /// directions the data covers.
+    pub const FAST_PATH_TOLERANCE_RAD: f64 = crate::fast::FIT_TOLERANCE_RAD;
+
     /// A solver on the embedded table (Ludewig et al. 2009); needs no file.
     pub fn new(options: Options) -> Result<Solver, Error> {
         Ok(Solver::from_table(MotionTable::embedded()?, options))
@@ -310,9 +345,14 @@ impl Solver {
         Ok(())
     }
 
-    /// The cell polynomials of the fast path (their fit errors, for reports).
-    pub fn cell_polynomials(&self) -> &CellPolynomials {
-        &self.fast
+    /// How well the fast path fits the exact method on this solver's table
+    /// (for reports such as `examples/fit_report.rs`).
+    pub fn fast_path_report(&self) -> FastPathReport {
+        FastPathReport {
+            paper_cells: self.fast.cell_count(),
+            paper_exact_cells: self.fast.exact_cells(),
+            paper_worst_error_rad: self.fast.worst_error_rad(),
+        }
     }
 
     /// Heap bytes held by the solver, besides the `Solver` value itself.
@@ -388,9 +428,44 @@ impl Solver {
         }
     }
 
-    /// The arm model (rest and overhead girdle poses of the extension).
-    pub fn arm_model(&self) -> &ArmModel {
-        &self.arm
+    /// SC and AC with the arm hanging (elevation 0), right side: the rest
+    /// pose that arm mode's extension reaches below the table.
+    pub fn rest_girdle(&self) -> [DQuat; 2] {
+        self.arm.rest_girdle()
+    }
+
+    /// SC and AC with the arm straight up (elevation 180), right side.
+    pub fn overhead_girdle(&self) -> [DQuat; 2] {
+        self.arm.overhead_girdle()
+    }
+
+    /// Arm mode's reference: the inversion done exactly (the exact f64
+    /// surface of [`Solver::evaluate_f64`] and its extension, Newton's
+    /// method to 1e-10°), with the twist, for a humerus direction of this
+    /// solver's side. Slow (tens of microseconds): it is what the fast path
+    /// of [`Solver::evaluate_direction`] is built from and checked against.
+    pub fn evaluate_direction_exact(
+        &self,
+        humerus_axis_in_thorax: DVec3,
+    ) -> Result<ShoulderPoseF64, Error> {
+        let direction = self.right_side_direction(humerus_axis_in_thorax)?;
+        let solution = self.arm.solve_newton(&self.paper, direction, None);
+        self.reject_outside(&solution)?;
+        let humerus = swing_from_hanging(direction) * DQuat::from_rotation_y(solution.twist_rad);
+        Ok(self.for_side(pose_from(solution.girdle, humerus)))
+    }
+
+    /// [`Solver::evaluate_arm`] by the exact inversion of
+    /// [`Solver::evaluate_direction_exact`].
+    pub fn evaluate_arm_exact(&self, humerus_in_thorax: DQuat) -> Result<ShoulderPoseF64, Error> {
+        let components = humerus_in_thorax.to_array();
+        let humerus = DQuat::from_array(unit(&components, "humerus_in_thorax")?);
+        let humerus = self.to_right(humerus);
+        let solution = self
+            .arm
+            .solve_newton(&self.paper, humerus * HUMERUS_AXIS, None);
+        self.reject_outside(&solution)?;
+        Ok(self.for_side(pose_from(solution.girdle, humerus)))
     }
 
     /// Arm mode's inversion for a right-side direction, with the twist if asked.
@@ -400,13 +475,19 @@ impl Solver {
         } else {
             self.arm.solve_girdle(&self.fast_paper(), direction)
         };
+        self.reject_outside(&solution)?;
+        Ok(solution)
+    }
+
+    /// The error of a rejecting solver for an answer outside the table.
+    fn reject_outside(&self, solution: &ArmSolution) -> Result<(), Error> {
         if self.options.out_of_range == OutOfRange::Reject && !solution.inside_table {
             return Err(Error::OutsideData {
                 elevation_deg: solution.elevation_deg,
                 plane_deg: solution.plane_deg,
             });
         }
-        Ok(solution)
+        Ok(())
     }
 
     /// A humerus direction of this solver's side, normalised, as the right

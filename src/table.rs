@@ -11,10 +11,10 @@
 //!
 //! Parsing never panics: every problem is a [`TableError`] naming the line,
 //! the column (1-based field number) when there is one, and what is wrong.
-#![forbid(unsafe_code)]
 
 use crate::rotation::EulerSequence;
 use glam::DQuat;
+use std::collections::HashMap;
 use std::fmt;
 
 /// The table shipped with the library (Ludewig et al. 2009), embedded at compile time.
@@ -30,6 +30,13 @@ const PLANE_COLUMN: &str = "plane_deg";
 /// for long or hold much memory.
 pub const MAX_TABLE_BYTES: usize = 16 << 20;
 const ELEVATION_COLUMN: &str = "elevation_deg";
+/// The most nodes (planes × elevations) a table may have. A solver's build
+/// time and memory grow with the number of nodes (README, "Limits"); this
+/// keeps building any accepted table within about a second. The shipped
+/// table has 57.
+pub const MAX_TABLE_NODES: usize = 4096;
+/// Quoted input in error messages is cut to this many characters.
+const QUOTE_CHARS: usize = 80;
 
 /// The three joints of the shoulder chain, in chain order.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -71,7 +78,7 @@ impl Joint {
 
 /// Unit of the joint angles in a table (the knots are always degrees).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum AngleUnit {
+pub(crate) enum AngleUnit {
     Degrees,
     Radians,
 }
@@ -89,7 +96,10 @@ impl AngleUnit {
 #[derive(Clone, Debug, PartialEq)]
 pub enum TableErrorKind {
     /// The text is longer than [`MAX_TABLE_BYTES`].
-    TooLarge { bytes: usize },
+    TooLarge {
+        /// The length of the text.
+        bytes: usize,
+    },
     /// The text is not UTF-8.
     NotUtf8,
     /// Nothing but blank and comment lines.
@@ -111,7 +121,12 @@ pub enum TableErrorKind {
     /// Not an intrinsic sequence such as `Y-X'-Z''`.
     InvalidSequence(String),
     /// A line with the wrong number of fields (a ragged row, an incomplete header line).
-    WrongFieldCount { expected: usize, found: usize },
+    WrongFieldCount {
+        /// The number of fields the line must have.
+        expected: usize,
+        /// The number it has.
+        found: usize,
+    },
     /// An empty column name, or the same name twice.
     InvalidColumnName(String),
     /// A column that a joint line or the format requires is absent from the `columns` line.
@@ -122,30 +137,64 @@ pub enum TableErrorKind {
     NotANumber(String),
     /// A number that is NaN or infinite.
     NotFinite(String),
+    /// A non-zero number too small for an f64 (it would silently become 0).
+    Underflow(String),
     /// The same knot value twice.
-    DuplicateKnot { value: f64 },
+    DuplicateKnot {
+        /// The repeated knot (degrees).
+        value: f64,
+    },
     /// A knot smaller than the one before it.
-    DescendingKnot { previous: f64, value: f64 },
+    DescendingKnot {
+        /// The knot before it (degrees).
+        previous: f64,
+        /// The smaller knot (degrees).
+        value: f64,
+    },
     /// A plane whose elevation differs from the first plane's at the same position.
     ElevationMismatch {
+        /// The plane (degrees).
         plane: f64,
+        /// The first plane's elevation at that position (degrees).
         expected: f64,
+        /// This plane's (degrees).
         found: f64,
     },
     /// A plane with fewer or more rows than the first plane.
     IncompleteGrid {
+        /// The plane (degrees).
         plane: f64,
+        /// The first plane's number of rows.
         expected: usize,
+        /// This plane's.
         found: usize,
     },
     /// Fewer than two planes of elevation.
-    TooFewPlanes { found: usize },
+    TooFewPlanes {
+        /// The number of planes.
+        found: usize,
+    },
     /// An elevation outside [0, 180] degrees.
-    ElevationOutOfRange { value: f64 },
+    ElevationOutOfRange {
+        /// The elevation (degrees).
+        value: f64,
+    },
     /// Planes spanning 360 degrees or more (planes are directions around the body).
-    PlaneSpanTooLarge { span: f64 },
+    PlaneSpanTooLarge {
+        /// The span from the first plane to this one (degrees).
+        span: f64,
+    },
     /// Fewer than two elevations.
-    TooFewElevations { found: usize },
+    TooFewElevations {
+        /// The number of elevations per plane.
+        found: usize,
+    },
+    /// More nodes (planes × elevations) than [`MAX_TABLE_NODES`]: building a
+    /// solver on the table would take too long.
+    TooManyNodes {
+        /// The limit.
+        limit: usize,
+    },
 }
 
 impl fmt::Display for TableErrorKind {
@@ -183,6 +232,10 @@ impl fmt::Display for TableErrorKind {
             NoData => write!(f, "the table has a header but no data rows"),
             NotANumber(text) => write!(f, "`{text}` is not a number"),
             NotFinite(text) => write!(f, "`{text}` is not a finite number"),
+            Underflow(text) => write!(
+                f,
+                "`{text}` is too small for a 64-bit float and would read as 0; write 0 if 0 is meant"
+            ),
             DuplicateKnot { value } => write!(f, "knot {value} appears twice"),
             DescendingKnot { previous, value } => write!(
                 f,
@@ -217,6 +270,10 @@ impl fmt::Display for TableErrorKind {
             TooFewElevations { found } => {
                 write!(f, "{found} elevation(s) per plane; at least 2 are needed")
             }
+            TooManyNodes { limit } => write!(
+                f,
+                "the table has more than {limit} nodes (planes x elevations), the most a solver is built on"
+            ),
         }
     }
 }
@@ -224,8 +281,11 @@ impl fmt::Display for TableErrorKind {
 /// A rejected table: where (1-based line, and 1-based field when there is one) and what.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TableError {
+    /// The line (1-based), counting every line of the text.
     pub line: usize,
+    /// The field (1-based, counted on that line), when the problem has one.
     pub column: Option<usize>,
+    /// What is wrong.
     pub kind: TableErrorKind,
 }
 
@@ -366,9 +426,29 @@ fn parse_number(field: &str, line: usize, column: usize) -> Result<f64, TableErr
         kind,
     };
     match field.parse::<f64>() {
+        Ok(value) if value == 0.0 && mantissa_is_nonzero(field) => {
+            Err(error(TableErrorKind::Underflow(quote(field))))
+        }
         Ok(value) if value.is_finite() => Ok(value),
-        Ok(_) => Err(error(TableErrorKind::NotFinite(field.to_string()))),
-        Err(_) => Err(error(TableErrorKind::NotANumber(field.to_string()))),
+        Ok(_) => Err(error(TableErrorKind::NotFinite(quote(field)))),
+        Err(_) => Err(error(TableErrorKind::NotANumber(quote(field)))),
+    }
+}
+
+/// Whether a number's digits before any exponent include a non-zero one
+/// (so that a value of 0 means it underflowed).
+fn mantissa_is_nonzero(field: &str) -> bool {
+    field
+        .split(['e', 'E'])
+        .next()
+        .is_some_and(|mantissa| mantissa.bytes().any(|b| (b'1'..=b'9').contains(&b)))
+}
+
+/// Input quoted in a message, cut to [`QUOTE_CHARS`] characters.
+fn quote(text: &str) -> String {
+    match text.char_indices().nth(QUOTE_CHARS) {
+        Some((end, _)) => format!("{}…", &text[..end]),
+        None => text.to_string(),
     }
 }
 
@@ -411,7 +491,7 @@ impl Header {
             return Err(error(
                 line,
                 Some(2),
-                TableErrorKind::UnsupportedVersion(fields[1].to_string()),
+                TableErrorKind::UnsupportedVersion(quote(fields[1])),
             ));
         }
 
@@ -450,7 +530,7 @@ impl Header {
                             return Err(error(
                                 line,
                                 Some(2),
-                                TableErrorKind::UnknownUnit(other.into()),
+                                TableErrorKind::UnknownUnit(quote(other)),
                             ))
                         }
                     });
@@ -461,14 +541,14 @@ impl Header {
                         error(
                             line,
                             Some(2),
-                            TableErrorKind::UnknownJoint(fields[1].into()),
+                            TableErrorKind::UnknownJoint(quote(fields[1])),
                         )
                     })?;
                     let sequence = EulerSequence::parse(fields[2]).ok_or_else(|| {
                         error(
                             line,
                             Some(3),
-                            TableErrorKind::InvalidSequence(fields[2].into()),
+                            TableErrorKind::InvalidSequence(quote(fields[2])),
                         )
                     })?;
                     let slot = &mut joints[joint.index()];
@@ -501,18 +581,20 @@ impl Header {
                         joint_names[joint.index()] = names;
                     }
                     let names = &fields[1..];
+                    // One pass with a hash map: linear in the number of names.
+                    let mut positions = HashMap::with_capacity(names.len());
                     for (index, name) in names.iter().enumerate() {
-                        if name.is_empty() || names[..index].contains(name) {
+                        if name.is_empty() || positions.insert(*name, index).is_some() {
                             return Err(error(
                                 line,
                                 Some(index + 2),
-                                TableErrorKind::InvalidColumnName(name.to_string()),
+                                TableErrorKind::InvalidColumnName(quote(name)),
                             ));
                         }
                     }
                     let find = |name: &str| {
-                        names.iter().position(|n| *n == name).ok_or_else(|| {
-                            error(line, None, TableErrorKind::MissingColumn(name.into()))
+                        positions.get(name).copied().ok_or_else(|| {
+                            error(line, None, TableErrorKind::MissingColumn(quote(name)))
                         })
                     };
                     let mut joint_columns = [[0; 3]; 3];
@@ -534,7 +616,7 @@ impl Header {
                     return Err(error(
                         line,
                         Some(1),
-                        TableErrorKind::UnknownDirective(other.into()),
+                        TableErrorKind::UnknownDirective(quote(other)),
                     ))
                 }
             }
@@ -650,6 +732,14 @@ impl GridBuilder {
                     },
                 ));
             }
+        }
+        if self.angles_rad.len() >= MAX_TABLE_NODES {
+            return Err(error(
+                None,
+                TableErrorKind::TooManyNodes {
+                    limit: MAX_TABLE_NODES,
+                },
+            ));
         }
         self.rows_in_plane += 1;
         self.angles_rad.push(angles);

@@ -1,9 +1,10 @@
 //! Arm mode: exact arm, data-driven girdle, whole-sphere continuity, inputs, left side.
 
 use glam::{DQuat, DVec3, Quat, Vec3};
-use shoulder_ik::arm::{direction_angles_deg, direction_from_angles_deg, HUMERUS_AXIS};
-use shoulder_ik::fast::FIT_TOLERANCE_RAD;
-use shoulder_ik::rotation::{angle_between, mirror_sagittal, EulerSequence};
+use shoulder_ik::{
+    angle_between, direction_angles_deg, direction_from_angles_deg, mirror_sagittal, EulerSequence,
+    HUMERUS_AXIS,
+};
 use shoulder_ik::{Error, Interpolation, Joint, MotionTable, Options, OutOfRange, Side, Solver};
 
 fn solver(interpolation: Interpolation) -> Solver {
@@ -129,8 +130,8 @@ fn inside_the_data_the_girdle_is_the_data_at_the_inverted_posture() {
             let pose = solver.evaluate_arm_f64(humerus).unwrap();
             // Arm mode inverts the fast path's surface, which is within the
             // fit tolerance of the exact method.
-            assert!(angle_between(pose.sc, paper.sc) < FIT_TOLERANCE_RAD);
-            assert!(angle_between(pose.ac, paper.ac) < FIT_TOLERANCE_RAD);
+            assert!(angle_between(pose.sc, paper.sc) < Solver::FAST_PATH_TOLERANCE_RAD);
+            assert!(angle_between(pose.ac, paper.ac) < Solver::FAST_PATH_TOLERANCE_RAD);
             // The nominal angles are not the humerus's own angles.
             let (chain_elevation, chain_plane) = direction_angles_deg(humerus * HUMERUS_AXIS);
             let posture = solver.arm_posture(humerus * HUMERUS_AXIS).unwrap();
@@ -193,7 +194,7 @@ fn the_girdle_is_continuous_over_the_whole_sphere() {
 #[test]
 fn hanging_and_overhead_arms_share_one_girdle_across_planes() {
     let solver = solver(Interpolation::SeedSquad);
-    let model = solver.arm_model();
+    let model = &solver;
     for (elevation, expected) in [(0.0, model.rest_girdle()), (180.0, model.overhead_girdle())] {
         for plane in [-150.0, -30.0, 0.0, 40.0, 90.0, 135.0] {
             let d = direction_from_angles_deg(elevation, plane);
@@ -358,7 +359,7 @@ fn largest_velocity_jump(solver: &Solver) -> f64 {
             } else {
                 relative
             };
-            let velocity = shoulder_ik::interpolation::log_unit(relative) * 2.0 / (2.0 * h);
+            let velocity = relative.to_scaled_axis() / (2.0 * h);
             if let Some(previous) = previous_velocity {
                 worst = worst.max((velocity - previous).length().to_degrees() / 0.125);
             }
@@ -381,12 +382,8 @@ fn with_the_c1_squad_the_girdle_is_c1_inside_the_data() {
 /// `ArmModel` without seeds), over data-chain humeri and the whole sphere.
 #[test]
 fn arm_mode_is_within_1e5_rad_of_the_exact_inversion() {
-    use shoulder_ik::arm::ArmModel;
-    use shoulder_ik::paper::PaperModel;
     for method in Interpolation::ALL {
         let solver = solver(method);
-        let exact_paper = PaperModel::new(MotionTable::embedded().unwrap(), method);
-        let exact = ArmModel::new(&exact_paper);
         // Inside the table, and on its four edges (the edge nodes' own
         // answers lie on the edge, where the inversion must not leave it).
         let mut directions: Vec<DVec3> = (0..2000)
@@ -411,10 +408,10 @@ fn arm_mode_is_within_1e5_rad_of_the_exact_inversion() {
         directions.extend(sphere(2000));
         let mut worst = [0.0f64; 2];
         for (index, d) in directions.iter().enumerate() {
-            let reference = exact.solve(&exact_paper, *d);
+            let reference = solver.evaluate_direction_exact(*d).unwrap();
             let pose = solver.evaluate_direction_f64(*d).unwrap();
-            let error = angle_between(pose.sc, reference.girdle[0])
-                .max(angle_between(pose.ac, reference.girdle[1]));
+            let error =
+                angle_between(pose.sc, reference.sc).max(angle_between(pose.ac, reference.ac));
             let group = usize::from(index >= data_chains);
             worst[group] = worst[group].max(error);
         }
@@ -423,7 +420,11 @@ fn arm_mode_is_within_1e5_rad_of_the_exact_inversion() {
             worst[0], worst[1]
         );
         // Inside the data the fit tolerance bounds it; the limit everywhere.
-        assert!(worst[0] <= FIT_TOLERANCE_RAD, "{method:?}: {}", worst[0]);
+        assert!(
+            worst[0] <= Solver::FAST_PATH_TOLERANCE_RAD,
+            "{method:?}: {}",
+            worst[0]
+        );
         assert!(worst[1] <= 1e-5, "{method:?}: {}", worst[1]);
     }
 }
@@ -435,7 +436,7 @@ fn variant_table(
     relabel: impl Fn(f64, f64) -> (f64, f64),
 ) -> String {
     let mut text = String::new();
-    for line in shoulder_ik::table::EMBEDDED_TABLE.lines() {
+    for line in shoulder_ik::EMBEDDED_TABLE.lines() {
         let fields: Vec<&str> = line.split(',').collect();
         match (
             fields.first().and_then(|f| f.parse::<f64>().ok()),
@@ -461,8 +462,6 @@ fn variant_table(
 /// chain is the input and the girdle is the exact inversion's.
 #[test]
 fn arm_mode_works_on_other_tables() {
-    use shoulder_ik::arm::ArmModel;
-    use shoulder_ik::paper::PaperModel;
     let uneven = |e: f64| match e as i64 {
         35 => 34.0,
         50 => 47.0,
@@ -512,8 +511,6 @@ fn arm_mode_works_on_other_tables() {
                 },
             )
             .unwrap();
-            let exact_paper = PaperModel::new(table.clone(), method);
-            let exact = ArmModel::new(&exact_paper);
             let [low, high] = [
                 table.elevations_deg()[0],
                 table.elevations_deg()[table.elevations_deg().len() - 1],
@@ -539,10 +536,10 @@ fn arm_mode_works_on_other_tables() {
                 let humerus = DQuat::from_rotation_arc(HUMERUS_AXIS, *d);
                 let pose = solver.evaluate_arm_f64(humerus).unwrap();
                 worst_chain = worst_chain.max(angle_between(pose.sc * pose.ac * pose.gh, humerus));
-                let reference = exact.solve(&exact_paper, *d);
+                let reference = solver.evaluate_direction_exact(*d).unwrap();
                 worst_girdle = worst_girdle
-                    .max(angle_between(pose.sc, reference.girdle[0]))
-                    .max(angle_between(pose.ac, reference.girdle[1]));
+                    .max(angle_between(pose.sc, reference.sc))
+                    .max(angle_between(pose.ac, reference.ac));
             }
             println!(
                 "{name}, {method:?}: {} directions, girdle vs exact inversion <= {worst_girdle:.1e} rad, chain vs input <= {worst_chain:.1e} rad",

@@ -2,9 +2,10 @@
 //! batch calls against the single ones, and the solver's memory.
 
 use glam::{DQuat, DVec3, Quat};
-use shoulder_ik::arm::HUMERUS_AXIS;
-use shoulder_ik::rotation::angle_between;
-use shoulder_ik::{Error, Interpolation, Joint, Options, OutOfRange, ShoulderPose, Side, Solver};
+use shoulder_ik::{
+    angle_between, Error, Interpolation, Joint, Options, OutOfRange, ShoulderPose, Side, Solver,
+    HUMERUS_AXIS,
+};
 
 fn solver(interpolation: Interpolation, side: Side) -> Solver {
     Solver::new(Options {
@@ -20,7 +21,7 @@ fn fast_path_is_within_1e5_rad_of_the_exact_method() {
     for method in Interpolation::ALL {
         for side in [Side::Right, Side::Left] {
             let solver = solver(method, side);
-            assert_eq!(solver.cell_polynomials().exact_cells(), 0, "{method:?}");
+            assert_eq!(solver.fast_path_report().paper_exact_cells, 0, "{method:?}");
             let mut worst: f64 = 0.0;
             let mut count = 0;
             for a in 0..=180 {
@@ -192,11 +193,11 @@ fn cells_the_polynomials_cannot_fit_are_evaluated_exactly() {
         }
     }
     let solver = Solver::from_table_text(&text, Options::default()).unwrap();
-    let fast = solver.cell_polynomials();
+    let fast = solver.fast_path_report();
     assert!(
-        fast.exact_cells() > 0,
+        fast.paper_exact_cells > 0,
         "worst fit {}",
-        fast.worst_error_rad()
+        fast.paper_worst_error_rad
     );
     let mut worst: f64 = 0.0;
     for a in 0..=40 {
@@ -215,7 +216,6 @@ fn cells_the_polynomials_cannot_fit_are_evaluated_exactly() {
     assert!(worst <= 1e-5, "{worst}");
     println!(
         "{} of 4 cells exact (worst fit {:.1e} rad); fast vs f64 <= {worst:.1e} rad",
-        fast.exact_cells(),
-        fast.worst_error_rad()
+        fast.paper_exact_cells, fast.paper_worst_error_rad
     );
 }

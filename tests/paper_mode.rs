@@ -1,11 +1,9 @@
-//! Paper mode against the table and the golden values of CONVENTIONS.md.
+//! Paper mode against the table and the golden values of docs/conventions.md.
 
 use glam::{DQuat, Quat};
-use shoulder_ik::cell::locate;
-use shoulder_ik::interpolation::{knot_controls, slerp, squad, Neighbour};
-use shoulder_ik::rotation::angle_between;
 use shoulder_ik::{
-    Error, EulerSequence, Interpolation, Joint, MotionTable, Options, OutOfRange, Side, Solver,
+    angle_between, Error, EulerSequence, Interpolation, Joint, MotionTable, Options, OutOfRange,
+    Side, Solver,
 };
 
 fn solver(interpolation: Interpolation) -> Solver {
@@ -91,9 +89,68 @@ fn figure_10_example_selects_the_right_cells() {
     assert!((plane.t - 10.0 / 50.0).abs() < 1e-12);
 }
 
-/// The seed method written out literally from CONVENTIONS.md for one input:
-/// the solver must agree with it.
+/// The seed method's pieces written out literally from docs/conventions.md
+/// ("Paper mode: the seed method"), independently of the library's own.
+mod literal {
+    use glam::{DQuat, DVec3};
+
+    /// The cell of `value` among ascending knots and the weight in it.
+    pub fn locate(knots: &[f64], value: f64) -> (usize, f64) {
+        let value = value.clamp(knots[0], knots[knots.len() - 1]);
+        let index = (0..knots.len() - 1)
+            .rfind(|&i| knots[i] <= value)
+            .unwrap_or(0)
+            .min(knots.len() - 2);
+        (
+            index,
+            (value - knots[index]) / (knots[index + 1] - knots[index]),
+        )
+    }
+
+    pub fn slerp(a: DQuat, b: DQuat, t: f64) -> DQuat {
+        let cos = a.dot(b).clamp(-1.0, 1.0);
+        let angle = cos.acos();
+        if angle < 1e-9 {
+            return a;
+        }
+        (a * (((1.0 - t) * angle).sin() / angle.sin()) + b * ((t * angle).sin() / angle.sin()))
+            .normalize()
+    }
+
+    pub fn log(q: DQuat) -> DVec3 {
+        let v = DVec3::new(q.x, q.y, q.z);
+        let s = v.length();
+        if s < 1e-12 {
+            v
+        } else {
+            v * (s.atan2(q.w) / s)
+        }
+    }
+
+    pub fn exp(v: DVec3) -> DQuat {
+        let a = v.length();
+        if a < 1e-12 {
+            return DQuat::from_xyzw(v.x, v.y, v.z, 1.0).normalize();
+        }
+        let s = a.sin() / a;
+        DQuat::from_xyzw(v.x * s, v.y * s, v.z * s, a.cos())
+    }
+
+    /// Shoemake's control `s_i = q_i exp(-(log(q_i⁻¹ q_i+1) + log(q_i⁻¹ q_i−1))/4)`.
+    pub fn control(previous: DQuat, q: DQuat, next: DQuat) -> DQuat {
+        let inverse = q.conjugate();
+        q * exp(-(log(inverse * next) + log(inverse * previous)) / 4.0)
+    }
+
+    pub fn squad(q0: DQuat, q1: DQuat, s0: DQuat, s1: DQuat, t: f64) -> DQuat {
+        slerp(slerp(q0, q1, t), slerp(s0, s1, t), 2.0 * t * (1.0 - t))
+    }
+}
+
+/// The seed method written out literally from docs/conventions.md for one
+/// input: the solver must agree with it.
 fn reference_seed_squad(table: &MotionTable, elevation: f64, plane: f64) -> [DQuat; 3] {
+    use literal::{control, locate, squad};
     let elevation_cell = locate(table.elevations_deg(), elevation);
     let plane_cell = locate(table.planes_deg(), plane);
     let align = |reference: DQuat, q: DQuat| if reference.dot(q) < 0.0 { -q } else { q };
@@ -101,19 +158,7 @@ fn reference_seed_squad(table: &MotionTable, elevation: f64, plane: f64) -> [DQu
         if k == 0 || k + 1 == sequence.len() {
             return sequence[k];
         }
-        let neighbour = |rotation| {
-            Some(Neighbour {
-                rotation,
-                spacing: 1.0,
-            })
-        };
-        knot_controls(
-            Interpolation::SeedSquad,
-            neighbour(sequence[k - 1]),
-            sequence[k],
-            neighbour(sequence[k + 1]),
-        )
-        .outgoing
+        control(sequence[k - 1], sequence[k], sequence[k + 1])
     };
     let squad_in = |sequence: &[DQuat], index: usize, t: f64| {
         squad(
@@ -133,14 +178,14 @@ fn reference_seed_squad(table: &MotionTable, elevation: f64, plane: f64) -> [DQu
                 for e in 1..column.len() {
                     column[e] = align(column[e - 1], column[e]);
                 }
-                squad_in(&column, elevation_cell.index, elevation_cell.t)
+                squad_in(&column, elevation_cell.0, elevation_cell.1)
             })
             .collect();
         let mut aligned = columns.clone();
         for p in 1..aligned.len() {
             aligned[p] = align(aligned[p - 1], aligned[p]);
         }
-        squad_in(&aligned, plane_cell.index, plane_cell.t)
+        squad_in(&aligned, plane_cell.0, plane_cell.1)
     })
 }
 
@@ -173,6 +218,7 @@ fn solver_matches_a_literal_implementation_of_the_seed_method() {
 
 #[test]
 fn slerp_mode_is_slerp_of_slerps() {
+    use literal::slerp;
     let table = MotionTable::embedded().unwrap();
     let solver = solver(Interpolation::Slerp);
     let pose = solver.evaluate_f64(33.0, 50.0).unwrap();

@@ -1,5 +1,5 @@
 //! Smoothness of the interpolations, measured by finite differences at the
-//! interior knots (CONVENTIONS.md, "Smoothness").
+//! interior knots (docs/conventions.md, "What the seed's squad gives").
 //!
 //! Angular velocity on each side of a knot comes from one-sided second-order
 //! differences of rotation vectors taken in the knot's own frame, so the left
@@ -7,8 +7,7 @@
 //! rotation per degree of input.
 
 use glam::{DQuat, DVec3};
-use shoulder_ik::interpolation::log_unit;
-use shoulder_ik::{Interpolation, Joint, Options, Solver};
+use shoulder_ik::{angle_between, Interpolation, Joint, Options, Solver};
 
 /// Finite-difference step in degrees of input.
 const STEP_DEG: f64 = 0.01;
@@ -29,7 +28,7 @@ fn rotation_vector_deg(at: DQuat, to: DQuat) -> DVec3 {
     } else {
         relative
     };
-    2.0 * log_unit(relative) * 180.0 / std::f64::consts::PI
+    relative.to_scaled_axis() * 180.0 / std::f64::consts::PI
 }
 
 /// Angular velocity just before and just after a point, moving along elevation
@@ -173,7 +172,7 @@ fn c1_squad_equals_seed_squad_along_elevation_at_plane_knots() {
             let a = c1.evaluate_f64(elevation, plane).unwrap();
             let b = seed.evaluate_f64(elevation, plane).unwrap();
             for joint in Joint::ALL {
-                let gap = shoulder_ik::rotation::angle_between(a.joint(joint), b.joint(joint));
+                let gap = angle_between(a.joint(joint), b.joint(joint));
                 assert!(gap <= 1e-7, "{elevation} {plane} {joint:?}: {gap}");
                 worst = worst.max(gap);
             }
@@ -182,10 +181,7 @@ fn c1_squad_equals_seed_squad_along_elevation_at_plane_knots() {
             let a = c1.evaluate_f64(elevation, plane).unwrap();
             let b = seed.evaluate_f64(elevation, plane).unwrap();
             for joint in Joint::ALL {
-                between = between.max(shoulder_ik::rotation::angle_between(
-                    a.joint(joint),
-                    b.joint(joint),
-                ));
+                between = between.max(angle_between(a.joint(joint), b.joint(joint)));
             }
         }
     }

@@ -1,8 +1,7 @@
 //! The table format: custom tables that must work, malformed ones that must be
 //! rejected with the right error and line, and arbitrary bytes that must never panic.
 
-use shoulder_ik::rotation::angle_between;
-use shoulder_ik::table::EMBEDDED_TABLE;
+use shoulder_ik::{angle_between, EMBEDDED_TABLE};
 use shoulder_ik::{
     Error, EulerSequence, Interpolation, Joint, MotionTable, Options, Solver, TableError,
     TableErrorKind,
@@ -541,7 +540,7 @@ fn arbitrary_bytes_never_panic() {
 
 #[test]
 fn tables_beyond_the_size_limit_are_refused_at_once() {
-    use shoulder_ik::table::MAX_TABLE_BYTES;
+    use shoulder_ik::MAX_TABLE_BYTES;
     // 64 MiB of a plausible-looking table: refused before it is read.
     let mut huge = small_table().into_bytes();
     let row = b"70,60,1,2,3,4,5,6,7,8,9\n";

@@ -2,7 +2,7 @@
 # library found by find_package(shoulder_ik).
 cmake_minimum_required(VERSION 3.16)
 project(shoulder_ik_csharp LANGUAGES C)
-find_package(shoulder_ik 0.1 CONFIG REQUIRED)
+find_package(shoulder_ik 0.2 CONFIG REQUIRED)
 find_program(MCS_EXECUTABLE mcs REQUIRED)
 find_program(MONO_EXECUTABLE mono REQUIRED)
 set(TEST_EXE "${CMAKE_CURRENT_BINARY_DIR}/ShoulderIkTests.exe")

@@ -36,7 +36,7 @@ fuzz_target!(|data: &[u8]| {
         }
         let requested = q.as_dquat().normalize();
         let chain = (pose.sc * pose.ac * pose.gh).as_dquat();
-        assert!(shoulder_ik::rotation::angle_between(chain, requested) < 1e-4);
+        assert!(shoulder_ik::angle_between(chain, requested) < 1e-4);
     }
     let d = Vec3::new(float(&data[1..]), float(&data[5..]), float(&data[9..]));
     if let Ok(pose) = solver.evaluate_direction(d) {

@@ -3,7 +3,6 @@
 //! humerus axis and its derivative, and the small numerical tools of the
 //! inversion (polynomial atan2, a slerp without libm calls, 2 × 2 solves,
 //! bilinear interpolation).
-#![forbid(unsafe_code)]
 
 use glam::{DQuat, DVec3, Quat, Vec3};
 
@@ -46,7 +45,7 @@ pub fn swing_from_hanging(direction: DVec3) -> DQuat {
 
 /// The twist (radians) of a humerus orientation about its own axis, after the
 /// minimal swing: `humerus = swing_from_hanging(axis) * q_y(twist)`.
-pub fn twist_rad(humerus_in_thorax: DQuat) -> f64 {
+pub(crate) fn twist_rad(humerus_in_thorax: DQuat) -> f64 {
     let axis = humerus_in_thorax * HUMERUS_AXIS;
     let twist = swing_from_hanging(axis).conjugate() * humerus_in_thorax;
     2.0 * twist.y.atan2(twist.w)

@@ -2,7 +2,6 @@
 //! over the sphere of directions (seeds), and a grid of the data chain's
 //! angle offsets inside the table whose lines include every knot (first
 //! guesses).
-#![forbid(unsafe_code)]
 
 use super::geometry::{bilinear, solve_2x2};
 use crate::cell::Lookup;

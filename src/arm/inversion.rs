@@ -2,7 +2,6 @@
 //! own derivatives inside the table and through the extension, quasi-Newton
 //! (Broyden) corrections, and full finite-difference Newton steps as the
 //! robust last resort.
-#![forbid(unsafe_code)]
 
 use super::geometry::{
     approximate_direction_angles_deg, direction_angles_deg, direction_from_angles_deg, solve_2x2,
@@ -59,13 +58,13 @@ impl ArmModel {
     /// where they do not converge at once, quasi-Newton corrections from the
     /// grid's inverse Jacobian (Broyden updates), and full finite-difference
     /// Newton steps only where those do not converge within a few steps.
-    pub fn solve(&self, paper: &impl PoseSource, direction: DVec3) -> ArmSolution {
+    pub(crate) fn solve(&self, paper: &impl PoseSource, direction: DVec3) -> ArmSolution {
         self.solve_with(paper, direction, true)
     }
 
     /// [`ArmModel::solve`] with `residual_deg` measured at the answer, by one
     /// more evaluation of the extended surface.
-    pub fn posture(&self, paper: &impl PoseSource, direction: DVec3) -> ArmSolution {
+    pub(crate) fn posture(&self, paper: &impl PoseSource, direction: DVec3) -> ArmSolution {
         let mut solution = self.solve(paper, direction);
         let (elevation, plane) = (solution.elevation_deg, solution.plane_deg);
         let sample = self.sample(paper, elevation, plane, false, Values::F32);
@@ -79,7 +78,7 @@ impl ArmModel {
     /// [`ArmModel::solve`] for callers that need only the girdle: the
     /// humerus's twist is not computed, and `twist_rad` is NaN (except from
     /// the rare full Newton fallback, which computes it anyway).
-    pub fn solve_girdle(&self, paper: &impl PoseSource, direction: DVec3) -> ArmSolution {
+    pub(crate) fn solve_girdle(&self, paper: &impl PoseSource, direction: DVec3) -> ArmSolution {
         self.solve_with(paper, direction, false)
     }
 
@@ -492,7 +491,7 @@ impl ArmModel {
 
     /// Newton's method with finite-difference Jacobians and backtracking:
     /// robust anywhere, from `start` or from one fixed-point step.
-    pub fn solve_newton(
+    pub(crate) fn solve_newton(
         &self,
         paper: &impl PoseSource,
         direction: DVec3,

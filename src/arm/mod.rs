@@ -35,14 +35,14 @@
 //! A continuous axial rotation over the whole sphere cannot exist (the hairy
 //! ball theorem); this one is continuous everywhere except exactly overhead,
 //! where the swing takes the sagittal plane's limit.
-#![forbid(unsafe_code)]
 
 mod geometry;
 mod grids;
 mod inversion;
 
+pub(crate) use geometry::twist_rad;
 pub use geometry::{
-    direction_angles_deg, direction_from_angles_deg, swing_from_hanging, twist_rad, HUMERUS_AXIS,
+    direction_angles_deg, direction_from_angles_deg, swing_from_hanging, HUMERUS_AXIS,
 };
 
 use crate::interpolation::{align_hemisphere, exp_pure, log_unit};
@@ -179,7 +179,7 @@ pub struct ArmSolution {
 
 /// The whole-sphere extension of a paper model and its inversion.
 #[derive(Clone, Debug)]
-pub struct ArmModel {
+pub(crate) struct ArmModel {
     /// Seeds for the inversion: the solution's offsets from the direction's
     /// own angles on a grid over the sphere (empty until [`ArmModel::prepare_seeds`]).
     seeds: SeedGrid,
@@ -200,7 +200,7 @@ pub struct ArmModel {
 
 impl ArmModel {
     /// Derives the rest and overhead poses from the data of `paper`.
-    pub fn new(paper: &PaperModel) -> ArmModel {
+    pub(crate) fn new(paper: &PaperModel) -> ArmModel {
         let table = paper.table();
         let elevations = table.elevations_deg();
         let planes = table.planes_deg();
@@ -263,19 +263,19 @@ impl ArmModel {
     }
 
     /// Heap bytes held (the seed grid).
-    pub fn heap_bytes(&self) -> usize {
+    pub(crate) fn heap_bytes(&self) -> usize {
         self.seeds.offsets.capacity() * std::mem::size_of::<FixedOffsets>()
             + self.nominal.heap_bytes()
             + self.corners.capacity() * std::mem::size_of::<Corner>()
     }
 
     /// SC and AC with the arm hanging (elevation 0), the same for every plane.
-    pub fn rest_girdle(&self) -> [DQuat; 2] {
+    pub(crate) fn rest_girdle(&self) -> [DQuat; 2] {
         self.rest_girdle
     }
 
     /// SC and AC with the arm straight up (elevation 180).
-    pub fn overhead_girdle(&self) -> [DQuat; 2] {
+    pub(crate) fn overhead_girdle(&self) -> [DQuat; 2] {
         self.overhead_girdle
     }
 
@@ -484,7 +484,7 @@ impl ArmModel {
     /// grid (5 degrees, 2.9 KB on the shipped table), so that later solves
     /// start close to their answer. `paper` is the surface that
     /// [`ArmModel::solve`] will be given.
-    pub fn prepare_seeds(&mut self, paper: &impl PoseSource) {
+    pub(crate) fn prepare_seeds(&mut self, paper: &impl PoseSource) {
         let mut offsets = Vec::with_capacity(SEED_ROWS * SEED_COLUMNS);
         for row in 0..SEED_ROWS {
             // The poles are approached, not met, so that each column keeps its plane.

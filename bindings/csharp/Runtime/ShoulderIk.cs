@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 // C# bindings of the shoulder-ik C API (include/shoulder_ik.h), for Unity
 // (P/Invoke) and any .NET or Mono program.
 //
@@ -61,15 +62,30 @@ namespace ShoulderIk
         InvalidOptions = 5,
         InternalPanic = 6,
         ZeroLength = 7,
+        InvalidRig = 8,
+        InvalidArgument = 9,
     }
 
+    /// <summary>
+    /// How a solver is built (SikOptions). StructSize is sizeof(SikOptions);
+    /// Default sets it, and the calls fill it in when it is left 0.
+    /// </summary>
     [StructLayout(LayoutKind.Sequential)]
     public struct Options
     {
+        public uint StructSize;
         public Interpolation Interpolation;
         public Side Side;
         public OutOfRange OutOfRange;
-        public static Options Default { get { return new Options(); } }
+        public static Options Default { get { return Native.sik_options_default(); } }
+
+        /// <summary>This copy with StructSize set when it was left 0.</summary>
+        internal Options Sized()
+        {
+            Options sized = this;
+            if (sized.StructSize == 0) sized.StructSize = (uint)Marshal.SizeOf(typeof(Options));
+            return sized;
+        }
     }
 
     /// <summary>A failed call: its status and the library's message.</summary>
@@ -91,6 +107,8 @@ namespace ShoulderIk
     {
         const string Library = "shoulder_ik";
 
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern Options sik_options_default();
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
         internal static extern Status sik_solver_new(ref Options options, out SolverHandle solver);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
@@ -156,7 +174,34 @@ namespace ShoulderIk
 
         public Solver(Options options)
         {
+            CheckLibraryVersion();
+            options = options.Sized();
             Native.Check(Native.sik_solver_new(ref options, out handle));
+        }
+
+        /// <summary>The ABI version these bindings were written for.</summary>
+        public const uint BindingsVersionMajor = 0, BindingsVersionMinor = 2;
+
+        /// <summary>
+        /// Whether the loaded library keeps the ABI of these bindings: the same
+        /// major version and at least their minor (from 1.0), the same minor before 1.0.
+        /// </summary>
+        public static bool LibraryIsCompatible
+        {
+            get
+            {
+                uint major = Version >> 16, minor = (Version >> 8) & 0xff;
+                if (major != BindingsVersionMajor) return false;
+                return major == 0 ? minor == BindingsVersionMinor : minor >= BindingsVersionMinor;
+            }
+        }
+
+        static void CheckLibraryVersion()
+        {
+            if (!LibraryIsCompatible)
+                throw new ShoulderIkException(Status.InvalidArgument, string.Format(
+                    "the loaded library {0}.{1}.{2} does not keep the ABI of these bindings ({3}.{4})",
+                    Version >> 16, (Version >> 8) & 0xff, Version & 0xff, BindingsVersionMajor, BindingsVersionMinor));
         }
 
         Solver(SolverHandle handle) { this.handle = handle; }
@@ -164,6 +209,8 @@ namespace ShoulderIk
         /// <summary>A solver on a table in the shoulder-ik text format (data/README.md).</summary>
         public static Solver FromTable(string text, Options options)
         {
+            CheckLibraryVersion();
+            options = options.Sized();
             byte[] bytes = Encoding.UTF8.GetBytes(text);
             SolverHandle created;
             Native.Check(Native.sik_solver_new_from_table(bytes, (UIntPtr)bytes.Length, ref options, out created));

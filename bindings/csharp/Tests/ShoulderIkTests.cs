@@ -56,9 +56,20 @@ static class ShoulderIkTests
     static int Main(string[] args)
     {
         Check(Marshal.SizeOf(typeof(Quat)) == 16 && Marshal.SizeOf(typeof(Vec3)) == 12, "Quat and Vec3 sizes");
-        Check(Marshal.SizeOf(typeof(ShoulderPose)) == 48 && Marshal.SizeOf(typeof(Options)) == 12, "pose and options sizes");
+        Check(Marshal.SizeOf(typeof(ShoulderPose)) == 48 && Marshal.SizeOf(typeof(Options)) == 16, "pose and options sizes");
         Check(Marshal.SizeOf(typeof(JointAngles)) == 36, "joint angles size");
-        Check((Solver.Version >> 16) == 0 && ((Solver.Version >> 8) & 0xff) == 1, "version 0.1");
+        Check((Solver.Version >> 16) == 0 && ((Solver.Version >> 8) & 0xff) == 2, "version 0.2");
+        Check(Solver.LibraryIsCompatible, "the library keeps the bindings' ABI");
+        Check(Options.Default.StructSize == 16, "Options.Default sets StructSize");
+        {
+            // Options filled by hand (StructSize left 0) work; a wrong size is refused.
+            var byHand = new Options { Interpolation = Interpolation.Slerp };
+            using (var slerp = new Solver(byHand)) Check(slerp.Evaluate(60, 40).Sc.W != 0, "options by hand");
+            var wrong = Options.Default;
+            wrong.StructSize = 12;
+            try { new Solver(wrong); Check(false, "wrong StructSize accepted"); }
+            catch (ShoulderIkException e) { Check(e.Status == Status.InvalidOptions && e.Message.Contains("struct_size"), "wrong StructSize: " + e.Message); }
+        }
 
         // The shipped table, read here.
         var sequences = new Dictionary<string, string>();

@@ -6,8 +6,10 @@
 pub mod svg;
 
 use glam::{DQuat, DVec3};
-use shoulder_ik::rotation::{angle_between, EulerSequence};
-use shoulder_ik::{Interpolation, Joint, MotionTable, Options, ShoulderPoseF64, Solver};
+use shoulder_ik::{
+    angle_between, EulerSequence, Interpolation, Joint, MotionTable, Options, ShoulderPoseF64,
+    Solver,
+};
 
 /// Default segment geometry for the elbow paths (metres, ISB frames), the
 /// same rounded adult dimensions as the C++ viewer (cpp_example/skeleton.hpp):
@@ -126,7 +128,7 @@ fn subset_table(table: &MotionTable, planes: &[usize], elevations: &[usize]) -> 
 
 /// Linear interpolation of the Euler angles themselves (the naive baseline).
 fn linear_euler(table: &MotionTable, elevation: f64, plane: f64, joint: Joint) -> DQuat {
-    let cell = |knots: &[f64], v: f64| shoulder_ik::cell::locate(knots, v);
+    let cell = |knots: &[f64], v: f64| shoulder_ik::Cell::locate(knots, v);
     let (e, p) = (
         cell(table.elevations_deg(), elevation),
         cell(table.planes_deg(), plane),

@@ -4,11 +4,14 @@
 //! the record while the version is unchanged, when a change within one major
 //! version removes or alters anything (only additions are allowed), and
 //! until the record is rewritten after a version bump:
-//! `SIK_UPDATE_ABI=1 cargo test --test abi`.
+//! `SIK_UPDATE_ABI=1 cargo test --lib abi`.
+//!
+//! "Major version" means the number whose change marks a breaking change:
+//! the major version from 1.0 on, and the minor version while the major is 0
+//! (0.2 may break 0.1, as Cargo reads versions).
 
-use shoulder_ik::c_api::{
-    SikJointAngles, SikOptions, SikQuat, SikShoulderPose, SikStatus, SikVec3,
-};
+use super::status::SikStatus;
+use super::types::{SikJointAngles, SikOptions, SikQuat, SikShoulderPose, SikVec3};
 use std::mem::{align_of, offset_of, size_of};
 use std::path::Path;
 
@@ -87,7 +90,7 @@ fn describe() -> String {
     layout!(SikQuat, x, y, z, w);
     layout!(SikVec3, x, y, z);
     layout!(SikShoulderPose, sc, ac, gh);
-    layout!(SikOptions, interpolation, side, out_of_range);
+    layout!(SikOptions, struct_size, interpolation, side, out_of_range);
     layout!(SikJointAngles, sc, ac, gh);
     lines.push(format!("layout SikStatus size {}", size_of::<SikStatus>()));
     lines.join("\n") + "\n"
@@ -107,11 +110,12 @@ fn the_abi_matches_its_record_or_the_version_moved() {
     }
     let version = |text: &str| text.lines().next().unwrap_or("").to_string();
     let major = |v: &str| {
-        v.trim_start_matches("version ")
-            .split('.')
-            .next()
-            .unwrap_or("")
-            .to_string()
+        let parts: Vec<&str> = v.trim_start_matches("version ").split('.').collect();
+        match parts.as_slice() {
+            ["0", minor, ..] => format!("0.{minor}"),
+            [major, ..] => major.to_string(),
+            [] => String::new(),
+        }
     };
     let (now, then) = (version(&current), version(&recorded));
     let removed: Vec<&str> = recorded
@@ -139,6 +143,6 @@ fn the_abi_matches_its_record_or_the_version_moved() {
     );
     panic!(
         "the version moved from {then} to {now}: record the new ABI with \
-         `SIK_UPDATE_ABI=1 cargo test --test abi` and commit abi/shoulder_ik.abi"
+         `SIK_UPDATE_ABI=1 cargo test --lib abi` and commit abi/shoulder_ik.abi"
     );
 }

@@ -36,6 +36,12 @@ cargo test --manifest-path docs/report/Cargo.toml --release
 echo "== library: cargo build through CMake, install to $build/prefix"
 cmake -S . -B "$build/lib" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$build/lib" -j "$jobs"
+echo "== CMake rebuilds the library after a change in a nested source file"
+touch src/arm/geometry.rs
+if ! cmake --build "$build/lib" -j "$jobs" 2>&1 | grep -q "cargo build --release"; then
+    echo "touching src/arm/geometry.rs did not make CMake run cargo: the dependency list misses nested sources"
+    exit 1
+fi
 rm -rf "$build/prefix"
 cmake --install "$build/lib" --prefix "$build/prefix"
 

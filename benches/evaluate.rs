@@ -154,29 +154,46 @@ fn build(c: &mut Criterion) {
     });
 }
 
-/// A valid table of 2 planes and `rows_per_plane` elevations.
-fn table_text(rows_per_plane: usize) -> String {
+/// A valid table of 2 planes and `rows_per_plane` elevations, each row with
+/// `extra` columns besides the eleven the solver reads (information columns
+/// such as ST angles, which make a table long without more nodes).
+fn table_text(rows_per_plane: usize, extra: usize) -> String {
     let mut text = String::from(
         "shoulder-ik-table,1\nunit,deg\njoint,SC,Y-X'-Z'',a,b,c\njoint,AC,Y-X'-Z'',d,e,f\n\
-         joint,GH,X-Z'-Y'',g,h,i\ncolumns,plane_deg,elevation_deg,a,b,c,d,e,f,g,h,i\n",
+         joint,GH,X-Z'-Y'',g,h,i\ncolumns,plane_deg,elevation_deg,a,b,c,d,e,f,g,h,i",
     );
+    for column in 0..extra {
+        text.push_str(&format!(",extra{column}"));
+    }
+    text.push('\n');
+    let extra_fields = ",12.25".repeat(extra);
     for plane in [0, 90] {
         for row in 0..rows_per_plane {
             let elevation = 180.0 * row as f64 / rows_per_plane as f64;
             text.push_str(&format!(
-                "{plane},{elevation:.6},-30.5,-15.2,8.1,60.3,-12.4,4.4,-40.2,10.5,-55.1\n"
+                "{plane},{elevation:.6},-30.5,-15.2,8.1,60.3,-12.4,4.4,-40.2,10.5,-55.1{extra_fields}\n"
             ));
         }
     }
     text
 }
 
+/// Parsing is linear in the text: long tables (many rows with information
+/// columns, within the node limit) and long `columns` lines (many names,
+/// whose duplicate check is one hash-map pass).
 fn parse(c: &mut Criterion) {
     let mut group = c.benchmark_group("parse");
-    for rows in [1_000, 10_000, 100_000] {
-        let text = table_text(rows);
+    for (rows, extra) in [(200, 20), (2_000, 20), (2_000, 200)] {
+        let text = table_text(rows, extra);
         group.throughput(Throughput::Bytes(text.len() as u64));
-        group.bench_function(format!("{}_rows", 2 * rows), |b| {
+        group.bench_function(format!("{}_rows_{extra}_extra_columns", 2 * rows), |b| {
+            b.iter(|| black_box(shoulder_ik::MotionTable::parse(black_box(&text)).unwrap()))
+        });
+    }
+    for names in [10_000, 100_000, 1_000_000] {
+        let text = table_text(2, names);
+        group.throughput(Throughput::Bytes(text.len() as u64));
+        group.bench_function(format!("columns_line_{names}_names"), |b| {
             b.iter(|| black_box(shoulder_ik::MotionTable::parse(black_box(&text)).unwrap()))
         });
     }

@@ -1,6 +1,6 @@
 /* Conformance: this test reads the shipped table itself (a small C parser,
  * independent of the library), converts every node with the conventions of
- * CONVENTIONS.md in double precision, and checks that the library reproduces
+ * docs/conventions.md in double precision, and checks that the library reproduces
  * all 57 nodes of every joint to 1e-5 rad with every interpolation and on
  * both sides, and the golden values at the scapular plane, 90 deg.
  *
@@ -57,7 +57,7 @@ static void check_nodes(const Table *table) {
 }
 
 static void check_golden(void) {
-    /* CONVENTIONS.md, golden values at scapular 90 deg. */
+    /* docs/conventions.md, reference values at scapular 90 deg. */
     static const double golden[3][4] = {
         {-0.1646, -0.2536, 0.0891, 0.9490},
         {-0.0816, 0.5227, 0.1148, 0.8408},

@@ -7,7 +7,7 @@ int main(void) {
     SikShoulderPose pose;
     CHECK_STATUS(sik_solver_new(NULL, &solver), SIK_OK);
     CHECK_STATUS(sik_solver_evaluate(solver, 90.0f, 40.0f, &pose), SIK_OK);
-    /* CONVENTIONS.md golden GH at scapular 90 deg: (-0.3938, -0.3938, 0.2582, 0.7894). */
+    /* docs/conventions.md reference GH at scapular 90 deg: (-0.3938, -0.3938, 0.2582, 0.7894). */
     CHECK(fabs(pose.gh.x + 0.3938) <= 1e-4 && fabs(pose.gh.y + 0.3938) <= 1e-4);
     CHECK(fabs(pose.gh.z - 0.2582) <= 1e-4 && fabs(pose.gh.w - 0.7894) <= 1e-4);
     sik_solver_free(solver);

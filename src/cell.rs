@@ -10,6 +10,9 @@ pub struct Cell {
     pub t: f64,
 }
 
+/// Knot lists up to this many interior knots are counted, longer ones searched.
+const SHORT_KNOT_LIST: usize = 16;
+
 impl Cell {
     /// The cell of `value` among strictly ascending `knots` (at least two),
     /// clamped to the first or last cell: what paper mode interpolates in.
@@ -29,10 +32,15 @@ impl Cell {
 #[inline]
 pub(crate) fn locate(knots: &[f64], value: f64) -> Cell {
     // The number of interior knots <= value is the index of the cell's lower
-    // knot. Counting (rather than a binary search) has no data-dependent
-    // branch, which is faster for the short knot lists of shoulder tables.
+    // knot. Counting has no data-dependent branch, which is faster for the
+    // short knot lists of shoulder tables; long ones take a binary search, so
+    // that a lookup is logarithmic in the number of knots.
     let interior = &knots[1..knots.len() - 1];
-    let index = interior.iter().filter(|&&knot| knot <= value).count();
+    let index = if interior.len() <= SHORT_KNOT_LIST {
+        interior.iter().filter(|&&knot| knot <= value).count()
+    } else {
+        interior.partition_point(|&knot| knot <= value)
+    };
     let (lower, upper) = (knots[index], knots[index + 1]);
     let t = ((value - lower) / (upper - lower)).clamp(0.0, 1.0);
     Cell { index, t }
@@ -93,6 +101,23 @@ mod tests {
         assert_eq!(locate(&planes, 0.0), Cell { index: 0, t: 0.0 });
         assert_eq!(locate(&planes, 90.0), Cell { index: 1, t: 1.0 });
         assert_eq!(locate(&planes, 20.0), Cell { index: 0, t: 0.5 });
+    }
+
+    #[test]
+    fn long_knot_lists_are_searched_like_short_ones_are_counted() {
+        // Uneven knots, long enough for the binary search.
+        let knots: Vec<f64> = (0..200).map(|i| (i * i) as f64 * 0.01 + i as f64).collect();
+        assert!(knots.len() - 2 > SHORT_KNOT_LIST);
+        for step in -50..4000 {
+            let value = step as f64 * 0.1;
+            let cell = locate(&knots, value);
+            let counted = knots[1..knots.len() - 1]
+                .iter()
+                .filter(|&&k| k <= value)
+                .count();
+            assert_eq!(cell.index, counted, "{value}");
+            assert!((0.0..=1.0).contains(&cell.t));
+        }
     }
 
     #[test]

@@ -1,6 +1,6 @@
 //! Paper mode: the seed's interpolation of the table, first along elevation
-//! in every plane column, then across the planes (CONVENTIONS.md, "The seed
-//! method in one place").
+//! in every plane column, then across the planes (docs/conventions.md,
+//! "Paper mode: the seed method").
 //!
 //! Built once: nodes converted and their controls along elevation computed in
 //! f64, stored as f32. Evaluation is in f64, allocates nothing, and always

@@ -1,7 +1,7 @@
 //! Rotations: the intrinsic Euler sequences the table is written in, their
 //! conversion to and from quaternions, and the sagittal mirror for the left side.
 //!
-//! Conventions (see `CONVENTIONS.md` of the project): a joint rotation maps
+//! Conventions (docs/conventions.md, "Euler sequences and signs"): a joint rotation maps
 //! child coordinates to parent coordinates; an intrinsic sequence A-B'-C'' with
 //! angles (a, b, c) is the product `q_A(a) * q_B(b) * q_C(c)` (each later
 //! rotation about the already rotated axis, i.e. post-multiplied); quaternions

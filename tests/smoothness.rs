@@ -185,7 +185,7 @@ fn c1_squad_equals_seed_squad_along_elevation_at_plane_knots() {
             }
         }
     }
-    // Between the plane knots the two differ, but only slightly (CONVENTIONS: about 0.5 deg).
+    // Between the plane knots the two differ, but only slightly (docs/conventions.md: about half a degree).
     assert!(between > 1e-4 && between.to_degrees() < 1.0, "{between}");
     println!(
         "C1 vs seed squad: at plane knots <= {worst:.1e} rad; between knots up to {:.3} deg",

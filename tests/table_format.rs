@@ -538,6 +538,59 @@ fn arbitrary_bytes_never_panic() {
     assert!(rejected > 1000 && accepted > 100);
 }
 
+/// A `columns` line of 160,000 names (1.2 MB: 15 s with the quadratic
+/// duplicate check this replaced): a repeated name is found at its field,
+/// and a table with that many information columns reads.
+#[test]
+fn long_columns_lines_are_read_in_one_pass() {
+    let names: Vec<String> = (0..160_000).map(|i| format!("st{i}")).collect();
+    let header = HEADER.trim_end().to_string() + "," + &names.join(",") + "\n";
+    let fields = ",0.5".repeat(names.len());
+    let mut text = header.clone();
+    for plane in [0, 70] {
+        for elevation in [20, 50] {
+            text.push_str(&format!("{plane},{elevation},1,2,3,4,5,6,7,8,9{fields}\n"));
+        }
+    }
+    let table = MotionTable::parse(&text).unwrap();
+    assert_eq!(table.planes_deg(), [0.0, 70.0]);
+    let repeated = header.replacen("st159999", "st3", 1);
+    let error = MotionTable::parse(&repeated).unwrap_err();
+    assert_eq!(error.kind, TableErrorKind::InvalidColumnName("st3".into()));
+    // The header's own columns come first: 1 `columns` + 11, then st0..
+    assert_eq!(error.column, Some(1 + 11 + 159_999 + 1));
+}
+
+/// More nodes than the limit: refused while reading, before any building.
+#[test]
+fn tables_beyond_the_node_limit_are_refused() {
+    use shoulder_ik::MAX_TABLE_NODES;
+    let mut text = HEADER.to_string();
+    let per_plane = MAX_TABLE_NODES / 2 + 1;
+    for plane in [0, 70] {
+        for row in 0..per_plane {
+            let elevation = 180.0 * row as f64 / per_plane as f64;
+            text.push_str(&format!("{plane},{elevation},1,2,3,4,5,6,7,8,9\n"));
+        }
+    }
+    let error = MotionTable::parse(&text).unwrap_err();
+    assert_eq!(
+        error.kind,
+        TableErrorKind::TooManyNodes {
+            limit: MAX_TABLE_NODES
+        }
+    );
+    // Just at the limit the table reads.
+    let mut text = HEADER.to_string();
+    for plane in [0, 70] {
+        for row in 0..MAX_TABLE_NODES / 2 {
+            let elevation = 180.0 * row as f64 / (MAX_TABLE_NODES / 2) as f64;
+            text.push_str(&format!("{plane},{elevation},1,2,3,4,5,6,7,8,9\n"));
+        }
+    }
+    assert!(MotionTable::parse(&text).is_ok());
+}
+
 #[test]
 fn tables_beyond_the_size_limit_are_refused_at_once() {
     use shoulder_ik::MAX_TABLE_BYTES;

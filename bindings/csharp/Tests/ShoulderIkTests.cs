@@ -107,7 +107,7 @@ static class ShoulderIkTests
             Check(worst <= 1e-5, "nodes within 1e-5 rad, worst " + worst);
             Console.WriteLine("csharp: 57 nodes x 3 joints, worst error " + worst.ToString("E2") + " rad");
 
-            // Golden values at scapular 90 (CONVENTIONS.md).
+            // Golden values at scapular 90 (docs/conventions.md).
             ShoulderPose golden = solver.Evaluate(90f, 40f);
             Check(Math.Abs(golden.Gh.X + 0.3938) < 1e-4 && Math.Abs(golden.Gh.W - 0.7894) < 1e-4, "golden GH");
             Check(Math.Abs(golden.Sc.Y + 0.2536) < 1e-4 && Math.Abs(golden.Ac.Y - 0.5227) < 1e-4, "golden SC, AC");

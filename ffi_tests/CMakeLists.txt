@@ -59,6 +59,7 @@ sik_test(batch test_batch.c)
 sik_test(null_arguments test_null.c)
 sik_test(axes test_axes.c)
 sik_test(hardening test_hardening.c)
+sik_test(rig test_rig.c)
 if(NOT SIK_VALGRIND AND NOT SIK_SANITIZE)
     # Interposes malloc, which the sanitizers and valgrind do themselves.
     sik_test(allocation test_alloc.c)

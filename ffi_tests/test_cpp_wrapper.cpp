@@ -146,6 +146,30 @@ int main() {
                      SIK_ERROR_INVALID_OPTIONS, "from_axes");
     }
 
+    // sik::Rig: an ISB-axes T-pose rig; the bind replays, errors throw.
+    {
+        SikRigDesc desc = sik::rig_desc_default();
+        const SikQuat identity{0.0f, 0.0f, 0.0f, 1.0f};
+        desc.thorax = SikBone{identity, SikVec3{0.0f, 0.0f, 0.0f}};
+        desc.clavicle = SikBone{identity, SikVec3{0.02f, 0.1f, 0.02f}};
+        desc.upper_arm = SikBone{identity, SikVec3{-0.02f, 0.12f, 0.19f}};
+        desc.elbow = SikVec3{-0.02f, 0.12f, 0.48f};
+        sik::Rig rig(solver, desc);
+        const SikRigInput bind{identity, identity, identity, 1.0f};
+        const SikRigOutput out = rig.evaluate(bind);
+        CHECK(std::fabs(std::fabs(out.clavicle_local.w) - 1.0f) < 1e-5f);
+        CHECK(std::fabs(std::fabs(out.upper_arm_local.w) - 1.0f) < 1e-5f);
+        const std::vector<SikRigOutput> outs = rig.evaluate_batch({bind, bind});
+        CHECK(outs.size() == 2 && std::memcmp(&outs[1], &out, sizeof out) == 0);
+        SikRigInput bad = bind;
+        bad.weight = 2.0f;
+        check_throws([&] { rig.evaluate(bad); }, SIK_ERROR_OUT_OF_RANGE, "weight");
+        desc.struct_size = 4;
+        check_throws([&] { sik::Rig broken(solver, desc); }, SIK_ERROR_INVALID_RIG, "struct_size");
+        sik::Rig moved(std::move(rig));
+        CHECK(rig.get() == nullptr && moved.get() != nullptr);
+    }
+
     // The version check: this header and the loaded library agree.
     CHECK(sik::library_is_compatible());
     sik::check_library_version();

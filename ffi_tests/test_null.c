@@ -63,6 +63,24 @@ int main(void) {
     CHECK_STATUS(sik_axes_convert_pose(NULL, SIK_AXES_ISB, SIK_AXES_UNITY, &pose), SIK_ERROR_NULL_ARGUMENT);
     CHECK_STATUS(sik_axes_convert_pose(&pose, SIK_AXES_ISB, SIK_AXES_UNITY, NULL), SIK_ERROR_NULL_ARGUMENT);
 
+    {
+        /* The rig calls; rig mode's own suite (test_rig.c) checks the rest. */
+        SikRigDesc desc = sik_rig_desc_default();
+        SikRig *rig = (SikRig *)(uintptr_t)0x77;
+        SikRigInput input;
+        SikRigOutput out;
+        memset(&input, 0, sizeof input);
+        memset(&out, 0x5a, sizeof out);
+        CHECK(desc.struct_size == sizeof(SikRigDesc));
+        CHECK_STATUS(sik_rig_new(NULL, &desc, &rig), SIK_ERROR_NULL_ARGUMENT);
+        CHECK_STATUS(sik_rig_new(solver, NULL, &rig), SIK_ERROR_NULL_ARGUMENT);
+        CHECK_STATUS(sik_rig_new(solver, &desc, NULL), SIK_ERROR_NULL_ARGUMENT);
+        CHECK(rig == (SikRig *)(uintptr_t)0x77);
+        CHECK_STATUS(sik_rig_evaluate(NULL, &input, &out), SIK_ERROR_NULL_ARGUMENT);
+        CHECK_STATUS(sik_rig_evaluate_batch(NULL, &input, 1, &out), SIK_ERROR_NULL_ARGUMENT);
+        sik_rig_free(NULL);
+    }
+
     sik_solver_free(solver);
     return check_report("null");
 }

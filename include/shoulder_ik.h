@@ -103,6 +103,12 @@
 #define SIK_AXES_GLTF 3
 
 /**
+ * `SikRigDesc.flags`: a scapula bone sits between the clavicle and the upper
+ * arm (`SikRigDesc.scapula` is read, and `SikRigOutput.scapula_local` moves).
+ */
+#define SIK_RIG_HAS_SCAPULA 1
+
+/**
  * The result of every fallible call. Values are explicit and append-only:
  * a value, once released, never changes meaning; new errors get new values.
  */
@@ -163,6 +169,13 @@ typedef enum SikStatus SikStatus;
 typedef int32_t SikStatus;
 #endif // __STDC_VERSION__ >= 202311L
 #endif // __cplusplus
+
+/**
+ * An opaque, immutable rig: a bind pose and its own copy of a solver.
+ * Create it with `sik_rig_new`, release it with `sik_rig_free`. Any number
+ * of threads may evaluate one rig at the same time.
+ */
+typedef struct SikRig SikRig;
 
 /**
  * An opaque, immutable solver. Create it with `sik_solver_new` or
@@ -261,6 +274,113 @@ typedef struct SikJointAngles {
      */
     float gh[3];
 } SikJointAngles;
+
+/**
+ * One bone of a bind pose, in model space and the rig's axes.
+ */
+typedef struct SikBone {
+    /**
+     * The bone's rotation in model space (maps bone coordinates to model coordinates), (x, y, z, w).
+     */
+    struct SikQuat rotation;
+    /**
+     * The bone's origin in model space (any length unit, used consistently).
+     */
+    struct SikVec3 position;
+} SikBone;
+
+/**
+ * A rig's bind (reference) pose for one side: which bones, where, in which
+ * axes. Extensible: start from `sik_rig_desc_default()`, which sets
+ * `struct_size`.
+ */
+typedef struct SikRigDesc {
+    /**
+     * `sizeof(SikRigDesc)` (160 in this version); any other value is `SIK_ERROR_INVALID_RIG`.
+     */
+    uint32_t struct_size;
+    /**
+     * `SIK_AXES_ISB`, `SIK_AXES_UNITY`, `SIK_AXES_UNREAL` or `SIK_AXES_GLTF`: the rig's model-space axes.
+     */
+    uint32_t axes;
+    /**
+     * 0, or `SIK_RIG_HAS_SCAPULA`; other bits are `SIK_ERROR_INVALID_RIG`.
+     */
+    uint32_t flags;
+    /**
+     * The character's up in model space; (0, 0, 0) for the axes' default
+     * (ISB, Unity, glTF: +y; Unreal: +z).
+     */
+    struct SikVec3 up;
+    /**
+     * The direction the character faces in model space; (0, 0, 0) for the
+     * axes' default (ISB, Unreal: +x; Unity, glTF: +z). Within 15° of
+     * perpendicular to `up`.
+     */
+    struct SikVec3 forward;
+    /**
+     * The clavicle's parent bone (chest, upper chest, spine_05, ...), bind pose.
+     */
+    struct SikBone thorax;
+    /**
+     * Bind pose; its origin is the sternoclavicular joint.
+     */
+    struct SikBone clavicle;
+    /**
+     * Bind pose; read only with `SIK_RIG_HAS_SCAPULA`.
+     */
+    struct SikBone scapula;
+    /**
+     * Bind pose; its origin is the glenohumeral joint (the shoulder).
+     */
+    struct SikBone upper_arm;
+    /**
+     * The bind position of the elbow (the forearm bone's origin).
+     */
+    struct SikVec3 elbow;
+} SikRigDesc;
+
+/**
+ * One frame of animation for one side, in the rig's axes.
+ */
+typedef struct SikRigInput {
+    /**
+     * The thorax bone's current rotation, model (or world) space.
+     */
+    struct SikQuat thorax;
+    /**
+     * The upper arm's wanted rotation in the same space (animation or IK result).
+     */
+    struct SikQuat upper_arm;
+    /**
+     * The animation's own clavicle local rotation, used when weight < 1.
+     */
+    struct SikQuat clavicle_local;
+    /**
+     * 0: the animation's clavicle, 1: the data's girdle, between: a blend;
+     * outside 0..1 is `SIK_ERROR_OUT_OF_RANGE`, NaN `SIK_ERROR_NOT_FINITE`.
+     */
+    float weight;
+} SikRigInput;
+
+/**
+ * The local rotations to write into the skeleton, each
+ * `model(parent)⁻¹ · model(bone)`, in the rig's axes.
+ */
+typedef struct SikRigOutput {
+    /**
+     * Relative to the thorax bone.
+     */
+    struct SikQuat clavicle_local;
+    /**
+     * Relative to the clavicle bone; the identity (0, 0, 0, 1) when the rig has no scapula bone.
+     */
+    struct SikQuat scapula_local;
+    /**
+     * Relative to its parent bone: the scapula bone if there is one, else the clavicle.
+     */
+    struct SikQuat upper_arm_local;
+} SikRigOutput;
 
 #ifdef __cplusplus
 extern "C" {
@@ -502,6 +622,96 @@ SikStatus sik_solver_joint_angles(const struct SikSolver *solver,
  * Thread-safe; never fails.
  */
 uint32_t sik_version(void);
+
+/**
+ * A rig description to fill in: `struct_size` set, ISB axes, no flags,
+ * default up and forward, identity rotations at the origin (not a valid rig
+ * until the bones are set). Thread-safe; never fails.
+ */
+struct SikRigDesc sik_rig_desc_default(void);
+
+/**
+ * Creates a rig from a bind pose, for the side of `solver` (a left solver
+ * for a left shoulder; both sides use the same description layout). The
+ * rig keeps its own copy of the solver: freeing the solver first is allowed.
+ *
+ * - `desc`: the bind pose, copied (not kept). Rotations need not be unit.
+ * - `out`: receives the rig on success, untouched on failure; the caller
+ *   owns it and releases it with `sik_rig_free`.
+ *
+ * Returns `SIK_OK`, `SIK_ERROR_NULL_ARGUMENT`, `SIK_ERROR_INVALID_ARGUMENT`
+ * (a misaligned pointer), `SIK_ERROR_NOT_FINITE` or `SIK_ERROR_ZERO_LENGTH`
+ * (a NaN, infinite or zero rotation or vector; the message names the field),
+ * `SIK_ERROR_OUT_OF_RANGE` (a rejecting solver and a bind arm outside the
+ * data) or `SIK_ERROR_INVALID_RIG`: a `struct_size` other than
+ * `sizeof(SikRigDesc)`, unknown axes or flags, up more than 15° from
+ * perpendicular to forward, zero-length bones (the shoulder at the
+ * clavicle's origin, the elbow at the shoulder, a scapula at the clavicle's
+ * origin), a clavicle within 5° of vertical, or a clavicle on the other
+ * side of the thorax from the solver's side; the message names the field.
+ * Thread-safe.
+ *
+ * # Safety
+ * `solver` is NULL or a live solver; `desc` is NULL or readable for its
+ * `struct_size` bytes; `out` is NULL or writable for one pointer.
+ */
+SikStatus sik_rig_new(const struct SikSolver *solver,
+                      const struct SikRigDesc *desc,
+                      struct SikRig **out);
+
+/**
+ * Evaluates one frame: the clavicle's (and scapula's) local rotations from
+ * the data's girdle for where the upper arm points, and the upper arm's
+ * local rotation that puts it exactly at `input->upper_arm` (twist
+ * included) under the new clavicle.
+ *
+ * - `input`: the thorax and upper arm rotations (model or world space, the
+ *   rig's axes), the animation's clavicle local rotation and the weight.
+ *   Quaternions need not be unit.
+ * - `out`: receives the local rotations; untouched on failure.
+ *
+ * Returns `SIK_OK`, `SIK_ERROR_NULL_ARGUMENT`, `SIK_ERROR_INVALID_ARGUMENT`,
+ * `SIK_ERROR_NOT_FINITE` (NaN or infinite components, a NaN weight),
+ * `SIK_ERROR_ZERO_LENGTH` (a zero quaternion) or `SIK_ERROR_OUT_OF_RANGE`
+ * (a weight outside 0..1, or a rejecting solver and an arm outside the
+ * data). Allocates nothing on success. Thread-safe.
+ *
+ * # Safety
+ * `rig` is NULL or a live rig; `input` is NULL or readable; `out` is NULL
+ * or writable.
+ */
+SikStatus sik_rig_evaluate(const struct SikRig *rig,
+                           const struct SikRigInput *input,
+                           struct SikRigOutput *out);
+
+/**
+ * `count` frames (or characters sharing one skeleton): `outputs[i]` is what
+ * `sik_rig_evaluate` gives for `inputs[i]`, bit for bit.
+ *
+ * All or nothing: every input is checked first (a rejecting solver also
+ * solves every element once); on failure the message names the first bad
+ * index and nothing is written. `count` 0 succeeds without reading the
+ * arrays (which may then be NULL), but `rig` is always checked. `outputs`
+ * must not overlap `inputs` (`SIK_ERROR_INVALID_ARGUMENT`). Returns the
+ * statuses of `sik_rig_evaluate`. Allocates nothing on success. Thread-safe.
+ *
+ * # Safety
+ * `rig` is NULL or a live rig; unless `count` is 0, `inputs` is NULL or
+ * readable for `count` inputs and `outputs` NULL or writable for `count` outputs.
+ */
+SikStatus sik_rig_evaluate_batch(const struct SikRig *rig,
+                                 const struct SikRigInput *inputs,
+                                 size_t count,
+                                 struct SikRigOutput *outputs);
+
+/**
+ * Releases a rig. NULL is a no-op. The rig must not be in use by another
+ * thread, and must not be used or freed again afterwards.
+ *
+ * # Safety
+ * `rig` is NULL or a pointer returned by `sik_rig_new` that has not been freed.
+ */
+void sik_rig_free(struct SikRig *rig);
 
 /**
  * Re-expresses a rotation given in one set of axes in another

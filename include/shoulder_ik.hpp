@@ -226,6 +226,55 @@ private:
     SikSolver *handle_ = nullptr;
 };
 
+/// A rig: a game skeleton's bind pose and its own copy of a solver
+/// (sik_rig_new). Move-only; as thread-safe as the C rig. The solver may be
+/// destroyed after the rig is made.
+class Rig {
+public:
+    /// A rig for `solver`'s side; start `desc` from rig_desc_default().
+    Rig(const Solver &solver, const SikRigDesc &desc) { check(sik_rig_new(solver.get(), &desc, &handle_)); }
+
+    Rig(const Rig &) = delete;
+    Rig &operator=(const Rig &) = delete;
+    Rig(Rig &&other) noexcept : handle_(std::exchange(other.handle_, nullptr)) {}
+    Rig &operator=(Rig &&other) noexcept {
+        if (this != &other) {
+            sik_rig_free(handle_);
+            handle_ = std::exchange(other.handle_, nullptr);
+        }
+        return *this;
+    }
+    ~Rig() { sik_rig_free(handle_); }
+
+    /// One frame: the local rotations to write into the skeleton.
+    SikRigOutput evaluate(const SikRigInput &input) const {
+        SikRigOutput out;
+        check(sik_rig_evaluate(handle_, &input, &out));
+        return out;
+    }
+
+    /// Many frames or characters, all or nothing (sik_rig_evaluate_batch).
+    void evaluate_batch(const SikRigInput *inputs, std::size_t count, SikRigOutput *outputs) const {
+        check(sik_rig_evaluate_batch(handle_, inputs, count, outputs));
+    }
+
+    /// Many frames or characters into a new vector.
+    std::vector<SikRigOutput> evaluate_batch(const std::vector<SikRigInput> &inputs) const {
+        std::vector<SikRigOutput> out(inputs.size());
+        evaluate_batch(inputs.data(), inputs.size(), out.data());
+        return out;
+    }
+
+    /// The C handle, still owned by this object (NULL after a move).
+    const SikRig *get() const noexcept { return handle_; }
+
+private:
+    SikRig *handle_ = nullptr;
+};
+
+/// A rig description with struct_size set (sik_rig_desc_default).
+inline SikRigDesc rig_desc_default() noexcept { return sik_rig_desc_default(); }
+
 #ifdef SIK_HAS_GLM
 /// SikQuat (x, y, z, w) to glm::quat, whose constructor takes w first.
 inline glm::quat to_glm(const SikQuat &q) { return glm::quat(q.w, q.x, q.y, q.z); }

@@ -16,7 +16,7 @@
 //! of the rotation in ISB axes — in every engine, with the engine's own
 //! quaternion-times-vector (tested).
 
-use glam::{Mat3, Quat, Vec3};
+use glam::{DMat3, DQuat, DVec3, Mat3, Quat, Vec3};
 
 /// A set of coordinate axes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -70,6 +70,32 @@ pub fn convert_quat(q: Quat, from: Axes, to: Axes) -> Quat {
         Quat::from_xyzw(v.x, v.y, v.z, q.w)
     };
     from_isb(to_isb(q, from), to)
+}
+
+impl Axes {
+    /// [`Axes::from_isb`] in f64 (a signed permutation: the same numbers).
+    pub(crate) fn isb_matrix_f64(self) -> DMat3 {
+        self.from_isb().as_dmat3()
+    }
+}
+
+/// [`convert_vec3`] in f64, from these axes to ISB.
+pub(crate) fn vec3_to_isb(v: DVec3, from: Axes) -> DVec3 {
+    from.isb_matrix_f64().transpose() * v
+}
+
+/// [`convert_quat`] in f64, from these axes to ISB.
+pub(crate) fn quat_to_isb(q: DQuat, from: Axes) -> DQuat {
+    let p = from.isb_matrix_f64().transpose();
+    let v = p * q.xyz() * p.determinant();
+    DQuat::from_xyzw(v.x, v.y, v.z, q.w)
+}
+
+/// [`convert_quat`] in f64, from ISB to these axes.
+pub(crate) fn quat_from_isb(q: DQuat, to: Axes) -> DQuat {
+    let p = to.isb_matrix_f64();
+    let v = p * q.xyz() * p.determinant();
+    DQuat::from_xyzw(v.x, v.y, v.z, q.w)
 }
 
 #[cfg(test)]

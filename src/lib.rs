@@ -56,6 +56,7 @@ mod error;
 mod fast;
 mod interpolation;
 mod paper;
+pub mod rig;
 mod rotation;
 mod solver;
 mod table;

@@ -468,6 +468,13 @@ impl Solver {
         Ok(self.for_side(pose_from(solution.girdle, humerus)))
     }
 
+    /// Arm mode's girdle (SC, AC of the right side) for a unit direction of
+    /// the right humerus, with this solver's range policy: what rig mode
+    /// builds on.
+    pub(crate) fn girdle_right(&self, direction: DVec3) -> Result<[DQuat; 2], Error> {
+        Ok(self.solve_right(direction, false)?.girdle)
+    }
+
     /// Arm mode's inversion for a right-side direction, with the twist if asked.
     fn solve_right(&self, direction: DVec3, twist: bool) -> Result<ArmSolution, Error> {
         let solution = if twist {
@@ -609,7 +616,10 @@ fn pose_from([sc, ac]: [DQuat; 2], humerus: DQuat) -> ShoulderPoseF64 {
 
 /// The components scaled to unit length (in f64, so any finite non-zero f32
 /// input works, subnormal or huge), or the reason they cannot be.
-fn unit<const N: usize>(components: &[f64; N], input: &'static str) -> Result<[f64; N], Error> {
+pub(crate) fn unit<const N: usize>(
+    components: &[f64; N],
+    input: &'static str,
+) -> Result<[f64; N], Error> {
     if components.iter().any(|c| !c.is_finite()) {
         return Err(Error::NotFiniteInput { input });
     }

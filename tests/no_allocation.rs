@@ -4,6 +4,8 @@
 //! so no other test thread allocates meanwhile.
 
 use glam::{Quat, Vec3};
+use shoulder_ik::axes::Axes;
+use shoulder_ik::rig::{Bone, Rig, RigDescription, RigInput};
 use shoulder_ik::{Interpolation, Options, OutOfRange, ShoulderPose, Side, Solver};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -89,6 +91,54 @@ fn evaluate_never_allocates() {
                 assert_eq!(
                     during, 0,
                     "{interpolation:?} {side:?} {out_of_range:?}: {during} allocations"
+                );
+                // Rig mode on a bind pose in ISB axes (the rig is built
+                // before counting; its evaluations are counted).
+                let z = if side == Side::Right { 1.0 } else { -1.0 };
+                let bone = |position: Vec3| Bone {
+                    rotation: Quat::IDENTITY,
+                    position,
+                };
+                let rig = Rig::new(
+                    &solver,
+                    &RigDescription {
+                        axes: Axes::Isb,
+                        up: None,
+                        forward: None,
+                        thorax: bone(Vec3::ZERO),
+                        clavicle: bone(Vec3::new(0.0, 0.0, 0.02 * z)),
+                        scapula: None,
+                        upper_arm: Bone {
+                            rotation: humeri[0],
+                            position: Vec3::new(-0.02, 0.01, 0.19 * z),
+                        },
+                        // The bind arm along a data-chain humerus, which a
+                        // rejecting solver accepts too.
+                        elbow: Vec3::new(-0.02, 0.01, 0.19 * z) + humeri[0] * Vec3::NEG_Y * 0.28,
+                    },
+                )
+                .unwrap();
+                let inputs: Vec<RigInput> = humeri
+                    .iter()
+                    .map(|&upper_arm| RigInput {
+                        thorax: Quat::IDENTITY,
+                        upper_arm,
+                        clavicle_local: Quat::IDENTITY,
+                        weight: 0.8,
+                    })
+                    .collect();
+                let mut rig_out = vec![rig.bind_locals(); inputs.len()];
+                let before_rig = allocations();
+                for input in &inputs {
+                    std::hint::black_box(rig.evaluate(input).unwrap());
+                }
+                let singles = allocations() - before_rig;
+                rig.evaluate_batch(&inputs, &mut rig_out).unwrap();
+                calls += inputs.len() + 1;
+                assert_eq!(
+                    allocations() - before_rig,
+                    0,
+                    "rig {interpolation:?} {side:?}: {singles} in single calls"
                 );
             }
         }

@@ -11,6 +11,7 @@ use std::path::Path;
 /// The names the crate root exports, in any order.
 const PUBLIC: &[&str] = &[
     "mod axes",
+    "mod rig",
     "HUMERUS_AXIS",
     "direction_angles_deg",
     "direction_from_angles_deg",

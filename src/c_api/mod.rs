@@ -7,7 +7,7 @@
 //!   thread-local message, the checks and copies of caller memory.
 //! - [`values`], [`status`], [`types`]: the C values, statuses and structs,
 //!   with their conversions to the Rust types.
-//! - [`solver`], [`axes`]: the exports, one file per group.
+//! - [`solver`], [`rig`], [`axes`]: the exports, one file per group.
 //!
 //! Rules kept by every export: pointers are checked for NULL and alignment;
 //! outputs are written only on success; panics are caught and become
@@ -21,6 +21,7 @@
 
 mod axes;
 mod boundary;
+mod rig;
 mod solver;
 mod status;
 mod types;

@@ -10,6 +10,7 @@
 //! the major version from 1.0 on, and the minor version while the major is 0
 //! (0.2 may break 0.1, as Cargo reads versions).
 
+use super::rig::{SikBone, SikRigDesc, SikRigInput, SikRigOutput};
 use super::status::SikStatus;
 use super::types::{SikJointAngles, SikOptions, SikQuat, SikShoulderPose, SikVec3};
 use std::mem::{align_of, offset_of, size_of};
@@ -92,6 +93,22 @@ fn describe() -> String {
     layout!(SikShoulderPose, sc, ac, gh);
     layout!(SikOptions, struct_size, interpolation, side, out_of_range);
     layout!(SikJointAngles, sc, ac, gh);
+    layout!(SikBone, rotation, position);
+    layout!(
+        SikRigDesc,
+        struct_size,
+        axes,
+        flags,
+        up,
+        forward,
+        thorax,
+        clavicle,
+        scapula,
+        upper_arm,
+        elbow
+    );
+    layout!(SikRigInput, thorax, upper_arm, clavicle_local, weight);
+    layout!(SikRigOutput, clavicle_local, scapula_local, upper_arm_local);
     lines.push(format!("layout SikStatus size {}", size_of::<SikStatus>()));
     lines.join("\n") + "\n"
 }

@@ -88,6 +88,56 @@ namespace ShoulderIk
         }
     }
 
+    /// <summary>One bone of a bind pose (SikBone): model-space rotation and position, the rig's axes.</summary>
+    [StructLayout(LayoutKind.Sequential)]
+    public struct Bone
+    {
+        public Quat Rotation;
+        public Vec3 Position;
+        public Bone(Quat rotation, Vec3 position) { Rotation = rotation; Position = position; }
+    }
+
+    /// <summary>
+    /// A rig's bind pose (SikRigDesc). Start from RigDesc.Default, which sets
+    /// StructSize; Up and Forward (0, 0, 0) take the axes' defaults.
+    /// </summary>
+    [StructLayout(LayoutKind.Sequential)]
+    public struct RigDesc
+    {
+        public uint StructSize;
+        public AxesKind Axes;
+        public uint Flags;
+        public Vec3 Up;
+        public Vec3 Forward;
+        public Bone Thorax;
+        public Bone Clavicle;
+        public Bone Scapula;
+        public Bone UpperArm;
+        public Vec3 Elbow;
+        /// <summary>SIK_RIG_HAS_SCAPULA: a scapula bone sits between the clavicle and the upper arm.</summary>
+        public const uint HasScapula = 1;
+        public static RigDesc Default { get { return Native.sik_rig_desc_default(); } }
+    }
+
+    /// <summary>One frame for one side (SikRigInput), the rig's axes.</summary>
+    [StructLayout(LayoutKind.Sequential)]
+    public struct RigInput
+    {
+        public Quat Thorax;
+        public Quat UpperArm;
+        public Quat ClavicleLocal;
+        public float Weight;
+    }
+
+    /// <summary>Local rotations to write into the skeleton (SikRigOutput), the rig's axes.</summary>
+    [StructLayout(LayoutKind.Sequential)]
+    public struct RigOutput
+    {
+        public Quat ClavicleLocal;
+        public Quat ScapulaLocal;
+        public Quat UpperArmLocal;
+    }
+
     /// <summary>A failed call: its status and the library's message.</summary>
     public class ShoulderIkException : Exception
     {
@@ -101,6 +151,14 @@ namespace ShoulderIk
         public SolverHandle() : base(IntPtr.Zero, true) { }
         public override bool IsInvalid { get { return handle == IntPtr.Zero; } }
         protected override bool ReleaseHandle() { Native.sik_solver_free(handle); return true; }
+    }
+
+    /// <summary>Owns a native rig; released by Dispose or the finalizer.</summary>
+    public sealed class RigHandle : SafeHandle
+    {
+        public RigHandle() : base(IntPtr.Zero, true) { }
+        public override bool IsInvalid { get { return handle == IntPtr.Zero; } }
+        protected override bool ReleaseHandle() { Native.sik_rig_free(handle); return true; }
     }
 
     internal static class Native
@@ -136,6 +194,18 @@ namespace ShoulderIk
         internal static extern Status sik_axes_convert_quat(Quat q, AxesKind from, AxesKind to, out Quat result);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
         internal static extern Status sik_axes_convert_vec3(Vec3 v, AxesKind from, AxesKind to, out Vec3 result);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern RigDesc sik_rig_desc_default();
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern Status sik_rig_new(SolverHandle solver, ref RigDesc desc, out RigHandle rig);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern Status sik_rig_evaluate(RigHandle rig, ref RigInput input, out RigOutput output);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern Status sik_rig_evaluate_batch(RigHandle rig, RigInput[] inputs, UIntPtr count, [Out] RigOutput[] outputs);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, EntryPoint = "sik_rig_evaluate_batch")]
+        internal static extern Status sik_rig_evaluate_batch_ref(RigHandle rig, ref RigInput inputs, UIntPtr count, ref RigOutput outputs);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern void sik_rig_free(IntPtr rig);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
         internal static extern IntPtr sik_last_error_message();
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
@@ -284,6 +354,53 @@ namespace ShoulderIk
             JointAngles angles;
             Native.Check(Native.sik_solver_joint_angles(handle, ref pose, out angles));
             return angles;
+        }
+
+        public void Dispose() { handle.Dispose(); }
+
+        internal SolverHandle Handle { get { return handle; } }
+    }
+
+    /// <summary>
+    /// Rig mode: a game skeleton's bind pose in, local bone rotations out
+    /// (sik_rig_new). The rig keeps its own copy of the solver, which may be
+    /// disposed first. Thread-safe like the solver.
+    /// </summary>
+    public sealed class Rig : IDisposable
+    {
+        readonly RigHandle handle;
+
+        /// <summary>A rig for the solver's side; start desc from RigDesc.Default.</summary>
+        public Rig(Solver solver, RigDesc desc)
+        {
+            if (solver == null) throw new ArgumentNullException("solver");
+            if (desc.StructSize == 0) desc.StructSize = (uint)Marshal.SizeOf(typeof(RigDesc));
+            Native.Check(Native.sik_rig_new(solver.Handle, ref desc, out handle));
+        }
+
+        /// <summary>One frame: the clavicle, scapula and upper arm local rotations.</summary>
+        public RigOutput Evaluate(RigInput input)
+        {
+            RigOutput output;
+            Native.Check(Native.sik_rig_evaluate(handle, ref input, out output));
+            return output;
+        }
+
+        /// <summary>Many frames or characters; all or nothing.</summary>
+        public void EvaluateBatch(RigInput[] inputs, RigOutput[] outputs)
+        {
+            if (inputs == null || outputs == null) throw new ArgumentNullException();
+            if (inputs.Length != outputs.Length) throw new ArgumentException("the arrays differ in length");
+            Native.Check(Native.sik_rig_evaluate_batch(handle, inputs, (UIntPtr)inputs.Length, outputs));
+        }
+
+        /// <summary>Many frames or characters over spans (no copies); all or nothing.</summary>
+        public void EvaluateBatch(ReadOnlySpan<RigInput> inputs, Span<RigOutput> outputs)
+        {
+            if (inputs.Length != outputs.Length) throw new ArgumentException("the spans differ in length");
+            if (inputs.Length == 0) return;
+            Native.Check(Native.sik_rig_evaluate_batch_ref(handle, ref MemoryMarshal.GetReference(inputs),
+                (UIntPtr)inputs.Length, ref MemoryMarshal.GetReference(outputs)));
         }
 
         public void Dispose() { handle.Dispose(); }

@@ -172,6 +172,49 @@ static class ShoulderIkTests
             Check(Angle(D(back), D(golden.Ac)) < 1e-6, "axes round trip");
         }
 
+        // Rig mode: a Unity-axes T-pose rig (x right, y up, z forward), right side.
+        {
+            Check(Marshal.SizeOf(typeof(RigDesc)) == 160 && Marshal.SizeOf(typeof(RigInput)) == 52
+                  && Marshal.SizeOf(typeof(RigOutput)) == 48, "rig struct sizes");
+            var identity = new Quat(0, 0, 0, 1);
+            RigDesc desc = RigDesc.Default;
+            Check(desc.StructSize == 160, "RigDesc.Default sets StructSize");
+            desc.Axes = AxesKind.Unity;
+            desc.Thorax = new Bone(identity, new Vec3(0, 1.30f, -0.06f));
+            desc.Clavicle = new Bone(identity, new Vec3(0.025f, 1.42f, 0.02f));
+            desc.UpperArm = new Bone(identity, new Vec3(0.19f, 1.43f, -0.02f));
+            desc.Elbow = new Vec3(0.48f, 1.43f, -0.02f);
+            Rig rig;
+            using (var solver = new Solver()) rig = new Rig(solver, desc); // the rig outlives its solver
+            var bind = new RigInput { Thorax = identity, UpperArm = identity, ClavicleLocal = identity, Weight = 1 };
+            RigOutput atBind = rig.Evaluate(bind);
+            Check(Angle(D(atBind.ClavicleLocal), D(identity)) < 1e-5 && Angle(D(atBind.UpperArmLocal), D(identity)) < 1e-5,
+                  "rig: the bind replays");
+            // Raise the arm 80 degrees about Unity's forward axis: the arm goes there, the clavicle moves.
+            double half = 80.0 * Math.PI / 360.0;
+            var raised = new RigInput { Thorax = identity, UpperArm = new Quat(0, 0, (float)Math.Sin(half), (float)Math.Cos(half)),
+                                        ClavicleLocal = identity, Weight = 1 };
+            RigOutput up = rig.Evaluate(raised);
+            double[] applied = Mul(Mul(D(up.ClavicleLocal), D(up.ScapulaLocal)), D(up.UpperArmLocal));
+            Check(Angle(applied, D(raised.UpperArm)) < 1e-5, "rig: the arm goes where asked");
+            Check(Angle(D(up.ClavicleLocal), D(identity)) > 0.05, "rig: the clavicle moves");
+            var inputs = new RigInput[] { bind, raised, raised };
+            var outputs = new RigOutput[3];
+            rig.EvaluateBatch(inputs, outputs);
+            Check(outputs[1].ClavicleLocal.Equals(up.ClavicleLocal), "rig batch equals single");
+            var spanOut = new RigOutput[3];
+            rig.EvaluateBatch(new ReadOnlySpan<RigInput>(inputs), new Span<RigOutput>(spanOut));
+            Check(spanOut[2].UpperArmLocal.Equals(up.UpperArmLocal), "rig span batch");
+            checks++;
+            try { rig.Evaluate(new RigInput { Thorax = identity, UpperArm = identity, ClavicleLocal = identity, Weight = 3 }); failures++; }
+            catch (ShoulderIkException e) { if (e.Status != Status.OutOfRange || !e.Message.Contains("weight")) { failures++; Console.Error.WriteLine(e.Message); } }
+            checks++;
+            desc.Flags = 4;
+            try { using (var s2 = new Solver()) new Rig(s2, desc); failures++; }
+            catch (ShoulderIkException e) { if (e.Status != Status.InvalidRig || !e.Message.Contains("flags")) { failures++; Console.Error.WriteLine(e.Message); } }
+            rig.Dispose();
+        }
+
         // Dispose twice is harmless; a disposed solver refuses calls.
         var disposed = new Solver();
         disposed.Dispose();

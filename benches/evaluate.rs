@@ -1,8 +1,11 @@
-//! Criterion benchmarks of the Rust API: paper mode (single, batch), arm mode.
+//! Criterion benchmarks of the Rust API: paper mode (single, batch), arm mode
+//! and rig mode beside it, building a solver, parsing.
 //! `cargo bench --bench evaluate`; the README's Performance table quotes them.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
 use glam::{Quat, Vec3};
+use shoulder_ik::axes::Axes;
+use shoulder_ik::rig::{Bone, Rig, RigDescription, RigInput};
 use shoulder_ik::{Interpolation, Options, Solver};
 
 /// Inputs spread over the table (and a little outside), fixed for repeatability.
@@ -69,14 +72,17 @@ fn paper(c: &mut Criterion) {
     }
 }
 
+/// Arm mode beside paper mode in one run, on four sets of 1,024 humeri: the
+/// data chain's own (inside the table), every direction (a Fibonacci sphere
+/// with a spread of axial rotations, mostly in the extension), hanging arms
+/// (elevation 5–25°, every plane: the commonest pose in animation) and
+/// overhead arms (elevation 125–175°); then rig mode on the same humeri.
 fn arm(c: &mut Criterion) {
     let solver = Solver::new(Options::default()).unwrap();
-    // Humeri of the data chain (inside the table): what retargeting measured
-    // motion gives; and humeri in every direction (a Fibonacci sphere with a
-    // spread of axial rotations), most of them in the extension.
-    let data_chain: Vec<Quat> = inputs(1024)
-        .into_iter()
-        .map(|(e, p)| {
+    let points = inputs(1024);
+    let data_chain: Vec<Quat> = points
+        .iter()
+        .map(|&(e, p)| {
             let pose = solver
                 .evaluate_f64(
                     f64::from(e).clamp(30.0, 120.0),
@@ -102,26 +108,51 @@ fn arm(c: &mut Criterion) {
             Quat::from_rotation_arc(Vec3::NEG_Y, *d) * Quat::from_rotation_y((i as f32 * 2.4).sin())
         })
         .collect();
-    // Hanging arms, the commonest pose in animation: elevation 5..25 deg,
-    // every plane (below the data, in the extension).
-    let hanging: Vec<Quat> = inputs(1024)
-        .into_iter()
-        .map(|(e, p)| {
-            let (e, p) = (
-                (5.0 + (e - 25.0) / 5.0).to_radians(),
-                (p * 3.6).to_radians(),
-            );
-            let d = Vec3::new(e.sin() * p.sin(), -e.cos(), e.sin() * p.cos());
-            Quat::from_rotation_arc(Vec3::NEG_Y, d)
-        })
-        .collect();
+    let band = |low: f32, high: f32| -> Vec<Quat> {
+        points
+            .iter()
+            .map(|&(e, p)| {
+                let (e, p) = (
+                    (low + (e - 25.0) / 100.0 * (high - low)).to_radians(),
+                    (p * 3.6).to_radians(),
+                );
+                let d = Vec3::new(e.sin() * p.sin(), -e.cos(), e.sin() * p.cos());
+                Quat::from_rotation_arc(Vec3::NEG_Y, d)
+            })
+            .collect()
+    };
+    let hanging = band(5.0, 25.0);
+    let overhead = band(125.0, 175.0);
     let mut group = c.benchmark_group("arm");
     group.throughput(Throughput::Elements(1024));
-    for (name, humeri) in [
+    group.bench_function("paper_single", |b| {
+        b.iter(|| {
+            for &(elevation, plane) in &points {
+                black_box(
+                    solver
+                        .evaluate(black_box(elevation as f64), plane as f64)
+                        .unwrap(),
+                );
+            }
+        })
+    });
+    let elevations: Vec<f32> = points.iter().map(|p| p.0).collect();
+    let planes: Vec<f32> = points.iter().map(|p| p.1).collect();
+    let mut out = vec![solver.evaluate(60.0, 30.0).unwrap(); points.len()];
+    group.bench_function("paper_batch", |b| {
+        b.iter(|| {
+            solver
+                .evaluate_batch(black_box(&elevations), black_box(&planes), &mut out)
+                .unwrap();
+        })
+    });
+    let sets = [
         ("data_chain", &data_chain),
         ("sphere", &sphere),
         ("hanging", &hanging),
-    ] {
+        ("overhead", &overhead),
+    ];
+    for (name, humeri) in sets {
         group.bench_function(format!("evaluate_arm_{name}"), |b| {
             b.iter(|| {
                 for &h in humeri {
@@ -129,15 +160,14 @@ fn arm(c: &mut Criterion) {
                 }
             })
         });
+        group.bench_function(format!("evaluate_arm_batch_{name}"), |b| {
+            b.iter(|| {
+                solver
+                    .evaluate_arm_batch(black_box(humeri), &mut out)
+                    .unwrap()
+            })
+        });
     }
-    let mut out = vec![solver.evaluate(60.0, 30.0).unwrap(); data_chain.len()];
-    group.bench_function("evaluate_arm_batch_data_chain", |b| {
-        b.iter(|| {
-            solver
-                .evaluate_arm_batch(black_box(&data_chain), &mut out)
-                .unwrap()
-        })
-    });
     group.bench_function("evaluate_direction_sphere", |b| {
         b.iter(|| {
             for &d in &directions {
@@ -145,6 +175,46 @@ fn arm(c: &mut Criterion) {
             }
         })
     });
+    // Rig mode: an ISB-axes rig whose upper arm bone is the humerus frame,
+    // so the same humeri drive it; weight 1 and a blend.
+    let bone = |position: Vec3| Bone {
+        rotation: Quat::IDENTITY,
+        position,
+    };
+    let rig = Rig::new(
+        &solver,
+        &RigDescription {
+            axes: Axes::Isb,
+            up: None,
+            forward: None,
+            thorax: bone(Vec3::ZERO),
+            clavicle: bone(Vec3::new(0.02, 0.0, 0.025)),
+            scapula: None,
+            upper_arm: bone(Vec3::new(-0.02, 0.01, 0.19)),
+            elbow: Vec3::new(-0.02, -0.28, 0.19),
+        },
+    )
+    .unwrap();
+    for (name, humeri) in sets {
+        for weight in [1.0, 0.5] {
+            let frames: Vec<RigInput> = humeri
+                .iter()
+                .map(|&upper_arm| RigInput {
+                    thorax: Quat::IDENTITY,
+                    upper_arm,
+                    clavicle_local: Quat::IDENTITY,
+                    weight,
+                })
+                .collect();
+            group.bench_function(format!("rig_weight_{weight}_{name}"), |b| {
+                b.iter(|| {
+                    for frame in &frames {
+                        black_box(rig.evaluate(black_box(frame)).unwrap());
+                    }
+                })
+            });
+        }
+    }
     group.finish();
 }
 

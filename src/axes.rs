@@ -91,13 +91,6 @@ pub(crate) fn quat_to_isb(q: DQuat, from: Axes) -> DQuat {
     DQuat::from_xyzw(v.x, v.y, v.z, q.w)
 }
 
-/// [`convert_quat`] in f64, from ISB to these axes.
-pub(crate) fn quat_from_isb(q: DQuat, to: Axes) -> DQuat {
-    let p = to.isb_matrix_f64();
-    let v = p * q.xyz() * p.determinant();
-    DQuat::from_xyzw(v.x, v.y, v.z, q.w)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -38,7 +38,8 @@
 //! does the hand: run hand IK after rig mode where hand targets matter.
 //! `docs/rigging.md` has worked examples.
 
-use crate::axes::{quat_from_isb, quat_to_isb, vec3_to_isb, Axes};
+use crate::arm::blend_slerp;
+use crate::axes::{quat_to_isb, vec3_to_isb, Axes};
 use crate::error::Error;
 use crate::rotation::mirror_sagittal_f64;
 use crate::solver::{unit, Side, Solver};
@@ -127,11 +128,10 @@ struct Turn {
 }
 
 impl Turn {
-    const ZERO: Turn = Turn { cos: 1.0, sin: 0.0 };
-
     /// The angle of the vector (x, y) from the x axis; `None` for a zero vector.
     fn of(x: f64, y: f64) -> Option<Turn> {
-        let length = x.hypot(y);
+        // Never overflows here: components of unit vectors and quaternions.
+        let length = (x * x + y * y).sqrt();
         (length > 0.0).then(|| Turn {
             cos: x / length,
             sin: y / length,
@@ -143,6 +143,11 @@ impl Turn {
             cos: self.cos * other.cos - self.sin * other.sin,
             sin: self.sin * other.cos + self.cos * other.sin,
         }
+    }
+
+    /// This turn applied to the (not necessarily unit) vector (x, y).
+    fn times(self, x: f64, y: f64) -> (f64, f64) {
+        (self.cos * x - self.sin * y, self.sin * x + self.cos * y)
     }
 
     fn minus(self, other: Turn) -> Turn {
@@ -169,7 +174,7 @@ struct Aim {
 
 impl Aim {
     fn of(direction: DVec3) -> Option<Aim> {
-        let horizontal = direction.x.hypot(direction.z);
+        let horizontal = (direction.x * direction.x + direction.z * direction.z).sqrt();
         Some(Aim {
             elevation: Turn::of(horizontal, direction.y)?,
             protraction: Turn::of(direction.z, direction.x)?,
@@ -195,6 +200,11 @@ impl Aim {
 pub struct Rig {
     solver: Solver,
     axes: Axes,
+    /// The rig's axes to ISB and back, with the handedness sign of the
+    /// conversion: quaternions convert as `(det · M v, w)`.
+    axes_to_isb: DMat3,
+    isb_to_axes: DMat3,
+    handedness: f64,
     side: Side,
     has_scapula: bool,
     /// `G = Th_b⁻¹ · A_b`: the anatomical frame in the thorax bone's frame.
@@ -211,10 +221,23 @@ pub struct Rig {
     /// The clavicle bone's aim at bind minus the data line's aim at bind
     /// (right-side axes: the left side is mirrored).
     aim_offset: Aim,
-    /// The rotation taking the lateral axis to the clavicle bone's bind aim, inverted.
-    bind_aim_inverse: DQuat,
+    /// `M(R_b⁻¹) · G⁻¹ · L_b`, with `R_b` the rotation taking the lateral
+    /// axis to the clavicle's bind aim and `M` the left side's mirror: the
+    /// clavicle's local rotation is `G · M(R) · this` for the frame's aim `R`.
+    clavicle_after_aim: DQuat,
     /// `Th_b⁻¹ · U_b`: the upper arm at bind relative to the thorax bone.
     upper_arm_in_thorax_bind: DQuat,
+}
+
+/// A quaternion input as it is (f64), finite and not zero, or the error naming it.
+fn raw_quat(q: Quat, field: &'static str) -> Result<DQuat, Error> {
+    if !q.is_finite() {
+        return Err(Error::NotFiniteInput { input: field });
+    }
+    if q == Quat::from_xyzw(0.0, 0.0, 0.0, 0.0) {
+        return Err(Error::ZeroLength { input: field });
+    }
+    Ok(q.as_dquat())
 }
 
 /// The unit quaternion of a rig field (f64), or the error naming it.
@@ -237,10 +260,11 @@ fn invalid(field: &'static str, problem: impl Into<String>) -> Error {
     }
 }
 
-/// `q` in the shortest-arc hemisphere of `reference`, then slerped by `t`.
+/// The shortest-arc slerp from `from` to `to` by `t` (without libm calls;
+/// within 3e-9 rad of slerp).
 fn blend(from: DQuat, to: DQuat, t: f64) -> DQuat {
     let to = if from.dot(to) < 0.0 { -to } else { to };
-    from.slerp(to, t).normalize()
+    blend_slerp(from, to, t)
 }
 
 /// The model axes' default up and forward.
@@ -362,9 +386,13 @@ impl Rig {
         let clavicle_aim = Aim::of(clavicle_vector)
             .ok_or_else(|| invalid(clavicle_field, "the clavicle has no direction"))?;
 
+        let isb_to_axes = axes.isb_matrix_f64();
         let mut rig = Rig {
             solver: solver.clone(),
             axes,
+            axes_to_isb: isb_to_axes.transpose(),
+            isb_to_axes,
+            handedness: isb_to_axes.determinant(),
             side,
             has_scapula: scapula.is_some(),
             anatomy_in_thorax: thorax.conjugate() * anatomy_bind,
@@ -374,7 +402,9 @@ impl Rig {
             scapula_in_anatomy_bind: DQuat::IDENTITY,
             scapula_data_bind_inverse: DQuat::IDENTITY,
             aim_offset: clavicle_aim,
-            bind_aim_inverse: clavicle_aim.rotation().conjugate(),
+            clavicle_after_aim: side_mirror_quat(side, clavicle_aim.rotation().conjugate())
+                * (thorax.conjugate() * anatomy_bind).conjugate()
+                * (thorax.conjugate() * clavicle),
             upper_arm_in_thorax_bind: thorax.conjugate() * upper_arm,
         };
         // The data at the bind arm direction.
@@ -447,7 +477,10 @@ impl Rig {
 
     /// The three local rotations, converted back to the rig's axes.
     fn output(&self, clavicle: DQuat, scapula: DQuat, upper_arm: DQuat) -> RigOutput {
-        let out = |q: DQuat| quat_from_isb(q, self.axes).as_quat();
+        let out = |q: DQuat| {
+            let v = self.isb_to_axes * q.xyz() * self.handedness;
+            Quat::from_xyzw(v.x as f32, v.y as f32, v.z as f32, q.w as f32)
+        };
         RigOutput {
             clavicle_local: out(clavicle),
             scapula_local: out(scapula),
@@ -518,11 +551,9 @@ impl Rig {
 
     /// The input's rotations, unit, in ISB axes; or why they cannot be used.
     fn check(&self, input: &RigInput) -> Result<Frame, Error> {
-        let rotation =
-            |q: Quat, field| Ok::<_, Error>(quat_to_isb(unit_quat(q, field)?, self.axes));
-        let thorax = rotation(input.thorax, "input.thorax")?;
-        let upper_arm = rotation(input.upper_arm, "input.upper_arm")?;
-        let clavicle_local = rotation(input.clavicle_local, "input.clavicle_local")?;
+        let thorax = raw_quat(input.thorax, "input.thorax")?;
+        let upper_arm = raw_quat(input.upper_arm, "input.upper_arm")?;
+        let clavicle_local = raw_quat(input.clavicle_local, "input.clavicle_local")?;
         if input.weight.is_nan() {
             return Err(Error::NotFiniteInput {
                 input: "input.weight",
@@ -533,10 +564,39 @@ impl Rig {
                 weight: f64::from(input.weight),
             });
         }
+        // Th⁻¹ · U from the raw quaternions, normalised once (their f32
+        // components square without overflow in f64), then in ISB axes.
         Ok(Frame {
-            upper_arm_in_thorax: thorax.conjugate() * upper_arm,
+            upper_arm_in_thorax: self.to_isb((thorax.conjugate() * upper_arm).normalize()),
             clavicle_local,
         })
+    }
+
+    /// A rotation in the rig's axes, in ISB axes.
+    fn to_isb(&self, q: DQuat) -> DQuat {
+        let v = self.axes_to_isb * q.xyz() * self.handedness;
+        DQuat::from_xyzw(v.x, v.y, v.z, q.w)
+    }
+
+    /// The clavicle's turn from its bind aim for a data line (right-side
+    /// axes, not unit): its aim is the bind aim plus the line's change, and
+    /// `R = q_y(protraction) · q_x(−elevation)` is built from the half
+    /// angles of the unnormalised angle vectors, with one normalisation.
+    fn clavicle_aim(&self, line: DVec3) -> DQuat {
+        let horizontal = (line.x * line.x + line.z * line.z).sqrt();
+        let length = (horizontal * horizontal + line.y * line.y).sqrt();
+        let (e_cos, e_sin) = self.aim_offset.elevation.times(horizontal, line.y);
+        let (p_cos, p_sin) = self.aim_offset.protraction.times(line.z, line.x);
+        // Half angles: (r + cos, sin) for an angle vector of length r.
+        let (ec, es) = (length + e_cos, e_sin);
+        let (pc, ps) = (horizontal + p_cos, p_sin);
+        let q = DQuat::from_xyzw(-pc * es, ps * ec, ps * es, pc * ec);
+        let norm = q.length();
+        if norm > 0.0 {
+            q / norm
+        } else {
+            DQuat::IDENTITY
+        }
     }
 
     fn evaluate_checked(&self, input: &RigInput, frame: &Frame) -> Result<RigOutput, Error> {
@@ -548,16 +608,8 @@ impl Rig {
         );
         let [sc, ac] = self.solver.girdle_right(arm)?;
         // The clavicle bone's aim: its bind aim plus the data line's change.
-        let line = Aim::of(self.data_line(sc, ac)).unwrap_or(Aim {
-            elevation: Turn::ZERO,
-            protraction: Turn::ZERO,
-        });
-        let aim = Aim {
-            elevation: self.aim_offset.elevation.plus(line.elevation),
-            protraction: self.aim_offset.protraction.plus(line.protraction),
-        };
-        let turn = side_mirror_quat(self.side, aim.rotation() * self.bind_aim_inverse);
-        let data_clavicle = g * turn * g.conjugate() * self.clavicle_local_bind;
+        let aim = side_mirror_quat(self.side, self.clavicle_aim(self.data_line(sc, ac)));
+        let data_clavicle = g * aim * self.clavicle_after_aim;
         let data_scapula = if self.has_scapula {
             let scapula_turn =
                 side_mirror_quat(self.side, sc * ac * self.scapula_data_bind_inverse);
@@ -570,7 +622,11 @@ impl Rig {
             (data_clavicle, data_scapula)
         } else {
             (
-                blend(frame.clavicle_local, data_clavicle, weight),
+                blend(
+                    self.to_isb(frame.clavicle_local.normalize()),
+                    data_clavicle,
+                    weight,
+                ),
                 blend(self.scapula_local_bind, data_scapula, weight),
             )
         };

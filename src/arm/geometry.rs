@@ -171,7 +171,7 @@ pub(super) fn approximate_atan2(y: f64, x: f64, atan: &[f64]) -> f64 {
 /// blends, without libm calls: the arc from [`PRECISE_ATAN`] (1.4e-9
 /// rad) and sines from their Taylor series to degree 15 (6.1e-12 on [0, π/2]).
 /// Agrees with [`crate::interpolation::slerp`] within 3e-9 rad.
-pub(super) fn blend_slerp(from: DQuat, to: DQuat, t: f64) -> DQuat {
+pub(crate) fn blend_slerp(from: DQuat, to: DQuat, t: f64) -> DQuat {
     let arc = 2.0 * approximate_atan2((from - to).length(), (from + to).length(), &PRECISE_ATAN);
     if arc < 1e-6 {
         return (from * (1.0 - t) + to * t).normalize();

@@ -40,7 +40,7 @@ mod geometry;
 mod grids;
 mod inversion;
 
-pub(crate) use geometry::twist_rad;
+pub(crate) use geometry::{blend_slerp, twist_rad};
 pub use geometry::{
     direction_angles_deg, direction_from_angles_deg, swing_from_hanging, HUMERUS_AXIS,
 };
@@ -48,7 +48,7 @@ pub use geometry::{
 use crate::interpolation::{align_hemisphere, exp_pure, log_unit};
 use crate::paper::{Derivatives, PaperModel, PoseSource};
 use crate::rotation::wrap_angle;
-use geometry::{approximate_direction_angles_deg, blend_slerp, turned_axis, PRECISE_ATAN};
+use geometry::{approximate_direction_angles_deg, turned_axis, PRECISE_ATAN};
 use glam::DQuat;
 use grids::{FixedOffsets, NominalGrid, SeedGrid, SEED_COLUMNS, SEED_ROWS, SEED_STEP_DEG};
 

@@ -28,6 +28,10 @@ echo "== clippy"
 cargo clippy --all-targets --locked -- -D warnings
 echo "== cargo test"
 cargo test --locked
+echo "== examples: natural shoulders on a generated BVH clip (rig mode, both arms)"
+mkdir -p "$build"
+cargo run --release --locked --example bvh_shoulders -- --generate "$build/arm_raises.bvh"
+cargo run --release --locked --example bvh_shoulders -- "$build/arm_raises.bvh" "$build/arm_raises_shoulders.bvh"
 echo "== the validation report (docs/report): rustfmt, clippy, its numbers"
 cargo fmt --manifest-path docs/report/Cargo.toml -- --check
 cargo clippy --manifest-path docs/report/Cargo.toml --all-targets -- -D warnings

@@ -39,6 +39,35 @@ if(XVFB_RUN)
     add_test(NAME viewer_screenshot_not_blank
              COMMAND png_check "${CMAKE_CURRENT_BINARY_DIR}/viewer_test.png")
     set_tests_properties(viewer_screenshot_not_blank PROPERTIES FIXTURES_REQUIRED screenshot)
+    # Every view keeps the whole arm inside its panel: each animation at its
+    # highest arm (elevation 120 at 2 s for the sweeps, plane 90 at 2 s for
+    # the protraction sweep, elevation 120 at 1.25 s for the circle), in the
+    # anatomical and the game-rig view, right and left.
+    foreach(view anatomical rig)
+        foreach(case "1;121" "2;121" "3;121" "4;121" "5;76" "5;226")
+            list(GET case 0 animation)
+            list(GET case 1 frames)
+            foreach(side right left)
+                set(extra "")
+                if(view STREQUAL "rig")
+                    list(APPEND extra --rig)
+                endif()
+                if(side STREQUAL "left")
+                    list(APPEND extra --left)
+                endif()
+                set(name viewer_framing_${view}_${animation}_${frames}_${side})
+                add_test(NAME ${name}
+                         COMMAND "${XVFB_RUN}" -a -s "-screen 0 1280x720x24"
+                                 $<TARGET_FILE:shoulder_viewer> --headless --frames ${frames}
+                                 --animation ${animation} ${extra}
+                                 --screenshot "${CMAKE_CURRENT_BINARY_DIR}/${name}.png")
+                set_tests_properties(${name} PROPERTIES FIXTURES_SETUP ${name})
+                add_test(NAME ${name}_inside
+                         COMMAND png_check "${CMAKE_CURRENT_BINARY_DIR}/${name}.png" --panels 2 --top 150)
+                set_tests_properties(${name}_inside PROPERTIES FIXTURES_REQUIRED ${name})
+            endforeach()
+        endforeach()
+    endforeach()
     # Every animation, both interpolations and both sides render.
     foreach(animation 1 3 4 5)
         add_test(NAME viewer_animation_${animation}

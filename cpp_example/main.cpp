@@ -4,13 +4,16 @@
 // elbow) from front and back (like the seed paper's Figures 11 and 12) or
 // with an orbit camera, animated through elevation sweeps in the frontal,
 // scapular and sagittal planes, a protraction sweep and an arm-mode circle.
+// The game-rig view (key G, --rig) shows what a game skeleton gets from rig
+// mode instead: chest, clavicle (SC to the shoulder), upper arm, forearm.
 //
 //   shoulder_viewer                      a window (needs a display)
 //   shoulder_viewer --headless --frames 120 --screenshot out.png
 //                                        renders offscreen (under xvfb-run without a display)
 //
 // Keys: 1-5 animation, S squad/slerp, L right/left, V views (front+back / orbit),
-//       Space pause, N step one frame, drag to orbit, scroll to zoom, Esc quit.
+//       G anatomical / game rig, Space pause, N step one frame, drag to orbit,
+//       scroll to zoom, Esc quit.
 #include "animation.hpp"
 #include "skeleton.hpp"
 
@@ -41,6 +44,7 @@ struct Arguments {
     bool slerp = false;
     bool left = false;
     bool orbit = false;
+    bool rig = false;
     int width = 1280;
     int height = 720;
 };
@@ -48,7 +52,7 @@ struct Arguments {
 void usage(std::FILE *to) {
     std::fprintf(to,
                  "usage: shoulder_viewer [--headless] [--frames N] [--screenshot FILE.png] [--animation 1-%d]\n"
-                 "                       [--slerp] [--left] [--orbit] [--size WxH]\n",
+                 "                       [--slerp] [--left] [--orbit] [--rig] [--size WxH]\n",
                  viewer::animation_count);
 }
 
@@ -84,6 +88,8 @@ bool parse(int argc, char **argv, Arguments &args) {
             args.left = true;
         } else if (arg == "--orbit") {
             args.orbit = true;
+        } else if (arg == "--rig") {
+            args.rig = true;
         } else if (arg == "--size") {
             const char *v = value("--size");
             if (!v || std::sscanf(v, "%dx%d", &args.width, &args.height) != 2 || args.width < 64 ||
@@ -108,14 +114,48 @@ struct State {
     bool slerp = false;
     bool left = false;
     bool orbit = false;
+    bool rig = false;
     float yaw_deg = 35.0f;
     float pitch_deg = 15.0f;
-    float distance = 0.95f;
+    /// The orbit camera's distance: far enough that both arms fit whatever
+    /// their pose.
+    float distance = 2.4f;
     bool dragging = false;
     double last_x = 0.0, last_y = 0.0;
     std::unique_ptr<sik::Solver> solvers[2][2];  // [slerp][left]
+    std::unique_ptr<sik::Rig> rigs[2][2];        // [slerp][left], the game skeleton's
 
     const sik::Solver &solver() const { return *solvers[slerp ? 1 : 0][left ? 1 : 0]; }
+};
+
+/// A game skeleton in T-pose, in thorax (ISB) axes and metres, right side:
+/// the chest bone, the clavicle from the sternoclavicular joint to the
+/// shoulder, the upper arm to the elbow, the forearm (bent 30° forward) to the
+/// wrist. Every bone's rotation is the identity in the bind pose.
+struct GameSkeleton {
+    glm::vec3 chest{-0.06f, -0.12f, 0.0f};
+    glm::vec3 sc{0.0f, 0.005f, 0.025f};
+    glm::vec3 shoulder{-0.02f, 0.0f, 0.19f};
+    glm::vec3 elbow{-0.02f, 0.0f, 0.48f};
+    glm::vec3 wrist{0.105f, 0.0f, 0.697f};
+};
+
+/// One side of the game skeleton, mirrored for the left side.
+glm::vec3 side_point(const glm::vec3 &p, bool left) { return left ? glm::vec3(p.x, p.y, -p.z) : p; }
+
+SikRigDesc game_rig_desc(const GameSkeleton &skeleton, bool left) {
+    SikRigDesc desc = sik::rig_desc_default();  // ISB axes, identity rotations
+    desc.thorax.position = sik::from_glm(side_point(skeleton.chest, left));
+    desc.clavicle.position = sik::from_glm(side_point(skeleton.sc, left));
+    desc.upper_arm.position = sik::from_glm(side_point(skeleton.shoulder, left));
+    desc.elbow = sik::from_glm(side_point(skeleton.elbow, left));
+    return desc;
+}
+
+/// The game skeleton's joints for one frame.
+struct PosedGameArm {
+    glm::vec3 chest, sc, shoulder, elbow, wrist;
+    float clavicle_elevation_deg, clavicle_protraction_deg;
 };
 
 struct Frame {
@@ -125,7 +165,33 @@ struct Frame {
     viewer::PosedShoulder placed;
     /// The other shoulder, its arm hanging (arm mode's resting girdle).
     viewer::PosedShoulder other;
+    /// The same arms on the game skeleton, through rig mode.
+    PosedGameArm game, game_other;
 };
+
+/// Rig mode on the game skeleton for a humerus orientation (thorax axes):
+/// the upper arm turns from its bind orientation (the data's humerus for the
+/// bind direction) to `humerus`; the clavicle comes from the rig.
+PosedGameArm pose_game_arm(const sik::Solver &solver, const sik::Rig &rig, const GameSkeleton &skeleton,
+                           const glm::quat &humerus, bool left) {
+    const glm::vec3 bind_direction = glm::normalize(side_point(skeleton.elbow - skeleton.shoulder, left));
+    const glm::quat bind_humerus = sik::to_glm(solver.evaluate_direction(sik::from_glm(bind_direction))).humerus_in_thorax();
+    const glm::quat upper_arm = glm::normalize(humerus * glm::inverse(bind_humerus));
+    const SikRigInput input{SikQuat{0.0f, 0.0f, 0.0f, 1.0f}, sik::from_glm(upper_arm), SikQuat{0.0f, 0.0f, 0.0f, 1.0f},
+                            1.0f};
+    const SikRigOutput out = rig.evaluate(input);
+    const glm::quat clavicle = sik::to_glm(out.clavicle_local);
+    PosedGameArm arm;
+    arm.chest = side_point(skeleton.chest, left);
+    arm.sc = side_point(skeleton.sc, left);
+    arm.shoulder = arm.sc + clavicle * side_point(skeleton.shoulder - skeleton.sc, left);
+    arm.elbow = arm.shoulder + upper_arm * side_point(skeleton.elbow - skeleton.shoulder, left);
+    arm.wrist = arm.elbow + upper_arm * side_point(skeleton.wrist - skeleton.elbow, left);
+    const glm::vec3 bone = glm::normalize(arm.shoulder - arm.sc);
+    arm.clavicle_elevation_deg = glm::degrees(std::asin(bone.y));
+    arm.clavicle_protraction_deg = glm::degrees(std::atan2(bone.x, left ? -bone.z : bone.z));
+    return arm;
+}
 
 Frame compute(const State &state, const viewer::Landmarks &landmarks) {
     Frame frame;
@@ -146,6 +212,11 @@ Frame compute(const State &state, const viewer::Landmarks &landmarks) {
     const sik::Solver &other_side = *state.solvers[state.slerp ? 1 : 0][state.left ? 0 : 1];
     const sik::GlmPose hanging = sik::to_glm(other_side.evaluate_direction(SikVec3{0.0f, -1.0f, 0.0f}));
     frame.other = viewer::place(landmarks, hanging.sc, hanging.ac, hanging.gh, !state.left);
+    const GameSkeleton skeleton;
+    const int slerp = state.slerp ? 1 : 0, side = state.left ? 1 : 0;
+    frame.game = pose_game_arm(solver, *state.rigs[slerp][side], skeleton, g.humerus_in_thorax(), state.left);
+    frame.game_other = pose_game_arm(other_side, *state.rigs[slerp][1 - side], skeleton,
+                                     hanging.humerus_in_thorax(), !state.left);
     return frame;
 }
 
@@ -192,7 +263,37 @@ void draw_shoulder(const viewer::PosedShoulder &s, float dim) {
     glEnd();
 }
 
-void draw_skeleton(const Frame &frame, const std::vector<std::vector<glm::vec3>> &thorax) {
+/// One arm of the game skeleton: clavicle orange, upper arm green, forearm teal.
+void draw_game_arm(const PosedGameArm &arm, float dim) {
+    glLineWidth(6.0f);
+    glColor3f(0.8f * dim, 0.8f * dim, 0.85f * dim);  // chest bone up to the clavicle
+    glBegin(GL_LINES);
+    vertex(arm.chest);
+    vertex(arm.sc);
+    glEnd();
+    glColor3f(1.0f * dim, 0.6f * dim, 0.15f * dim);
+    glBegin(GL_LINES);
+    vertex(arm.sc);
+    vertex(arm.shoulder);
+    glEnd();
+    glColor3f(0.3f * dim, 0.9f * dim, 0.4f * dim);
+    glBegin(GL_LINES);
+    vertex(arm.shoulder);
+    vertex(arm.elbow);
+    glEnd();
+    glColor3f(0.2f * dim, 0.75f * dim, 0.8f * dim);
+    glBegin(GL_LINES);
+    vertex(arm.elbow);
+    vertex(arm.wrist);
+    glEnd();
+    glPointSize(10.0f);
+    glColor3f(dim, dim, dim);
+    glBegin(GL_POINTS);
+    for (const glm::vec3 &p : {arm.sc, arm.shoulder, arm.elbow, arm.wrist}) vertex(p);
+    glEnd();
+}
+
+void draw_skeleton(const State &state, const Frame &frame, const std::vector<std::vector<glm::vec3>> &thorax) {
     glLineWidth(1.5f);
     glColor3f(0.55f, 0.55f, 0.6f);
     for (const auto &strip : thorax) {
@@ -200,8 +301,13 @@ void draw_skeleton(const Frame &frame, const std::vector<std::vector<glm::vec3>>
         for (const auto &p : strip) vertex(p);
         glEnd();
     }
-    draw_shoulder(frame.other, 0.5f);
-    draw_shoulder(frame.placed, 1.0f);
+    if (state.rig) {
+        draw_game_arm(frame.game_other, 0.5f);
+        draw_game_arm(frame.game, 1.0f);
+    } else {
+        draw_shoulder(frame.other, 0.5f);
+        draw_shoulder(frame.placed, 1.0f);
+    }
 }
 
 void draw_text(float x, float y, const std::string &text, float scale = 1.6f) {
@@ -225,7 +331,13 @@ void render(const State &state, const Frame &frame, int width, int height,
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_LINE_SMOOTH);
-    const glm::vec3 target(-0.06f, -0.09f, 0.0f);
+    // The middle of both arms' reach, at the shoulders' height.
+    const glm::vec3 target(-0.04f, 0.0f, 0.0f);
+    // The front and back views are orthographic, like the seed paper's
+    // figures, and framed on the arms' whole reach: the anatomical arm
+    // (clavicle and humerus, about 0.5 m from the sternum) or the game arm
+    // (with the forearm, about 0.75 m), so no pose leaves its panel.
+    const float reach = state.rig ? 0.84f : 0.6f;
     struct View {
         int x, width;
         glm::vec3 eye;
@@ -245,13 +357,16 @@ void render(const State &state, const Frame &frame, int width, int height,
         const int view_height = height - top_margin;
         glViewport(view.x, 0, view.width, view_height);
         glMatrixMode(GL_PROJECTION);
+        const float aspect = static_cast<float>(view.width) / view_height;
+        const float half_height = aspect >= 1.0f ? reach : reach / aspect;
         const glm::mat4 projection =
-            glm::perspective(glm::radians(40.0f), static_cast<float>(view.width) / view_height, 0.01f, 10.0f);
+            state.orbit ? glm::perspective(glm::radians(40.0f), aspect, 0.01f, 10.0f)
+                        : glm::ortho(-half_height * aspect, half_height * aspect, -half_height, half_height, 0.01f, 10.0f);
         glLoadMatrixf(glm::value_ptr(projection));
         glMatrixMode(GL_MODELVIEW);
         const glm::mat4 camera = glm::lookAt(view.eye, target, glm::vec3(0.0f, 1.0f, 0.0f));
         glLoadMatrixf(glm::value_ptr(camera));
-        draw_skeleton(frame, thorax);
+        draw_skeleton(state, frame, thorax);
     }
     // Text in pixels, y down.
     glDisable(GL_DEPTH_TEST);
@@ -266,9 +381,10 @@ void render(const State &state, const Frame &frame, int width, int height,
     }
     char line[256];
     glColor3f(1.0f, 1.0f, 1.0f);
-    std::snprintf(line, sizeof line, "[%d/%d] %s   interpolation: %s   side: %s%s", state.animation + 1,
+    std::snprintf(line, sizeof line, "[%d/%d] %s   interpolation: %s   side: %s   %s%s", state.animation + 1,
                   viewer::animation_count, viewer::animations[state.animation].name,
-                  state.slerp ? "slerp" : "seed squad", state.left ? "left" : "right", state.paused ? "   PAUSED" : "");
+                  state.slerp ? "slerp" : "seed squad", state.left ? "left" : "right",
+                  state.rig ? "game rig (rig mode)" : "anatomical", state.paused ? "   PAUSED" : "");
     draw_text(12.0f, 10.0f, line);
     std::snprintf(line, sizeof line, "%s elevation %6.1f deg   plane of elevation %6.1f deg",
                   frame.posture.arm_mode ? "humerus direction:" : "arm (paper mode): ", frame.posture.elevation_deg,
@@ -281,12 +397,19 @@ void render(const State &state, const Frame &frame, int width, int height,
     std::snprintf(line, sizeof line, "AC  internal rot %6.1f  upward rot %6.1f  tilt %6.1f   (Y-X'-Z'')", a.ac[0],
                   a.ac[1], a.ac[2]);
     draw_text(12.0f, 78.0f, line);
-    std::snprintf(line, sizeof line, "GH  abduction %6.1f  flexion %6.1f  rotation %6.1f   (X-Z'-Y'')", a.gh[0],
-                  a.gh[1], a.gh[2]);
+    if (state.rig) {
+        std::snprintf(line, sizeof line, "game clavicle (SC to shoulder)  elevation %6.1f  protraction %6.1f deg",
+                      frame.game.clavicle_elevation_deg, frame.game.clavicle_protraction_deg);
+    } else {
+        std::snprintf(line, sizeof line, "GH  abduction %6.1f  flexion %6.1f  rotation %6.1f   (X-Z'-Y'')", a.gh[0],
+                      a.gh[1], a.gh[2]);
+    }
     draw_text(12.0f, 98.0f, line);
     glColor3f(0.6f, 0.6f, 0.65f);
     draw_text(12.0f, 122.0f,
-              "keys: 1-5 animation  S squad/slerp  L left/right  V views  Space pause  N step  Esc quit", 1.3f);
+              "keys: 1-5 animation  S squad/slerp  L left/right  V views  G anatomical/game rig  Space pause  N step  Esc "
+              "quit",
+              1.3f);
 }
 
 void print_pose(const Frame &frame, int frame_number) {
@@ -300,6 +423,8 @@ void print_pose(const Frame &frame, int frame_number) {
         std::printf("  %s quaternion (x, y, z, w) = (%8.5f, %8.5f, %8.5f, %8.5f)  angles %7.2f %7.2f %7.2f deg\n",
                     names[j], q[j]->x, q[j]->y, q[j]->z, q[j]->w, angles[j][0], angles[j][1], angles[j][2]);
     }
+    std::printf("  game rig: clavicle (SC to shoulder) elevation %.2f deg, protraction %.2f deg\n",
+                frame.game.clavicle_elevation_deg, frame.game.clavicle_protraction_deg);
 }
 
 State *state_of(GLFWwindow *window) { return static_cast<State *>(glfwGetWindowUserPointer(window)); }
@@ -316,6 +441,8 @@ void on_key(GLFWwindow *window, int key, int, int action, int) {
         state.left = !state.left;
     } else if (key == GLFW_KEY_V) {
         state.orbit = !state.orbit;
+    } else if (key == GLFW_KEY_G) {
+        state.rig = !state.rig;
     } else if (key == GLFW_KEY_SPACE) {
         state.paused = !state.paused;
     } else if (key == GLFW_KEY_N) {
@@ -381,6 +508,7 @@ int main(int argc, char **argv) {
     state.slerp = args.slerp;
     state.left = args.left;
     state.orbit = args.orbit;
+    state.rig = args.rig;
     try {
         for (int slerp = 0; slerp < 2; ++slerp) {
             for (int left = 0; left < 2; ++left) {
@@ -388,6 +516,8 @@ int main(int argc, char **argv) {
                 options.interpolation = slerp ? sik::Interpolation::Slerp : sik::Interpolation::SeedSquad;
                 options.side = left ? sik::Side::Left : sik::Side::Right;
                 state.solvers[slerp][left] = std::make_unique<sik::Solver>(options);
+                state.rigs[slerp][left] =
+                    std::make_unique<sik::Rig>(*state.solvers[slerp][left], game_rig_desc(GameSkeleton{}, left != 0));
             }
         }
     } catch (const std::exception &error) {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Gives the shared library a SONAME on ELF platforms, so that an ABI-breaking
 //! version can live beside an older one: `libshoulder_ik.so.<major>` from 1.0
 //! on, `libshoulder_ik.so.0.<minor>` before (where a minor version may break

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Criterion benchmarks of the Rust API: paper mode (single, batch), arm mode
 //! and rig mode beside it, building a solver, parsing.
 //! `cargo bench --bench evaluate`; the README's Performance table quotes them.

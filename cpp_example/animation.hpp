@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 // The viewer's animations: arm postures over time.
 #ifndef SHOULDER_VIEWER_ANIMATION_HPP
 #define SHOULDER_VIEWER_ANIMATION_HPP

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 // shoulder_viewer: a live shoulder complex driven by shoulder-ik.
 //
 // Draws the thorax, clavicle (SC to AC), scapula (AC-TS-AI) and humerus (GH to

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 // Checks a screenshot: that it is not blank (enough pixels differ from the
 // background colour, taken from the top-left corner, and some have the
 // skeleton's colours: the clavicle's orange, the humerus's green), and with

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 // The shoulder skeleton drawn by the viewer: default landmark positions and
 // the forward kinematics that place them with a shoulder pose.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Natural shoulders on a motion clip: reads a BVH file, runs rig mode on both
 //! arms of every frame, writes a BVH with the new clavicle and upper-arm
 //! rotations, and prints a summary per side.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Prints how well the fast path's cell polynomials fit the exact method,
 //! and each solver's memory: `cargo run --release --example fit_report`.
 use shoulder_ik::{Interpolation, Options, Solver};

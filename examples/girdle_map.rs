@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Draws the arm-mode girdle over the whole sphere of humerus directions as an
 //! SVG map (docs/girdle_map.svg): the scapula's rotation from its resting
 //! pose, its upward rotation and its internal rotation, with the region the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Prints the shoulder pose for one arm posture: the three joint quaternions
 //! and their angles in the table's own Euler sequences.
 //!

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT OR Apache-2.0 */
 /* A minimal test harness for the C conformance tests, and double-precision
  * quaternion helpers that are independent of the library. */
 #ifndef SIK_FFI_CHECK_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT OR Apache-2.0 */
 /* A small reader of the shoulder-ik table format for the C tests, written
  * independently of the library: degrees, sequences written A-B'-C''. */
 #ifndef SIK_FFI_TABLE_READER_H

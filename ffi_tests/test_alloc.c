@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT OR Apache-2.0 */
 /* No allocation on a fresh thread: the first calls of a new thread (paper
  * and arm mode, single and batch, and a success that clears the thread's
  * message) allocate nothing. The allocator is interposed: this executable

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT OR Apache-2.0 */
 /* Arm mode through the C API: the arm ends exactly where asked, the girdle is
  * the data's at each node, the girdle is continuous over the whole sphere,
  * inputs are normalised or rejected, the left side mirrors, reject refuses

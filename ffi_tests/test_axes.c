@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT OR Apache-2.0 */
 /* Engine axes: rotating a converted vector by the converted quaternion equals
  * converting the vector rotated in ISB axes, for every pair of axes; named
  * directions land where each engine expects them; bad arguments fail cleanly. */

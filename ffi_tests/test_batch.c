@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT OR Apache-2.0 */
 /* Batch calls: equal to the single calls bit for bit, all or nothing on a bad
  * element (nothing written, the index in the message), count 0, NULL pointers. */
 #include <stdint.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT OR Apache-2.0 */
 /* Conformance: this test reads the shipped table itself (a small C parser,
  * independent of the library), converts every node with the conventions of
  * docs/conventions.md in double precision, and checks that the library reproduces

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 // The header-only C++ wrapper: RAII, exceptions with status and message,
 // moves, and GLM conversions that get glm::quat's (w, x, y, z) constructor right.
 #include "shoulder_ik.hpp"

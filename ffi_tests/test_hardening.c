@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT OR Apache-2.0 */
 /* The second hardening round's reproducers: half-turn tables, statuses of
  * impossible batches, alignment, overlapping buffers, message limits, table
  * text details, and calls from a thread-exit destructor. */

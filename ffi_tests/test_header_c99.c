@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT OR Apache-2.0 */
 /* The header compiles as strict C99 (-std=c99 -Wpedantic -Wall -Wextra -Werror),
  * twice (include guard), and the structs have the documented layout. */
 #include <stddef.h>

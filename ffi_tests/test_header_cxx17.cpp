@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 // The header compiles as C++17 (-Wall -Wextra -Werror -Wpedantic), twice, and
 // its types are what C++ callers (Unreal, engines) can rely on.
 #include "shoulder_ik.h"

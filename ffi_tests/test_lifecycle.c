@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT OR Apache-2.0 */
 /* Lifecycle, NULL for every pointer argument, NaN and infinities, clamp vs
  * reject, options validation, the left side, and the last-error message. */
 #include <math.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT OR Apache-2.0 */
 /* Every exported function with each of its pointer arguments NULL, in one
  * place: a status (never a crash), a message, and no output written. */
 #include <stdint.h>

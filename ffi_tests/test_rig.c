@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT OR Apache-2.0 */
 /* Rig mode through the C ABI: a Unity-axes humanoid (x right, y up, z
  * forward; bones along their local +y) in T-pose, both sides; the bind
  * replays, the arm goes where it is asked, weight 0 keeps the animation's

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT OR Apache-2.0 */
 /* Linked against the static library (or through pkg-config): the same golden
  * pose as the shared library, with only the libraries the package declares. */
 #include "check.h"

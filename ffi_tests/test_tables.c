@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT OR Apache-2.0 */
 /* Tables from memory: valid custom tables work (2 planes, uneven spacing,
  * buffers without NUL terminator); malformed ones give SIK_ERROR_INVALID_TABLE
  * and a message naming the line, and leave the output untouched. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT OR Apache-2.0 */
 /* Concurrency: a solver created on one thread, evaluated by 16 threads at
  * once (100,000 evaluations each, every result bit-identical to a serial
  * run), and freed on yet another thread; each thread keeps its own

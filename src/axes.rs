@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Engine axis conventions: re-expressing rotations and vectors given in the
 //! ISB axes of this library in the axes of a game engine or file format.
 //!

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Which cell of a knot sequence a value falls in, and where inside it.
 
 /// The cell `[knots[index], knots[index + 1]]` and the weight

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! The errors of the Rust API (the C API maps each to a status code).
 
 use crate::table::TableError;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! The fast path of paper mode: per-cell polynomials.
 //!
 //! Inside one cell of the table (one elevation interval by one plane

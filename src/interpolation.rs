@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Quaternion interpolation between knots: slerp, Shoemake's squad with the
 //! seed's controls, and our C1 squad for uneven knot spacing.
 //!

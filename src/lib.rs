@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! # shoulder-ik
 //!
 //! Data-driven shoulder inverse kinematics: given the upper arm's

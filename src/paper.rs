@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Paper mode: the seed's interpolation of the table, first along elevation
 //! in every plane column, then across the planes (docs/conventions.md,
 //! "Paper mode: the seed method").

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Rig mode: the data's shoulder on a game skeleton, from the bind pose to
 //! the local rotations an engine stores.
 //!

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Rotations: the intrinsic Euler sequences the table is written in, their
 //! conversion to and from quaternions, and the sagittal mirror for the left side.
 //!

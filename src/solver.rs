@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! The public solver: options, range policy, input validation and the left
 //! side around the two modes, paper mode ([`crate::paper`]: from elevation
 //! and plane) and arm mode ([`crate::arm`]: from the humerus itself).

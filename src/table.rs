@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! The motion table: measured joint angles on a grid of (plane of elevation,
 //! humerothoracic elevation), its text format, and the validator that reads it.
 //!

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Arm mode: exact arm, data-driven girdle, whole-sphere continuity, inputs, left side.
 
 use glam::{DQuat, DVec3, Quat, Vec3};

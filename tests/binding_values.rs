@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! The bindings keep their own copies of the C API's values (C# must, C++
 //! names the header's macros): this test holds every copy to the generated
 //! header, so that a value added or changed in Rust cannot be missed in the

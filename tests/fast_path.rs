@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! The fast path (per-cell polynomials) against the exact f64 method, the
 //! batch calls against the single ones, and the solver's memory.
 

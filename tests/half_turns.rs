@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Tables whose joints turn by exactly half a turn between neighbouring
 //! knots: every mode stays finite (the hardening issue's reproducer).
 use glam::{DVec3, Quat};

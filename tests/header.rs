@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! The committed C header must be exactly what cbindgen generates now from
 //! the C-API module (`src/c_api/`). Regenerate after changing the C API:
 //! `SIK_UPDATE_HEADER=1 cargo test --test header`.

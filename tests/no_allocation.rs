@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! No evaluation allocates: a counting global allocator watches this thread
 //! while every evaluate call of the Rust API runs (paper, arm, direction,
 //! batches), for every interpolation and both sides. One test in this file,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Paper mode against the table and the golden values of docs/conventions.md.
 
 use glam::{DQuat, Quat};

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Property tests: for any finite input every output quaternion is finite and
 //! unit length within 1e-5, and clamp mode is continuous at the table's edges.
 

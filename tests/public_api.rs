@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! The public Rust API is what the crate root re-exports, plus the public
 //! modules `axes` and `rig`; every other module is private, and the
 //! `unreachable_pub` and `missing_docs` lints (denied by clippy in CI) keep

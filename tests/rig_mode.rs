@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Rig mode on synthetic skeletons: one skeleton in T-pose, A-pose (45°) and
 //! arms-down binds; in Unity, Unreal (bones along their local x, facing +y)
 //! and glTF model axes; with and without a scapula bone; right and left;

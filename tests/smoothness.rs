@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Smoothness of the interpolations, measured by finite differences at the
 //! interior knots (docs/conventions.md, "What the seed's squad gives").
 //!

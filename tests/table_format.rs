@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! The table format: custom tables that must work, malformed ones that must be
 //! rejected with the right error and line, and arbitrary bytes that must never panic.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 // The peer: what an engine programmer would write without shoulder-ik — paper
 // mode straight from the seed paper with GLM's own glm::squad,
 // glm::intermediate and glm::mix on the same table — measured in the same run

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Arbitrary quaternions and directions in arm mode (non-unit, zero, NaN,
 //! subnormal, huge): errors or finite unit results whose chain is the input.
 #![no_main]

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Arbitrary floats and options in paper mode: every call returns an error or
 //! finite unit quaternions, and never panics.
 #![no_main]

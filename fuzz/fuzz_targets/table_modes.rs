@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Solvers built on arbitrary small valid tables (2–3 planes, 2–4
 //! elevations, any knots, sequences and angles, half turns included), then
 //! every mode evaluated on them: finite unit quaternions, or an error.

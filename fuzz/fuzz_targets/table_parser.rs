@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Arbitrary bytes as a table: the parser never panics, every rejection
 //! names a line, and whatever it accepts is a complete, ascending grid.
 //! (Building solvers from accepted tables is exercised by the mutation test

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! The geometry of arm directions: humerothoracic angles, the hanging
 //! arm's swing and the humerus's twist, the sphere's tangents, the turned
 //! humerus axis and its derivative, and the small numerical tools of the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! The tables arm mode starts its solves from: a coarse grid of inversions
 //! over the sphere of directions (seeds), and a grid of the data chain's
 //! angle offsets inside the table whose lines include every knot (first

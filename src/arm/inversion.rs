@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! The inversion of the extended data map: Newton steps with the surface's
 //! own derivatives inside the table and through the extension, quasi-Newton
 //! (Broyden) corrections, and full finite-difference Newton steps as the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Arm-driven mode: from the direction of the humerus to the girdle pose that
 //! the data gives for it, over the whole sphere of arm directions.
 //!

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! The axes exports: rotations, vectors and poses re-expressed in the axes
 //! of an engine or file format.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! What every export shares: the panic guard, the thread-local error
 //! message, and the checks and copies of caller memory (NULL, alignment,
 //! sizes, overlap, extensible structs).

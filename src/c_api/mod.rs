@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! The C ABI: every `extern "C"` function and every `unsafe` block of the
 //! library lives under this module (the crate root denies `unsafe` and
 //! allows it here only). `include/shoulder_ik.h` is generated from these

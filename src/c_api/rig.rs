@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! The rig's exports: a game skeleton's bind pose in, local bone rotations out.
 
 use super::axes::axes_from_c;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! The solver's exports: options, creation and release, paper mode, arm
 //! mode, their batches, and joint angles.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! The status every fallible call returns, its names, and which status each
 //! Rust error becomes.
 

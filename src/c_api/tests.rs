@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! The ABI guard: a description of the C ABI (function prototypes, struct
 //! layouts, status and option values) is committed in abi/shoulder_ik.abi
 //! with the version it belongs to. This test fails when the ABI differs from

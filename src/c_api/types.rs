@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! The plain-float structs of the C API and their conversions to the Rust
 //! types. Nothing here is `unsafe`; reading and writing them through
 //! pointers is the job of [`super::boundary`].

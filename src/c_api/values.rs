@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! The C values of the API's enumerations, in one place.
 //!
 //! cbindgen cannot expand macros, so each constant is written out once below

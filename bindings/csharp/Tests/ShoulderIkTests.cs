@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 // Tests of the C# bindings on Mono against the built library: layouts,
 // nodes of the shipped table (parsed here, independently), golden values,
 // errors as exceptions, batches, arm mode and engine axes.

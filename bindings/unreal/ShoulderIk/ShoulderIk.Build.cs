@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 // Unreal Build Tool rules for the shoulder-ik module: a small UE-style
 // wrapper (FShoulderIkSolver) over the prebuilt C library.
 //

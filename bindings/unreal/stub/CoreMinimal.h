@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT OR Apache-2.0 */
 // A minimal stand-in for the few Unreal Engine types the wrapper uses, so that
 // ShoulderIkSolver.cpp compiles and runs here without the engine. Not Unreal's
 // code: just enough of FQuat, FVector, FString and UE_LOG, with the same names

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 // A stand-in for the few Unreal Build Tool types ShoulderIk.Build.cs uses, so
 // that mcs can compile the rules file here (a syntax and type check only).
 using System.Collections.Generic;

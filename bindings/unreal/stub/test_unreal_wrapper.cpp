@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 // Runs the Unreal wrapper against the stub types: poses come back in
 // Unreal's axes (x forward, y right, z up), arm mode takes Unreal directions.
 #include "ShoulderIkSolver.h"

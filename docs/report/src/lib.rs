@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! The validation report of shoulder-ik: the analyses behind docs/REPORT.md
 //! and its figures. `cargo run --release --manifest-path docs/report/Cargo.toml`
 //! writes them; `cargo test --manifest-path docs/report/Cargo.toml` checks

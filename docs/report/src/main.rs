@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Writes the validation report: docs/REPORT.md and its SVG figures.
 //! Usage: cargo run --release --manifest-path docs/report/Cargo.toml [-- OUTPUT_FOLDER]
 

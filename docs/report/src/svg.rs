@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! A small SVG line-chart writer: enough for the report's figures, no dependencies.
 
 use std::fmt::Write as _;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Writes the report's figures (SVG) and REPORT.md into a folder.
 
 use crate::svg::{document, Chart, Series, COLOURS};

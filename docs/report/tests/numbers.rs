@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! The report's statements, checked: if one of these fails, docs/REPORT.md
 //! says something that is no longer true.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 #include "ShoulderIkSolver.h"
 
 #include "shoulder_ik.h"

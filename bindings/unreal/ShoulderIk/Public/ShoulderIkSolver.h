@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT OR Apache-2.0 */
 // FShoulderIkSolver: the shoulder-ik solver in Unreal's types and axes.
 //
 // Unreal's axes are x forward, y right, z up (left-handed); the library's are

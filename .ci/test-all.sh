@@ -28,6 +28,8 @@ echo "== clippy"
 cargo clippy --all-targets --locked -- -D warnings
 echo "== cargo test"
 cargo test --locked
+echo "== cargo doc: the public API documented, no broken links"
+RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --locked
 echo "== examples: natural shoulders on a generated BVH clip (rig mode, both arms)"
 mkdir -p "$build"
 cargo run --release --locked --example bvh_shoulders -- --generate "$build/arm_raises.bvh"
@@ -42,7 +44,8 @@ cmake -S . -B "$build/lib" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$build/lib" -j "$jobs"
 echo "== CMake rebuilds the library after a change in a nested source file"
 touch src/arm/geometry.rs
-if ! cmake --build "$build/lib" -j "$jobs" 2>&1 | grep -q "cargo build --release"; then
+rebuild_log=$(cmake --build "$build/lib" -j "$jobs" 2>&1)
+if ! printf '%s\n' "$rebuild_log" | grep -q "cargo build --release"; then
     echo "touching src/arm/geometry.rs did not make CMake run cargo: the dependency list misses nested sources"
     exit 1
 fi

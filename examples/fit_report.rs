@@ -11,9 +11,13 @@ fn main() {
         .unwrap();
         let fast = solver.fast_path_report();
         println!(
-            "{interpolation:?}: worst fit error {:.2e} rad, {} cells evaluated exactly, solver heap {} bytes",
+            "{interpolation:?}: paper mode {} cells, worst fit {:.2e} rad, {} evaluated exactly; arm mode {} pieces, worst fit {:.2e} rad, {} left to the reference; solver heap {} bytes",
+            fast.paper_cells,
             fast.paper_worst_error_rad,
             fast.paper_exact_cells,
+            fast.arm_pieces,
+            fast.arm_worst_error_rad,
+            fast.arm_exact_pieces,
             solver.heap_bytes()
         );
     }

@@ -17,7 +17,7 @@
 
 use crate::cell::Cell;
 use crate::interpolation::align_hemisphere;
-use crate::paper::{Derivatives, PaperModel, PoseJet};
+use crate::paper::PaperModel;
 use crate::rotation::angle_between;
 use glam::{DQuat, DVec4, Quat, Vec4};
 
@@ -168,28 +168,6 @@ impl CellFit {
         rows
     }
 
-    /// [`CellFit::rows`] for two sets of weights in one pass over the coefficients.
-    #[inline]
-    fn row_pairs(
-        &self,
-        weights: &[f32; PLANE_SAMPLES],
-        other: &[f32; PLANE_SAMPLES],
-    ) -> [[[Vec4; JOINTS]; ELEVATION_SAMPLES]; 2] {
-        let mut rows = [[[Vec4::ZERO; JOINTS]; ELEVATION_SAMPLES]; 2];
-        for joint in 0..JOINTS {
-            for (i, terms) in self.coefficients.chunks_exact(PLANE_SAMPLES).enumerate() {
-                let (mut sum, mut other_sum) = (Vec4::ZERO, Vec4::ZERO);
-                for ((term, &weight), &other_weight) in terms.iter().zip(weights).zip(other) {
-                    sum += term[joint] * weight;
-                    other_sum += term[joint] * other_weight;
-                }
-                rows[0][i][joint] = sum;
-                rows[1][i][joint] = other_sum;
-            }
-        }
-        rows
-    }
-
     /// `Σ_i weights[i] · rows[i]`.
     #[inline(always)]
     fn combine(
@@ -217,78 +195,6 @@ impl CellFit {
         let (pe, _) = powers_f32::<ELEVATION_SAMPLES>(t_elevation, 1.0);
         let (pp, _) = powers_f32::<PLANE_SAMPLES>(t_plane, 1.0);
         Self::combine(&self.rows(&pp), &pe)
-    }
-
-    /// Values (not normalised) and derivatives per degree at (t_e, t_p) of a
-    /// cell `widths_deg` wide, in f32 arithmetic.
-    #[inline]
-    fn jet_f32(
-        &self,
-        t_elevation: f32,
-        t_plane: f32,
-        widths_deg: [f32; 2],
-        derivatives: Derivatives,
-    ) -> PoseJet {
-        let (pe, de) = powers_f32::<ELEVATION_SAMPLES>(t_elevation, widths_deg[0]);
-        let (pp, dp) = powers_f32::<PLANE_SAMPLES>(t_plane, widths_deg[1]);
-        let zero = [Quat::from_vec4(Vec4::ZERO); JOINTS];
-        match derivatives {
-            Derivatives::Both => {
-                let [rows, plane_rows] = self.row_pairs(&pp, &dp);
-                PoseJet {
-                    value: Self::combine(&rows, &pe),
-                    d_elevation: Self::combine(&rows, &de),
-                    d_plane: Self::combine(&plane_rows, &pe),
-                }
-            }
-            Derivatives::Elevation => {
-                let rows = self.rows(&pp);
-                PoseJet {
-                    value: Self::combine(&rows, &pe),
-                    d_elevation: Self::combine(&rows, &de),
-                    d_plane: zero,
-                }
-            }
-            Derivatives::Plane => {
-                let columns = self.columns(&pe);
-                PoseJet {
-                    value: Self::combine_columns(&columns, &pp),
-                    d_elevation: zero,
-                    d_plane: Self::combine_columns(&columns, &dp),
-                }
-            }
-        }
-    }
-
-    /// Column `j` of the tensor sum, `Σ_i weights[i] · C_ij`, for every `j`.
-    #[inline]
-    fn columns(&self, weights: &[f32; ELEVATION_SAMPLES]) -> [[Vec4; JOINTS]; PLANE_SAMPLES] {
-        let mut columns = [[Vec4::ZERO; JOINTS]; PLANE_SAMPLES];
-        for joint in 0..JOINTS {
-            for (j, column) in columns.iter_mut().enumerate() {
-                let mut sum = Vec4::ZERO;
-                for (i, &weight) in weights.iter().enumerate() {
-                    sum += self.coefficients[i * PLANE_SAMPLES + j][joint] * weight;
-                }
-                column[joint] = sum;
-            }
-        }
-        columns
-    }
-
-    /// `Σ_j weights[j] · columns[j]`.
-    #[inline]
-    fn combine_columns(
-        columns: &[[Vec4; JOINTS]; PLANE_SAMPLES],
-        weights: &[f32; PLANE_SAMPLES],
-    ) -> [Quat; JOINTS] {
-        let mut sum = [Vec4::ZERO; JOINTS];
-        for (column, &weight) in columns.iter().zip(weights) {
-            for joint in 0..JOINTS {
-                sum[joint] += column[joint] * weight;
-            }
-        }
-        sum.map(Quat::from_vec4)
     }
 }
 
@@ -393,39 +299,6 @@ impl CellPolynomials {
         fit.accurate.then(|| fit.evaluate_f64(elevation.t, plane.t))
     }
 
-    /// The polynomials' values (f32, not normalised) at located cells, or
-    /// `None` when the cell is evaluated exactly.
-    #[inline]
-    pub(crate) fn value(&self, elevation: Cell, plane: Cell) -> Option<[Quat; 3]> {
-        let fit = self.cell(elevation, plane);
-        fit.accurate
-            .then(|| fit.value_f32(elevation.t as f32, plane.t as f32))
-    }
-
-    /// The polynomials' values and the derivatives asked for (per degree) at
-    /// located cells of the given widths (degrees), or `None` when the cell
-    /// is evaluated exactly.
-    #[inline]
-    pub(crate) fn jet(
-        &self,
-        elevation: Cell,
-        plane: Cell,
-        widths_deg: [f64; 2],
-        derivatives: Derivatives,
-    ) -> Option<PoseJet> {
-        let fit = self.cell(elevation, plane);
-        fit.accurate.then(|| {
-            fit.jet_f32(
-                elevation.t as f32,
-                plane.t as f32,
-                widths_deg.map(|w| w as f32),
-                derivatives,
-            )
-        })
-    }
-
-    /// The largest error of any cell's fit at its check points (radians),
-    /// including cells that failed the tolerance and are evaluated exactly.
     pub(crate) fn worst_error_rad(&self) -> f64 {
         self.worst_error_rad
     }
@@ -449,71 +322,6 @@ impl CellPolynomials {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::interpolation::Interpolation;
-    use crate::table::MotionTable;
-
-    #[test]
-    fn jet_values_and_derivatives_match_the_polynomial() {
-        for method in [Interpolation::SeedSquad, Interpolation::Slerp] {
-            let paper = PaperModel::new(MotionTable::embedded().unwrap(), method);
-            let fast = CellPolynomials::new(&paper);
-            let mut worst_value: f64 = 0.0;
-            let mut worst_derivative: f64 = 0.0;
-            for step in 0..200 {
-                let cell = |index: usize, t: f64| Cell { index, t };
-                let (ie, ip) = (step % 18, step % 2);
-                let (te, tp) = (
-                    (step as f64 * 0.618).fract() * 0.98 + 0.01,
-                    (step as f64 * 0.7549).fract() * 0.98 + 0.01,
-                );
-                let jet = fast
-                    .jet(cell(ie, te), cell(ip, tp), [1.0, 1.0], Derivatives::Both)
-                    .unwrap();
-                // The single-derivative jets agree with the full one.
-                for (derivatives, check) in [
-                    (Derivatives::Elevation, 0usize),
-                    (Derivatives::Plane, 1usize),
-                ] {
-                    let single = fast
-                        .jet(cell(ie, te), cell(ip, tp), [1.0, 1.0], derivatives)
-                        .unwrap();
-                    for joint in 0..3 {
-                        let (a, b) = if check == 0 {
-                            (single.d_elevation[joint], jet.d_elevation[joint])
-                        } else {
-                            (single.d_plane[joint], jet.d_plane[joint])
-                        };
-                        assert!((a - b).length() < 1e-5);
-                        assert!((single.value[joint] - jet.value[joint]).length() < 1e-6);
-                    }
-                }
-                let h = 1e-4;
-                let f = |a: f64, b: f64| fast.cells[ip * 18 + ie].evaluate_raw_f64(a, b);
-                let (at, e_up, e_down, p_up, p_down) = (
-                    f(te, tp),
-                    f(te + h, tp),
-                    f(te - h, tp),
-                    f(te, tp + h),
-                    f(te, tp - h),
-                );
-                for joint in 0..3 {
-                    let d_e = (e_up[joint] - e_down[joint]) / (2.0 * h);
-                    let d_p = (p_up[joint] - p_down[joint]) / (2.0 * h);
-                    let gap = |a: Quat, b: DQuat| (a.as_dquat() - b).length();
-                    worst_value = worst_value.max(gap(jet.value[joint], at[joint]));
-                    // Relative to the size of the derivative, which is around 0.05..1 per cell.
-                    worst_derivative = worst_derivative
-                        .max(gap(jet.d_elevation[joint], d_e) / (1.0 + d_e.length()))
-                        .max(gap(jet.d_plane[joint], d_p) / (1.0 + d_p.length()));
-                }
-            }
-            assert!(worst_value < 1e-6, "{method:?}: value {worst_value}");
-            assert!(
-                worst_derivative < 1e-5,
-                "{method:?}: derivative {worst_derivative}"
-            );
-        }
-    }
 
     #[test]
     fn vandermonde_inverse_recovers_a_polynomial() {

@@ -36,55 +36,26 @@ impl StoredKnot {
     }
 }
 
-/// SC, AC, GH near one point of the data surface, as a polynomial surface
-/// gives them cheaply (f32): values (near unit, not normalised) and
-/// derivatives per degree of nominal elevation and plane, all in the
-/// hemispheres of one cell, so that first-order sums `value + derivative *
-/// step` are meaningful.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct PoseJet {
-    pub value: [Quat; 3],
-    pub d_elevation: [Quat; 3],
-    pub d_plane: [Quat; 3],
-}
-
-/// Which derivatives a [`PoseJet`] must carry; the other is left zero, which
-/// costs about half of both.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum Derivatives {
-    Both,
-    Elevation,
-    Plane,
-}
-
-/// Anything that gives the right side's SC, AC, GH for a nominal (elevation,
-/// plane) in degrees, clamped to its table: the exact paper model, or its
-/// fast polynomial form.
-pub(crate) trait PoseSource {
-    fn pose(&self, elevation_deg: f64, plane_deg: f64) -> [DQuat; 3];
-
-    /// The pose with the derivatives asked for at a point inside the table,
-    /// and the bounds `[[elevation low, high], [plane low, high]]` (degrees)
-    /// of the cell they hold for, where the source has them cheaply; `None`
-    /// otherwise (the default).
-    fn pose_jet(
-        &self,
-        _elevation_deg: f64,
-        _plane_deg: f64,
-        _derivatives: Derivatives,
-    ) -> Option<(PoseJet, [[f64; 2]; 2])> {
-        None
+impl crate::arm::CellSource for PaperModel {
+    fn elevations(&self) -> &[f64] {
+        self.table.elevations_deg()
     }
 
-    /// Only the values of [`PoseSource::pose_jet`] (f32, not normalised).
-    fn pose_value(&self, _elevation_deg: f64, _plane_deg: f64) -> Option<[Quat; 3]> {
-        None
+    fn planes(&self) -> &[f64] {
+        self.table.planes_deg()
     }
-}
 
-impl PoseSource for PaperModel {
-    fn pose(&self, elevation_deg: f64, plane_deg: f64) -> [DQuat; 3] {
-        PaperModel::pose(self, elevation_deg, plane_deg)
+    fn pose_in_cell(&self, i: usize, j: usize, t_elevation: f64, t_plane: f64) -> [DQuat; 3] {
+        self.pose_in_cells(
+            Cell {
+                index: i,
+                t: t_elevation,
+            },
+            Cell {
+                index: j,
+                t: t_plane,
+            },
+        )
     }
 }
 
@@ -158,15 +129,6 @@ impl PaperModel {
                 .locate(self.table.elevations_deg(), elevation_deg),
             self.plane_lookup.locate(self.table.planes_deg(), plane_deg),
         )
-    }
-
-    /// The bounds `[low, high]` (degrees) of an elevation cell and a plane cell.
-    pub(crate) fn cell_bounds_deg(&self, elevation: Cell, plane: Cell) -> [[f64; 2]; 2] {
-        let bounds = |knots: &[f64], cell: Cell| [knots[cell.index], knots[cell.index + 1]];
-        [
-            bounds(self.table.elevations_deg(), elevation),
-            bounds(self.table.planes_deg(), plane),
-        ]
     }
 
     /// SC, AC, GH of the right side at (elevation, plane) in degrees, clamped to the table.

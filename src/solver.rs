@@ -6,12 +6,12 @@
 //! Built once, immutable afterwards, so one solver can be shared by any number
 //! of threads. Evaluation allocates nothing.
 
-use crate::arm::{swing_from_hanging, ArmModel, ArmSolution, HUMERUS_AXIS};
+use crate::arm::{swing_from_hanging, ArmModel, ArmSolution, CellSource, HUMERUS_AXIS};
 use crate::cell::Cell;
 use crate::error::Error;
 use crate::fast::CellPolynomials;
 use crate::interpolation::Interpolation;
-use crate::paper::{Derivatives, PaperModel, PoseJet, PoseSource};
+use crate::paper::PaperModel;
 use crate::rotation::{mirror_sagittal, mirror_sagittal_f64, EulerSequence};
 use crate::table::{Joint, MotionTable};
 use glam::{DQuat, DVec3, Quat, Vec3};
@@ -131,36 +131,36 @@ pub struct Solver {
     arm: ArmModel,
 }
 
-/// Paper mode through the cell polynomials where they are accurate, exact elsewhere.
+/// Paper mode through the cell polynomials where they are accurate, exact
+/// elsewhere: the source arm mode's baked map is fitted on.
 struct FastPaper<'a> {
     paper: &'a PaperModel,
     fast: &'a CellPolynomials,
 }
 
-impl PoseSource for FastPaper<'_> {
-    fn pose(&self, elevation_deg: f64, plane_deg: f64) -> [DQuat; 3] {
-        let (elevation, plane) = self.paper.locate(elevation_deg, plane_deg);
+impl CellSource for FastPaper<'_> {
+    fn elevations(&self) -> &[f64] {
+        self.paper.table().elevations_deg()
+    }
+
+    fn planes(&self) -> &[f64] {
+        self.paper.table().planes_deg()
+    }
+
+    fn pose_in_cell(&self, i: usize, j: usize, t_elevation: f64, t_plane: f64) -> [DQuat; 3] {
+        let (elevation, plane) = (
+            Cell {
+                index: i,
+                t: t_elevation,
+            },
+            Cell {
+                index: j,
+                t: t_plane,
+            },
+        );
         self.fast
             .evaluate_f64(elevation, plane)
             .unwrap_or_else(|| self.paper.pose_in_cells(elevation, plane))
-    }
-
-    fn pose_jet(
-        &self,
-        elevation_deg: f64,
-        plane_deg: f64,
-        derivatives: Derivatives,
-    ) -> Option<(PoseJet, [[f64; 2]; 2])> {
-        let (elevation, plane) = self.paper.locate(elevation_deg, plane_deg);
-        let bounds = self.paper.cell_bounds_deg(elevation, plane);
-        let widths = bounds.map(|[low, high]| high - low);
-        let jet = self.fast.jet(elevation, plane, widths, derivatives)?;
-        Some((jet, bounds))
-    }
-
-    fn pose_value(&self, elevation_deg: f64, plane_deg: f64) -> Option<[Quat; 3]> {
-        let (elevation, plane) = self.paper.locate(elevation_deg, plane_deg);
-        self.fast.value(elevation, plane)
     }
 }
 
@@ -177,6 +177,13 @@ pub struct FastPathReport {
     pub paper_exact_cells: usize,
     /// The largest error found on the check points (radians, any joint).
     pub paper_worst_error_rad: f64,
+    /// Arm mode's baked pieces (patches of the extended map, or parts of them).
+    pub arm_pieces: usize,
+    /// Pieces whose fit missed its tolerances, answered by the reference
+    /// inversion instead (slowly).
+    pub arm_exact_pieces: usize,
+    /// The largest girdle error of arm mode's fits on their check points (radians).
+    pub arm_worst_error_rad: f64,
 }
 
 impl Solver {
@@ -200,11 +207,13 @@ impl Solver {
     pub fn from_table(table: MotionTable, options: Options) -> Solver {
         let paper = PaperModel::new(table, options.interpolation);
         let fast = CellPolynomials::new(&paper);
-        let mut arm = ArmModel::new(&paper);
-        arm.prepare_seeds(&FastPaper {
-            paper: &paper,
-            fast: &fast,
-        });
+        let arm = ArmModel::new(
+            &paper,
+            &FastPaper {
+                paper: &paper,
+                fast: &fast,
+            },
+        );
         Solver {
             options,
             paper,
@@ -228,7 +237,7 @@ impl Solver {
     /// 90 = forward flexion). Allocates nothing.
     ///
     /// This is the fast path: per-cell polynomials fitted to the exact method
-    /// when the solver was built, within [`crate::fast::FIT_TOLERANCE_RAD`] of
+    /// when the solver was built, within [`Solver::FAST_PATH_TOLERANCE_RAD`] of
     /// [`Solver::evaluate_f64`] (cells that miss it are evaluated exactly).
     pub fn evaluate(&self, elevation_deg: f64, plane_deg: f64) -> Result<ShoulderPose, Error> {
         self.check_range(elevation_deg, plane_deg)?;
@@ -349,10 +358,14 @@ impl Solver {
     /// How well the fast path fits the exact method on this solver's table
     /// (for reports such as `examples/fit_report.rs`).
     pub fn fast_path_report(&self) -> FastPathReport {
+        let (arm_pieces, arm_exact_pieces, arm_worst_error_rad) = self.arm.fit_report();
         FastPathReport {
             paper_cells: self.fast.cell_count(),
             paper_exact_cells: self.fast.exact_cells(),
             paper_worst_error_rad: self.fast.worst_error_rad(),
+            arm_pieces,
+            arm_exact_pieces,
+            arm_worst_error_rad,
         }
     }
 
@@ -410,7 +423,8 @@ impl Solver {
     ) -> Result<ShoulderPoseF64, Error> {
         let direction = self.right_side_direction(humerus_axis_in_thorax)?;
         let solution = self.solve_right(direction, true)?;
-        let humerus = swing_from_hanging(direction) * DQuat::from_rotation_y(solution.twist_rad);
+        let twist = solution.twist_rad.unwrap_or(0.0);
+        let humerus = swing_from_hanging(direction) * DQuat::from_rotation_y(twist);
         Ok(self.for_side(pose_from(solution.girdle, humerus)))
     }
 
@@ -419,14 +433,7 @@ impl Solver {
     /// chain points along it, and whether that lies in the table.
     pub fn arm_posture(&self, humerus_axis_in_thorax: DVec3) -> Result<ArmPosture, Error> {
         let direction = self.right_side_direction(humerus_axis_in_thorax)?;
-        Ok(self.arm.posture(&self.fast_paper(), direction))
-    }
-
-    fn fast_paper(&self) -> FastPaper<'_> {
-        FastPaper {
-            paper: &self.paper,
-            fast: &self.fast,
-        }
+        Ok(self.arm.posture(&self.paper, direction))
     }
 
     /// SC and AC with the arm hanging (elevation 0), right side: the rest
@@ -450,9 +457,9 @@ impl Solver {
         humerus_axis_in_thorax: DVec3,
     ) -> Result<ShoulderPoseF64, Error> {
         let direction = self.right_side_direction(humerus_axis_in_thorax)?;
-        let solution = self.arm.solve_newton(&self.paper, direction, None);
-        self.reject_outside(&solution)?;
-        let humerus = swing_from_hanging(direction) * DQuat::from_rotation_y(solution.twist_rad);
+        let solution = self.exact_inversion(direction)?;
+        let twist = solution.twist_rad.unwrap_or(0.0);
+        let humerus = swing_from_hanging(direction) * DQuat::from_rotation_y(twist);
         Ok(self.for_side(pose_from(solution.girdle, humerus)))
     }
 
@@ -462,11 +469,15 @@ impl Solver {
         let components = humerus_in_thorax.to_array();
         let humerus = DQuat::from_array(unit(&components, "humerus_in_thorax")?);
         let humerus = self.to_right(humerus);
-        let solution = self
-            .arm
-            .solve_newton(&self.paper, humerus * HUMERUS_AXIS, None);
-        self.reject_outside(&solution)?;
+        let solution = self.exact_inversion(humerus * HUMERUS_AXIS)?;
         Ok(self.for_side(pose_from(solution.girdle, humerus)))
+    }
+
+    /// The reference inversion on the exact surface, with the range policy.
+    fn exact_inversion(&self, direction: DVec3) -> Result<ArmSolution, Error> {
+        let solution = self.arm.solve_exactly(&self.paper, direction);
+        self.reject_outside(&solution)?;
+        Ok(solution)
     }
 
     /// Arm mode's girdle (SC, AC of the right side) for a unit direction of
@@ -478,11 +489,7 @@ impl Solver {
 
     /// Arm mode's inversion for a right-side direction, with the twist if asked.
     fn solve_right(&self, direction: DVec3, twist: bool) -> Result<ArmSolution, Error> {
-        let solution = if twist {
-            self.arm.solve(&self.fast_paper(), direction)
-        } else {
-            self.arm.solve_girdle(&self.fast_paper(), direction)
-        };
+        let solution = self.arm.solve(&self.paper, direction, twist);
         self.reject_outside(&solution)?;
         Ok(solution)
     }

@@ -46,11 +46,11 @@ fn fast_path_is_within_1e5_rad_of_the_exact_method() {
 }
 
 #[test]
-fn a_solver_fits_in_64_kib() {
+fn a_solver_fits_in_256_kib() {
     let solver = solver(Interpolation::SeedSquad, Side::Right);
     let bytes = std::mem::size_of::<Solver>() + solver.heap_bytes();
     println!("solver: {bytes} bytes");
-    assert!(bytes <= 64 * 1024, "{bytes}");
+    assert!(bytes <= 256 * 1024, "{bytes}");
 }
 
 fn inputs(count: usize) -> (Vec<f32>, Vec<f32>) {

@@ -7,7 +7,9 @@
 use glam::{DMat3, DQuat, DVec3, Quat, Vec3};
 use shoulder_ik::axes::Axes;
 use shoulder_ik::rig::{Bone, Rig, RigDescription, RigInput, RigOutput};
-use shoulder_ik::{angle_between, direction_from_angles_deg, Error, Options, Side, Solver};
+use shoulder_ik::{
+    angle_between, direction_angles_deg, direction_from_angles_deg, Error, Options, Side, Solver,
+};
 
 /// The model axes of a synthetic rig and its bone conventions.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -372,10 +374,24 @@ fn the_bind_pose_replays() {
     println!("36 rigs: the bind pose replays within {worst:.1e} rad");
 }
 
+/// The upper arm lands where the animation put it, and the clavicle moves
+/// with it without jumps: per frame, no more than 0.7 times the arm's step
+/// where both frames lie in the measured directions (the data alone), and no
+/// more than 1.25 times it anywhere. Near the hanging arm the planes' girdles
+/// must meet in one resting pose; measured shoulders still differ between
+/// planes close to it (Henninger et al. 2020: the scapula by 9° between the
+/// frontal and sagittal planes at 15° of elevation, 21° of arc apart), so
+/// there the clavicle line may move about as fast as the arm sweeping across
+/// the planes, never faster by more than a quarter.
 #[test]
 fn the_arm_goes_where_it_was_asked_and_nothing_jumps() {
     let solvers = [solver(Side::Right), solver(Side::Left)];
-    let (mut worst_arm, mut worst_ratio, mut frames): (f64, f64, usize) = (0.0, 0.0, 0);
+    let (mut worst_arm, mut frames): (f64, usize) = (0.0, 0);
+    let (mut worst_in_data, mut worst_anywhere): (f64, f64) = (0.0, 0.0);
+    let in_data = |arm: DVec3| {
+        let (elevation, plane) = direction_angles_deg(arm);
+        (30.0..=120.0).contains(&elevation) && (0.0..=90.0).contains(&plane)
+    };
     for (engine, bind, side, scapula) in every_rig() {
         let synthetic = synthetic(engine, bind, side, scapula);
         let rig = Rig::new(&solvers[side as usize], &synthetic.description).unwrap();
@@ -397,12 +413,18 @@ fn the_arm_goes_where_it_was_asked_and_nothing_jumps() {
                 if let Some((last_arm, last_clavicle)) = previous {
                     let arm_step = last_arm.angle_between(pose.arm).to_degrees();
                     let clavicle_step = last_clavicle.angle_between(clavicle).to_degrees();
+                    let data_only = in_data(last_arm) && in_data(pose.arm);
+                    let bound = if data_only { 0.7 } else { 1.25 };
                     assert!(
-                        clavicle_step <= 0.7 * arm_step + 0.05,
+                        clavicle_step <= bound * arm_step + 0.05,
                         "{engine:?} {bind:?} {side:?} {name}: clavicle {clavicle_step} deg for arm {arm_step} deg"
                     );
                     if arm_step > 0.1 {
-                        worst_ratio = worst_ratio.max(clavicle_step / arm_step);
+                        let ratio = clavicle_step / arm_step;
+                        worst_anywhere = worst_anywhere.max(ratio);
+                        if data_only {
+                            worst_in_data = worst_in_data.max(ratio);
+                        }
                     }
                 }
                 previous = Some((pose.arm, clavicle));
@@ -411,7 +433,7 @@ fn the_arm_goes_where_it_was_asked_and_nothing_jumps() {
         }
     }
     println!(
-        "{frames} frames: upper arm within {worst_arm:.1e} rad of the input; clavicle step <= {worst_ratio:.3} x the arm's"
+        "{frames} frames: upper arm within {worst_arm:.1e} rad of the input; clavicle step <= {worst_in_data:.3} x the arm's in the data, {worst_anywhere:.3} x anywhere"
     );
 }
 

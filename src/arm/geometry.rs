@@ -1,11 +1,10 @@
 // SPDX-License-Identifier: MIT OR Apache-2.0
 //! The geometry of arm directions: humerothoracic angles, the hanging
-//! arm's swing and the humerus's twist, the sphere's tangents, the turned
-//! humerus axis and its derivative, and the small numerical tools of the
-//! inversion (polynomial atan2, a slerp without libm calls, 2 × 2 solves,
-//! bilinear interpolation).
+//! arm's swing and the humerus's twist, and the small numerical tools of arm
+//! mode (a polynomial atan2 for the baked map's inputs, a slerp without libm
+//! calls for the extension's blends, 2 × 2 solves for the reference).
 
-use glam::{DQuat, DVec3, Quat, Vec3};
+use glam::{DQuat, DVec3};
 
 /// The humerus axis from GH to the elbow, in the humerus frame (ISB y runs from the elbow to GH).
 pub const HUMERUS_AXIS: DVec3 = DVec3::NEG_Y;
@@ -52,61 +51,9 @@ pub(crate) fn twist_rad(humerus_in_thorax: DQuat) -> f64 {
     2.0 * twist.y.atan2(twist.w)
 }
 
-/// The unit tangents of the sphere at a unit direction along elevation and
-/// along the plane of elevation, and the sine of the elevation, from the
-/// components (cos e = −y, sin e = h, sin p = x/h, cos p = z/h). At the poles,
-/// where the plane is undefined, the tangents are zero.
-pub(super) fn sphere_tangents(direction: DVec3) -> (DVec3, DVec3, f64) {
-    let horizontal = (direction.x * direction.x + direction.z * direction.z).sqrt();
-    if horizontal == 0.0 {
-        return (DVec3::ZERO, DVec3::ZERO, 0.0);
-    }
-    let inverse = 1.0 / horizontal;
-    let (sin_plane, cos_plane) = (direction.x * inverse, direction.z * inverse);
-    (
-        DVec3::new(
-            -direction.y * sin_plane,
-            horizontal,
-            -direction.y * cos_plane,
-        ),
-        DVec3::new(cos_plane, 0.0, -sin_plane),
-        horizontal,
-    )
-}
-
-/// The humerus axis ([`HUMERUS_AXIS`], −y) turned by a quaternion that need
-/// not be unit, `q·a·q* / |q|²`, in closed form; and `1/|q|²`.
-#[inline]
-pub(super) fn turned_axis(q: Quat) -> (Vec3, f32) {
-    let inverse_length_squared = q.length_squared().recip();
-    let turned = Vec3::new(
-        2.0 * (q.w * q.z - q.x * q.y),
-        q.x * q.x + q.z * q.z - q.w * q.w - q.y * q.y,
-        -2.0 * (q.y * q.z + q.w * q.x),
-    );
-    (turned * inverse_length_squared, inverse_length_squared)
-}
-
-/// The derivative of [`turned_axis`] when `q` moves by `dq`, given its value
-/// `axis` and `1/|q|²` at `q`.
-#[inline]
-pub(super) fn turned_axis_velocity(
-    q: Quat,
-    dq: Quat,
-    axis: Vec3,
-    inverse_length_squared: f32,
-) -> Vec3 {
-    let moved = Vec3::new(
-        2.0 * (dq.w * q.z + q.w * dq.z - dq.x * q.y - q.x * dq.y),
-        2.0 * (q.x * dq.x + q.z * dq.z - q.w * dq.w - q.y * dq.y),
-        -2.0 * (dq.y * q.z + q.y * dq.z + dq.w * q.x + q.w * dq.x),
-    );
-    (moved - axis * (2.0 * q.dot(dq))) * inverse_length_squared
-}
-
 /// An odd polynomial of degree 19 for atan on [0, 1], within 1.4e-9 rad
 /// (least squares on 600 Chebyshev points of [0, 1], fitted for this crate).
-pub(super) const PRECISE_ATAN: [f64; 10] = [
+pub(crate) const PRECISE_ATAN: [f64; 10] = [
     0.999_999_977_636_841,
     -0.333_331_506_236_734_4,
     0.199_958_026_689_192_4,
@@ -119,30 +66,10 @@ pub(super) const PRECISE_ATAN: [f64; 10] = [
     -0.001_397_455_938_283_440_9,
 ];
 
-/// Degree 11, within 1.8e-6 rad (400 points): enough for a first guess.
-pub(super) const SEED_ATAN: [f64; 6] = [
-    0.999_979_834_0,
-    -0.332_655_482_8,
-    0.193_670_316_7,
-    -0.116_651_117_6,
-    0.052_823_489_1,
-    -0.011_770_500_4,
-];
-
-/// [`direction_angles_deg`] without a libm call, with the atan polynomial
-/// given ([`PRECISE_ATAN`]: within 1e-7 deg).
-pub(super) fn approximate_direction_angles_deg(direction: DVec3, atan: &[f64]) -> (f64, f64) {
-    let horizontal = (direction.x * direction.x + direction.z * direction.z).sqrt();
-    (
-        approximate_atan2(horizontal, -direction.y, atan).to_degrees(),
-        approximate_atan2(direction.x, direction.z, atan).to_degrees(),
-    )
-}
-
 /// `atan2(y, x)` from an odd polynomial for atan on [0, 1] (coefficients of
 /// x, x³, x⁵, …), extended to every quadrant by symmetry. 0 for (0, 0).
 #[inline]
-pub(super) fn approximate_atan2(y: f64, x: f64, atan: &[f64]) -> f64 {
+pub(crate) fn approximate_atan2(y: f64, x: f64, atan: &[f64]) -> f64 {
     let (ax, ay) = (x.abs(), y.abs());
     let (small, large) = if ay > ax { (ax, ay) } else { (ay, ax) };
     if large == 0.0 {
@@ -213,7 +140,7 @@ pub(super) fn taylor_sin(x: f64) -> f64 {
 /// The solution of the 2 × 2 system `jacobian · step = residual`, or `None`
 /// when the determinant is NaN or at most `smallest` in size.
 #[inline]
-pub(super) fn solve_2x2(
+pub(crate) fn solve_2x2(
     jacobian: [[f64; 2]; 2],
     residual: [f64; 2],
     smallest: f64,
@@ -227,35 +154,6 @@ pub(super) fn solve_2x2(
         (jacobian[1][1] * residual[0] - jacobian[0][1] * residual[1]) * inverse,
         (jacobian[0][0] * residual[1] - jacobian[1][0] * residual[0]) * inverse,
     ])
-}
-
-/// Bilinear interpolation of offset pairs over the grid cell whose first
-/// corner is `(row, column)`, with `at(row, column)` giving a node's pair,
-/// at weights (u along rows, v along columns): the value, and its
-/// derivatives in u and in v.
-#[inline]
-pub(super) fn bilinear(
-    at: impl Fn(usize, usize) -> [f64; 2],
-    (row, column): (usize, usize),
-    u: f64,
-    v: f64,
-) -> ([f64; 2], [f64; 2], [f64; 2]) {
-    let (o00, o10, o01, o11) = (
-        at(row, column),
-        at(row + 1, column),
-        at(row, column + 1),
-        at(row + 1, column + 1),
-    );
-    let (mut value, mut d_u, mut d_v) = ([0.0; 2], [0.0; 2], [0.0; 2]);
-    for k in 0..2 {
-        value[k] = o00[k] * (1.0 - u) * (1.0 - v)
-            + o10[k] * u * (1.0 - v)
-            + o01[k] * (1.0 - u) * v
-            + o11[k] * u * v;
-        d_u[k] = (o10[k] - o00[k]) * (1.0 - v) + (o11[k] - o01[k]) * v;
-        d_v[k] = (o01[k] - o00[k]) * (1.0 - u) + (o11[k] - o10[k]) * u;
-    }
-    (value, d_u, d_v)
 }
 
 #[cfg(test)]
@@ -297,25 +195,8 @@ mod tests {
     }
 
     #[test]
-    fn the_turned_axis_and_its_velocity_in_closed_form() {
-        let q = Quat::from_xyzw(0.3, -0.5, 0.2, 0.8) * 1.7;
-        let dq = Quat::from_xyzw(-0.1, 0.4, 0.25, -0.3);
-        let (axis, inverse) = turned_axis(q);
-        let expected = q.normalize() * HUMERUS_AXIS.as_vec3();
-        assert!((axis - expected).length() < 1e-6);
-        assert!((inverse - 1.0 / q.length_squared()).abs() < 1e-6);
-        let h = 1e-3;
-        let numeric = (turned_axis(q + dq * h).0 - turned_axis(q - dq * h).0) / (2.0 * h);
-        let velocity = turned_axis_velocity(q, dq, axis, inverse);
-        assert!((velocity - numeric).length() < 1e-4, "{velocity} {numeric}");
-    }
-
-    #[test]
     fn approximate_atan2_is_within_its_bounds() {
-        for (atan, bound, floor) in [
-            (&PRECISE_ATAN[..], 1.4e-9, 1e-10),
-            (&SEED_ATAN[..], 1.9e-6, 1e-7),
-        ] {
+        for (atan, bound, floor) in [(&PRECISE_ATAN[..], 1.4e-9, 1e-10)] {
             let mut worst: f64 = 0.0;
             for k in 0..100_000 {
                 let angle =

@@ -4,6 +4,7 @@
 //! writes them; `cargo test --manifest-path docs/report/Cargo.toml` checks
 //! that the numbers the report states still hold.
 
+pub mod outside;
 pub mod svg;
 
 use glam::{DQuat, DVec3};

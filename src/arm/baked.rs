@@ -1,0 +1,1004 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
+//! Arm mode's fast path: the inversion baked into polynomials when the solver
+//! is built, so that an arm direction costs a lookup and a small evaluation.
+//!
+//! Each patch of the extension (a table cell, or a zone's band by sector,
+//! where the extended map is smooth) is fitted on its own, in two stages:
+//!
+//! 1. over the image of the patch (a little extended) in the direction's own
+//!    angles (elevation e, plane p), a tensor polynomial gives the patch's
+//!    nominal (θ, ψ): the inversion itself;
+//! 2. in those nominal coordinates, where the girdle is as smooth as the
+//!    table's interpolation, a second polynomial gives SC, AC and the twist's
+//!    half-angle vector.
+//!
+//! The samples come from the forward map, which is cheap: no inversion runs
+//! while building. Each fit is checked on points between its samples, in the
+//! run time's own f32 arithmetic; a patch whose fit misses is split, and one
+//! that still misses is left to the reference inversion.
+//!
+//! At run time: the direction's angles, a grid over (e, p) that names a
+//! candidate patch, the candidate's (θ, ψ) to confirm it (or to name the
+//! patch that holds the answer), then its girdle from (θ, ψ).
+
+use super::extension::{CellSource, Extension, Patch};
+use super::geometry::{approximate_atan2, PRECISE_ATAN};
+use crate::interpolation::align_hemisphere;
+use crate::rotation::{angle_between, wrap_angle};
+use glam::{DQuat, DVec3, Quat};
+
+/// Fit tolerances: the girdle and the twist (radians), and the nominal
+/// angles (degrees), on the check points.
+pub(crate) const GIRDLE_TOLERANCE_RAD: f64 = 1e-6;
+const TWIST_TOLERANCE_RAD: f64 = 1e-5;
+const NOMINAL_TOLERANCE_DEG: f64 = 3e-4;
+
+/// How far (degrees of nominal angle) a patch's (θ, ψ) may lie outside it
+/// and still count as in it: the two patches of a boundary agree there to
+/// their fit tolerance.
+const MEMBERSHIP_MARGIN_DEG: f64 = 1e-3;
+
+/// Degree pairs (elevation, plane) tried in order, cheapest first, for both stages.
+const DEGREES: [(usize, usize); 20] = [
+    (2, 0),
+    (3, 0),
+    (4, 0),
+    (5, 0),
+    (3, 1),
+    (5, 1),
+    (3, 2),
+    (5, 2),
+    (3, 3),
+    (4, 3),
+    (3, 5),
+    (4, 4),
+    (4, 5),
+    (5, 5),
+    (7, 0),
+    (7, 1),
+    (6, 3),
+    (3, 7),
+    (7, 4),
+    (5, 7),
+];
+const MAX_DEGREE: usize = 7;
+/// Samples per direction of a patch's fit (over the patch extended by
+/// [`MARGIN`] of its size on each side), and check points (between them).
+const FIT_SAMPLES: [usize; 2] = [10, 12];
+const MARGIN: f64 = 0.08;
+/// Patches are split into at most this many parts per direction, and all
+/// patches together into at most this many pieces per patch on average: a
+/// table whose data does not fit (half turns between knots) is left to the
+/// reference inversion rather than split without end.
+const MAX_SPLITS: usize = 4;
+const PIECES_PER_PATCH: usize = 3;
+/// A piece whose best fit misses its tolerance by more than this factor is
+/// not split: its data is not smooth enough for splitting to help.
+const HOPELESS: f64 = 1e3;
+
+/// Resolution (degrees) of the direction grid that names candidate patches.
+const GRID_STEP_DEG: f64 = 3.0;
+const GRID_ROWS: usize = 60;
+const GRID_COLUMNS: usize = 120;
+
+/// Outputs of a fit: θ, ψ; SC and AC (x, y, z, w); the twist's half-angle
+/// vector (cos, sin).
+const NOMINAL: usize = 2;
+const GIRDLE: usize = 8;
+const TWIST: usize = 2;
+const OUTPUTS: usize = NOMINAL + GIRDLE + TWIST;
+
+/// One fitted piece: a patch, or a part of one.
+#[derive(Clone, Debug)]
+struct Piece {
+    patch: Patch,
+    /// The piece's nominal bounds (degrees; planes in the extension's turn).
+    elevation_deg: [f64; 2],
+    plane_deg: [f64; 2],
+    /// Stage 1's inputs: `(u, v) = M · (e − e_c, wrap(p − p_c))`, an affine
+    /// map fitted so that the piece's nominal rectangle lands near [−1, 1]²:
+    /// it takes up the direction map's linear part and keeps the polynomial
+    /// well conditioned.
+    centre: [f32; 2],
+    matrix: [[f32; 2]; 2],
+    /// The direction angles its samples cover: e from `reach[0]` to
+    /// `reach[1]`, p from `reach[2]` to `reach[3]` around `centre[1]`. Its
+    /// polynomials are trusted only there.
+    reach: [f32; 4],
+    /// Stage 2's inputs: the nominal angles scaled to [−1, 1] on the piece.
+    nominal_centre: [f32; 2],
+    nominal_scale: [f32; 2],
+    /// The outputs at the piece's centre (θ, ψ, SC, AC, the twist's
+    /// half-angle vector): the polynomials give differences from them, which
+    /// keeps f32's rounding small.
+    base: [f32; OUTPUTS],
+    /// The fits' degrees and where their coefficients start in
+    /// [`BakedMap::coefficients`]; `None` when no fit met the tolerances
+    /// (the reference inversion answers).
+    fit: Option<Fit>,
+}
+
+/// Where a piece's two polynomials are and of which degrees.
+#[derive(Clone, Copy, Debug)]
+struct Fit {
+    nominal_degrees: (usize, usize),
+    girdle_degrees: (usize, usize),
+    offset: usize,
+}
+
+/// A patch's pieces: a uniform split into `splits` parts.
+#[derive(Clone, Debug)]
+struct PatchPieces {
+    first: usize,
+    splits: [usize; 2],
+}
+
+/// The baked inversion of one extension.
+#[derive(Clone, Debug)]
+pub(crate) struct BakedMap {
+    /// Bands' elevation limits and sectors' plane limits, for the nominal lookup.
+    band_tops: Vec<f64>,
+    sector_ends: Vec<f64>,
+    plane_start: f64,
+    patches: Vec<PatchPieces>,
+    pieces: Vec<Piece>,
+    coefficients: Vec<f32>,
+    /// Candidate piece per direction-grid node.
+    grid: Vec<u16>,
+    /// The largest fit error found on the check points (radians, girdle).
+    worst_error_rad: f64,
+}
+
+/// What the baked map gives for a direction.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Baked {
+    pub(crate) elevation_deg: f64,
+    pub(crate) plane_deg: f64,
+    pub(crate) inside_table: bool,
+    pub(crate) girdle: [DQuat; 2],
+    pub(crate) twist: Option<f64>,
+}
+
+/// The powers 1, x, …, x^MAX_DEGREE.
+#[inline(always)]
+fn powers(x: f32) -> [f32; MAX_DEGREE + 1] {
+    let mut p = [1.0f32; MAX_DEGREE + 1];
+    for k in 1..=MAX_DEGREE {
+        p[k] = p[k - 1] * x;
+    }
+    p
+}
+
+/// `Σ_ij c_ij u^i v^j` for K outputs, the terms laid out `[(i·(P+1) + j)·K + k]`.
+#[inline(always)]
+fn sum<const K: usize>(
+    coefficients: &[f32],
+    (de, dp): (usize, usize),
+    pu: &[f32; MAX_DEGREE + 1],
+    pv: &[f32; MAX_DEGREE + 1],
+) -> [f32; K] {
+    let mut out = [0.0f32; K];
+    for (i, &u) in pu.iter().enumerate().take(de + 1) {
+        let mut row = [0.0f32; K];
+        for (j, &v) in pv.iter().enumerate().take(dp + 1) {
+            let start = (i * (dp + 1) + j) * K;
+            let term = &coefficients[start..start + K];
+            for k in 0..K {
+                row[k] += term[k] * v;
+            }
+        }
+        for k in 0..K {
+            out[k] += row[k] * u;
+        }
+    }
+    out
+}
+
+fn terms((de, dp): (usize, usize)) -> usize {
+    (de + 1) * (dp + 1)
+}
+
+/// The normal equations of a least-squares fit over every monomial
+/// `u^i v^j` (i, j ≤ [`MAX_DEGREE`]) at once: each degree pair is then a
+/// sub-system, solved by Cholesky, so trying many degrees costs little. The
+/// Gram matrix of tensor monomials depends only on the moments
+/// `Σ_s u^p v^q` (p, q ≤ 2 · MAX_DEGREE), which is all it keeps.
+struct NormalEquations {
+    /// `Σ_s u^p v^q`, `[p · MOMENTS + q]`.
+    moments: Vec<f64>,
+    /// `Σ_s u^i v^j y_k(s)`, `[(i · (MAX_DEGREE + 1) + j) · outputs + k]`.
+    right: Vec<f64>,
+    outputs: usize,
+}
+
+/// Powers per variable kept by the moments.
+const MOMENTS: usize = 2 * MAX_DEGREE + 1;
+
+impl NormalEquations {
+    /// From the inputs and, per sample, the targets.
+    fn new(inputs: &[(f32, f32)], targets: &[Vec<f64>]) -> NormalEquations {
+        let outputs = targets.first().map_or(0, Vec::len);
+        let width = MAX_DEGREE + 1;
+        let mut moments = vec![0.0; MOMENTS * MOMENTS];
+        let mut right = vec![0.0; width * width * outputs];
+        for (&(u, v), target) in inputs.iter().zip(targets) {
+            let (u, v) = (f64::from(u), f64::from(v));
+            let mut pu = [1.0f64; MOMENTS];
+            let mut pv = [1.0f64; MOMENTS];
+            for k in 1..MOMENTS {
+                pu[k] = pu[k - 1] * u;
+                pv[k] = pv[k - 1] * v;
+            }
+            for (p, row) in moments.chunks_exact_mut(MOMENTS).enumerate() {
+                for (q, m) in row.iter_mut().enumerate() {
+                    *m += pu[p] * pv[q];
+                }
+            }
+            for (i, &power_u) in pu.iter().take(width).enumerate() {
+                for (j, &power_v) in pv.iter().take(width).enumerate() {
+                    let monomial = power_u * power_v;
+                    let start = (i * width + j) * outputs;
+                    for (r, y) in right[start..start + outputs].iter_mut().zip(target) {
+                        *r += monomial * y;
+                    }
+                }
+            }
+        }
+        NormalEquations {
+            moments,
+            right,
+            outputs,
+        }
+    }
+
+    /// The coefficients (f32, term-major: `[(i · (dp + 1) + j) · K + k]`) of
+    /// the fit with `degrees`, or `None` when its system is singular.
+    fn solve(&self, (de, dp): (usize, usize)) -> Option<Vec<f32>> {
+        let width = MAX_DEGREE + 1;
+        let pairs: Vec<(usize, usize)> = (0..=de)
+            .flat_map(|i| (0..=dp).map(move |j| (i, j)))
+            .collect();
+        let n = pairs.len();
+        // Cholesky factor L of the sub-matrix, in place.
+        let mut l = vec![0.0; n * n];
+        for a in 0..n {
+            for b in 0..=a {
+                let (i, j) = (pairs[a].0 + pairs[b].0, pairs[a].1 + pairs[b].1);
+                let mut sum = self.moments[i * MOMENTS + j];
+                for k in 0..b {
+                    sum -= l[a * n + k] * l[b * n + k];
+                }
+                if a == b {
+                    if sum <= 0.0 {
+                        return None;
+                    }
+                    l[a * n + a] = sum.sqrt();
+                } else {
+                    l[a * n + b] = sum / l[b * n + b];
+                }
+            }
+        }
+        let mut coefficients = vec![0.0f32; n * self.outputs];
+        let mut z = vec![0.0; n];
+        for k in 0..self.outputs {
+            for a in 0..n {
+                let (i, j) = pairs[a];
+                let mut sum = self.right[(i * width + j) * self.outputs + k];
+                for b in 0..a {
+                    sum -= l[a * n + b] * z[b];
+                }
+                z[a] = sum / l[a * n + a];
+            }
+            for a in (0..n).rev() {
+                let mut sum = z[a];
+                for b in a + 1..n {
+                    sum -= l[b * n + a] * z[b];
+                }
+                z[a] = sum / l[a * n + a];
+            }
+            for a in 0..n {
+                coefficients[a * self.outputs + k] = z[a] as f32;
+            }
+        }
+        Some(coefficients)
+    }
+}
+
+/// Chebyshev–Lobatto points of [a, b].
+fn lobatto(a: f64, b: f64, count: usize) -> Vec<f64> {
+    (0..count)
+        .map(|k| {
+            let x = -(std::f64::consts::PI * k as f64 / (count - 1) as f64).cos();
+            a + (b - a) * (x + 1.0) / 2.0
+        })
+        .collect()
+}
+
+/// One sample of a piece: where the chain points (e, p) and the outputs.
+struct Point {
+    e: f64,
+    p: f64,
+    outputs: [f64; OUTPUTS],
+}
+
+impl BakedMap {
+    /// Fits every patch of `extension` on `source`.
+    pub(crate) fn new(extension: &Extension, source: &impl CellSource) -> BakedMap {
+        let bands = extension.bands();
+        let sectors = extension.sectors();
+        let mut map = BakedMap {
+            band_tops: bands.iter().map(|(_, [_, top])| *top).collect(),
+            sector_ends: sectors.iter().map(|(_, [_, end])| *end).collect(),
+            plane_start: sectors[0].1[0],
+            patches: Vec::new(),
+            pieces: Vec::new(),
+            coefficients: Vec::new(),
+            grid: Vec::new(),
+            worst_error_rad: 0.0,
+        };
+        let budget = PIECES_PER_PATCH * bands.len() * sectors.len();
+        for &(band, elevation) in &bands {
+            for &(sector, plane) in &sectors {
+                let patch = Patch {
+                    band,
+                    sector,
+                    elevation_deg: elevation,
+                    plane_deg: plane,
+                };
+                map.fit_patch(extension, source, patch, budget);
+            }
+        }
+        map.fill_grid();
+        map.coefficients.shrink_to_fit();
+        map.pieces.shrink_to_fit();
+        map.patches.shrink_to_fit();
+        map
+    }
+
+    /// Fits a patch, split until every part meets the tolerances (or the
+    /// splits or the budget run out, or splitting cannot help: the parts
+    /// that miss are left to the reference).
+    fn fit_patch(
+        &mut self,
+        extension: &Extension,
+        source: &impl CellSource,
+        patch: Patch,
+        budget: usize,
+    ) {
+        let mut splits = [1usize, 1usize];
+        loop {
+            let mut fitted = Vec::new();
+            let mut all = true;
+            let mut hopeless = false;
+            for a in 0..splits[0] {
+                for b in 0..splits[1] {
+                    let [e0, e1] = patch.elevation_deg;
+                    let [p0, p1] = patch.plane_deg;
+                    let elevation = [
+                        e0 + (e1 - e0) * a as f64 / splits[0] as f64,
+                        e0 + (e1 - e0) * (a + 1) as f64 / splits[0] as f64,
+                    ];
+                    let plane = [
+                        p0 + (p1 - p0) * b as f64 / splits[1] as f64,
+                        p0 + (p1 - p0) * (b + 1) as f64 / splits[1] as f64,
+                    ];
+                    let (piece, fit, miss) = fit_piece(extension, source, patch, elevation, plane);
+                    all &= fit.is_some();
+                    hopeless |= fit.is_none() && miss > HOPELESS;
+                    fitted.push((piece, fit));
+                }
+            }
+            let can_split = (splits[0] * 2 <= MAX_SPLITS || splits[1] * 2 <= MAX_SPLITS)
+                && self.pieces.len() + 2 * splits[0] * splits[1] <= budget;
+            if all || hopeless || !can_split {
+                self.patches.push(PatchPieces {
+                    first: self.pieces.len(),
+                    splits,
+                });
+                for (mut piece, fit) in fitted {
+                    if let Some((coefficients, degrees, error)) = fit {
+                        piece.fit = Some(Fit {
+                            nominal_degrees: degrees.0,
+                            girdle_degrees: degrees.1,
+                            offset: self.coefficients.len(),
+                        });
+                        self.coefficients.extend(coefficients);
+                        self.worst_error_rad = self.worst_error_rad.max(error);
+                    }
+                    self.pieces.push(piece);
+                }
+                return;
+            }
+            // Split the longer side (planes count at a quarter: they span more).
+            let [e0, e1] = patch.elevation_deg;
+            let [p0, p1] = patch.plane_deg;
+            let elevation_part = (e1 - e0) / splits[0] as f64;
+            let plane_part = (p1 - p0) / splits[1] as f64 / 4.0;
+            if (elevation_part >= plane_part && splits[0] * 2 <= MAX_SPLITS)
+                || splits[1] * 2 > MAX_SPLITS
+            {
+                splits[0] *= 2;
+            } else {
+                splits[1] *= 2;
+            }
+        }
+    }
+
+    /// The nominal lookup: the piece that holds (θ, ψ).
+    fn piece_at(&self, elevation_deg: f64, plane_deg: f64) -> usize {
+        let elevation = elevation_deg.clamp(0.0, 180.0);
+        let plane = self.plane_start + (plane_deg - self.plane_start).rem_euclid(360.0);
+        let band = self
+            .band_tops
+            .partition_point(|&top| top < elevation)
+            .min(self.band_tops.len() - 1);
+        let sector = self
+            .sector_ends
+            .partition_point(|&end| end < plane)
+            .min(self.sector_ends.len() - 1);
+        let patch = &self.patches[band * self.sector_ends.len() + sector];
+        let first = &self.pieces[patch.first];
+        let [e0, _] = first.patch.elevation_deg;
+        let [p0, _] = first.patch.plane_deg;
+        let [e_all, p_all] = [
+            first.patch.elevation_deg[1] - e0,
+            first.patch.plane_deg[1] - p0,
+        ];
+        let part = |x: f64, width: f64, n: usize| {
+            if width <= 0.0 {
+                0
+            } else {
+                ((x / width * n as f64) as usize).min(n - 1)
+            }
+        };
+        let a = part(elevation - e0, e_all, patch.splits[0]);
+        let b = part(plane - p0, p_all, patch.splits[1]);
+        patch.first + a * patch.splits[1] + b
+    }
+
+    /// Names a candidate piece for every node of the direction grid: the
+    /// pieces whose (θ, ψ) polynomial puts the node inside them, and the
+    /// nearest named node for the rest.
+    fn fill_grid(&mut self) {
+        let mut grid = vec![u16::MAX; GRID_ROWS * GRID_COLUMNS];
+        for row in 0..GRID_ROWS {
+            for column in 0..GRID_COLUMNS {
+                let e = (row as f64 + 0.5) * GRID_STEP_DEG;
+                let p = -180.0 + (column as f64 + 0.5) * GRID_STEP_DEG;
+                // A first guess from the nominal lookup of the direction's
+                // own angles, then the walk the run time takes.
+                let start = self.piece_at(e, p);
+                if let Some(piece) = self.walk(start, e, p) {
+                    grid[row * GRID_COLUMNS + column] = piece as u16;
+                }
+            }
+        }
+        // Unnamed nodes take a named neighbour's piece.
+        for _ in 0..GRID_ROWS + GRID_COLUMNS {
+            let mut changed = false;
+            for row in 0..GRID_ROWS {
+                for column in 0..GRID_COLUMNS {
+                    if grid[row * GRID_COLUMNS + column] != u16::MAX {
+                        continue;
+                    }
+                    let neighbours = [
+                        (row.wrapping_sub(1), column),
+                        (row + 1, column),
+                        (row, (column + 1) % GRID_COLUMNS),
+                        (row, (column + GRID_COLUMNS - 1) % GRID_COLUMNS),
+                    ];
+                    if let Some(&(r, c)) = neighbours
+                        .iter()
+                        .find(|&&(r, c)| r < GRID_ROWS && grid[r * GRID_COLUMNS + c] != u16::MAX)
+                    {
+                        grid[row * GRID_COLUMNS + column] = grid[r * GRID_COLUMNS + c];
+                        changed = true;
+                    }
+                }
+            }
+            if !changed {
+                break;
+            }
+        }
+        for node in grid.iter_mut() {
+            if *node == u16::MAX {
+                *node = 0;
+            }
+        }
+        self.grid = grid;
+    }
+
+    /// The nominal (θ, ψ) a piece's first polynomial gives at (e, p), if it has one.
+    #[inline]
+    fn nominal(&self, piece: &Piece, e: f64, p: f64) -> Option<[f32; 2]> {
+        let fit = piece.fit?;
+        Some(nominal_of(
+            piece,
+            &self.coefficients[fit.offset..],
+            fit.nominal_degrees,
+            e,
+            p,
+        ))
+    }
+
+    /// From a candidate piece to the one whose (θ, ψ) it holds; `None`
+    /// when the walk does not settle or lands on a piece without a fit.
+    fn walk(&self, start: usize, e: f64, p: f64) -> Option<usize> {
+        let mut current = start;
+        if !reaches(&self.pieces[current], e, p) {
+            // The candidate's polynomials do not reach this far: any piece
+            // that does (rare: the grid names one that does almost always).
+            current = self
+                .pieces
+                .iter()
+                .position(|piece| reaches(piece, e, p) && piece.fit.is_some())?;
+        }
+        for _ in 0..6 {
+            let piece = &self.pieces[current];
+            if !reaches(piece, e, p) {
+                return None;
+            }
+            let [theta, psi] = self.nominal(piece, e, p)?.map(f64::from);
+            let plane = self.plane_start + (psi - self.plane_start).rem_euclid(360.0);
+            let inside = theta >= piece.elevation_deg[0] - MEMBERSHIP_MARGIN_DEG
+                && theta <= piece.elevation_deg[1] + MEMBERSHIP_MARGIN_DEG
+                && within_planes(plane, piece.plane_deg);
+            if inside {
+                return Some(current);
+            }
+            let next = self.piece_at(theta, psi);
+            if next == current {
+                return Some(current);
+            }
+            current = next;
+        }
+        None
+    }
+
+    /// The baked answer for a unit direction of the right humerus, the
+    /// twist only if asked; `None` where the reference must answer.
+    pub(crate) fn evaluate(&self, direction: DVec3, twist: bool) -> Option<Baked> {
+        let horizontal = (direction.x * direction.x + direction.z * direction.z).sqrt();
+        let e = approximate_atan2(horizontal, -direction.y, &PRECISE_ATAN).to_degrees();
+        let p = approximate_atan2(direction.x, direction.z, &PRECISE_ATAN).to_degrees();
+        let row = ((e / GRID_STEP_DEG) as usize).min(GRID_ROWS - 1);
+        let column = (((p + 180.0) / GRID_STEP_DEG) as usize).min(GRID_COLUMNS - 1);
+        let start = usize::from(self.grid[row * GRID_COLUMNS + column]);
+        let index = self.walk(start, e, p)?;
+        let piece = &self.pieces[index];
+        let fit = piece.fit?;
+        let coefficients = &self.coefficients[fit.offset..];
+        let nominal = nominal_of(piece, coefficients, fit.nominal_degrees, e, p);
+        let [sc, ac, half] = girdle_of(
+            piece,
+            &coefficients[terms(fit.nominal_degrees) * NOMINAL..],
+            fit.girdle_degrees,
+            nominal,
+            twist,
+        );
+        Some(Baked {
+            elevation_deg: f64::from(nominal[0]),
+            plane_deg: f64::from(nominal[1]),
+            inside_table: piece.patch.inside_table(),
+            girdle: [sc.as_dquat(), ac.as_dquat()],
+            twist: twist.then(|| 2.0 * f64::from(half.y).atan2(f64::from(half.w))),
+        })
+    }
+
+    /// Heap bytes held.
+    pub(crate) fn heap_bytes(&self) -> usize {
+        self.coefficients.capacity() * 4
+            + self.grid.capacity() * 2
+            + self.pieces.capacity() * std::mem::size_of::<Piece>()
+            + self.patches.capacity() * std::mem::size_of::<PatchPieces>()
+            + (self.band_tops.capacity() + self.sector_ends.capacity()) * 8
+    }
+
+    /// The number of pieces, and how many of them the reference answers.
+    pub(crate) fn piece_counts(&self) -> (usize, usize) {
+        (
+            self.pieces.len(),
+            self.pieces.iter().filter(|p| p.fit.is_none()).count(),
+        )
+    }
+
+    /// The largest girdle fit error on the check points (radians).
+    pub(crate) fn worst_error_rad(&self) -> f64 {
+        self.worst_error_rad
+    }
+}
+
+/// Stage 1: the nominal (θ, ψ) at direction angles (e, p).
+#[inline(always)]
+fn nominal_of(
+    piece: &Piece,
+    coefficients: &[f32],
+    degrees: (usize, usize),
+    e: f64,
+    p: f64,
+) -> [f32; 2] {
+    let (u, v) = affine(piece.centre, piece.matrix, e, p);
+    let n = sum::<NOMINAL>(coefficients, degrees, &powers(u), &powers(v));
+    [piece.base[0] + n[0], piece.base[1] + n[1]]
+}
+
+/// Stage 2: SC, AC (unit) and the twist's half-angle vector (as the y and w
+/// of a quaternion, only when asked; identity otherwise) at nominal (θ, ψ).
+#[inline(always)]
+fn girdle_of(
+    piece: &Piece,
+    coefficients: &[f32],
+    degrees: (usize, usize),
+    nominal: [f32; 2],
+    twist: bool,
+) -> [Quat; 3] {
+    let s = (nominal[0] - piece.nominal_centre[0]) * piece.nominal_scale[0];
+    let t = (nominal[1] - piece.nominal_centre[1]) * piece.nominal_scale[1];
+    let (ps, pt) = (powers(s), powers(t));
+    let b = &piece.base;
+    let g = sum::<GIRDLE>(coefficients, degrees, &ps, &pt);
+    let sc = Quat::from_xyzw(b[2] + g[0], b[3] + g[1], b[4] + g[2], b[5] + g[3]).normalize();
+    let ac = Quat::from_xyzw(b[6] + g[4], b[7] + g[5], b[8] + g[6], b[9] + g[7]).normalize();
+    let half = if twist {
+        let h = sum::<TWIST>(&coefficients[terms(degrees) * GIRDLE..], degrees, &ps, &pt);
+        Quat::from_xyzw(0.0, b[11] + h[1], 0.0, b[10] + h[0])
+    } else {
+        Quat::IDENTITY
+    };
+    [sc, ac, half]
+}
+
+/// Whether a piece's polynomials reach direction angles (e, p).
+#[inline]
+fn reaches(piece: &Piece, e: f64, p: f64) -> bool {
+    const SLACK_DEG: f64 = 1e-3;
+    let local = wrap_angle(p - f64::from(piece.centre[1]), 180.0);
+    let r = piece.reach.map(f64::from);
+    e >= r[0] - SLACK_DEG
+        && e <= r[1] + SLACK_DEG
+        && local >= r[2] - SLACK_DEG
+        && local <= r[3] + SLACK_DEG
+}
+
+/// The affine input map of a piece.
+#[inline(always)]
+fn affine(centre: [f32; 2], m: [[f32; 2]; 2], e: f64, p: f64) -> (f32, f32) {
+    let de = (e - f64::from(centre[0])) as f32;
+    let dp = wrap_angle(p - f64::from(centre[1]), 180.0) as f32;
+    (m[0][0] * de + m[0][1] * dp, m[1][0] * de + m[1][1] * dp)
+}
+
+/// The solution `X` (3 × 2) of `A X = B` for a symmetric 3 × 3 `A`, or
+/// `None` when it is singular: the rows of `X` are the coefficients of
+/// (de, dp, 1) for each of the two targets.
+fn solve_3x3(a: [[f64; 3]; 3], b: [[f64; 2]; 3]) -> Option<[[f64; 2]; 3]> {
+    let det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1])
+        - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0])
+        + a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+    if !det.is_finite() || det.abs() < 1e-300 {
+        return None;
+    }
+    let mut x = [[0.0; 2]; 3];
+    for t in 0..2 {
+        for k in 0..3 {
+            let mut m = a;
+            for r in 0..3 {
+                m[r][k] = b[r][t];
+            }
+            let dk = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+                - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+                + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+            x[k][t] = dk / det;
+        }
+    }
+    Some(x)
+}
+
+/// Whether a plane lies in `[a, b]` up to the margin, in the turn or one
+/// turn away (at the turn's ends).
+fn within_planes(plane: f64, [a, b]: [f64; 2]) -> bool {
+    [plane, plane - 360.0, plane + 360.0]
+        .iter()
+        .any(|&x| x >= a - MEMBERSHIP_MARGIN_DEG && x <= b + MEMBERSHIP_MARGIN_DEG)
+}
+
+/// The targets of a stage: outputs `from..from + count` minus the base, per sample.
+fn targets(samples: &[Point], base: &[f32; OUTPUTS], from: usize, count: usize) -> Vec<Vec<f64>> {
+    samples
+        .iter()
+        .map(|s| {
+            (from..from + count)
+                .map(|k| s.outputs[k] - f64::from(base[k]))
+                .collect()
+        })
+        .collect()
+}
+
+/// Samples one piece of a patch, fits its two stages with the cheapest
+/// degrees that meet the tolerances on the check points, and returns the
+/// piece with its coefficients, degrees and worst girdle error, or without
+/// them when none does.
+/// The third value says by how much the best attempt missed (its worst
+/// error found over its tolerance; 0 when a fit succeeded).
+#[allow(clippy::type_complexity)]
+fn fit_piece(
+    extension: &Extension,
+    source: &impl CellSource,
+    patch: Patch,
+    elevation_deg: [f64; 2],
+    plane_deg: [f64; 2],
+) -> (
+    Piece,
+    Option<(Vec<f32>, ((usize, usize), (usize, usize)), f64)>,
+    f64,
+) {
+    let [e0, e1] = elevation_deg;
+    let [p0, p1] = plane_deg;
+    let margin_e = (e1 - e0) * MARGIN;
+    let margin_p = (p1 - p0) * MARGIN;
+    // Samples from the patch's own formula, also beyond its bounds.
+    let at = |theta: f64, psi: f64, reference: Option<&[f64; OUTPUTS]>| -> Point {
+        let sample = extension.sample(source, &patch, theta, psi);
+        let twist_half = sample.twist / 2.0;
+        let mut girdle = sample.girdle;
+        let mut half = DQuat::from_xyzw(0.0, twist_half.sin(), 0.0, twist_half.cos());
+        if let Some(r) = reference {
+            for (k, q) in girdle.iter_mut().enumerate() {
+                let base = DQuat::from_xyzw(r[2 + 4 * k], r[3 + 4 * k], r[4 + 4 * k], r[5 + 4 * k]);
+                *q = align_hemisphere(base, *q);
+            }
+            half = align_hemisphere(DQuat::from_xyzw(0.0, r[11], 0.0, r[10]), half);
+        }
+        let mut outputs = [0.0; OUTPUTS];
+        outputs[0] = theta;
+        outputs[1] = psi;
+        for (k, q) in girdle.iter().enumerate() {
+            outputs[2 + 4 * k..6 + 4 * k].copy_from_slice(&q.to_array());
+        }
+        outputs[10] = half.w;
+        outputs[11] = half.y;
+        Point {
+            e: theta + sample.elevation_offset,
+            p: psi + sample.plane_offset,
+            outputs,
+        }
+    };
+    let middle = at((e0 + e1) / 2.0, (p0 + p1) / 2.0, None);
+    let reference = middle.outputs;
+    let fit_e = lobatto(
+        (e0 - margin_e).max(0.0),
+        (e1 + margin_e).min(180.0),
+        FIT_SAMPLES[0],
+    );
+    let fit_p = lobatto(p0 - margin_p, p1 + margin_p, FIT_SAMPLES[1]);
+    let mut samples = Vec::with_capacity(fit_e.len() * fit_p.len());
+    for &theta in &fit_e {
+        for &psi in &fit_p {
+            samples.push(at(theta, psi, Some(&reference)));
+        }
+    }
+    // Check points: between the samples, inside the piece itself.
+    let mut checks = Vec::new();
+    let check_e = lobatto(e0, e1, FIT_SAMPLES[0] + 1);
+    let check_p = lobatto(p0, p1, FIT_SAMPLES[1] + 1);
+    for window_e in check_e.windows(2) {
+        for window_p in check_p.windows(2) {
+            let theta = (window_e[0] + window_e[1]) / 2.0;
+            let psi = (window_p[0] + window_p[1]) / 2.0;
+            checks.push(at(theta, psi, Some(&reference)));
+        }
+    }
+    // Stage 1's inputs: an affine map from the direction's angles (around
+    // the middle's) to the nominal rectangle's [−1, 1]², by least squares.
+    let centre = [middle.e as f32, wrap_angle(middle.p, 180.0) as f32];
+    let mut normal = [[0.0f64; 3]; 3];
+    let mut right = [[0.0f64; 2]; 3];
+    for s in samples.iter() {
+        let x = [
+            s.e - f64::from(centre[0]),
+            wrap_angle(s.p - f64::from(centre[1]), 180.0),
+            1.0,
+        ];
+        let target = [
+            2.0 * (s.outputs[0] - (e0 + e1) / 2.0) / (e1 - e0).max(1e-9),
+            2.0 * (s.outputs[1] - (p0 + p1) / 2.0) / (p1 - p0).max(1e-9),
+        ];
+        for a in 0..3 {
+            for b in 0..3 {
+                normal[a][b] += x[a] * x[b];
+            }
+            for t in 0..2 {
+                right[a][t] += x[a] * target[t];
+            }
+        }
+    }
+    let matrix = solve_3x3(normal, right)
+        .map(|m| {
+            [
+                [m[0][0] as f32, m[1][0] as f32],
+                [m[0][1] as f32, m[1][1] as f32],
+            ]
+        })
+        .unwrap_or([
+            [2.0 / (e1 - e0).max(1e-9) as f32, 0.0],
+            [0.0, 2.0 / (p1 - p0).max(1e-9) as f32],
+        ]);
+    let base = reference.map(|v| v as f32);
+    let mut reach = [f32::MAX, f32::MIN, f32::MAX, f32::MIN];
+    for s in samples.iter().chain(&checks) {
+        let local = wrap_angle(s.p - f64::from(centre[1]), 180.0) as f32;
+        reach = [
+            reach[0].min(s.e as f32),
+            reach[1].max(s.e as f32),
+            reach[2].min(local),
+            reach[3].max(local),
+        ];
+    }
+    let mut piece = Piece {
+        patch,
+        elevation_deg,
+        plane_deg,
+        centre,
+        matrix,
+        reach,
+        nominal_centre: [((e0 + e1) / 2.0) as f32, ((p0 + p1) / 2.0) as f32],
+        nominal_scale: [
+            (2.0 / (e1 - e0).max(1e-9)) as f32,
+            (2.0 / (p1 - p0).max(1e-9)) as f32,
+        ],
+        base,
+        fit: None,
+    };
+    let stage_one_inputs = |points: &[Point]| -> Vec<(f32, f32)> {
+        points
+            .iter()
+            .map(|s| affine(centre, matrix, s.e, s.p))
+            .collect()
+    };
+    let (sample_inputs, check_inputs) = (stage_one_inputs(&samples), stage_one_inputs(&checks));
+    // Stage 1: the cheapest degrees whose (θ, ψ) meet their tolerance.
+    let mut stage_one = None;
+    let mut best_miss = f64::INFINITY;
+    let equations = NormalEquations::new(&sample_inputs, &targets(&samples, &base, 0, NOMINAL));
+    for degrees in DEGREES {
+        if samples.len() < 2 * terms(degrees) {
+            continue;
+        }
+        let Some(coefficients) = equations.solve(degrees) else {
+            continue;
+        };
+        let mut worst_nominal: f64 = 0.0;
+        let ok = checks.iter().zip(&check_inputs).all(|(s, &(u, v))| {
+            let n = sum::<NOMINAL>(&coefficients, degrees, &powers(u), &powers(v));
+            let theta = f64::from(base[0] + n[0]);
+            let psi = f64::from(base[1] + n[1]);
+            worst_nominal = worst_nominal
+                .max((theta - s.outputs[0]).abs())
+                .max((psi - s.outputs[1]).abs());
+            (theta - s.outputs[0]).abs() <= NOMINAL_TOLERANCE_DEG
+                && (psi - s.outputs[1]).abs() <= NOMINAL_TOLERANCE_DEG
+        });
+        if !ok {
+            best_miss = best_miss.min(worst_nominal / NOMINAL_TOLERANCE_DEG);
+        }
+        if ok {
+            stage_one = Some((coefficients, degrees));
+            break;
+        }
+    }
+    let Some((nominal_coefficients, nominal_degrees)) = stage_one else {
+        return (piece, None, best_miss);
+    };
+    best_miss = f64::INFINITY;
+    // Stage 2's inputs: stage 1's own (f32) answers, scaled; so stage 2
+    // absorbs stage 1's error.
+    let stage_two_inputs = |inputs: &[(f32, f32)]| -> Vec<(f32, f32)> {
+        inputs
+            .iter()
+            .map(|&(u, v)| {
+                let n = sum::<NOMINAL>(
+                    &nominal_coefficients,
+                    nominal_degrees,
+                    &powers(u),
+                    &powers(v),
+                );
+                let nominal = [base[0] + n[0], base[1] + n[1]];
+                (
+                    (nominal[0] - piece.nominal_centre[0]) * piece.nominal_scale[0],
+                    (nominal[1] - piece.nominal_centre[1]) * piece.nominal_scale[1],
+                )
+            })
+            .collect()
+    };
+    let (sample_nominal, check_nominal) = (
+        stage_two_inputs(&sample_inputs),
+        stage_two_inputs(&check_inputs),
+    );
+    let equations = NormalEquations::new(
+        &sample_nominal,
+        &targets(&samples, &base, NOMINAL, GIRDLE + TWIST),
+    );
+    for degrees in DEGREES {
+        if samples.len() < 2 * terms(degrees) {
+            continue;
+        }
+        let Some(girdle_and_twist) = equations.solve(degrees) else {
+            continue;
+        };
+        // Stored by group: the girdle's terms, then the twist's.
+        let n = terms(degrees);
+        let mut coefficients = nominal_coefficients.clone();
+        for term in girdle_and_twist.chunks_exact(GIRDLE + TWIST) {
+            coefficients.extend(&term[..GIRDLE]);
+        }
+        for term in girdle_and_twist.chunks_exact(GIRDLE + TWIST) {
+            coefficients.extend(&term[GIRDLE..]);
+        }
+        let _ = n;
+        piece.fit = Some(Fit {
+            nominal_degrees,
+            girdle_degrees: degrees,
+            offset: 0,
+        });
+        // The check: the run time's own computation, in f32.
+        let stage_two = &coefficients[terms(nominal_degrees) * NOMINAL..];
+        let mut worst_girdle: f64 = 0.0;
+        let mut worst_twist: f64 = 0.0;
+        let ok = checks.iter().zip(&check_nominal).all(|(s, &(u, v))| {
+            let n = [
+                u / piece.nominal_scale[0] + piece.nominal_centre[0],
+                v / piece.nominal_scale[1] + piece.nominal_centre[1],
+            ];
+            let [sc, ac, half] = girdle_of(&piece, stage_two, degrees, n, true);
+            let o = &s.outputs;
+            let girdle_error =
+                angle_between(sc.as_dquat(), DQuat::from_xyzw(o[2], o[3], o[4], o[5])).max(
+                    angle_between(ac.as_dquat(), DQuat::from_xyzw(o[6], o[7], o[8], o[9])),
+                );
+            let twist = 2.0 * f64::from(half.y).atan2(f64::from(half.w));
+            let exact_twist = 2.0 * o[11].atan2(o[10]);
+            let twist_error = wrap_angle(twist - exact_twist, std::f64::consts::PI).abs();
+            worst_girdle = worst_girdle.max(girdle_error);
+            worst_twist = worst_twist.max(twist_error);
+            girdle_error <= GIRDLE_TOLERANCE_RAD && twist_error <= TWIST_TOLERANCE_RAD
+        });
+        if ok {
+            piece.fit = None;
+            return (
+                piece,
+                Some((coefficients, (nominal_degrees, degrees), worst_girdle)),
+                0.0,
+            );
+        }
+        best_miss = best_miss
+            .min((worst_girdle / GIRDLE_TOLERANCE_RAD).max(worst_twist / TWIST_TOLERANCE_RAD));
+    }
+    piece.fit = None;
+    (piece, None, best_miss)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn normal_equations_recover_a_polynomial() {
+        let mut inputs = Vec::new();
+        let mut targets = Vec::new();
+        for a in 0..9 {
+            for b in 0..7 {
+                let (u, v) = (-1.0 + a as f32 * 0.25, -1.0 + b as f32 / 3.0);
+                let (x, y) = (f64::from(u), f64::from(v));
+                inputs.push((u, v));
+                targets.push(vec![0.5 - 2.0 * x + 3.0 * x * x * y, 1.0 - y * y * y]);
+            }
+        }
+        let equations = NormalEquations::new(&inputs, &targets);
+        // Degrees (2, 3): terms u^i v^j at (i·4 + j)·2 + output.
+        let c = equations.solve((2, 3)).unwrap();
+        let at = |i: usize, j: usize, k: usize| f64::from(c[(i * 4 + j) * 2 + k]);
+        assert!((at(0, 0, 0) - 0.5).abs() < 1e-6 && (at(1, 0, 0) + 2.0).abs() < 1e-6);
+        assert!((at(2, 1, 0) - 3.0).abs() < 1e-6 && at(1, 1, 0).abs() < 1e-6);
+        assert!((at(0, 0, 1) - 1.0).abs() < 1e-6 && (at(0, 3, 1) + 1.0).abs() < 1e-6);
+    }
+}

@@ -468,7 +468,7 @@ impl BakedMap {
                 // A first guess from the nominal lookup of the direction's
                 // own angles, then the walk the run time takes.
                 let start = self.piece_at(e, p);
-                if let Some(piece) = self.walk(start, e, p) {
+                if let Some((piece, _)) = self.walk(start, e, p) {
                     grid[row * GRID_COLUMNS + column] = piece as u16;
                 }
             }
@@ -521,9 +521,10 @@ impl BakedMap {
         ))
     }
 
-    /// From a candidate piece to the one whose (θ, ψ) it holds; `None`
-    /// when the walk does not settle or lands on a piece without a fit.
-    fn walk(&self, start: usize, e: f64, p: f64) -> Option<usize> {
+    /// From a candidate piece to the one whose (θ, ψ) it holds, with that
+    /// (θ, ψ); `None` when the walk does not settle or lands on a piece
+    /// without a fit.
+    fn walk(&self, start: usize, e: f64, p: f64) -> Option<(usize, [f32; 2])> {
         let mut current = start;
         if !reaches(&self.pieces[current], e, p) {
             // The candidate's polynomials do not reach this far: any piece
@@ -538,17 +539,18 @@ impl BakedMap {
             if !reaches(piece, e, p) {
                 return None;
             }
-            let [theta, psi] = self.nominal(piece, e, p)?.map(f64::from);
+            let nominal = self.nominal(piece, e, p)?;
+            let [theta, psi] = nominal.map(f64::from);
             let plane = self.plane_start + (psi - self.plane_start).rem_euclid(360.0);
             let inside = theta >= piece.elevation_deg[0] - MEMBERSHIP_MARGIN_DEG
                 && theta <= piece.elevation_deg[1] + MEMBERSHIP_MARGIN_DEG
                 && within_planes(plane, piece.plane_deg);
             if inside {
-                return Some(current);
+                return Some((current, nominal));
             }
             let next = self.piece_at(theta, psi);
             if next == current {
-                return Some(current);
+                return Some((current, nominal));
             }
             current = next;
         }
@@ -564,11 +566,10 @@ impl BakedMap {
         let row = ((e / GRID_STEP_DEG) as usize).min(GRID_ROWS - 1);
         let column = (((p + 180.0) / GRID_STEP_DEG) as usize).min(GRID_COLUMNS - 1);
         let start = usize::from(self.grid[row * GRID_COLUMNS + column]);
-        let index = self.walk(start, e, p)?;
+        let (index, nominal) = self.walk(start, e, p)?;
         let piece = &self.pieces[index];
         let fit = piece.fit?;
         let coefficients = &self.coefficients[fit.offset..];
-        let nominal = nominal_of(piece, coefficients, fit.nominal_degrees, e, p);
         let [sc, ac, half] = girdle_of(
             piece,
             &coefficients[terms(fit.nominal_degrees) * NOMINAL..],

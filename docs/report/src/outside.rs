@@ -118,6 +118,69 @@ pub struct Comparison {
     pub library_rates: [f64; 3],
     /// The knots beyond the edge that were compared.
     pub knots: usize,
+    /// The table's edge on this zone's side (degrees of elevation).
+    pub edge_deg: f64,
+    /// The anchoring offset: `library · offset ≈ study` on the anchor knots.
+    pub offset: DQuat,
+}
+
+/// A zone's curves for the figure: Y-X'-Z'' angles (degrees) over elevation
+/// of the anchored library, the anchored held girdle and the study, from
+/// 15° inside the table's edge out to the pole.
+#[derive(Clone, Debug)]
+pub struct ZoneCurves {
+    pub library: Vec<(f64, [f64; 3])>,
+    pub held: Vec<(f64, [f64; 3])>,
+    pub study: Vec<(f64, [f64; 3])>,
+}
+
+/// Degrees of Y-X'-Z'' angles, Y unwrapped next to `near`.
+fn angles_deg(q: DQuat, near: f64) -> [f64; 3] {
+    let mut a = EulerSequence::YXZ.from_quat(q).map(f64::to_degrees);
+    a[0] = near + (a[0] - near + 180.0).rem_euclid(360.0) - 180.0;
+    a
+}
+
+impl Comparison {
+    /// The elevations (degrees) the zone's figure spans.
+    pub fn span_deg(&self) -> [f64; 2] {
+        match self.zone {
+            Zone::Rest => [0.0, self.edge_deg + 15.0],
+            Zone::Overhead => [self.edge_deg - 15.0, 180.0],
+        }
+    }
+
+    /// The curves of the zone's figure, the library's and the held girdle
+    /// sampled every degree.
+    pub fn zone_curves(&self, solver: &Solver) -> ZoneCurves {
+        let [from, to] = self.span_deg();
+        let near = angles_deg(self.curve.knots[0].1, 0.0)[0];
+        let at = |e: f64| library(solver, self.curve.segment, e, self.curve.plane_deg);
+        let clamp = |e: f64| match self.zone {
+            Zone::Rest => e.max(self.edge_deg),
+            Zone::Overhead => e.min(self.edge_deg),
+        };
+        let steps = (to - from).round() as usize;
+        let sampled = |girdle: &dyn Fn(f64) -> DQuat| -> Vec<(f64, [f64; 3])> {
+            (0..=steps)
+                .map(|k| {
+                    let e = from + k as f64;
+                    (e, angles_deg(girdle(e) * self.offset, near))
+                })
+                .collect()
+        };
+        ZoneCurves {
+            library: sampled(&at),
+            held: sampled(&|e| at(clamp(e))),
+            study: self
+                .curve
+                .knots
+                .iter()
+                .filter(|(e, _)| (from..=to).contains(e))
+                .map(|&(e, q)| (e, angles_deg(q, near)))
+                .collect(),
+        }
+    }
 }
 
 /// The library's segment rotation for a humerus direction of elevation
@@ -215,10 +278,13 @@ pub fn compare(solver: &Solver) -> Vec<Comparison> {
                 };
                 at(clamped)
             };
-            let rms = |girdle: &dyn Fn(f64) -> DQuat| {
+            let anchor_offset = |girdle: &dyn Fn(f64) -> DQuat| {
                 let pairs: Vec<(DQuat, DQuat)> =
                     anchor.iter().map(|(e, s)| (girdle(*e), *s)).collect();
-                let r = offset(&pairs);
+                offset(&pairs)
+            };
+            let rms = |girdle: &dyn Fn(f64) -> DQuat| {
+                let r = anchor_offset(girdle);
                 let sum: f64 = beyond
                     .iter()
                     .map(|(e, s)| angle_between(girdle(*e) * r, *s).to_degrees().powi(2))
@@ -234,6 +300,8 @@ pub fn compare(solver: &Solver) -> Vec<Comparison> {
                 study_rates: rates(&elevations, &study),
                 library_rates: rates(&elevations, &mine),
                 knots: beyond.len(),
+                edge_deg: edge,
+                offset: anchor_offset(&at),
                 curve: curve.clone(),
                 zone,
             });

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: MIT OR Apache-2.0
 //! Writes the report's figures (SVG) and REPORT.md into a folder.
 
+use crate::outside::{compare, Segment, Zone};
 use crate::svg::{document, Chart, Series, COLOURS};
 use crate::{
     angle_curves, cross_validation_elevations, cross_validation_scapular_plane, protraction,
     rhythm, Prediction, STEP_DEG,
 };
+use shoulder_ik::{Options, Solver};
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -33,6 +35,128 @@ fn prediction_table(out: &mut String, predictions: &[Prediction]) {
             p.max_deg[2]
         );
     }
+}
+
+/// The angle names of a reference curve's segment (Y-X'-Z'' of the clavicle
+/// or the scapula in the thorax).
+fn segment_angles(segment: Segment) -> [&'static str; 3] {
+    match segment {
+        Segment::Clavicle => ["protraction Y", "elevation X'", "axial rotation Z''"],
+        Segment::Scapula => ["internal rotation Y", "upward rotation X'", "tilt Z''"],
+    }
+}
+
+/// "Outside the data": outside.svg and its section of the report.
+fn outside_the_data(folder: &Path, md: &mut String) -> std::io::Result<()> {
+    let solver = Solver::new(Options::default()).expect("the shipped table");
+    let comparisons = compare(&solver);
+    let mut charts = Vec::new();
+    for c in &comparisons {
+        let curves = c.zone_curves(&solver);
+        let names = segment_angles(c.curve.segment);
+        let mut series = Vec::new();
+        for k in 0..3 {
+            let pick =
+                |points: &[(f64, [f64; 3])]| points.iter().map(|(e, a)| (*e, a[k])).collect();
+            series.push(Series {
+                label: names[k].into(),
+                colour: COLOURS[k],
+                points: pick(&curves.library),
+                markers: false,
+                dashed: false,
+            });
+            series.push(Series {
+                label: String::new(),
+                colour: COLOURS[k],
+                points: pick(&curves.held),
+                markers: false,
+                dashed: true,
+            });
+            series.push(Series {
+                label: String::new(),
+                colour: COLOURS[k],
+                points: pick(&curves.study),
+                markers: true,
+                dashed: false,
+            });
+        }
+        charts.push(Chart {
+            title: format!(
+                "{} {:?}, plane {}: {}",
+                c.curve.study,
+                c.curve.segment,
+                c.curve.plane_deg,
+                match c.zone {
+                    Zone::Rest => "arm hanging",
+                    Zone::Overhead => "arm overhead",
+                }
+            ),
+            x_label: "humerothoracic elevation (deg)".into(),
+            y_label: "angle (deg), anchored".into(),
+            equal_aspect: false,
+            series,
+        });
+    }
+    std::fs::write(
+        folder.join("outside.svg"),
+        document(&charts, 2, 460.0, 320.0),
+    )?;
+    let _ = writeln!(
+        md,
+        "\n## Outside the data\n\n\
+         ![Outside the data](outside.svg)\n\n\
+         Where the table has no data (below {low} deg and above {high} deg of elevation) arm\n\
+         mode's girdle is the extension's model (README, \"Arm mode\"). Here it meets two\n\
+         independent studies' mean shoulders (`docs/report/reference_curves/`, validation data\n\
+         only, not in the library): the scapula of Henninger et al. 2020 (biplane fluoroscopy) in\n\
+         three planes and the clavicle of Sahara et al. 2006 (open MRI) in the frontal plane.\n\
+         Their absolute orientations differ from the table's by 8-23 deg (landmarks, subjects),\n\
+         so motion is compared: the library's curve is turned by the constant rotation that best\n\
+         matches the study on its knots from the edge 10 deg into the table (`library * offset`),\n\
+         and the RMS angle to the study is taken over every knot beyond the edge (the \"anchored\n\
+         RMS\"). In the figure: the library (solid), the girdle held at its edge value (dashed),\n\
+         the study (circles), each as Y-X'-Z'' angles after the same offset. Rates are the\n\
+         least-squares slopes over the knots beyond the edge, degrees per degree of elevation\n\
+         (Y, X', Z''):\n\n\
+         | study | segment | plane | zone | knots | anchored RMS (deg) | held (deg) | rates, study | rates, library |\n\
+         |---|---|---|---|---|---|---|---|---|",
+        low = solver.table().elevations_deg()[0],
+        high = solver.table().elevations_deg()[solver.table().elevations_deg().len() - 1],
+    );
+    let rates = |r: [f64; 3]| format!("{:+.3} / {:+.3} / {:+.3}", r[0], r[1], r[2]);
+    for c in &comparisons {
+        let _ = writeln!(
+            md,
+            "| {} | {:?} | {} | {:?} | {} | {:.2} | {:.2} | {} | {} |",
+            c.curve.study,
+            c.curve.segment,
+            c.curve.plane_deg,
+            c.zone,
+            c.knots,
+            c.library_rms_deg,
+            c.held_rms_deg,
+            rates(c.study_rates),
+            rates(c.library_rates)
+        );
+    }
+    let _ = writeln!(
+        md,
+        "\nThe model follows both studies more closely than holding the girdle still in every\n\
+         row. What it does not follow is the scapula's internal rotation and tilt overhead:\n\
+         in the frontal plane Henninger's scapula turns internally at {:+.2} deg/deg, where the\n\
+         bone-pin table's last degrees and the model barely turn it, and it tilts anteriorly\n\
+         where the table tilts it posteriorly. Fluoroscopy and bone-pin studies disagree in\n\
+         sign there; the model continues the bone pins. Other studies (bone pins, CT, MRI) differ from these two by\n\
+         as much as these differ from the model, so read a row's RMS as agreement within the\n\
+         spread of measured shoulders, not as an error bar.\n",
+        comparisons
+            .iter()
+            .find(|c| c.curve.segment == Segment::Scapula
+                && c.curve.plane_deg == 0.0
+                && c.zone == Zone::Overhead)
+            .map_or(f64::NAN, |c| c.study_rates[0])
+    );
+    Ok(())
 }
 
 /// Writes figure13_elbow.svg, joint_angles.svg, rhythm.svg and REPORT.md into
@@ -240,6 +364,8 @@ pub fn write_report(folder: &Path) -> std::io::Result<String> {
     for r in &rhythms {
         let _ = writeln!(md, "| {} | {:.2} : 1 |", r.plane_deg, r.ratio);
     }
+
+    outside_the_data(folder, &mut md)?;
 
     let _ = writeln!(
         md,

@@ -108,3 +108,58 @@ fn the_report_is_written() {
     }
     std::fs::remove_dir_all(&folder).unwrap();
 }
+
+/// "Outside the data": the targets the extension was built to (issue "The
+/// girdle where the data stops") and the report's claim that the model beats
+/// holding the girdle still in every row.
+#[test]
+fn outside_the_data_follows_measured_shoulders() {
+    use shoulder_ik::{Options, Solver};
+    use shoulder_ik_report::outside::{compare, Segment, Zone};
+    let solver = Solver::new(Options::default()).unwrap();
+    let comparisons = compare(&solver);
+    assert_eq!(comparisons.len(), 8, "four curves, two zones each");
+    for c in &comparisons {
+        let name = format!(
+            "{} {:?} {} {:?}",
+            c.curve.study, c.curve.segment, c.curve.plane_deg, c.zone
+        );
+        assert!(c.knots >= 3, "{name}: {} knots", c.knots);
+        assert!(
+            c.library_rms_deg < c.held_rms_deg,
+            "{name}: not closer than holding"
+        );
+        let limit = match (c.curve.segment, c.zone) {
+            (Segment::Scapula, Zone::Rest) => 1.2,
+            (Segment::Scapula, Zone::Overhead) => 2.5,
+            (Segment::Clavicle, Zone::Rest) => 1.5,
+            (Segment::Clavicle, Zone::Overhead) => 4.0,
+        };
+        assert!(
+            c.library_rms_deg <= limit,
+            "{name}: {} > {limit}",
+            c.library_rms_deg
+        );
+        match (c.curve.segment, c.zone) {
+            // Posterior tilt changes toward rest at most 0.10 deg/deg.
+            (Segment::Scapula, Zone::Rest) => {
+                assert!(
+                    c.library_rates[2].abs() <= 0.10,
+                    "{name}: tilt {}",
+                    c.library_rates[2]
+                )
+            }
+            // A calm clavicle below the table, at the measured rates.
+            (Segment::Clavicle, Zone::Rest) => {
+                for k in 0..3 {
+                    let gap = (c.library_rates[k] - c.study_rates[k]).abs();
+                    assert!(gap <= 0.05, "{name}: rate {k} off by {gap}");
+                }
+            }
+            _ => {}
+        }
+        // The figure's curves: the anchored library meets the study near the edge.
+        let curves = c.zone_curves(&solver);
+        assert!(!curves.study.is_empty() && curves.library.len() > 30);
+    }
+}

@@ -6,7 +6,10 @@
 //! Built once, immutable afterwards, so one solver can be shared by any number
 //! of threads. Evaluation allocates nothing.
 
-use crate::arm::{swing_from_hanging, ArmModel, ArmSolution, CellSource, HUMERUS_AXIS};
+use crate::arm::{
+    swing_from_hanging, swing_from_hanging_f32, ArmModel, ArmSolution, Baked, CellSource,
+    HUMERUS_AXIS,
+};
 use crate::cell::Cell;
 use crate::error::Error;
 use crate::fast::CellPolynomials;
@@ -390,8 +393,22 @@ impl Solver {
     /// the data gives for the direction of that humerus. Non-unit quaternions
     /// are normalised; zero, NaN or infinite ones are an error.
     pub fn evaluate_arm(&self, humerus_in_thorax: Quat) -> Result<ShoulderPose, Error> {
-        self.evaluate_arm_f64(humerus_in_thorax.as_dquat())
-            .map(ShoulderPose::from)
+        // The fast path in f32 (the baked girdle is f32 already); inputs f32
+        // cannot normalise, and directions without a fit, take the f64 path,
+        // which also gives the errors.
+        let fast = unit_f32(humerus_in_thorax.to_array()).and_then(|components| {
+            let humerus = self.to_right_f32(Quat::from_array(components));
+            Some((humerus, self.arm.fast(humerus * Vec3::NEG_Y, false)?))
+        });
+        let Some((humerus, baked)) = fast else {
+            return self
+                .evaluate_arm_f64(humerus_in_thorax.as_dquat())
+                .map(ShoulderPose::from);
+        };
+        self.reject_outside_f32(&baked)?;
+        let [sc, ac] = baked.girdle;
+        let gh = ((sc * ac).conjugate() * humerus).normalize();
+        Ok(self.for_side_f32(ShoulderPose { sc, ac, gh }))
     }
 
     /// [`Solver::evaluate_arm`] in f64. The chain closes on the input in f64
@@ -411,8 +428,24 @@ impl Solver {
     /// and the girdle from the data. Non-unit vectors are normalised; zero,
     /// NaN or infinite ones are an error.
     pub fn evaluate_direction(&self, humerus_axis_in_thorax: Vec3) -> Result<ShoulderPose, Error> {
-        self.evaluate_direction_f64(humerus_axis_in_thorax.as_dvec3())
-            .map(ShoulderPose::from)
+        let fast = unit_f32(humerus_axis_in_thorax.to_array()).and_then(|components| {
+            let [x, y, z] = components;
+            let direction = match self.options.side {
+                Side::Right => Vec3::new(x, y, z),
+                Side::Left => Vec3::new(x, y, -z),
+            };
+            Some((direction, self.arm.fast(direction, true)?))
+        });
+        let Some((direction, baked)) = fast else {
+            return self
+                .evaluate_direction_f64(humerus_axis_in_thorax.as_dvec3())
+                .map(ShoulderPose::from);
+        };
+        self.reject_outside_f32(&baked)?;
+        let [sc, ac] = baked.girdle;
+        let humerus = swing_from_hanging_f32(direction) * baked.twist.unwrap_or(Quat::IDENTITY);
+        let gh = ((sc * ac).conjugate() * humerus).normalize();
+        Ok(self.for_side_f32(ShoulderPose { sc, ac, gh }))
     }
 
     /// [`Solver::evaluate_direction`] in f64, with the girdle's precision as
@@ -494,6 +527,18 @@ impl Solver {
         Ok(solution)
     }
 
+    /// [`Solver::reject_outside`] for the f32 fast path's answer.
+    #[inline]
+    fn reject_outside_f32(&self, baked: &Baked) -> Result<(), Error> {
+        if self.options.out_of_range == OutOfRange::Reject && !baked.inside_table {
+            return Err(Error::OutsideData {
+                elevation_deg: f64::from(baked.nominal_deg[0]),
+                plane_deg: f64::from(baked.nominal_deg[1]),
+            });
+        }
+        Ok(())
+    }
+
     /// The error of a rejecting solver for an answer outside the table.
     fn reject_outside(&self, solution: &ArmSolution) -> Result<(), Error> {
         if self.options.out_of_range == OutOfRange::Reject && !solution.inside_table {
@@ -522,6 +567,26 @@ impl Solver {
         match self.options.side {
             Side::Right => q,
             Side::Left => mirror_sagittal_f64(q),
+        }
+    }
+
+    #[inline]
+    fn to_right_f32(&self, q: Quat) -> Quat {
+        match self.options.side {
+            Side::Right => q,
+            Side::Left => mirror_sagittal(q),
+        }
+    }
+
+    #[inline]
+    fn for_side_f32(&self, pose: ShoulderPose) -> ShoulderPose {
+        match self.options.side {
+            Side::Right => pose,
+            Side::Left => ShoulderPose {
+                sc: mirror_sagittal(pose.sc),
+                ac: mirror_sagittal(pose.ac),
+                gh: mirror_sagittal(pose.gh),
+            },
         }
     }
 
@@ -620,6 +685,20 @@ fn in_batch(index: usize) -> impl Fn(Error) -> Error {
 fn pose_from([sc, ac]: [DQuat; 2], humerus: DQuat) -> ShoulderPoseF64 {
     let gh = ((sc * ac).conjugate() * humerus).normalize();
     ShoulderPoseF64 { sc, ac, gh }
+}
+
+/// The components scaled to unit length in f32 when their squares sum to a
+/// normal f32 number (every usual input); `None` otherwise (not finite,
+/// zero, subnormal or huge), for the f64 path to normalise or refuse.
+#[inline]
+fn unit_f32<const N: usize>(components: [f32; N]) -> Option<[f32; N]> {
+    let length_squared: f32 = components.iter().map(|c| c * c).sum();
+    if (1e-30..1e30).contains(&length_squared) {
+        let inverse = length_squared.sqrt().recip();
+        Some(components.map(|c| c * inverse))
+    } else {
+        None
+    }
 }
 
 /// The components scaled to unit length (in f64, so any finite non-zero f32

@@ -61,7 +61,7 @@ fn the_arm_ends_exactly_where_asked() {
             let pose = solver.evaluate_arm(humerus.as_quat()).unwrap();
             let chain = (pose.sc * pose.ac * pose.gh).as_dquat();
             let error = angle_between(chain, humerus.as_quat().as_dquat());
-            assert!(error <= 2e-5, "{method:?} {humerus:?}: {error}");
+            assert!(error <= 1e-6, "{method:?} {humerus:?}: {error}");
             worst_arm = worst_arm.max(error);
 
             let direction = humerus * HUMERUS_AXIS;
@@ -69,7 +69,7 @@ fn the_arm_ends_exactly_where_asked() {
             let chain = (pose.sc * pose.ac * pose.gh).as_dquat();
             let axis = chain * HUMERUS_AXIS;
             let error = axis.angle_between(direction.as_vec3().as_dvec3().normalize());
-            assert!(error <= 2e-5, "{method:?} {direction:?}: {error}");
+            assert!(error <= 1e-6, "{method:?} {direction:?}: {error}");
             worst_direction = worst_direction.max(error);
             cases += 1;
         }
@@ -408,6 +408,7 @@ fn arm_mode_is_within_1e5_rad_of_the_exact_inversion() {
         let data_chains = directions.len();
         directions.extend(sphere(2000));
         let mut worst = [0.0f64; 2];
+        let mut worst_f32: f64 = 0.0;
         for (index, d) in directions.iter().enumerate() {
             let reference = solver.evaluate_direction_exact(*d).unwrap();
             let pose = solver.evaluate_direction_f64(*d).unwrap();
@@ -415,11 +416,21 @@ fn arm_mode_is_within_1e5_rad_of_the_exact_inversion() {
                 angle_between(pose.sc, reference.sc).max(angle_between(pose.ac, reference.ac));
             let group = usize::from(index >= data_chains);
             worst[group] = worst[group].max(error);
+            // The f32 calls (their own fast path, f32 from input to output).
+            let pose = solver.evaluate_direction(d.as_vec3()).unwrap();
+            let humerus = reference.sc * reference.ac * reference.gh;
+            let arm = solver.evaluate_arm(humerus.as_quat()).unwrap();
+            for (sc, ac) in [(pose.sc, pose.ac), (arm.sc, arm.ac)] {
+                let error = angle_between(sc.as_dquat(), reference.sc)
+                    .max(angle_between(ac.as_dquat(), reference.ac));
+                worst_f32 = worst_f32.max(error);
+            }
         }
         println!(
-            "{method:?}: girdle vs exact inversion <= {:.1e} rad ({data_chains} data-chain directions), <= {:.1e} rad (2006 over the sphere)",
+            "{method:?}: girdle vs exact inversion <= {:.1e} rad ({data_chains} data-chain directions), <= {:.1e} rad (2006 over the sphere); f32 calls <= {worst_f32:.1e} rad",
             worst[0], worst[1]
         );
+        assert!(worst_f32 <= 1e-5, "{method:?}: f32 calls {worst_f32}");
         // Inside the data the fit tolerance bounds it; the limit everywhere.
         assert!(
             worst[0] <= Solver::FAST_PATH_TOLERANCE_RAD,

@@ -22,10 +22,10 @@
 //! patch that holds the answer), then its girdle from (θ, ψ).
 
 use super::extension::{CellSource, Extension, Patch};
-use super::geometry::{approximate_atan2, PRECISE_ATAN};
+use super::geometry::approximate_atan2_f32;
 use crate::interpolation::align_hemisphere;
 use crate::rotation::{angle_between, wrap_angle};
-use glam::{DQuat, DVec3, Quat};
+use glam::{DQuat, Quat, Vec3};
 
 /// Fit tolerances: the girdle and the twist (radians), and the nominal
 /// angles (degrees), on the check points.
@@ -92,9 +92,10 @@ const OUTPUTS: usize = NOMINAL + GIRDLE + TWIST;
 #[derive(Clone, Debug)]
 struct Piece {
     patch: Patch,
-    /// The piece's nominal bounds (degrees; planes in the extension's turn).
-    elevation_deg: [f64; 2],
-    plane_deg: [f64; 2],
+    /// The piece's nominal bounds (degrees; planes in the extension's turn)
+    /// widened by [`MEMBERSHIP_MARGIN_DEG`], in f32 for the run time's
+    /// membership test: elevation low, high; plane low, high.
+    bounds: [f32; 4],
     /// Stage 1's inputs: `(u, v) = M · (e − e_c, wrap(p − p_c))`, an affine
     /// map fitted so that the piece's nominal rectangle lands near [−1, 1]²:
     /// it takes up the direction map's linear part and keeps the polynomial
@@ -149,14 +150,31 @@ pub(crate) struct BakedMap {
     worst_error_rad: f64,
 }
 
-/// What the baked map gives for a direction.
+/// What the baked map gives for a direction, in the run time's f32.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Baked {
-    pub(crate) elevation_deg: f64,
-    pub(crate) plane_deg: f64,
+    /// The nominal elevation and plane (degrees).
+    pub(crate) nominal_deg: [f32; 2],
+    /// Whether the answer's piece is a table cell.
     pub(crate) inside_table: bool,
-    pub(crate) girdle: [DQuat; 2],
-    pub(crate) twist: Option<f64>,
+    /// SC and AC (right side, unit).
+    pub(crate) girdle: [Quat; 2],
+    /// The data's twist about the humerus axis as a rotation about y (unit),
+    /// when asked for.
+    pub(crate) twist: Option<Quat>,
+}
+
+/// An angle difference (degrees, within two turns of zero) wrapped into
+/// (−180, 180].
+#[inline(always)]
+fn wrap_half_turn(x: f32) -> f32 {
+    if x > 180.0 {
+        x - 360.0
+    } else if x <= -180.0 {
+        x + 360.0
+    } else {
+        x
+    }
 }
 
 /// The powers 1, x, …, x^MAX_DEGREE.
@@ -463,11 +481,11 @@ impl BakedMap {
         let mut grid = vec![u16::MAX; GRID_ROWS * GRID_COLUMNS];
         for row in 0..GRID_ROWS {
             for column in 0..GRID_COLUMNS {
-                let e = (row as f64 + 0.5) * GRID_STEP_DEG;
-                let p = -180.0 + (column as f64 + 0.5) * GRID_STEP_DEG;
+                let e = ((row as f64 + 0.5) * GRID_STEP_DEG) as f32;
+                let p = (-180.0 + (column as f64 + 0.5) * GRID_STEP_DEG) as f32;
                 // A first guess from the nominal lookup of the direction's
                 // own angles, then the walk the run time takes.
-                let start = self.piece_at(e, p);
+                let start = self.piece_at(f64::from(e), f64::from(p));
                 if let Some((piece, _)) = self.walk(start, e, p) {
                     grid[row * GRID_COLUMNS + column] = piece as u16;
                 }
@@ -510,7 +528,7 @@ impl BakedMap {
 
     /// The nominal (θ, ψ) a piece's first polynomial gives at (e, p), if it has one.
     #[inline]
-    fn nominal(&self, piece: &Piece, e: f64, p: f64) -> Option<[f32; 2]> {
+    fn nominal(&self, piece: &Piece, e: f32, p: f32) -> Option<[f32; 2]> {
         let fit = piece.fit?;
         Some(nominal_of(
             piece,
@@ -524,7 +542,7 @@ impl BakedMap {
     /// From a candidate piece to the one whose (θ, ψ) it holds, with that
     /// (θ, ψ); `None` when the walk does not settle or lands on a piece
     /// without a fit.
-    fn walk(&self, start: usize, e: f64, p: f64) -> Option<(usize, [f32; 2])> {
+    fn walk(&self, start: usize, e: f32, p: f32) -> Option<(usize, [f32; 2])> {
         let mut current = start;
         if !reaches(&self.pieces[current], e, p) {
             // The candidate's polynomials do not reach this far: any piece
@@ -540,15 +558,17 @@ impl BakedMap {
                 return None;
             }
             let nominal = self.nominal(piece, e, p)?;
-            let [theta, psi] = nominal.map(f64::from);
-            let plane = self.plane_start + (psi - self.plane_start).rem_euclid(360.0);
-            let inside = theta >= piece.elevation_deg[0] - MEMBERSHIP_MARGIN_DEG
-                && theta <= piece.elevation_deg[1] + MEMBERSHIP_MARGIN_DEG
-                && within_planes(plane, piece.plane_deg);
+            let [theta, psi] = nominal;
+            let b = &piece.bounds;
+            let inside = theta >= b[0]
+                && theta <= b[1]
+                && [psi, psi - 360.0, psi + 360.0, psi - 720.0, psi + 720.0]
+                    .iter()
+                    .any(|&x| x >= b[2] && x <= b[3]);
             if inside {
                 return Some((current, nominal));
             }
-            let next = self.piece_at(theta, psi);
+            let next = self.piece_at(f64::from(theta), f64::from(psi));
             if next == current {
                 return Some((current, nominal));
             }
@@ -559,12 +579,13 @@ impl BakedMap {
 
     /// The baked answer for a unit direction of the right humerus, the
     /// twist only if asked; `None` where the reference must answer.
-    pub(crate) fn evaluate(&self, direction: DVec3, twist: bool) -> Option<Baked> {
+    #[inline]
+    pub(crate) fn evaluate(&self, direction: Vec3, twist: bool) -> Option<Baked> {
         let horizontal = (direction.x * direction.x + direction.z * direction.z).sqrt();
-        let e = approximate_atan2(horizontal, -direction.y, &PRECISE_ATAN).to_degrees();
-        let p = approximate_atan2(direction.x, direction.z, &PRECISE_ATAN).to_degrees();
-        let row = ((e / GRID_STEP_DEG) as usize).min(GRID_ROWS - 1);
-        let column = (((p + 180.0) / GRID_STEP_DEG) as usize).min(GRID_COLUMNS - 1);
+        let e = approximate_atan2_f32(horizontal, -direction.y).to_degrees();
+        let p = approximate_atan2_f32(direction.x, direction.z).to_degrees();
+        let row = ((e * (1.0 / GRID_STEP_DEG as f32)) as usize).min(GRID_ROWS - 1);
+        let column = (((p + 180.0) * (1.0 / GRID_STEP_DEG as f32)) as usize).min(GRID_COLUMNS - 1);
         let start = usize::from(self.grid[row * GRID_COLUMNS + column]);
         let (index, nominal) = self.walk(start, e, p)?;
         let piece = &self.pieces[index];
@@ -578,11 +599,10 @@ impl BakedMap {
             twist,
         );
         Some(Baked {
-            elevation_deg: f64::from(nominal[0]),
-            plane_deg: f64::from(nominal[1]),
+            nominal_deg: nominal,
             inside_table: piece.patch.inside_table(),
-            girdle: [sc.as_dquat(), ac.as_dquat()],
-            twist: twist.then(|| 2.0 * f64::from(half.y).atan2(f64::from(half.w))),
+            girdle: [sc, ac],
+            twist: twist.then(|| half.normalize()),
         })
     }
 
@@ -615,8 +635,8 @@ fn nominal_of(
     piece: &Piece,
     coefficients: &[f32],
     degrees: (usize, usize),
-    e: f64,
-    p: f64,
+    e: f32,
+    p: f32,
 ) -> [f32; 2] {
     let (u, v) = affine(piece.centre, piece.matrix, e, p);
     let n = sum::<NOMINAL>(coefficients, degrees, &powers(u), &powers(v));
@@ -651,10 +671,10 @@ fn girdle_of(
 
 /// Whether a piece's polynomials reach direction angles (e, p).
 #[inline]
-fn reaches(piece: &Piece, e: f64, p: f64) -> bool {
-    const SLACK_DEG: f64 = 1e-3;
-    let local = wrap_angle(p - f64::from(piece.centre[1]), 180.0);
-    let r = piece.reach.map(f64::from);
+fn reaches(piece: &Piece, e: f32, p: f32) -> bool {
+    const SLACK_DEG: f32 = 1e-3;
+    let local = wrap_half_turn(p - piece.centre[1]);
+    let r = piece.reach;
     e >= r[0] - SLACK_DEG
         && e <= r[1] + SLACK_DEG
         && local >= r[2] - SLACK_DEG
@@ -663,9 +683,9 @@ fn reaches(piece: &Piece, e: f64, p: f64) -> bool {
 
 /// The affine input map of a piece.
 #[inline(always)]
-fn affine(centre: [f32; 2], m: [[f32; 2]; 2], e: f64, p: f64) -> (f32, f32) {
-    let de = (e - f64::from(centre[0])) as f32;
-    let dp = wrap_angle(p - f64::from(centre[1]), 180.0) as f32;
+fn affine(centre: [f32; 2], m: [[f32; 2]; 2], e: f32, p: f32) -> (f32, f32) {
+    let de = e - centre[0];
+    let dp = wrap_half_turn(p - centre[1]);
     (m[0][0] * de + m[0][1] * dp, m[1][0] * de + m[1][1] * dp)
 }
 
@@ -693,14 +713,6 @@ fn solve_3x3(a: [[f64; 3]; 3], b: [[f64; 2]; 3]) -> Option<[[f64; 2]; 3]> {
         }
     }
     Some(x)
-}
-
-/// Whether a plane lies in `[a, b]` up to the margin, in the turn or one
-/// turn away (at the turn's ends).
-fn within_planes(plane: f64, [a, b]: [f64; 2]) -> bool {
-    [plane, plane - 360.0, plane + 360.0]
-        .iter()
-        .any(|&x| x >= a - MEMBERSHIP_MARGIN_DEG && x <= b + MEMBERSHIP_MARGIN_DEG)
 }
 
 /// The targets of a stage: outputs `from..from + count` minus the base, per sample.
@@ -837,8 +849,12 @@ fn fit_piece(
     }
     let mut piece = Piece {
         patch,
-        elevation_deg,
-        plane_deg,
+        bounds: [
+            (e0 - MEMBERSHIP_MARGIN_DEG) as f32,
+            (e1 + MEMBERSHIP_MARGIN_DEG) as f32,
+            (p0 - MEMBERSHIP_MARGIN_DEG) as f32,
+            (p1 + MEMBERSHIP_MARGIN_DEG) as f32,
+        ],
         centre,
         matrix,
         reach,
@@ -853,7 +869,7 @@ fn fit_piece(
     let stage_one_inputs = |points: &[Point]| -> Vec<(f32, f32)> {
         points
             .iter()
-            .map(|s| affine(centre, matrix, s.e, s.p))
+            .map(|s| affine(centre, matrix, s.e as f32, wrap_angle(s.p, 180.0) as f32))
             .collect()
     };
     let (sample_inputs, check_inputs) = (stage_one_inputs(&samples), stage_one_inputs(&checks));

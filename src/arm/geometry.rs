@@ -4,7 +4,7 @@
 //! mode (a polynomial atan2 for the baked map's inputs, a slerp without libm
 //! calls for the extension's blends, 2 × 2 solves for the reference).
 
-use glam::{DQuat, DVec3};
+use glam::{DQuat, DVec3, Quat, Vec3};
 
 /// The humerus axis from GH to the elbow, in the humerus frame (ISB y runs from the elbow to GH).
 pub const HUMERUS_AXIS: DVec3 = DVec3::NEG_Y;
@@ -43,6 +43,62 @@ pub fn swing_from_hanging(direction: DVec3) -> DQuat {
     }
 }
 
+/// [`swing_from_hanging`] in f32 for a unit direction, with `1 − y` taken
+/// as `(x² + z²) / (1 + y)` above the horizon, where the subtraction would
+/// lose the digits that place an arm near straight up.
+#[inline]
+pub(crate) fn swing_from_hanging_f32(direction: Vec3) -> Quat {
+    let Vec3 { x, y, z } = direction;
+    let w = if y > 0.0 {
+        (x * x + z * z) / (1.0 + y)
+    } else {
+        1.0 - y
+    };
+    let q = Quat::from_xyzw(-z, 0.0, x, w);
+    let length = q.length();
+    if length < 1e-20 {
+        Quat::from_xyzw(0.0, 0.0, 1.0, 0.0)
+    } else {
+        q / length
+    }
+}
+
+/// [`approximate_atan2`] in f32 for the run time's direction angles, within
+/// 3e-7 rad: five terms of the series after the same reduction (truncation
+/// x¹¹/11 ≤ 4.7e-8; the rest is f32 rounding, half an ulp of π alone 1.2e-7).
+#[inline]
+pub(crate) fn approximate_atan2_f32(y: f32, x: f32) -> f32 {
+    use std::f32::consts::{FRAC_PI_2, FRAC_PI_6, PI};
+    const TAN_15_DEG: f32 = 0.267_949_2;
+    const SQRT_3: f32 = 1.732_050_8;
+    let (ax, ay) = (x.abs(), y.abs());
+    let (small, large) = if ay > ax { (ax, ay) } else { (ay, ax) };
+    if large == 0.0 {
+        return 0.0;
+    }
+    let ratio = small / large;
+    let (reduced, base) = if ratio > TAN_15_DEG {
+        ((ratio * SQRT_3 - 1.0) / (ratio + SQRT_3), FRAC_PI_6)
+    } else {
+        (ratio, 0.0)
+    };
+    let square = reduced * reduced;
+    let series =
+        1.0 + square * (-1.0 / 3.0 + square * (1.0 / 5.0 + square * (-1.0 / 7.0 + square / 9.0)));
+    let mut angle = base + reduced * series;
+    if ay > ax {
+        angle = FRAC_PI_2 - angle;
+    }
+    if x < 0.0 {
+        angle = PI - angle;
+    }
+    if y < 0.0 {
+        -angle
+    } else {
+        angle
+    }
+}
+
 /// The twist (radians) of a humerus orientation about its own axis, after the
 /// minimal swing: `humerus = swing_from_hanging(axis) * q_y(twist)`.
 pub(crate) fn twist_rad(humerus_in_thorax: DQuat) -> f64 {
@@ -51,42 +107,40 @@ pub(crate) fn twist_rad(humerus_in_thorax: DQuat) -> f64 {
     2.0 * twist.y.atan2(twist.w)
 }
 
-/// An odd polynomial of degree 19 for atan on [0, 1], within 1.4e-9 rad
-/// (least squares on 600 Chebyshev points of [0, 1], fitted for this crate).
-pub(crate) const PRECISE_ATAN: [f64; 10] = [
-    0.999_999_977_636_841,
-    -0.333_331_506_236_734_4,
-    0.199_958_026_689_192_4,
-    -0.142_416_033_641_211_86,
-    0.108_520_500_338_550_72,
-    -0.081_447_208_968_422_9,
-    0.053_931_567_583_300_345,
-    -0.027_463_749_397_890_983,
-    0.009_044_044_924_887_779,
-    -0.001_397_455_938_283_440_9,
-];
-
-/// `atan2(y, x)` from an odd polynomial for atan on [0, 1] (coefficients of
-/// x, x³, x⁵, …), extended to every quadrant by symmetry. 0 for (0, 0).
+/// `atan2(y, x)` without a libm call, within 2.8e-9 rad; 0 for (0, 0).
+/// The ratio of the smaller to the larger magnitude (in [0, 1]) is brought
+/// into [0, tan 15°] by `atan r = 30° + atan((r√3 − 1) / (r + √3))`, where
+/// atan's Taylor series to x¹¹ is within x¹³/13 ≤ 2.8e-9 (alternating); the
+/// quadrant follows by symmetry. Six terms where [0, 1] would need twenty:
+/// arm mode calls it twice per evaluation.
 #[inline]
-pub(crate) fn approximate_atan2(y: f64, x: f64, atan: &[f64]) -> f64 {
+pub(crate) fn approximate_atan2(y: f64, x: f64) -> f64 {
+    use std::f64::consts::{FRAC_PI_2, FRAC_PI_6, PI};
+    const TAN_15_DEG: f64 = 0.267_949_192_431_122_7;
+    const SQRT_3: f64 = 1.732_050_807_568_877_2;
     let (ax, ay) = (x.abs(), y.abs());
     let (small, large) = if ay > ax { (ax, ay) } else { (ay, ax) };
     if large == 0.0 {
         return 0.0;
     }
     let ratio = small / large;
-    let square = ratio * ratio;
-    let mut angle = atan[atan.len() - 1];
-    for &coefficient in atan[..atan.len() - 1].iter().rev() {
-        angle = angle * square + coefficient;
-    }
-    angle *= ratio;
+    let (reduced, base) = if ratio > TAN_15_DEG {
+        ((ratio * SQRT_3 - 1.0) / (ratio + SQRT_3), FRAC_PI_6)
+    } else {
+        (ratio, 0.0)
+    };
+    let square = reduced * reduced;
+    let series = 1.0
+        + square
+            * (-1.0 / 3.0
+                + square
+                    * (1.0 / 5.0 + square * (-1.0 / 7.0 + square * (1.0 / 9.0 - square / 11.0))));
+    let mut angle = base + reduced * series;
     if ay > ax {
-        angle = std::f64::consts::FRAC_PI_2 - angle;
+        angle = FRAC_PI_2 - angle;
     }
     if x < 0.0 {
-        angle = std::f64::consts::PI - angle;
+        angle = PI - angle;
     }
     if y < 0.0 {
         -angle
@@ -96,11 +150,11 @@ pub(crate) fn approximate_atan2(y: f64, x: f64, atan: &[f64]) -> f64 {
 }
 
 /// Spherical linear interpolation of unit quaternions for the extension's
-/// blends, without libm calls: the arc from [`PRECISE_ATAN`] (1.4e-9
+/// blends, without libm calls: the arc from [`approximate_atan2`] (2.8e-9
 /// rad) and sines from their Taylor series to degree 15 (6.1e-12 on [0, π/2]).
 /// Agrees with [`crate::interpolation::slerp`] within 3e-9 rad.
 pub(crate) fn blend_slerp(from: DQuat, to: DQuat, t: f64) -> DQuat {
-    let arc = 2.0 * approximate_atan2((from - to).length(), (from + to).length(), &PRECISE_ATAN);
+    let arc = 2.0 * approximate_atan2((from - to).length(), (from + to).length());
     if arc < 1e-6 {
         return (from * (1.0 - t) + to * t).normalize();
     }
@@ -196,20 +250,33 @@ mod tests {
 
     #[test]
     fn approximate_atan2_is_within_its_bounds() {
-        for (atan, bound, floor) in [(&PRECISE_ATAN[..], 1.4e-9, 1e-10)] {
+        for (bound, floor) in [(2.8e-9, 1e-10)] {
             let mut worst: f64 = 0.0;
             for k in 0..100_000 {
                 let angle =
                     -std::f64::consts::PI + k as f64 * 2.0 * std::f64::consts::PI / 99_999.0;
                 for radius in [1e-3, 1.0, 7.5] {
                     let (y, x) = (radius * angle.sin(), radius * angle.cos());
-                    worst = worst.max((approximate_atan2(y, x, atan) - y.atan2(x)).abs());
+                    worst = worst.max((approximate_atan2(y, x) - y.atan2(x)).abs());
                 }
             }
             assert!(worst < bound, "{worst}");
+            let mut worst_f32: f64 = 0.0;
+            for k in 0..100_000 {
+                let angle =
+                    -std::f32::consts::PI + k as f32 * 2.0 * std::f32::consts::PI / 99_999.0;
+                for radius in [1e-3f32, 1.0, 7.5] {
+                    let (y, x) = (radius * angle.sin(), radius * angle.cos());
+                    let exact = f64::from(y).atan2(f64::from(x));
+                    worst_f32 =
+                        worst_f32.max((f64::from(approximate_atan2_f32(y, x)) - exact).abs());
+                }
+            }
+            assert!(worst_f32 < 3e-7, "f32: {worst_f32}");
             assert!(worst > floor, "the bound is tight: {worst}");
-            assert_eq!(approximate_atan2(0.0, 0.0, atan), 0.0);
-            assert_eq!(approximate_atan2(0.0, 2.0, atan), 0.0);
+            assert_eq!(approximate_atan2(0.0, 0.0), 0.0);
+            assert_eq!(approximate_atan2_f32(0.0, 0.0), 0.0);
+            assert_eq!(approximate_atan2(0.0, 2.0), 0.0);
         }
     }
 

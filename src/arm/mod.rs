@@ -31,10 +31,12 @@ mod reference;
 
 pub(crate) use extension::CellSource;
 pub(crate) use geometry::blend_slerp;
+pub(crate) use geometry::swing_from_hanging_f32;
 pub use geometry::{
     direction_angles_deg, direction_from_angles_deg, swing_from_hanging, HUMERUS_AXIS,
 };
 
+pub(crate) use baked::Baked;
 use baked::BakedMap;
 
 /// How far (degrees of nominal angle) beyond the table an answer still counts
@@ -42,7 +44,7 @@ use baked::BakedMap;
 /// (3e-4°), so that directions of the data's own edge nodes are inside.
 const EDGE_TOLERANCE_DEG: f64 = 1e-3;
 use extension::Extension;
-use glam::{DQuat, DVec3};
+use glam::{DQuat, DVec3, Vec3};
 
 /// Where arm mode placed a direction on the data, and the girdle there.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -100,24 +102,35 @@ impl ArmModel {
         direction: DVec3,
         twist: bool,
     ) -> ArmSolution {
-        match self.baked.evaluate(direction, twist) {
+        match self.fast(direction.as_vec3(), twist) {
             Some(baked) => ArmSolution {
-                elevation_deg: baked.elevation_deg,
-                plane_deg: baked.plane_deg,
-                // On the table's edges the answer may come from the patch
-                // beyond, which meets the data there.
-                inside_table: baked.inside_table
-                    || self.extension.within_table(
-                        baked.elevation_deg,
-                        baked.plane_deg,
-                        EDGE_TOLERANCE_DEG,
-                    ),
-                girdle: baked.girdle,
-                twist_rad: baked.twist,
+                elevation_deg: f64::from(baked.nominal_deg[0]),
+                plane_deg: f64::from(baked.nominal_deg[1]),
+                inside_table: baked.inside_table,
+                girdle: baked.girdle.map(|q| q.as_dquat()),
+                twist_rad: baked
+                    .twist
+                    .map(|q| 2.0 * f64::from(q.y).atan2(f64::from(q.w))),
                 residual_deg: 0.0,
             },
             None => self.solve_exactly(exact, direction),
         }
+    }
+
+    /// The baked map's answer in f32 (the run time's fast path), or `None`
+    /// where the reference must answer. `inside_table` counts answers on
+    /// the table's edges as inside: they may come from the patch beyond,
+    /// which meets the data there.
+    #[inline]
+    pub(crate) fn fast(&self, direction: Vec3, twist: bool) -> Option<Baked> {
+        let mut baked = self.baked.evaluate(direction, twist)?;
+        if !baked.inside_table {
+            let [elevation, plane] = baked.nominal_deg.map(f64::from);
+            baked.inside_table = self
+                .extension
+                .within_table(elevation, plane, EDGE_TOLERANCE_DEG);
+        }
+        Some(baked)
     }
 
     /// The reference inversion on `exact`, with the twist and the residual.

@@ -186,7 +186,7 @@ int main(int argc, char **argv) {
     }
 
     const sik::Solver solver;
-    std::vector<SikShoulderPose> single(count), batch(count), arm(count);
+    std::vector<SikShoulderPose> single(count), batch(count);
     std::vector<std::array<glm::quat, 3>> peer(count);
     std::vector<SikQuat> humeri(count);
 
@@ -207,29 +207,58 @@ int main(int argc, char **argv) {
         const sik::GlmPose pose = sik::to_glm(single[i]);
         humeri[i] = sik::from_glm(pose.humerus_in_thorax());
     }
+    // Arm mode on four sets of humeri, single calls and batches, beside paper
+    // mode in the same run: the data's own chain, uniformly random
+    // rotations (most in the extension), hanging arms (elevation 5-25 deg,
+    // every plane) and overhead arms (125-175 deg, every plane).
     const size_t arm_count = std::min<size_t>(count, 20000);
-    const double arm_ns = best_ns_per_item(
-        [&] {
-            for (size_t i = 0; i < arm_count; ++i) sik_solver_evaluate_arm(solver.get(), humeri[i], &arm[i]);
-        },
-        arm_count, repeats);
-    std::vector<SikShoulderPose> arm_batch(arm_count), sphere(arm_count);
-    const double arm_batch_ns = best_ns_per_item(
-        [&] { sik::check(sik_solver_evaluate_arm_batch(solver.get(), humeri.data(), arm_count, arm_batch.data())); },
-        arm_count, repeats);
-    // Humeri in every direction: uniformly random rotations (normalised
-    // Gaussian 4-vectors), so most lie outside the data, in the extension.
     std::normal_distribution<float> gaussian;
-    std::vector<SikQuat> sphere_humeri(arm_count);
-    for (auto &q : sphere_humeri) {
-        const glm::quat r = glm::normalize(glm::quat(gaussian(random), gaussian(random), gaussian(random), gaussian(random)));
-        q = sik::from_glm(r);
+    std::uniform_real_distribution<float> unit_interval(0.0f, 1.0f);
+    const auto band = [&](float low, float high) {
+        std::vector<SikQuat> out(arm_count);
+        for (auto &q : out) {
+            const float elevation = glm::radians(low + unit_interval(random) * (high - low));
+            const float plane = glm::radians(unit_interval(random) * 360.0f);
+            const glm::vec3 d(std::sin(elevation) * std::sin(plane), -std::cos(elevation),
+                              std::sin(elevation) * std::cos(plane));
+            q = sik::from_glm(glm::rotation(glm::vec3(0.0f, -1.0f, 0.0f), d));
+        }
+        return out;
+    };
+    struct ArmSet {
+        const char *name;
+        std::vector<SikQuat> humeri;
+        double single_ns = 0.0, batch_ns = 0.0;
+        float worst_chain = 0.0f;
+        bool batch_identical = true;
+    };
+    std::vector<ArmSet> sets;
+    sets.push_back({"data chain", std::vector<SikQuat>(humeri.begin(), humeri.begin() + arm_count)});
+    {
+        std::vector<SikQuat> random_humeri(arm_count);
+        for (auto &q : random_humeri) {
+            q = sik::from_glm(glm::normalize(glm::quat(gaussian(random), gaussian(random), gaussian(random), gaussian(random))));
+        }
+        sets.push_back({"uniformly random", random_humeri});
     }
-    const double sphere_ns = best_ns_per_item(
-        [&] {
-            for (size_t i = 0; i < arm_count; ++i) sik_solver_evaluate_arm(solver.get(), sphere_humeri[i], &sphere[i]);
-        },
-        arm_count, repeats);
+    sets.push_back({"hanging (5-25 deg)", band(5.0f, 25.0f)});
+    sets.push_back({"overhead (125-175 deg)", band(125.0f, 175.0f)});
+    std::vector<SikShoulderPose> arm(arm_count), arm_batch(arm_count);
+    for (ArmSet &set : sets) {
+        set.single_ns = best_ns_per_item(
+            [&] {
+                for (size_t i = 0; i < arm_count; ++i) sik_solver_evaluate_arm(solver.get(), set.humeri[i], &arm[i]);
+            },
+            arm_count, repeats);
+        set.batch_ns = best_ns_per_item(
+            [&] { sik::check(sik_solver_evaluate_arm_batch(solver.get(), set.humeri.data(), arm_count, arm_batch.data())); },
+            arm_count, repeats);
+        for (size_t i = 0; i < arm_count; ++i) {
+            const sik::GlmPose a = sik::to_glm(arm[i]);
+            set.worst_chain = std::max(set.worst_chain, angle_between(a.humerus_in_thorax(), sik::to_glm(set.humeri[i])));
+            set.batch_identical = set.batch_identical && std::memcmp(&arm[i], &arm_batch[i], sizeof arm[i]) == 0;
+        }
+    }
 
     // Same method, same data: the peer and the library agree.
     float worst = 0.0f, worst_batch = 0.0f, worst_arm = 0.0f;
@@ -239,12 +268,9 @@ int main(int argc, char **argv) {
         for (int j = 0; j < 3; ++j) worst = std::max(worst, angle_between(mine[j], peer[i][j]));
         worst_batch = std::max(worst_batch, std::memcmp(&single[i], &batch[i], sizeof batch[i]) == 0 ? 0.0f : 1.0f);
     }
-    for (size_t i = 0; i < arm_count; ++i) {
-        const sik::GlmPose a = sik::to_glm(arm[i]);
-        worst_arm = std::max(worst_arm, angle_between(a.humerus_in_thorax(), sik::to_glm(humeri[i])));
-        const sik::GlmPose b = sik::to_glm(sphere[i]);
-        worst_arm = std::max(worst_arm, angle_between(b.humerus_in_thorax(), sik::to_glm(sphere_humeri[i])));
-        worst_batch = std::max(worst_batch, std::memcmp(&arm[i], &arm_batch[i], sizeof arm[i]) == 0 ? 0.0f : 1.0f);
+    for (const ArmSet &set : sets) {
+        worst_arm = std::max(worst_arm, set.worst_chain);
+        if (!set.batch_identical) worst_batch = 1.0f;
     }
     sink = worst;
 
@@ -254,15 +280,16 @@ int main(int argc, char **argv) {
                 peer_ns / single_ns);
     std::printf("  %-40s %9.1f ns/evaluation   %6.1fx faster than the peer\n", "sik_solver_evaluate_batch", batch_ns,
                 peer_ns / batch_ns);
-    std::printf("arm mode, %zu humeri from the data chain:\n", arm_count);
-    std::printf("  %-40s %9.1f ns/evaluation\n", "sik_solver_evaluate_arm", arm_ns);
-    std::printf("  %-40s %9.1f ns/evaluation\n", "sik_solver_evaluate_arm_batch", arm_batch_ns);
-    std::printf("arm mode, %zu uniformly random humeri (every direction):\n", arm_count);
-    std::printf("  %-40s %9.1f ns/evaluation\n", "sik_solver_evaluate_arm", sphere_ns);
+    std::printf("arm mode, %zu humeri per set, best of %d runs (ratio to sik_solver_evaluate in this run):\n",
+                arm_count, repeats);
+    for (const ArmSet &set : sets) {
+        std::printf("  %-24s single %7.1f ns (%4.2fx paper)   batch %7.1f ns (%4.2fx paper)\n", set.name,
+                    set.single_ns, set.single_ns / single_ns, set.batch_ns, set.batch_ns / single_ns);
+    }
     std::printf("agreement: library vs GLM peer <= %.2e rad (limit 1e-4); batches identical to single calls: %s; "
                 "arm chain vs input <= %.2e rad\n",
                 worst, worst_batch == 0.0f ? "yes" : "NO", worst_arm);
-    const bool ok = worst <= 1e-4f && worst_batch == 0.0f && worst_arm <= 2e-5f;
+    const bool ok = worst <= 1e-4f && worst_batch == 0.0f && worst_arm <= 1e-6f;
     std::printf("glm_peer: %s\n", ok ? "agreement holds" : "DISAGREEMENT");
     return ok ? 0 : 1;
 }

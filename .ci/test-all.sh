@@ -64,6 +64,9 @@ run_suite ffi -DCMAKE_PREFIX_PATH="$build/prefix"
 run_suite ffi-asan -Dshoulder_ik_DIR="$build/lib" -DSIK_SANITIZE=ON -DSIK_TEST_PKGCONFIG=OFF
 run_suite ffi-valgrind -DCMAKE_PREFIX_PATH="$build/prefix" -DSIK_VALGRIND=ON
 
+echo "== platforms: Linux x86-64, Linux ARM64 and Windows x86-64 artifacts; the C suites under qemu-aarch64 and Wine"
+bash .ci/build-platforms.sh --test
+
 echo "== cpp_example: the viewer, headless under xvfb-run"
 cmake -S cpp_example -B "$build/example" -DCMAKE_PREFIX_PATH="$build/prefix"
 cmake --build "$build/example" -j "$jobs"

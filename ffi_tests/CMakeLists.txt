@@ -3,6 +3,9 @@
 # install prefix (CMAKE_PREFIX_PATH) or a build tree (shoulder_ik_DIR).
 #   SIK_SANITIZE=ON  builds everything with AddressSanitizer + UBSan.
 #   SIK_VALGRIND=ON  runs every test executable under valgrind memcheck.
+# Cross builds (a toolchain file from ../cmake/toolchains/, a prefix that
+# build-platforms.sh installed) run every test under the toolchain's
+# emulator: Wine for Windows, qemu-aarch64 for Linux ARM64.
 cmake_minimum_required(VERSION 3.16)
 project(shoulder_ik_ffi_tests LANGUAGES C CXX)
 
@@ -12,7 +15,18 @@ option(SIK_TEST_PKGCONFIG "Also link a test through pkg-config" ON)
 
 find_package(shoulder_ik 0.2 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
-find_package(glm CONFIG REQUIRED)
+if(CMAKE_CROSSCOMPILING)
+    # GLM is header-only, but its package points at the host's /usr/include,
+    # which a cross compiler must not search: its headers alone, staged.
+    find_path(SIK_GLM_HEADERS glm/glm.hpp PATHS /usr/include NO_CMAKE_FIND_ROOT_PATH REQUIRED)
+    set(_sik_glm_stage "${CMAKE_CURRENT_BINARY_DIR}/glm-include")
+    file(MAKE_DIRECTORY "${_sik_glm_stage}")
+    file(CREATE_LINK "${SIK_GLM_HEADERS}/glm" "${_sik_glm_stage}/glm" SYMBOLIC)
+    add_library(glm::glm INTERFACE IMPORTED)
+    set_target_properties(glm::glm PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_sik_glm_stage}")
+else()
+    find_package(glm CONFIG REQUIRED)
+endif()
 
 set(CMAKE_C_STANDARD 99)
 set(CMAKE_C_STANDARD_REQUIRED ON)
@@ -44,9 +58,37 @@ function(sik_test name source)
         set(SIK_LIBRARY shoulder_ik::shoulder_ik)
     endif()
     add_executable(${name} ${source})
-    target_link_libraries(${name} PRIVATE ${SIK_LIBRARY} Threads::Threads m)
-    add_test(NAME ${name} COMMAND ${SIK_TEST_LAUNCHER} $<TARGET_FILE:${name}> ${SIK_ARGS})
+    target_link_libraries(${name} PRIVATE ${SIK_LIBRARY} Threads::Threads)
+    if(NOT WIN32)
+        target_link_libraries(${name} PRIVATE m)
+    else()
+        # One executable that runs on its own: no libgcc or winpthread DLLs to find.
+        target_link_options(${name} PRIVATE -static-libgcc -static-libstdc++ -static)
+    endif()
+    if(SIK_TEST_LAUNCHER)
+        add_test(NAME ${name} COMMAND ${SIK_TEST_LAUNCHER} $<TARGET_FILE:${name}> ${SIK_ARGS})
+    else()
+        # By target name, so that a cross build's emulator runs it.
+        add_test(NAME ${name} COMMAND ${name} ${SIK_ARGS})
+    endif()
+    if(WIN32 AND CMAKE_CROSSCOMPILING)
+        set_tests_properties(${name} PROPERTIES ENVIRONMENT "WINEDEBUG=-all")
+    endif()
 endfunction()
+
+if(WIN32)
+    # Windows finds a DLL next to the executable: copy it there.
+    get_target_property(_sik_dll shoulder_ik::shoulder_ik IMPORTED_LOCATION)
+    file(COPY "${_sik_dll}" DESTINATION "${CMAKE_CURRENT_BINARY_DIR}")
+    if(CMAKE_CROSSCOMPILING_EMULATOR MATCHES "wine")
+        # Test-only, never shipped: Wine 8 lacks bcryptprimitives.dll, whose
+        # ProcessPrng Rust's standard library imports (Windows 10 and later
+        # have it). This stand-in forwards to RtlGenRandom.
+        add_library(bcryptprimitives SHARED wine/bcryptprimitives.c)
+        set_target_properties(bcryptprimitives PROPERTIES PREFIX "" OUTPUT_NAME bcryptprimitives)
+        target_link_options(bcryptprimitives PRIVATE -static-libgcc)
+    endif()
+endif()
 
 sik_test(header_c99 test_header_c99.c)
 sik_test(header_cxx17 test_header_cxx17.cpp)
@@ -60,8 +102,9 @@ sik_test(null_arguments test_null.c)
 sik_test(axes test_axes.c)
 sik_test(hardening test_hardening.c)
 sik_test(rig test_rig.c)
-if(NOT SIK_VALGRIND AND NOT SIK_SANITIZE)
-    # Interposes malloc, which the sanitizers and valgrind do themselves.
+if(NOT SIK_VALGRIND AND NOT SIK_SANITIZE AND NOT WIN32)
+    # Interposes malloc (ELF symbol interposition), which the sanitizers and
+    # valgrind do themselves.
     sik_test(allocation test_alloc.c)
 endif()
 sik_test(static_link test_static.c LIBRARY shoulder_ik::shoulder_ik_static)
@@ -82,8 +125,17 @@ endif()
 
 if(NOT SIK_VALGRIND AND NOT SIK_SANITIZE)
     get_target_property(SIK_SONAME shoulder_ik::shoulder_ik IMPORTED_SONAME)
+    # The binutils of the target, as CMake found them for its compiler
+    # (aarch64-linux-gnu-nm, x86_64-w64-mingw32-objdump, or the host's).
+    if(WIN32)
+        set(_sik_format pe)
+    else()
+        set(_sik_format elf)
+    endif()
     add_test(NAME exported_symbols
-             COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.sh"
+             COMMAND "${CMAKE_COMMAND}" -E env NM=${CMAKE_NM} READELF=${CMAKE_READELF}
+                     OBJDUMP=${CMAKE_OBJDUMP}
+                     sh "${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.sh"
                      $<TARGET_FILE:shoulder_ik::shoulder_ik> "${SIK_SONAME}"
-                     "${CMAKE_CURRENT_SOURCE_DIR}/../include/shoulder_ik.h")
+                     "${CMAKE_CURRENT_SOURCE_DIR}/../include/shoulder_ik.h" ${_sik_format})
 endif()

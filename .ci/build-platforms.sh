@@ -8,6 +8,10 @@
 #   x86_64-pc-windows-gnu      the same with mingw-w64: shoulder_ik.dll, libshoulder_ik.dll.a,
 #                              shoulder_ik.def, an MSVC-style shoulder_ik.lib (llvm-dlltool;
 #                              not tried with MSVC's linker here), libshoulder_ik.a
+# Then stages the engine packages with those binaries: build/dist/unity/
+# (the Unity package, Runtime/Plugins/<OS>/<CPU>/ with their .meta import
+# settings) and build/dist/unreal/ShoulderIk/ (the Unreal plugin,
+# Source/ThirdParty/shoulder_ik/lib/<platform>/).
 # With --test, also builds the C conformance suites (ffi_tests) for each
 # cross target and runs them under ctest with the target's emulator: Wine for
 # Windows, qemu-aarch64 for ARM64.
@@ -20,7 +24,7 @@ jobs=$(nproc 2>/dev/null || echo 2)
 run_tests=no
 [ "${1:-}" = "--test" ] && run_tests=yes
 
-bash .ci/install-debian-packages.sh cmake make rustc-web cargo-web rust-web-src llvm \
+bash .ci/install-debian-packages.sh cmake make cpio binutils rustc-web cargo-web rust-web-src llvm \
     gcc-mingw-w64-x86-64 g++-mingw-w64-x86-64 wine64 \
     gcc-aarch64-linux-gnu g++-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user libglm-dev
 
@@ -43,4 +47,37 @@ for target in x86_64-unknown-linux-gnu aarch64-unknown-linux-gnu x86_64-pc-windo
         (cd "$build/platforms/$target-ffi" && ctest --output-on-failure -j "$jobs")
     fi
 done
-echo "== build-platforms: artifacts in $build/dist/"
+# Engine packages with the binaries where the engines look for them.
+dist=$build/dist
+so_version=$(sed -n 's/^version = "\([0-9.]*\)"$/\1/p' Cargo.toml | head -1)
+soname=$(readelf -d "$dist/x86_64-unknown-linux-gnu/lib/libshoulder_ik.so.$so_version" | sed -n 's/.*Library soname: \[\(.*\)\].*/\1/p')
+echo "== build-platforms: the Unity package ($dist/unity/com.shoulder-ik.runtime)"
+unity=$dist/unity/com.shoulder-ik.runtime
+rm -rf "$dist/unity"
+mkdir -p "$unity"
+(cd bindings/csharp && find . -path './Tests~' -prune -o -type f -print | cpio -pdm --quiet "$unity")
+cp LICENSE-MIT LICENSE-APACHE "$unity/"
+cp "$dist/x86_64-pc-windows-gnu/bin/shoulder_ik.dll" "$unity/Runtime/Plugins/Windows/x86_64/shoulder_ik.dll"
+cp "$dist/x86_64-unknown-linux-gnu/lib/libshoulder_ik.so.$so_version" "$unity/Runtime/Plugins/Linux/x86_64/libshoulder_ik.so"
+cp "$dist/aarch64-unknown-linux-gnu/lib/libshoulder_ik.so.$so_version" "$unity/Runtime/Plugins/Linux/arm64/libshoulder_ik.so"
+# Unity ignores an asset without its .meta in a package: every file and folder has one.
+missing=$(cd "$unity" && find . -mindepth 1 ! -name '*.meta' | while read -r asset; do
+    [ -f "$asset.meta" ] || echo "$asset"; done)
+if [ -n "$missing" ]; then
+    echo "Unity package assets without a .meta file:"; echo "$missing"; exit 1
+fi
+duplicates=$(find "$unity" -name '*.meta' -exec sed -n 's/^guid: //p' {} + | sort | uniq -d)
+[ -z "$duplicates" ] || { echo "Unity package: GUIDs used twice: $duplicates"; exit 1; }
+echo "   $(find "$unity" -name '*.meta' | wc -l) assets, each with its .meta and its own GUID"
+echo "== build-platforms: the Unreal plugin ($dist/unreal/ShoulderIk)"
+unreal=$dist/unreal/ShoulderIk
+third_party=$unreal/Source/ThirdParty/shoulder_ik
+rm -rf "$dist/unreal"
+mkdir -p "$dist/unreal"
+cp -r bindings/unreal/ShoulderIk "$unreal"
+mkdir -p "$third_party/include" "$third_party/lib/Win64" "$third_party/lib/Linux" "$third_party/lib/LinuxArm64"
+cp include/shoulder_ik.h include/shoulder_ik.hpp "$third_party/include/"
+cp "$dist/x86_64-pc-windows-gnu/bin/shoulder_ik.dll" "$dist/x86_64-pc-windows-gnu/lib/shoulder_ik.lib" "$third_party/lib/Win64/"
+cp "$dist/x86_64-unknown-linux-gnu/lib/libshoulder_ik.so.$so_version" "$third_party/lib/Linux/$soname"
+cp "$dist/aarch64-unknown-linux-gnu/lib/libshoulder_ik.so.$so_version" "$third_party/lib/LinuxArm64/$soname"
+echo "== build-platforms: artifacts in $dist/"

@@ -72,10 +72,11 @@ cmake -S cpp_example -B "$build/example" -DCMAKE_PREFIX_PATH="$build/prefix"
 cmake --build "$build/example" -j "$jobs"
 (cd "$build/example" && ctest --output-on-failure)
 echo "== bindings: C# on Mono, the Unreal module against stub engine types"
-cmake -S bindings/csharp -B "$build/csharp" -DCMAKE_PREFIX_PATH="$build/prefix"
+cmake -S "bindings/csharp/Tests~" -B "$build/csharp" -DCMAKE_PREFIX_PATH="$build/prefix"
 cmake --build "$build/csharp"
 (cd "$build/csharp" && ctest --output-on-failure)
-cmake -S bindings/unreal -B "$build/unreal" -DCMAKE_PREFIX_PATH="$build/prefix"
+cmake -S bindings/unreal -B "$build/unreal" -DCMAKE_PREFIX_PATH="$build/prefix" \
+    -DSIK_UNREAL_PLUGIN="$build/dist/unreal/ShoulderIk"
 cmake --build "$build/unreal" -j "$jobs"
 (cd "$build/unreal" && ctest --output-on-failure)
 

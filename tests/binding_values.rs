@@ -136,3 +136,38 @@ fn cpp_wrapper_names_only_header_values() {
     }
     assert!(named >= 11, "{named}");
 }
+
+/// The engine packages name the library's files themselves: the Unreal rules
+/// stage the Linux library under its SONAME (what build.rs gives it), the
+/// Unity package's import settings exist for each staged binary.
+#[test]
+fn engine_packages_name_the_library_as_it_is_built() {
+    let (major, minor) = (
+        env!("CARGO_PKG_VERSION_MAJOR"),
+        env!("CARGO_PKG_VERSION_MINOR"),
+    );
+    let soname = if major == "0" {
+        format!("libshoulder_ik.so.0.{minor}")
+    } else {
+        format!("libshoulder_ik.so.{major}")
+    };
+    let rules = read("bindings/unreal/ShoulderIk/Source/ShoulderIk/ShoulderIk.Build.cs");
+    assert!(
+        rules.contains(&format!("LinuxSoname = \"{soname}\"")),
+        "ShoulderIk.Build.cs must stage the Linux library as {soname}"
+    );
+    for (meta, platform, cpu) in [
+        ("Windows/x86_64/shoulder_ik.dll.meta", "Standalone: Win64", "x86_64"),
+        ("Linux/x86_64/libshoulder_ik.so.meta", "Standalone: Linux64", "x86_64"),
+        ("Linux/arm64/libshoulder_ik.so.meta", "Standalone: Linux64", "ARM64"),
+    ] {
+        let text = read(&format!("bindings/csharp/Runtime/Plugins/{meta}"));
+        let enabled = format!("{platform}\n    second:\n      enabled: 1\n      settings:\n        CPU: {cpu}\n");
+        assert!(text.contains(&enabled), "{meta}: {platform} with CPU {cpu} enabled");
+        assert_eq!(
+            text.matches("enabled: 1").count(),
+            if cpu == "ARM64" { 1 } else { 2 },
+            "{meta}: only its player (and the editor of its OS) load it"
+        );
+    }
+}

@@ -5,16 +5,27 @@ project(shoulder_ik_unreal LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(shoulder_ik 0.2 CONFIG REQUIRED)
-add_executable(unreal_wrapper_test ShoulderIk/Private/ShoulderIkSolver.cpp stub/test_unreal_wrapper.cpp)
-target_include_directories(unreal_wrapper_test PRIVATE ShoulderIk/Public stub)
+add_executable(unreal_wrapper_test ShoulderIk/Source/ShoulderIk/Private/ShoulderIkSolver.cpp stub/test_unreal_wrapper.cpp)
+target_include_directories(unreal_wrapper_test PRIVATE ShoulderIk/Source/ShoulderIk/Public stub)
 target_compile_options(unreal_wrapper_test PRIVATE -Wall -Wextra -Werror)
 target_link_libraries(unreal_wrapper_test PRIVATE shoulder_ik::shoulder_ik)
 enable_testing()
 add_test(NAME unreal_wrapper COMMAND unreal_wrapper_test)
-find_program(MCS_EXECUTABLE mcs)
-if(MCS_EXECUTABLE)
+# The Build.cs rules, compiled against a stand-in UBT and run for Win64,
+# Linux and LinuxArm64 against the staged plugin (.ci/build-platforms.sh).
+set(SIK_UNREAL_PLUGIN "" CACHE PATH "The staged plugin (build/dist/unreal/ShoulderIk)")
+find_program(MCS_EXECUTABLE mcs REQUIRED)
+find_program(MONO_EXECUTABLE mono REQUIRED)
+set(RULES_EXE "${CMAKE_CURRENT_BINARY_DIR}/rules.exe")
+add_custom_command(
+    OUTPUT "${RULES_EXE}"
+    COMMAND "${MCS_EXECUTABLE}" -warnaserror+ -out:${RULES_EXE}
+            "${CMAKE_CURRENT_SOURCE_DIR}/stub/UnrealBuildToolStub.cs"
+            "${CMAKE_CURRENT_SOURCE_DIR}/ShoulderIk/Source/ShoulderIk/ShoulderIk.Build.cs"
+    DEPENDS stub/UnrealBuildToolStub.cs ShoulderIk/Source/ShoulderIk/ShoulderIk.Build.cs)
+add_custom_target(unreal_rules ALL DEPENDS "${RULES_EXE}")
+if(SIK_UNREAL_PLUGIN)
     add_test(NAME unreal_build_rules
-             COMMAND "${MCS_EXECUTABLE}" -warnaserror+ -target:library -out:${CMAKE_CURRENT_BINARY_DIR}/rules.dll
-                     "${CMAKE_CURRENT_SOURCE_DIR}/stub/UnrealBuildToolStub.cs"
-                     "${CMAKE_CURRENT_SOURCE_DIR}/ShoulderIk/ShoulderIk.Build.cs")
+             COMMAND "${MONO_EXECUTABLE}" "${RULES_EXE}" "${SIK_UNREAL_PLUGIN}/Source/ShoulderIk")
+    set_tests_properties(unreal_build_rules PROPERTIES PASS_REGULAR_EXPRESSION "[0-9]+ checks, 0 failed")
 endif()

@@ -163,7 +163,14 @@ namespace ShoulderIk
 
     internal static class Native
     {
+        // Desktop players and the editor load shoulder_ik.dll / libshoulder_ik.so
+        // from the package's Runtime/Plugins/<OS>/<CPU>/; iOS links the static
+        // library into the player, whose symbols P/Invoke finds as __Internal.
+#if UNITY_IOS && !UNITY_EDITOR
+        const string Library = "__Internal";
+#else
         const string Library = "shoulder_ik";
+#endif
 
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
         internal static extern Options sik_options_default();

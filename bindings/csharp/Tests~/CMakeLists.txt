@@ -1,5 +1,6 @@
 # The C# bindings' tests on Mono: compiled with mcs, run with mono against the
-# library found by find_package(shoulder_ik).
+# library found by find_package(shoulder_ik). In Tests~, which Unity never
+# imports: none of this compiles into a Unity project.
 cmake_minimum_required(VERSION 3.16)
 project(shoulder_ik_csharp LANGUAGES C)
 find_package(shoulder_ik 0.2 CONFIG REQUIRED)
@@ -9,13 +10,13 @@ set(TEST_EXE "${CMAKE_CURRENT_BINARY_DIR}/ShoulderIkTests.exe")
 add_custom_command(
     OUTPUT "${TEST_EXE}"
     COMMAND "${MCS_EXECUTABLE}" -langversion:7.2 -warnaserror+ -out:${TEST_EXE}
-            "${CMAKE_CURRENT_SOURCE_DIR}/Runtime/ShoulderIk.cs"
-            "${CMAKE_CURRENT_SOURCE_DIR}/Tests/ShoulderIkTests.cs"
-    DEPENDS Runtime/ShoulderIk.cs Tests/ShoulderIkTests.cs
+            "${CMAKE_CURRENT_SOURCE_DIR}/../Runtime/ShoulderIk.cs"
+            "${CMAKE_CURRENT_SOURCE_DIR}/ShoulderIkTests.cs"
+    DEPENDS ../Runtime/ShoulderIk.cs ShoulderIkTests.cs
     COMMENT "mcs ShoulderIkTests.exe")
 add_custom_target(csharp_tests ALL DEPENDS "${TEST_EXE}")
 enable_testing()
 add_test(NAME csharp_mono
          COMMAND "${CMAKE_COMMAND}" -E env "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:shoulder_ik::shoulder_ik>"
-                 "${MONO_EXECUTABLE}" --debug "${TEST_EXE}" "${CMAKE_CURRENT_SOURCE_DIR}/../../data/ludewig2009.csv")
+                 "${MONO_EXECUTABLE}" --debug "${TEST_EXE}" "${CMAKE_CURRENT_SOURCE_DIR}/../../../data/ludewig2009.csv")
 set_tests_properties(csharp_mono PROPERTIES PASS_REGULAR_EXPRESSION "csharp: [0-9]+ checks, 0 failed")

@@ -157,13 +157,30 @@ fn engine_packages_name_the_library_as_it_is_built() {
         "ShoulderIk.Build.cs must stage the Linux library as {soname}"
     );
     for (meta, platform, cpu) in [
-        ("Windows/x86_64/shoulder_ik.dll.meta", "Standalone: Win64", "x86_64"),
-        ("Linux/x86_64/libshoulder_ik.so.meta", "Standalone: Linux64", "x86_64"),
-        ("Linux/arm64/libshoulder_ik.so.meta", "Standalone: Linux64", "ARM64"),
+        (
+            "Windows/x86_64/shoulder_ik.dll.meta",
+            "Standalone: Win64",
+            "x86_64",
+        ),
+        (
+            "Linux/x86_64/libshoulder_ik.so.meta",
+            "Standalone: Linux64",
+            "x86_64",
+        ),
+        (
+            "Linux/arm64/libshoulder_ik.so.meta",
+            "Standalone: Linux64",
+            "ARM64",
+        ),
     ] {
         let text = read(&format!("bindings/csharp/Runtime/Plugins/{meta}"));
-        let enabled = format!("{platform}\n    second:\n      enabled: 1\n      settings:\n        CPU: {cpu}\n");
-        assert!(text.contains(&enabled), "{meta}: {platform} with CPU {cpu} enabled");
+        let enabled = format!(
+            "{platform}\n    second:\n      enabled: 1\n      settings:\n        CPU: {cpu}\n"
+        );
+        assert!(
+            text.contains(&enabled),
+            "{meta}: {platform} with CPU {cpu} enabled"
+        );
         assert_eq!(
             text.matches("enabled: 1").count(),
             if cpu == "ARM64" { 1 } else { 2 },

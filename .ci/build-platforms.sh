@@ -60,8 +60,9 @@ cp LICENSE-MIT LICENSE-APACHE "$unity/"
 cp "$dist/x86_64-pc-windows-gnu/bin/shoulder_ik.dll" "$unity/Runtime/Plugins/Windows/x86_64/shoulder_ik.dll"
 cp "$dist/x86_64-unknown-linux-gnu/lib/libshoulder_ik.so.$so_version" "$unity/Runtime/Plugins/Linux/x86_64/libshoulder_ik.so"
 cp "$dist/aarch64-unknown-linux-gnu/lib/libshoulder_ik.so.$so_version" "$unity/Runtime/Plugins/Linux/arm64/libshoulder_ik.so"
-# Unity ignores an asset without its .meta in a package: every file and folder has one.
-missing=$(cd "$unity" && find . -mindepth 1 ! -name '*.meta' | while read -r asset; do
+# Unity ignores an asset without its .meta in a package: every file and folder
+# has one (but in folders ending in ~, which Unity does not import).
+missing=$(cd "$unity" && find . -mindepth 1 -name '*~' -prune -o ! -name '*.meta' -print | while read -r asset; do
     [ -f "$asset.meta" ] || echo "$asset"; done)
 if [ -n "$missing" ]; then
     echo "Unity package assets without a .meta file:"; echo "$missing"; exit 1

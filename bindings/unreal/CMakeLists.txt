@@ -9,8 +9,22 @@ add_executable(unreal_wrapper_test ShoulderIk/Source/ShoulderIk/Private/Shoulder
 target_include_directories(unreal_wrapper_test PRIVATE ShoulderIk/Source/ShoulderIk/Public stub)
 target_compile_options(unreal_wrapper_test PRIVATE -Wall -Wextra -Werror)
 target_link_libraries(unreal_wrapper_test PRIVATE shoulder_ik::shoulder_ik)
+# The plugin's runtime module (FShoulderIkModule, FAnimNode_ShoulderIk) and
+# editor node (UAnimGraphNode_ShoulderIk) against stand-in engine types, run
+# on a stand-in mannequin through a clip.
+add_executable(unreal_anim_node_test
+    ShoulderIk/Source/ShoulderIk/Private/ShoulderIkModule.cpp
+    ShoulderIk/Source/ShoulderIk/Private/AnimNode_ShoulderIk.cpp
+    ShoulderIk/Source/ShoulderIkEditor/Private/AnimGraphNode_ShoulderIk.cpp
+    stub/test_anim_node.cpp)
+target_include_directories(unreal_anim_node_test PRIVATE
+    ShoulderIk/Source/ShoulderIk/Public ShoulderIk/Source/ShoulderIkEditor/Public stub)
+target_compile_options(unreal_anim_node_test PRIVATE -Wall -Wextra -Werror)
+target_link_libraries(unreal_anim_node_test PRIVATE shoulder_ik::shoulder_ik)
 enable_testing()
 add_test(NAME unreal_wrapper COMMAND unreal_wrapper_test)
+add_test(NAME unreal_anim_node COMMAND unreal_anim_node_test)
+set_tests_properties(unreal_anim_node PROPERTIES PASS_REGULAR_EXPRESSION "anim node: [0-9]+ checks, 0 failed")
 # The Build.cs rules, compiled against a stand-in UBT and run for Win64,
 # Linux and LinuxArm64 against the staged plugin (.ci/build-platforms.sh).
 set(SIK_UNREAL_PLUGIN "" CACHE PATH "The staged plugin (build/dist/unreal/ShoulderIk)")
@@ -22,7 +36,9 @@ add_custom_command(
     COMMAND "${MCS_EXECUTABLE}" -warnaserror+ -out:${RULES_EXE}
             "${CMAKE_CURRENT_SOURCE_DIR}/stub/UnrealBuildToolStub.cs"
             "${CMAKE_CURRENT_SOURCE_DIR}/ShoulderIk/Source/ShoulderIk/ShoulderIk.Build.cs"
-    DEPENDS stub/UnrealBuildToolStub.cs ShoulderIk/Source/ShoulderIk/ShoulderIk.Build.cs)
+            "${CMAKE_CURRENT_SOURCE_DIR}/ShoulderIk/Source/ShoulderIkEditor/ShoulderIkEditor.Build.cs"
+    DEPENDS stub/UnrealBuildToolStub.cs ShoulderIk/Source/ShoulderIk/ShoulderIk.Build.cs
+            ShoulderIk/Source/ShoulderIkEditor/ShoulderIkEditor.Build.cs)
 add_custom_target(unreal_rules ALL DEPENDS "${RULES_EXE}")
 if(SIK_UNREAL_PLUGIN)
     add_test(NAME unreal_build_rules

@@ -14,9 +14,26 @@ add_custom_command(
             "${CMAKE_CURRENT_SOURCE_DIR}/ShoulderIkTests.cs"
     DEPENDS ../Runtime/ShoulderIk.cs ShoulderIkTests.cs
     COMMENT "mcs ShoulderIkTests.exe")
-add_custom_target(csharp_tests ALL DEPENDS "${TEST_EXE}")
+# The Unity component against a stand-in for the UnityEngine types it uses.
+set(COMPONENT_EXE "${CMAKE_CURRENT_BINARY_DIR}/ShoulderIkShouldersTests.exe")
+add_custom_command(
+    OUTPUT "${COMPONENT_EXE}"
+    COMMAND "${MCS_EXECUTABLE}" -langversion:7.2 -warnaserror+ -out:${COMPONENT_EXE}
+            "${CMAKE_CURRENT_SOURCE_DIR}/../Runtime/ShoulderIk.cs"
+            "${CMAKE_CURRENT_SOURCE_DIR}/../Unity/ShoulderIkShoulders.cs"
+            "${CMAKE_CURRENT_SOURCE_DIR}/../Unity/UnityConversions.cs"
+            "${CMAKE_CURRENT_SOURCE_DIR}/UnityEngineStandIn.cs"
+            "${CMAKE_CURRENT_SOURCE_DIR}/ShoulderIkShouldersTests.cs"
+    DEPENDS ../Runtime/ShoulderIk.cs ../Unity/ShoulderIkShoulders.cs ../Unity/UnityConversions.cs
+            UnityEngineStandIn.cs ShoulderIkShouldersTests.cs
+    COMMENT "mcs ShoulderIkShouldersTests.exe")
+add_custom_target(csharp_tests ALL DEPENDS "${TEST_EXE}" "${COMPONENT_EXE}")
 enable_testing()
 add_test(NAME csharp_mono
          COMMAND "${CMAKE_COMMAND}" -E env "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:shoulder_ik::shoulder_ik>"
                  "${MONO_EXECUTABLE}" --debug "${TEST_EXE}" "${CMAKE_CURRENT_SOURCE_DIR}/../../../data/ludewig2009.csv")
 set_tests_properties(csharp_mono PROPERTIES PASS_REGULAR_EXPRESSION "csharp: [0-9]+ checks, 0 failed")
+add_test(NAME unity_component
+         COMMAND "${CMAKE_COMMAND}" -E env "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:shoulder_ik::shoulder_ik>"
+                 "${MONO_EXECUTABLE}" --debug "${COMPONENT_EXE}")
+set_tests_properties(unity_component PROPERTIES PASS_REGULAR_EXPRESSION "unity component: [0-9]+ checks, 0 failed")

@@ -1,0 +1,190 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
+// A component that puts the data's shoulder girdle on a character: add it next
+// to the Animator, and the clavicles follow the arms as measured shoulders do.
+using System;
+using UnityEngine;
+
+namespace ShoulderIk
+{
+    /// <summary>
+    /// Natural shoulders for a Humanoid (or any) character, on shoulder-ik's
+    /// rig mode. When enabled it captures the bind pose (the pose the
+    /// character holds then: the imported rest pose, before the Animator's
+    /// first update) or takes it from CaptureBindPose(); after the Animator,
+    /// each frame, it reads each upper arm's animated rotation, asks the rig
+    /// for the clavicle the data gives for that arm, and writes the clavicle's
+    /// rotation and the upper arm's (the upper arm keeps exactly its animated
+    /// orientation: the chain is closed). Bones come from the Humanoid avatar,
+    /// or from the fields below for generic rigs. Rotations cross to the
+    /// library in the character's own space (its root transform's), in
+    /// Unity axes; the library converts them.
+    /// Runs early in LateUpdate (execution order -50), so that hand IK that
+    /// runs after it sees the new shoulders.
+    /// </summary>
+    [DisallowMultipleComponent]
+    [DefaultExecutionOrder(-50)]
+    [AddComponentMenu("Animation/shoulder-ik Shoulders")]
+    public class ShoulderIkShoulders : MonoBehaviour
+    {
+        [Tooltip("The character's Animator; its Humanoid avatar names the bones. Empty: this GameObject's.")]
+        public Animator animator;
+
+        [Header("Sides")]
+        public bool rightSide = true;
+        public bool leftSide = true;
+        [Tooltip("0: the animation's clavicle, 1: the data's, between: a blend.")]
+        [Range(0f, 1f)] public float rightWeight = 1f;
+        [Range(0f, 1f)] public float leftWeight = 1f;
+
+        [Header("Method")]
+        [Tooltip("How the measured table is interpolated (README, \"Interpolation\").")]
+        public Interpolation interpolation = Interpolation.SeedSquad;
+        [Tooltip("Capture the bind pose when the component is enabled (else call CaptureBindPose).")]
+        public bool captureOnEnable = true;
+
+        [Header("Bones for generic rigs (empty: from the Humanoid avatar)")]
+        [Tooltip("The bone the clavicles hang from (chest or upper chest). Empty: the right clavicle's parent.")]
+        public Transform chest;
+        public Transform rightClavicle, rightUpperArm, rightForearm;
+        public Transform leftClavicle, leftUpperArm, leftForearm;
+
+        /// <summary>One side's bones, rig and solver.</summary>
+        sealed class Arm
+        {
+            public Transform Thorax, Clavicle, UpperArm, Forearm;
+            public Solver Solver;
+            public Rig Rig;
+            public void Release()
+            {
+                if (Rig != null) Rig.Dispose();
+                if (Solver != null) Solver.Dispose();
+                Rig = null;
+                Solver = null;
+            }
+        }
+
+        readonly Arm[] arms = { new Arm(), new Arm() };
+        bool captured;
+
+        /// <summary>Whether a bind pose is captured and the rigs are ready.</summary>
+        public bool IsReady { get { return captured; } }
+
+        void OnEnable()
+        {
+            if (captureOnEnable && !captured) CaptureBindPose();
+        }
+
+        void OnDestroy()
+        {
+            ReleaseRigs();
+            captured = false;
+        }
+
+        /// <summary>
+        /// Takes the character's current pose as the bind pose of both sides
+        /// (call it while the character holds its reference pose) and builds
+        /// their rigs. Returns false, with a warning, when bones are missing
+        /// or the library refuses the pose.
+        /// </summary>
+        public bool CaptureBindPose()
+        {
+            ReleaseRigs();
+            captured = false;
+            Animator source = animator != null ? animator : GetComponent<Animator>();
+            Transform root = source != null ? source.transform : transform;
+            for (int index = 0; index < 2; index++)
+            {
+                bool right = index == 0;
+                if (!(right ? rightSide : leftSide)) continue;
+                Arm arm = arms[index];
+                arm.Clavicle = Pick(right ? rightClavicle : leftClavicle, source, right ? HumanBodyBones.RightShoulder : HumanBodyBones.LeftShoulder);
+                arm.UpperArm = Pick(right ? rightUpperArm : leftUpperArm, source, right ? HumanBodyBones.RightUpperArm : HumanBodyBones.LeftUpperArm);
+                arm.Forearm = Pick(right ? rightForearm : leftForearm, source, right ? HumanBodyBones.RightLowerArm : HumanBodyBones.LeftLowerArm);
+                arm.Thorax = chest != null ? chest : (arm.Clavicle != null ? arm.Clavicle.parent : null);
+                if (arm.Thorax == null || arm.Clavicle == null || arm.UpperArm == null || arm.Forearm == null)
+                {
+                    Debug.LogWarning("shoulder-ik: the " + (right ? "right" : "left") +
+                                     " side's chest, clavicle, upper arm or forearm bone is missing; that side stays off.");
+                    continue;
+                }
+                RigDesc desc = RigDesc.Default;
+                desc.Axes = AxesKind.Unity;
+                desc.Thorax = BoneOf(root, arm.Thorax);
+                desc.Clavicle = BoneOf(root, arm.Clavicle);
+                desc.UpperArm = BoneOf(root, arm.UpperArm);
+                desc.Elbow = root.InverseTransformPoint(arm.Forearm.position).ToSik();
+                try
+                {
+                    Options options = Options.Default;
+                    options.Interpolation = interpolation;
+                    options.Side = right ? Side.Right : Side.Left;
+                    arm.Solver = new Solver(options);
+                    arm.Rig = new Rig(arm.Solver, desc);
+                }
+                catch (ShoulderIkException e)
+                {
+                    Debug.LogWarning("shoulder-ik: the " + (right ? "right" : "left") + " side's bind pose was refused: " + e.Message);
+                    arm.Release();
+                }
+            }
+            captured = arms[0].Rig != null || arms[1].Rig != null;
+            return captured;
+        }
+
+        void LateUpdate()
+        {
+            if (!captured) return;
+            Animator source = animator != null ? animator : GetComponent<Animator>();
+            Quaternion rootInverse = Quaternion.Inverse((source != null ? source.transform : transform).rotation);
+            for (int index = 0; index < 2; index++)
+            {
+                Arm arm = arms[index];
+                float weight = index == 0 ? rightWeight : leftWeight;
+                if (arm.Rig == null || !(index == 0 ? rightSide : leftSide) || !(weight > 0f)) continue;
+                // The animation's pose, in the character's own space.
+                Quaternion thorax = rootInverse * arm.Thorax.rotation;
+                Quaternion upperArm = rootInverse * arm.UpperArm.rotation;
+                Quaternion clavicleLocal = Quaternion.Inverse(arm.Thorax.rotation) * arm.Clavicle.rotation;
+                RigInput input = new RigInput
+                {
+                    Thorax = thorax.ToSik(),
+                    UpperArm = upperArm.ToSik(),
+                    ClavicleLocal = clavicleLocal.ToSik(),
+                    Weight = Math.Min(weight, 1f),
+                };
+                RigOutput output;
+                try
+                {
+                    output = arm.Rig.Evaluate(input);
+                }
+                catch (ShoulderIkException e)
+                {
+                    Debug.LogWarning("shoulder-ik: " + e.Message);
+                    continue;
+                }
+                // Through world rotations, so that any parent chain is right:
+                // the clavicle relative to the thorax bone, the upper arm
+                // relative to the clavicle.
+                arm.Clavicle.rotation = arm.Thorax.rotation * output.ClavicleLocal.ToUnity();
+                arm.UpperArm.rotation = arm.Clavicle.rotation * output.UpperArmLocal.ToUnity();
+            }
+        }
+
+        void ReleaseRigs()
+        {
+            foreach (Arm arm in arms) arm.Release();
+        }
+
+        static Transform Pick(Transform given, Animator source, HumanBodyBones bone)
+        {
+            if (given != null) return given;
+            return source != null && source.isHuman ? source.GetBoneTransform(bone) : null;
+        }
+
+        static Bone BoneOf(Transform root, Transform bone)
+        {
+            Quaternion rotation = Quaternion.Inverse(root.rotation) * bone.rotation;
+            return new Bone(rotation.ToSik(), root.InverseTransformPoint(bone.position).ToSik());
+        }
+    }
+}

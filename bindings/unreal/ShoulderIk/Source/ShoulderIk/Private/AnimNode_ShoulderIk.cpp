@@ -1,0 +1,133 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
+#include "AnimNode_ShoulderIk.h"
+
+#include "shoulder_ik.h"
+
+DEFINE_LOG_CATEGORY_STATIC(LogShoulderIkNode, Log, All);
+
+namespace
+{
+SikQuat ToSik(const FQuat& Q)
+{
+    return SikQuat{static_cast<float>(Q.X), static_cast<float>(Q.Y), static_cast<float>(Q.Z), static_cast<float>(Q.W)};
+}
+
+FQuat FromSik(const SikQuat& Q) { return FQuat(Q.x, Q.y, Q.z, Q.w); }
+
+SikVec3 ToSik(const FVector& V)
+{
+    return SikVec3{static_cast<float>(V.X), static_cast<float>(V.Y), static_cast<float>(V.Z)};
+}
+
+/** A bone's reference pose in component space: its ref-pose locals composed up the parents. */
+FTransform ComponentSpaceRefPose(const FBoneContainer& Bones, FCompactPoseBoneIndex Index)
+{
+    FTransform Pose = Bones.GetRefPoseTransform(Index);
+    for (FCompactPoseBoneIndex Parent = Bones.GetParentBoneIndex(Index); Parent.GetInt() >= 0;
+         Parent = Bones.GetParentBoneIndex(Parent))
+    {
+        Pose = Pose * Bones.GetRefPoseTransform(Parent);
+    }
+    return Pose;
+}
+
+SikBone BoneOf(const FTransform& Pose) { return SikBone{ToSik(Pose.GetRotation()), ToSik(Pose.GetTranslation())}; }
+}  // namespace
+
+FShoulderIkRigs::~FShoulderIkRigs()
+{
+    sik_rig_free(Rig[0]);
+    sik_rig_free(Rig[1]);
+}
+
+bool FAnimNode_ShoulderIk::HasRig(int32 Side) const
+{
+    return Rigs.IsValid() && Side >= 0 && Side < 2 && Rigs->Rig[Side] != nullptr;
+}
+
+void FAnimNode_ShoulderIk::InitializeBoneReferences(const FBoneContainer& RequiredBones)
+{
+    FBoneReference* References[] = {&Chest, &RightClavicle, &RightUpperArm, &RightLowerArm, &LeftClavicle, &LeftUpperArm, &LeftLowerArm};
+    for (FBoneReference* Reference : References)
+    {
+        Reference->Initialize(RequiredBones);
+    }
+    Rigs = MakeShared<FShoulderIkRigs>();
+    if (!Chest.IsValidToEvaluate(RequiredBones))
+    {
+        return;
+    }
+    const FBoneReference* Arms[2][3] = {{&RightClavicle, &RightUpperArm, &RightLowerArm}, {&LeftClavicle, &LeftUpperArm, &LeftLowerArm}};
+    for (int32 Side = 0; Side < 2; ++Side)
+    {
+        if (!Arms[Side][0]->IsValidToEvaluate(RequiredBones) || !Arms[Side][1]->IsValidToEvaluate(RequiredBones) ||
+            !Arms[Side][2]->IsValidToEvaluate(RequiredBones))
+        {
+            continue;
+        }
+        SikRigDesc Desc = sik_rig_desc_default();
+        Desc.axes = SIK_AXES_UNREAL;
+        Desc.up = ToSik(CharacterUp);
+        Desc.forward = ToSik(CharacterForward);
+        Desc.thorax = BoneOf(ComponentSpaceRefPose(RequiredBones, Chest.GetCompactPoseIndex(RequiredBones)));
+        Desc.clavicle = BoneOf(ComponentSpaceRefPose(RequiredBones, Arms[Side][0]->GetCompactPoseIndex(RequiredBones)));
+        Desc.upper_arm = BoneOf(ComponentSpaceRefPose(RequiredBones, Arms[Side][1]->GetCompactPoseIndex(RequiredBones)));
+        Desc.elbow = ToSik(ComponentSpaceRefPose(RequiredBones, Arms[Side][2]->GetCompactPoseIndex(RequiredBones)).GetTranslation());
+        SikOptions Options = sik_options_default();
+        Options.interpolation = static_cast<uint32_t>(Interpolation);
+        Options.side = Side == 0 ? SIK_SIDE_RIGHT : SIK_SIDE_LEFT;
+        SikSolver* Solver = nullptr;
+        if (sik_solver_new(&Options, &Solver) != SIK_OK || sik_rig_new(Solver, &Desc, &Rigs->Rig[Side]) != SIK_OK)
+        {
+            UE_LOG(LogShoulderIkNode, Warning, TEXT("shoulder-ik: %s side: %s"), Side == 0 ? TEXT("right") : TEXT("left"),
+                   UTF8_TO_TCHAR(sik_last_error_message()));
+            Rigs->Rig[Side] = nullptr;
+        }
+        sik_solver_free(Solver);  // the rig keeps its own copy
+    }
+}
+
+bool FAnimNode_ShoulderIk::IsValidToEvaluate(const USkeleton* /*Skeleton*/, const FBoneContainer& RequiredBones)
+{
+    return Chest.IsValidToEvaluate(RequiredBones) && (HasRig(0) || HasRig(1));
+}
+
+void FAnimNode_ShoulderIk::EvaluateSkeletalControl_AnyThread(FComponentSpacePoseContext& Output, TArray<FBoneTransform>& OutBoneTransforms)
+{
+    const FBoneContainer& Bones = Output.Pose.GetPose().GetBoneContainer();
+    const FCompactPoseBoneIndex ChestIndex = Chest.GetCompactPoseIndex(Bones);
+    const FQuat ThoraxRotation = Output.Pose.GetComponentSpaceTransform(ChestIndex).GetRotation();
+    const FBoneReference* Arms[2][2] = {{&RightClavicle, &RightUpperArm}, {&LeftClavicle, &LeftUpperArm}};
+    const float Weights[2] = {RightAlpha, LeftAlpha};
+    for (int32 Side = 0; Side < 2; ++Side)
+    {
+        if (!HasRig(Side) || !(Weights[Side] > 0.0f))
+        {
+            continue;
+        }
+        const FCompactPoseBoneIndex ClavicleIndex = Arms[Side][0]->GetCompactPoseIndex(Bones);
+        const FCompactPoseBoneIndex UpperArmIndex = Arms[Side][1]->GetCompactPoseIndex(Bones);
+        const FTransform Clavicle = Output.Pose.GetComponentSpaceTransform(ClavicleIndex);
+        const FTransform UpperArm = Output.Pose.GetComponentSpaceTransform(UpperArmIndex);
+        SikRigInput Input;
+        Input.thorax = ToSik(ThoraxRotation);
+        Input.upper_arm = ToSik(UpperArm.GetRotation());
+        Input.clavicle_local = ToSik(ThoraxRotation.Inverse() * Clavicle.GetRotation());
+        Input.weight = Weights[Side] < 1.0f ? Weights[Side] : 1.0f;
+        SikRigOutput Result;
+        if (sik_rig_evaluate(Rigs->Rig[Side], &Input, &Result) != SIK_OK)
+        {
+            UE_LOG(LogShoulderIkNode, Warning, TEXT("shoulder-ik: %s"), UTF8_TO_TCHAR(sik_last_error_message()));
+            continue;
+        }
+        // The clavicle turns about its own origin (the SC joint); the
+        // shoulder moves with it, and the upper arm keeps its orientation.
+        const FQuat NewClavicle = ThoraxRotation * FromSik(Result.clavicle_local);
+        const FQuat NewUpperArm = NewClavicle * FromSik(Result.upper_arm_local);
+        const FVector Offset = Clavicle.GetRotation().Inverse().RotateVector(UpperArm.GetTranslation() - Clavicle.GetTranslation());
+        OutBoneTransforms.Add(FBoneTransform(ClavicleIndex, FTransform(NewClavicle, Clavicle.GetTranslation(), Clavicle.GetScale3D())));
+        OutBoneTransforms.Add(FBoneTransform(
+            UpperArmIndex, FTransform(NewUpperArm, Clavicle.GetTranslation() + NewClavicle.RotateVector(Offset), UpperArm.GetScale3D())));
+    }
+    OutBoneTransforms.Sort(FCompareBoneTransformIndex());
+}

@@ -47,9 +47,14 @@ fn screaming(camel: &str) -> String {
 
 /// The members of a C# enum `public enum NAME : TYPE { A = 0, B = 1 }`.
 fn csharp_enum(source: &str, name: &str) -> Vec<(String, i64)> {
+    enum_members(source, &format!("public enum {name} "))
+}
+
+/// The `Member = value` pairs of the enum whose declaration starts `declaration`.
+fn enum_members(source: &str, declaration: &str) -> Vec<(String, i64)> {
     let start = source
-        .find(&format!("public enum {name} "))
-        .unwrap_or_else(|| panic!("C# enum {name} not found"));
+        .find(declaration)
+        .unwrap_or_else(|| panic!("enum {declaration} not found"));
     let body = &source[start..];
     let body = &body[body.find('{').unwrap() + 1..body.find('}').unwrap()];
     body.split(',')
@@ -185,6 +190,28 @@ fn engine_packages_name_the_library_as_it_is_built() {
             text.matches("enabled: 1").count(),
             if cpu == "ARM64" { 1 } else { 2 },
             "{meta}: only its player (and the editor of its OS) load it"
+        );
+    }
+}
+
+/// The Unreal node's interpolation enum (cast to the C value) holds the
+/// header's values.
+#[test]
+fn unreal_enum_equals_the_header() {
+    let header = header_values();
+    let node = read("bindings/unreal/ShoulderIk/Source/ShoulderIk/Public/AnimNode_ShoulderIk.h");
+    let members = enum_members(&node, "enum class EShoulderIkInterpolation ");
+    let in_header = header
+        .keys()
+        .filter(|name| name.starts_with("SIK_INTERPOLATION_"))
+        .count();
+    assert_eq!(members.len(), in_header, "{members:?}");
+    for (member, value) in members {
+        let c_name = format!("SIK_INTERPOLATION_{}", screaming(&member));
+        assert_eq!(
+            header.get(&c_name),
+            Some(&value),
+            "{member} = {value}, header {c_name}"
         );
     }
 }

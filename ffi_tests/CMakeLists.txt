@@ -102,6 +102,9 @@ sik_test(null_arguments test_null.c)
 sik_test(axes test_axes.c)
 sik_test(hardening test_hardening.c)
 sik_test(rig test_rig.c)
+# The conformance vectors (conformance/README.md): every case within its tolerance, every status equal.
+sik_test(sik_conformance sik_conformance.c ARGS "${CMAKE_CURRENT_SOURCE_DIR}/../conformance/vectors.csv")
+set_tests_properties(sik_conformance PROPERTIES PASS_REGULAR_EXPRESSION "sik_conformance: [0-9]+ cases, 0 failed, 0 malformed")
 if(NOT SIK_VALGRIND AND NOT SIK_SANITIZE AND NOT WIN32)
     # Interposes malloc (ELF symbol interposition), which the sanitizers and
     # valgrind do themselves.

@@ -499,7 +499,15 @@ impl Rig {
     /// the data ([`Error::OutsideData`]).
     pub fn evaluate(&self, input: &RigInput) -> Result<RigOutput, Error> {
         let frame = self.check(input)?;
-        self.evaluate_checked(input, &frame)
+        self.evaluate_checked(input, &frame, Girdle::Fast)
+    }
+
+    /// [`Rig::evaluate`] with arm mode's reference inversion instead of its
+    /// fast path (microseconds, not nanoseconds): what conformance data and
+    /// accuracy checks compare the fast path with.
+    pub fn evaluate_exact(&self, input: &RigInput) -> Result<RigOutput, Error> {
+        let frame = self.check(input)?;
+        self.evaluate_checked(input, &frame, Girdle::Exact)
     }
 
     /// Many frames (or characters): `out[i]` is [`Rig::evaluate`] of
@@ -538,14 +546,14 @@ impl Rig {
         for index in 0..count {
             let frame = self.check(&input(index)).map_err(in_batch(index))?;
             if self.solver.options().out_of_range == crate::solver::OutOfRange::Reject {
-                self.evaluate_checked(&input(index), &frame)
+                self.evaluate_checked(&input(index), &frame, Girdle::Fast)
                     .map_err(in_batch(index))?;
             }
         }
         for index in 0..count {
             let input = input(index);
             let frame = self.check(&input)?;
-            write(index, self.evaluate_checked(&input, &frame)?);
+            write(index, self.evaluate_checked(&input, &frame, Girdle::Fast)?);
         }
         Ok(())
     }
@@ -600,14 +608,22 @@ impl Rig {
         }
     }
 
-    fn evaluate_checked(&self, input: &RigInput, frame: &Frame) -> Result<RigOutput, Error> {
+    fn evaluate_checked(
+        &self,
+        input: &RigInput,
+        frame: &Frame,
+        girdle: Girdle,
+    ) -> Result<RigOutput, Error> {
         let g = self.anatomy_in_thorax;
         // The humerus direction in the anatomical thorax frame (side-mirrored).
         let arm = side_mirror(
             self.side,
             g.conjugate() * (frame.upper_arm_in_thorax * self.elbow_in_upper_arm),
         );
-        let [sc, ac] = self.solver.girdle_right(arm)?;
+        let [sc, ac] = match girdle {
+            Girdle::Fast => self.solver.girdle_right(arm)?,
+            Girdle::Exact => self.solver.girdle_right_exact(arm)?,
+        };
         // The clavicle bone's aim: its bind aim plus the data line's change.
         let aim = side_mirror_quat(self.side, self.clavicle_aim(self.data_line(sc, ac)));
         let data_clavicle = g * aim * self.clavicle_after_aim;
@@ -639,6 +655,15 @@ impl Rig {
         }
         Ok(output)
     }
+}
+
+/// Which inversion gives rig mode its girdle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Girdle {
+    /// Arm mode's fast path (what evaluate calls use).
+    Fast,
+    /// The reference inversion.
+    Exact,
 }
 
 /// An input's rotations after the checks, in ISB axes: the upper arm

@@ -520,6 +520,11 @@ impl Solver {
         Ok(self.solve_right(direction, false)?.girdle)
     }
 
+    /// [`Solver::girdle_right`] by the reference inversion (no fast path).
+    pub(crate) fn girdle_right_exact(&self, direction: DVec3) -> Result<[DQuat; 2], Error> {
+        Ok(self.exact_inversion(direction)?.girdle)
+    }
+
     /// Arm mode's inversion for a right-side direction, with the twist if asked.
     fn solve_right(&self, direction: DVec3, twist: bool) -> Result<ArmSolution, Error> {
         let solution = self.arm.solve(&self.paper, direction, twist);

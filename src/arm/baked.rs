@@ -30,7 +30,7 @@ use glam::{DQuat, Quat, Vec3};
 /// Fit tolerances: the girdle and the twist (radians), and the nominal
 /// angles (degrees), on the check points.
 pub(crate) const GIRDLE_TOLERANCE_RAD: f64 = 1e-6;
-const TWIST_TOLERANCE_RAD: f64 = 1e-5;
+const TWIST_TOLERANCE_RAD: f64 = 2e-6;
 const NOMINAL_TOLERANCE_DEG: f64 = 3e-4;
 
 /// How far (degrees of nominal angle) a patch's (θ, ψ) may lie outside it

@@ -49,18 +49,18 @@ pub fn swing_from_hanging(direction: DVec3) -> DQuat {
 #[inline]
 pub(crate) fn swing_from_hanging_f32(direction: Vec3) -> Quat {
     let Vec3 { x, y, z } = direction;
+    let horizontal_squared = x * x + z * z;
+    // Straight up as the f64 swing sees it (its quaternion shorter than
+    // 1e-12): the same limit, 180° about z.
+    if y > 0.0 && horizontal_squared < 1e-24 {
+        return Quat::from_xyzw(0.0, 0.0, 1.0, 0.0);
+    }
     let w = if y > 0.0 {
-        (x * x + z * z) / (1.0 + y)
+        horizontal_squared / (1.0 + y)
     } else {
         1.0 - y
     };
-    let q = Quat::from_xyzw(-z, 0.0, x, w);
-    let length = q.length();
-    if length < 1e-20 {
-        Quat::from_xyzw(0.0, 0.0, 1.0, 0.0)
-    } else {
-        q / length
-    }
+    Quat::from_xyzw(-z, 0.0, x, w).normalize()
 }
 
 /// [`approximate_atan2`] in f32 for the run time's direction angles, within
@@ -235,6 +235,18 @@ mod tests {
         for (elevation, plane) in [(0.0, 0.0), (45.0, 30.0), (120.0, -100.0), (179.9, 10.0)] {
             let d = direction_from_angles_deg(elevation, plane);
             assert!((swing_from_hanging(d) * HUMERUS_AXIS - d).length() < 1e-9);
+        }
+        // The f32 swing agrees with it, also near and exactly straight up.
+        for d in [
+            direction_from_angles_deg(45.0, 30.0),
+            direction_from_angles_deg(179.99, 10.0),
+            DVec3::new(0.0, 1.0, 1.2e-16),
+            DVec3::Y,
+            DVec3::NEG_Y,
+        ] {
+            let f32_swing = swing_from_hanging_f32(d.as_vec3()).as_dquat();
+            let error = crate::rotation::angle_between(f32_swing, swing_from_hanging(d));
+            assert!(error < 1e-5, "{d:?}: {error}");
         }
         assert!((swing_from_hanging(DVec3::Y) * HUMERUS_AXIS - DVec3::Y).length() < 1e-12);
     }

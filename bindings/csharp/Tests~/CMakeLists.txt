@@ -27,7 +27,16 @@ add_custom_command(
     DEPENDS ../Runtime/ShoulderIk.cs ../Unity/ShoulderIkShoulders.cs ../Unity/UnityConversions.cs
             UnityEngineStandIn.cs ShoulderIkShouldersTests.cs
     COMMENT "mcs ShoulderIkShouldersTests.exe")
-add_custom_target(csharp_tests ALL DEPENDS "${TEST_EXE}" "${COMPONENT_EXE}")
+# The conformance vectors through the bindings.
+set(CONFORMANCE_EXE "${CMAKE_CURRENT_BINARY_DIR}/ConformanceRunner.exe")
+add_custom_command(
+    OUTPUT "${CONFORMANCE_EXE}"
+    COMMAND "${MCS_EXECUTABLE}" -langversion:7.2 -warnaserror+ -out:${CONFORMANCE_EXE}
+            "${CMAKE_CURRENT_SOURCE_DIR}/../Runtime/ShoulderIk.cs"
+            "${CMAKE_CURRENT_SOURCE_DIR}/ConformanceRunner.cs"
+    DEPENDS ../Runtime/ShoulderIk.cs ConformanceRunner.cs
+    COMMENT "mcs ConformanceRunner.exe")
+add_custom_target(csharp_tests ALL DEPENDS "${TEST_EXE}" "${COMPONENT_EXE}" "${CONFORMANCE_EXE}")
 enable_testing()
 add_test(NAME csharp_mono
          COMMAND "${CMAKE_COMMAND}" -E env "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:shoulder_ik::shoulder_ik>"
@@ -37,3 +46,7 @@ add_test(NAME unity_component
          COMMAND "${CMAKE_COMMAND}" -E env "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:shoulder_ik::shoulder_ik>"
                  "${MONO_EXECUTABLE}" --debug "${COMPONENT_EXE}")
 set_tests_properties(unity_component PROPERTIES PASS_REGULAR_EXPRESSION "unity component: [0-9]+ checks, 0 failed")
+add_test(NAME csharp_conformance
+         COMMAND "${CMAKE_COMMAND}" -E env "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:shoulder_ik::shoulder_ik>"
+                 "${MONO_EXECUTABLE}" --debug "${CONFORMANCE_EXE}" "${CMAKE_CURRENT_SOURCE_DIR}/../../../conformance/vectors.csv")
+set_tests_properties(csharp_conformance PROPERTIES PASS_REGULAR_EXPRESSION "csharp conformance: [0-9]+ cases, 0 failed")

@@ -133,7 +133,11 @@ fn arbitrary_table() -> impl Strategy<Value = String> {
             let span = planes[planes.len() - 1] - planes[0];
             let planes: Vec<f64> = planes.iter().map(|p| planes[0] + (p - planes[0]) * 300.0 / span.max(300.0)).collect();
             let top = elevations[elevations.len() - 1];
-            let elevations: Vec<f64> = elevations.iter().map(|e| e * 180.0 / top.max(180.0)).collect();
+            // Scaled into 0..=180 (the rescaling can round the top a hair above 180).
+            let elevations: Vec<f64> = elevations
+                .iter()
+                .map(|e| (e * 180.0 / top.max(180.0)).min(180.0))
+                .collect();
             let mut text = format!(
                 "shoulder-ik-table,1\nunit,deg\njoint,SC,{},a,b,c\njoint,AC,{},d,e,f\njoint,GH,{},g,h,i\n\
                  columns,plane_deg,elevation_deg,a,b,c,d,e,f,g,h,i\n",

@@ -376,13 +376,9 @@ fn the_bind_pose_replays() {
 
 /// The upper arm lands where the animation put it, and the clavicle moves
 /// with it without jumps: per frame, no more than 0.7 times the arm's step
-/// where both frames lie in the measured directions (the data alone), and no
-/// more than 1.25 times it anywhere. Near the hanging arm the planes' girdles
-/// must meet in one resting pose; measured shoulders still differ between
-/// planes close to it (Henninger et al. 2020: the scapula by 9° between the
-/// frontal and sagittal planes at 15° of elevation, 21° of arc apart), so
-/// there the clavicle line may move about as fast as the arm sweeping across
-/// the planes, never faster by more than a quarter.
+/// plus 0.05°, on every clip, the measured directions and the extension
+/// alike (reported apart: where both frames lie in the data, the data alone
+/// decides).
 #[test]
 fn the_arm_goes_where_it_was_asked_and_nothing_jumps() {
     let solvers = [solver(Side::Right), solver(Side::Left)];
@@ -414,9 +410,8 @@ fn the_arm_goes_where_it_was_asked_and_nothing_jumps() {
                     let arm_step = last_arm.angle_between(pose.arm).to_degrees();
                     let clavicle_step = last_clavicle.angle_between(clavicle).to_degrees();
                     let data_only = in_data(last_arm) && in_data(pose.arm);
-                    let bound = if data_only { 0.7 } else { 1.25 };
                     assert!(
-                        clavicle_step <= bound * arm_step + 0.05,
+                        clavicle_step <= 0.7 * arm_step + 0.05,
                         "{engine:?} {bind:?} {side:?} {name}: clavicle {clavicle_step} deg for arm {arm_step} deg"
                     );
                     if arm_step > 0.1 {

@@ -14,7 +14,8 @@
 //!   rates of the table's first 30° ([`REST_CLAVICLE_RATE`],
 //!   [`REST_SCAPULA_RATE`]). Only near the hanging arm, below
 //!   [`REST_CONVERGE_DEG`], do the planes converge (linearly) to one resting
-//!   girdle, their mean at 0°.
+//!   girdle: their mean at 0°, pulled toward the frontal plane's
+//!   ([`REST_FRONTAL_PULL`]).
 //! - **Arm overhead (θ above the table).** The clavicle goes on at the rates
 //!   other studies measured there ([`OVERHEAD_CLAVICLE_RATES_DEG`]); the
 //!   scapula continues the table's last 30° ([`OVERHEAD_SCAPULA_RATE`]).
@@ -41,14 +42,20 @@ use crate::rotation::{wrap_angle, EulerSequence};
 use glam::DQuat;
 
 /// Below this nominal elevation (degrees) the planes' resting girdles
-/// converge to one (at most half the table's lowest elevation). A trade:
+/// converge to one (at most 0.6 of the table's lowest elevation). A trade:
 /// measured planes still differ near the hanging arm (Henninger et al. 2020:
-/// the scapula by 9° between the frontal and sagittal planes at 15°), and a
-/// frontal clavicle keeps its own slow rhythm down to 5–10° (Sahara et al.
-/// 2006), which a wider zone would spoil; a narrower one would sweep the
-/// girdle across the planes faster near the pole (the shoulder moving as fast
-/// as the arm within 12°; rig mode's tests bound it).
-pub(crate) const REST_CONVERGE_DEG: f64 = 12.0;
+/// the scapula by 9° between the frontal and sagittal planes at 15°), which a
+/// wider zone would blur; a narrower one would sweep the girdle across the
+/// planes faster near the pole (rig mode's clavicle would outrun 0.7 times
+/// the arm, the bound its tests hold).
+pub(crate) const REST_CONVERGE_DEG: f64 = 17.0;
+
+/// The resting girdle: the planes' mean at 0°, pulled this far (a slerp
+/// weight) toward the posture of the plane nearest the frontal one. The arm
+/// hangs at the side, where abduction starts; and the frontal clavicle then
+/// keeps the slow rhythm measured below 30° (Sahara et al. 2006) although the
+/// planes converge over a wide zone.
+pub(crate) const REST_FRONTAL_PULL: f64 = 0.4;
 
 /// The clavicle below the table: its Y-X'-Z'' angles (protraction,
 /// elevation, axial rotation) continue at these fractions of the rates of
@@ -242,7 +249,7 @@ impl Extension {
         let gap = 360.0 - (planes[planes.len() - 1] - planes[0]);
         let hold_deg = PLANE_HOLD_DEG.min(gap / 4.0);
         let mut extension = Extension {
-            rest_converge_deg: REST_CONVERGE_DEG.min(low / 2.0),
+            rest_converge_deg: REST_CONVERGE_DEG.min(0.6 * low),
             overhead_converge_deg: 180.0 - OVERHEAD_CONVERGE_DEG.min((180.0 - high) / 2.0),
             hold_deg,
             behind_deg: gap - 2.0 * hold_deg,
@@ -265,7 +272,19 @@ impl Extension {
             let postures: Vec<[DQuat; 2]> = columns.iter().map(|c| at(elevation, c)).collect();
             [0, 1].map(|k| mean_rotation(&postures.iter().map(|p| p[k]).collect::<Vec<_>>()))
         };
-        let (rest, overhead) = (average(0.0), average(180.0));
+        let (mean_rest, overhead) = (average(0.0), average(180.0));
+        let frontal = columns
+            .iter()
+            .min_by(|a, b| a.plane_deg.abs().total_cmp(&b.plane_deg.abs()))
+            .map(|column| at(0.0, column))
+            .expect("a table has planes");
+        let rest = [0, 1].map(|k| {
+            blend_slerp(
+                mean_rest[k],
+                align_hemisphere(mean_rest[k], frontal[k]),
+                REST_FRONTAL_PULL,
+            )
+        });
         let twists: Vec<f64> = columns
             .iter()
             .map(|c| extension.data_sample(source, 0, 0.0, c).twist)

@@ -197,7 +197,7 @@ static class ShoulderIkShouldersTests
                 {
                     double armStep = Rad(lastArm[side], armDirection) * 180 / Math.PI;
                     double lineStep = Rad(lastLine[side], line) * 180 / Math.PI;
-                    Check(lineStep <= 1.25 * armStep + 0.05, kind + ": frame " + frame + " clavicle " + lineStep + " deg for arm " + armStep);
+                    Check(lineStep <= 0.7 * armStep + 0.05, kind + ": frame " + frame + " clavicle " + lineStep + " deg for arm " + armStep);
                     if (armStep > 0.1) worstRatio = Math.Max(worstRatio, lineStep / armStep);
                 }
                 lastLine[side] = line;

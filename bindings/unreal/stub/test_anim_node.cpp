@@ -209,7 +209,7 @@ int main() {
             if (Clip[f].Continues) {
                 const double ArmStep = Angle(LastArm[Side], Arm) * 180 / Pi;
                 const double LineStep = Angle(LastLine[Side], Line[Side]) * 180 / Pi;
-                CHECK(LineStep <= 1.25 * ArmStep + 0.05);
+                CHECK(LineStep <= 0.7 * ArmStep + 0.05);
                 if (ArmStep > 0.1) WorstRatio = std::max(WorstRatio, LineStep / ArmStep);
             }
             LastLine[Side] = Line[Side];

@@ -44,7 +44,7 @@ use crate::axes::{quat_to_isb, vec3_to_isb, Axes};
 use crate::error::Error;
 use crate::rotation::mirror_sagittal_f64;
 use crate::solver::{unit, Side, Solver};
-use glam::{DMat3, DQuat, DVec3, Quat, Vec3};
+use glam::{DMat3, DQuat, DVec3, Mat3, Quat, Vec3};
 
 /// The length of the clavicle from SC to AC (metres) in the landmark model
 /// that places GH for the data's clavicle line: a rounded adult value, the
@@ -228,17 +228,58 @@ pub struct Rig {
     clavicle_after_aim: DQuat,
     /// `Th_b⁻¹ · U_b`: the upper arm at bind relative to the thorax bone.
     upper_arm_in_thorax_bind: DQuat,
+    /// The same constants in f32, for the per-frame fast path.
+    fast: FastRig,
 }
 
-/// A quaternion input as it is (f64), finite and not zero, or the error naming it.
-fn raw_quat(q: Quat, field: &'static str) -> Result<DQuat, Error> {
+/// A rig's per-frame constants in f32 (glam's SIMD types): what
+/// [`Rig::evaluate`] computes with; the f64 path stays for inputs f32 cannot
+/// normalise, directions the baked map has no fit for, and the reference.
+#[derive(Clone, Copy, Debug)]
+struct FastRig {
+    axes_to_isb: Mat3,
+    isb_to_axes: Mat3,
+    handedness: f32,
+    anatomy_in_thorax: Quat,
+    elbow_in_upper_arm: Vec3,
+    scapula_local_bind: Quat,
+    scapula_in_anatomy_bind: Quat,
+    scapula_data_bind_inverse: Quat,
+    /// The aim offset's elevation and protraction turns, (cos, sin).
+    aim_elevation: [f32; 2],
+    aim_protraction: [f32; 2],
+    clavicle_after_aim: Quat,
+}
+
+/// A quaternion input is finite and not zero, or the error naming it.
+#[inline]
+fn check_quat(q: Quat, field: &'static str) -> Result<(), Error> {
     if !q.is_finite() {
         return Err(Error::NotFiniteInput { input: field });
     }
     if q == Quat::from_xyzw(0.0, 0.0, 0.0, 0.0) {
         return Err(Error::ZeroLength { input: field });
     }
-    Ok(q.as_dquat())
+    Ok(())
+}
+
+/// An input's rotations are finite and not zero, its weight in 0..=1; or why not.
+#[inline]
+fn validate(input: &RigInput) -> Result<(), Error> {
+    check_quat(input.thorax, "input.thorax")?;
+    check_quat(input.upper_arm, "input.upper_arm")?;
+    check_quat(input.clavicle_local, "input.clavicle_local")?;
+    if input.weight.is_nan() {
+        return Err(Error::NotFiniteInput {
+            input: "input.weight",
+        });
+    }
+    if !(0.0..=1.0).contains(&input.weight) {
+        return Err(Error::InvalidWeight {
+            weight: f64::from(input.weight),
+        });
+    }
+    Ok(())
 }
 
 /// The unit quaternion of a rig field (f64), or the error naming it.
@@ -407,6 +448,19 @@ impl Rig {
                 * (thorax.conjugate() * anatomy_bind).conjugate()
                 * (thorax.conjugate() * clavicle),
             upper_arm_in_thorax_bind: thorax.conjugate() * upper_arm,
+            fast: FastRig {
+                axes_to_isb: Mat3::IDENTITY,
+                isb_to_axes: Mat3::IDENTITY,
+                handedness: 1.0,
+                anatomy_in_thorax: Quat::IDENTITY,
+                elbow_in_upper_arm: Vec3::ZERO,
+                scapula_local_bind: Quat::IDENTITY,
+                scapula_in_anatomy_bind: Quat::IDENTITY,
+                scapula_data_bind_inverse: Quat::IDENTITY,
+                aim_elevation: [1.0, 0.0],
+                aim_protraction: [1.0, 0.0],
+                clavicle_after_aim: Quat::IDENTITY,
+            },
         };
         // The data at the bind arm direction.
         let arm = side_mirror(side, anatomy_bind.conjugate() * elbow_direction);
@@ -422,6 +476,25 @@ impl Rig {
             rig.scapula_in_anatomy_bind = anatomy_bind.conjugate() * scapula_rotation;
             rig.scapula_data_bind_inverse = (sc * ac).conjugate();
         }
+        rig.fast = FastRig {
+            axes_to_isb: rig.axes_to_isb.as_mat3(),
+            isb_to_axes: rig.isb_to_axes.as_mat3(),
+            handedness: rig.handedness as f32,
+            anatomy_in_thorax: rig.anatomy_in_thorax.as_quat(),
+            elbow_in_upper_arm: rig.elbow_in_upper_arm.as_vec3(),
+            scapula_local_bind: rig.scapula_local_bind.as_quat(),
+            scapula_in_anatomy_bind: rig.scapula_in_anatomy_bind.as_quat(),
+            scapula_data_bind_inverse: rig.scapula_data_bind_inverse.as_quat(),
+            aim_elevation: [
+                rig.aim_offset.elevation.cos as f32,
+                rig.aim_offset.elevation.sin as f32,
+            ],
+            aim_protraction: [
+                rig.aim_offset.protraction.cos as f32,
+                rig.aim_offset.protraction.sin as f32,
+            ],
+            clavicle_after_aim: rig.clavicle_after_aim.as_quat(),
+        };
         Ok(rig)
     }
 
@@ -498,16 +571,19 @@ impl Rig {
     /// ([`Error::InvalidWeight`]), and for a rejecting solver an arm outside
     /// the data ([`Error::OutsideData`]).
     pub fn evaluate(&self, input: &RigInput) -> Result<RigOutput, Error> {
-        let frame = self.check(input)?;
-        self.evaluate_checked(input, &frame, Girdle::Fast)
+        validate(input)?;
+        match self.evaluate_fast(input)? {
+            Some(output) => Ok(output),
+            None => self.evaluate_checked(input, &self.frame(input), Girdle::Fast),
+        }
     }
 
     /// [`Rig::evaluate`] with arm mode's reference inversion instead of its
     /// fast path (microseconds, not nanoseconds): what conformance data and
     /// accuracy checks compare the fast path with.
     pub fn evaluate_exact(&self, input: &RigInput) -> Result<RigOutput, Error> {
-        let frame = self.check(input)?;
-        self.evaluate_checked(input, &frame, Girdle::Exact)
+        validate(input)?;
+        self.evaluate_checked(input, &self.frame(input), Girdle::Exact)
     }
 
     /// Many frames (or characters): `out[i]` is [`Rig::evaluate`] of
@@ -543,42 +619,38 @@ impl Rig {
                 error: Box::new(error),
             }
         };
+        let reject = self.solver.options().out_of_range == crate::solver::OutOfRange::Reject;
         for index in 0..count {
-            let frame = self.check(&input(index)).map_err(in_batch(index))?;
-            if self.solver.options().out_of_range == crate::solver::OutOfRange::Reject {
-                self.evaluate_checked(&input(index), &frame, Girdle::Fast)
-                    .map_err(in_batch(index))?;
+            let input = input(index);
+            validate(&input).map_err(in_batch(index))?;
+            if reject {
+                self.evaluate_validated(&input).map_err(in_batch(index))?;
             }
         }
         for index in 0..count {
-            let input = input(index);
-            let frame = self.check(&input)?;
-            write(index, self.evaluate_checked(&input, &frame, Girdle::Fast)?);
+            write(index, self.evaluate_validated(&input(index))?);
         }
         Ok(())
     }
 
-    /// The input's rotations, unit, in ISB axes; or why they cannot be used.
-    fn check(&self, input: &RigInput) -> Result<Frame, Error> {
-        let thorax = raw_quat(input.thorax, "input.thorax")?;
-        let upper_arm = raw_quat(input.upper_arm, "input.upper_arm")?;
-        let clavicle_local = raw_quat(input.clavicle_local, "input.clavicle_local")?;
-        if input.weight.is_nan() {
-            return Err(Error::NotFiniteInput {
-                input: "input.weight",
-            });
+    /// [`Rig::evaluate`] of an input that passed [`validate`].
+    #[inline]
+    fn evaluate_validated(&self, input: &RigInput) -> Result<RigOutput, Error> {
+        match self.evaluate_fast(input)? {
+            Some(output) => Ok(output),
+            None => self.evaluate_checked(input, &self.frame(input), Girdle::Fast),
         }
-        if !(0.0..=1.0).contains(&input.weight) {
-            return Err(Error::InvalidWeight {
-                weight: f64::from(input.weight),
-            });
-        }
-        // Th⁻¹ · U from the raw quaternions, normalised once (their f32
-        // components square without overflow in f64), then in ISB axes.
-        Ok(Frame {
+    }
+
+    /// A validated input's rotations in f64 and ISB axes: `Th⁻¹ · U` from the
+    /// raw quaternions, normalised once (their f32 components square without
+    /// overflow in f64).
+    fn frame(&self, input: &RigInput) -> Frame {
+        let (thorax, upper_arm) = (input.thorax.as_dquat(), input.upper_arm.as_dquat());
+        Frame {
             upper_arm_in_thorax: self.to_isb((thorax.conjugate() * upper_arm).normalize()),
-            clavicle_local,
-        })
+            clavicle_local: input.clavicle_local.as_dquat(),
+        }
     }
 
     /// A rotation in the rig's axes, in ISB axes.
@@ -606,6 +678,100 @@ impl Rig {
         } else {
             DQuat::IDENTITY
         }
+    }
+
+    /// [`Rig::evaluate_checked`] in f32 for a checked input; `None` where
+    /// the f64 path must answer (an upper arm relative to the thorax whose
+    /// components f32 cannot normalise, a direction without a baked fit).
+    #[inline]
+    fn evaluate_fast(&self, input: &RigInput) -> Result<Option<RigOutput>, Error> {
+        let f = &self.fast;
+        let relative = input.thorax.conjugate() * input.upper_arm;
+        let length_squared = relative.length_squared();
+        if !(1e-30..1e30).contains(&length_squared) {
+            return Ok(None);
+        }
+        let to_isb = |q: Quat| {
+            let v = f.axes_to_isb * Vec3::new(q.x, q.y, q.z) * f.handedness;
+            Quat::from_xyzw(v.x, v.y, v.z, q.w)
+        };
+        let upper_arm = to_isb(relative * length_squared.sqrt().recip());
+        let g = f.anatomy_in_thorax;
+        let mirror_vec = |v: Vec3| match self.side {
+            Side::Right => v,
+            Side::Left => Vec3::new(v.x, v.y, -v.z),
+        };
+        let mirror_quat = |q: Quat| match self.side {
+            Side::Right => q,
+            Side::Left => Quat::from_xyzw(-q.x, -q.y, q.z, q.w),
+        };
+        let arm = mirror_vec(g.conjugate() * (upper_arm * f.elbow_in_upper_arm));
+        let Some([sc, ac]) = self.solver.girdle_right_fast(arm)? else {
+            return Ok(None);
+        };
+        // The data line (SC → GH, or SC → AC with a scapula bone) and the
+        // clavicle's aim from it, as clavicle_aim does in f64.
+        let ac_in_clavicle = Vec3::new(0.0, 0.0, CLAVICLE_LENGTH as f32);
+        let line = if self.has_scapula {
+            sc * ac_in_clavicle
+        } else {
+            sc * (ac_in_clavicle
+                + ac * Vec3::new(
+                    GH_IN_SCAPULA[0] as f32,
+                    GH_IN_SCAPULA[1] as f32,
+                    GH_IN_SCAPULA[2] as f32,
+                ))
+        };
+        let horizontal = (line.x * line.x + line.z * line.z).sqrt();
+        let length = (horizontal * horizontal + line.y * line.y).sqrt();
+        let turn = |[cos, sin]: [f32; 2], x: f32, y: f32| (cos * x - sin * y, sin * x + cos * y);
+        let (e_cos, e_sin) = turn(f.aim_elevation, horizontal, line.y);
+        let (p_cos, p_sin) = turn(f.aim_protraction, line.z, line.x);
+        let (ec, es) = (length + e_cos, e_sin);
+        let (pc, ps) = (horizontal + p_cos, p_sin);
+        let aim = Quat::from_xyzw(-pc * es, ps * ec, ps * es, pc * ec);
+        let aim_length = aim.length();
+        if aim_length.is_nan() || aim_length <= 0.0 {
+            return Ok(None);
+        }
+        let data_clavicle = g * mirror_quat(aim / aim_length) * f.clavicle_after_aim;
+        let data_scapula = if self.has_scapula {
+            let scapula_turn = mirror_quat(sc * ac * f.scapula_data_bind_inverse);
+            data_clavicle.conjugate() * g * scapula_turn * f.scapula_in_anatomy_bind
+        } else {
+            Quat::IDENTITY
+        };
+        let weight = input.weight;
+        let (clavicle, scapula) = if weight >= 1.0 {
+            (data_clavicle, data_scapula)
+        } else {
+            if !(1e-30..1e30).contains(&input.clavicle_local.length_squared()) {
+                return Ok(None);
+            }
+            let blend = |from: Quat, to: Quat| {
+                let to = if from.dot(to) < 0.0 { -to } else { to };
+                from.slerp(to, weight).normalize()
+            };
+            (
+                blend(to_isb(input.clavicle_local.normalize()), data_clavicle),
+                blend(f.scapula_local_bind, data_scapula),
+            )
+        };
+        let upper_arm_local = ((clavicle * scapula).conjugate() * upper_arm).normalize();
+        let out = |q: Quat| {
+            let v = f.isb_to_axes * Vec3::new(q.x, q.y, q.z) * f.handedness;
+            Quat::from_xyzw(v.x, v.y, v.z, q.w)
+        };
+        Ok(Some(RigOutput {
+            clavicle_local: if weight == 0.0 {
+                // Exactly the animation's own rotation, not its round trip.
+                input.clavicle_local
+            } else {
+                out(clavicle.normalize())
+            },
+            scapula_local: out(scapula),
+            upper_arm_local: out(upper_arm_local),
+        }))
     }
 
     fn evaluate_checked(

@@ -520,6 +520,18 @@ impl Solver {
         Ok(self.solve_right(direction, false)?.girdle)
     }
 
+    /// [`Solver::girdle_right`] in f32 from the baked map alone, with the
+    /// range policy; `Ok(None)` where the baked map has no fit (the f64 path
+    /// answers).
+    #[inline]
+    pub(crate) fn girdle_right_fast(&self, direction: Vec3) -> Result<Option<[Quat; 2]>, Error> {
+        let Some(baked) = self.arm.fast(direction, false) else {
+            return Ok(None);
+        };
+        self.reject_outside_f32(&baked)?;
+        Ok(Some(baked.girdle))
+    }
+
     /// [`Solver::girdle_right`] by the reference inversion (no fast path).
     pub(crate) fn girdle_right_exact(&self, direction: DVec3) -> Result<[DQuat; 2], Error> {
         Ok(self.exact_inversion(direction)?.girdle)

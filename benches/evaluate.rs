@@ -219,7 +219,20 @@ fn arm(c: &mut Criterion) {
     group.finish();
 }
 
+#[path = "synthetic_table.rs"]
+mod synthetic_table;
+
 fn build(c: &mut Criterion) {
+    // At the node limit (22 x 22 = 484 of 512 nodes), smooth and rough.
+    let mut group = c.benchmark_group("solver_new_at_the_node_limit");
+    group.sample_size(10);
+    for rough in [false, true] {
+        let text = synthetic_table::table(22, 22, rough);
+        group.bench_function(if rough { "rough" } else { "smooth" }, |b| {
+            b.iter(|| Solver::from_table_text(black_box(&text), Options::default()).unwrap())
+        });
+    }
+    group.finish();
     c.bench_function("solver_new", |b| {
         b.iter(|| black_box(Solver::new(Options::default()).unwrap()))
     });

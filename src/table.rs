@@ -32,10 +32,10 @@ const PLANE_COLUMN: &str = "plane_deg";
 pub const MAX_TABLE_BYTES: usize = 16 << 20;
 const ELEVATION_COLUMN: &str = "elevation_deg";
 /// The most nodes (planes × elevations) a table may have. A solver's build
-/// time and memory grow with the number of nodes (README, "Limits"); this
-/// keeps building any accepted table within about a second. The shipped
-/// table has 57.
-pub const MAX_TABLE_NODES: usize = 4096;
+/// time and memory grow with the number of nodes (README, "Limits": arm
+/// mode bakes a fit per table cell); this keeps building any accepted table
+/// within about a second and a few MiB. The shipped table has 57.
+pub const MAX_TABLE_NODES: usize = 512;
 /// Quoted input in error messages is cut to this many characters.
 const QUOTE_CHARS: usize = 80;
 

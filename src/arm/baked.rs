@@ -73,8 +73,11 @@ const MARGIN: f64 = 0.08;
 const MAX_SPLITS: usize = 4;
 const PIECES_PER_PATCH: usize = 3;
 /// A piece whose best fit misses its tolerance by more than this factor is
-/// not split: its data is not smooth enough for splitting to help.
-const HOPELESS: f64 = 1e3;
+/// not split: its data is not smooth enough for splitting to help (on the
+/// shipped table no piece misses by more than a few times before its split
+/// fits; tables whose direction map folds miss by far more, and splitting
+/// them only costs build time).
+const HOPELESS: f64 = 10.0;
 
 /// Resolution (degrees) of the direction grid that names candidate patches.
 const GRID_STEP_DEG: f64 = 3.0;
@@ -877,6 +880,30 @@ fn fit_piece(
     let mut stage_one = None;
     let mut best_miss = f64::INFINITY;
     let equations = NormalEquations::new(&sample_inputs, &targets(&samples, &base, 0, NOMINAL));
+    // First the two richest degree pairs: where even they miss by more than
+    // HOPELESS (the direction map folds, or bends too fast), no cheaper fit
+    // and no split will do, and the piece goes to the reference at once.
+    let probe_miss = DEGREES[DEGREES.len() - 2..]
+        .iter()
+        .filter(|&&degrees| samples.len() >= 2 * terms(degrees))
+        .filter_map(|&degrees| {
+            let coefficients = equations.solve(degrees)?;
+            let worst = checks
+                .iter()
+                .zip(&check_inputs)
+                .map(|(s, &(u, v))| {
+                    let n = sum::<NOMINAL>(&coefficients, degrees, &powers(u), &powers(v));
+                    (f64::from(base[0] + n[0]) - s.outputs[0])
+                        .abs()
+                        .max((f64::from(base[1] + n[1]) - s.outputs[1]).abs())
+                })
+                .fold(0.0f64, f64::max);
+            Some(worst / NOMINAL_TOLERANCE_DEG)
+        })
+        .fold(f64::INFINITY, f64::min);
+    if probe_miss > HOPELESS {
+        return (piece, None, probe_miss);
+    }
     for degrees in DEGREES {
         if samples.len() < 2 * terms(degrees) {
             continue;

@@ -176,7 +176,7 @@ pub unsafe extern "C" fn sik_solver_new(
 /// - `out_solver`: receives the new solver on success, untouched on failure;
 ///   the caller owns it and releases it with `sik_solver_free`.
 ///
-/// Limits (README, "Limits"): at most 16 MiB of text and at most 4,096 nodes
+/// Limits (README, "Limits"): at most 16 MiB of text and at most 512 nodes
 /// (planes × elevations); larger tables are `SIK_ERROR_INVALID_TABLE`.
 ///
 /// Returns `SIK_OK`, `SIK_ERROR_NULL_ARGUMENT`, `SIK_ERROR_INVALID_OPTIONS`,

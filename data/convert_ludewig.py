@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Write data/ludewig2009.csv from the 36 per-angle CSVs of the Ludewig table.
 
-Usage: python3 data/convert_ludewig.py ../shared/data/ludewig_table > data/ludewig2009.csv
+Usage: python3 data/convert_ludewig.py RAW_FOLDER > data/ludewig2009.csv
+(RAW_FOLDER: the 36 raw CSVs named in data/README.md)
 
 The output is the shoulder-ik table format (see data/README.md): one row per
 (plane, elevation), the values copied digit for digit from the sources.

@@ -360,16 +360,14 @@ fn solver_is_send_and_sync() {
     assert_send_sync::<Solver>();
 }
 
-/// The shipped table holds exactly the published figures of the raw CSVs, when
-/// they are at hand (beside the repository, as in CI and the developers' machines).
+/// The shipped table holds exactly the published figures of the raw CSVs
+/// (data/README.md), when `SIK_LUDEWIG_RAW_DIR` names a folder of them.
 #[test]
 fn shipped_table_equals_the_raw_measurements() {
-    let folder =
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/ludewig_table");
-    if !folder.is_dir() {
-        println!("skipped: {} is not here", folder.display());
+    let Some(folder) = std::env::var_os("SIK_LUDEWIG_RAW_DIR").map(std::path::PathBuf::from) else {
+        println!("skipped: SIK_LUDEWIG_RAW_DIR is not set");
         return;
-    }
+    };
     let table = MotionTable::embedded().unwrap();
     let columns = [
         (Joint::Sc, ["SC_protraction", "SC_elevation", "SC_rotation"]),

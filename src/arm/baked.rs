@@ -22,7 +22,8 @@
 //! patch that holds the answer), then its girdle from (θ, ψ).
 
 use super::extension::{CellSource, Extension, Patch};
-use super::geometry::approximate_atan2_f32;
+use super::geometry::{approximate_atan2_f32, select};
+use super::kernel::{kernel, Kernel, DEGREES, MAX_DEGREE};
 use crate::interpolation::align_hemisphere;
 use crate::rotation::{angle_between, wrap_angle};
 use glam::{DQuat, Quat, Vec3};
@@ -38,30 +39,6 @@ const NOMINAL_TOLERANCE_DEG: f64 = 3e-4;
 /// their fit tolerance.
 const MEMBERSHIP_MARGIN_DEG: f64 = 1e-3;
 
-/// Degree pairs (elevation, plane) tried in order, cheapest first, for both stages.
-const DEGREES: [(usize, usize); 20] = [
-    (2, 0),
-    (3, 0),
-    (4, 0),
-    (5, 0),
-    (3, 1),
-    (5, 1),
-    (3, 2),
-    (5, 2),
-    (3, 3),
-    (4, 3),
-    (3, 5),
-    (4, 4),
-    (4, 5),
-    (5, 5),
-    (7, 0),
-    (7, 1),
-    (6, 3),
-    (3, 7),
-    (7, 4),
-    (5, 7),
-];
-const MAX_DEGREE: usize = 7;
 /// Samples per direction of a patch's fit (over the patch extended by
 /// [`MARGIN`] of its size on each side), and check points (between them).
 const FIT_SAMPLES: [usize; 2] = [10, 12];
@@ -95,10 +72,11 @@ const OUTPUTS: usize = NOMINAL + GIRDLE + TWIST;
 #[derive(Clone, Debug)]
 struct Piece {
     patch: Patch,
-    /// The piece's nominal bounds (degrees; planes in the extension's turn)
-    /// widened by [`MEMBERSHIP_MARGIN_DEG`], in f32 for the run time's
-    /// membership test: elevation low, high; plane low, high.
-    bounds: [f32; 4],
+    /// Half the piece's nominal extent (degrees) widened by
+    /// [`MEMBERSHIP_MARGIN_DEG`], elevation and plane, in f32 for the run
+    /// time's membership test: (θ, ψ) is in the piece when it lies within
+    /// them of `nominal_centre`.
+    half_extent: [f32; 2],
     /// Stage 1's inputs: `(u, v) = M · (e − e_c, wrap(p − p_c))`, an affine
     /// map fitted so that the piece's nominal rectangle lands near [−1, 1]²:
     /// it takes up the direction map's linear part and keeps the polynomial
@@ -122,12 +100,40 @@ struct Piece {
     fit: Option<Fit>,
 }
 
-/// Where a piece's two polynomials are and of which degrees.
+/// Where a piece's polynomials are, of which degrees, and their compiled
+/// evaluations: stage 1's (θ, ψ), then stage 2's girdle and twist.
 #[derive(Clone, Copy, Debug)]
 struct Fit {
     nominal_degrees: (usize, usize),
     girdle_degrees: (usize, usize),
     offset: usize,
+    nominal: Kernel<NOMINAL>,
+    girdle: Kernel<GIRDLE>,
+    twist: Kernel<TWIST>,
+}
+
+impl Fit {
+    /// The kernels of a degree pair per stage (`None` for a pair without one).
+    fn new(nominal_degrees: (usize, usize), girdle_degrees: (usize, usize)) -> Option<Fit> {
+        Some(Fit {
+            nominal_degrees,
+            girdle_degrees,
+            offset: 0,
+            nominal: kernel(nominal_degrees)?,
+            girdle: kernel(girdle_degrees)?,
+            twist: kernel(girdle_degrees)?,
+        })
+    }
+
+    /// Where stage 2's coefficients start, after stage 1's.
+    fn girdle_offset(&self) -> usize {
+        terms(self.nominal_degrees) * NOMINAL
+    }
+
+    /// Where the twist's coefficients start, after the girdle's.
+    fn twist_offset(&self) -> usize {
+        self.girdle_offset() + terms(self.girdle_degrees) * GIRDLE
+    }
 }
 
 /// A patch's pieces: a uniform split into `splits` parts.
@@ -151,6 +157,37 @@ pub(crate) struct BakedMap {
     grid: Vec<u16>,
     /// The largest fit error found on the check points (radians, girdle).
     worst_error_rad: f64,
+    /// The table's nominal rectangle widened by the edge tolerance.
+    table: NominalRectangle,
+}
+
+/// A rectangle of nominal angles as its centre and half extents (degrees),
+/// for a membership test without branches in f32.
+#[derive(Clone, Copy, Debug)]
+struct NominalRectangle {
+    centre: [f32; 2],
+    half_extent: [f32; 2],
+}
+
+impl NominalRectangle {
+    fn new(elevation_deg: [f64; 2], plane_deg: [f64; 2], margin_deg: f64) -> NominalRectangle {
+        let [e0, e1] = elevation_deg;
+        let [p0, p1] = plane_deg;
+        NominalRectangle {
+            centre: [((e0 + e1) / 2.0) as f32, ((p0 + p1) / 2.0) as f32],
+            half_extent: [
+                ((e1 - e0) / 2.0 + margin_deg) as f32,
+                ((p1 - p0) / 2.0 + margin_deg) as f32,
+            ],
+        }
+    }
+
+    /// Whether (θ, ψ) lies in the rectangle (ψ in any turn).
+    #[inline(always)]
+    fn holds(&self, [theta, psi]: [f32; 2]) -> bool {
+        ((theta - self.centre[0]).abs() <= self.half_extent[0])
+            & (wrap_half_turn(psi - self.centre[1]).abs() <= self.half_extent[1])
+    }
 }
 
 /// What the baked map gives for a direction, in the run time's f32.
@@ -158,7 +195,8 @@ pub(crate) struct BakedMap {
 pub(crate) struct Baked {
     /// The nominal elevation and plane (degrees).
     pub(crate) nominal_deg: [f32; 2],
-    /// Whether the answer's piece is a table cell.
+    /// Whether the answer lies in the table: its piece is a table cell, or
+    /// its (θ, ψ) is within the edge tolerance of the table.
     pub(crate) inside_table: bool,
     /// SC and AC (right side, unit).
     pub(crate) girdle: [Quat; 2],
@@ -167,52 +205,14 @@ pub(crate) struct Baked {
     pub(crate) twist: Option<Quat>,
 }
 
-/// An angle difference (degrees, within two turns of zero) wrapped into
-/// (−180, 180].
+/// An angle difference (degrees, within a turn and a half of zero) wrapped into
+/// (−180, 180], by selects rather than branches: the differences of
+/// scattered directions fall on either side at random, and a mispredicted
+/// branch costs more than both arms.
 #[inline(always)]
 fn wrap_half_turn(x: f32) -> f32 {
-    if x > 180.0 {
-        x - 360.0
-    } else if x <= -180.0 {
-        x + 360.0
-    } else {
-        x
-    }
-}
-
-/// The powers 1, x, …, x^MAX_DEGREE.
-#[inline(always)]
-fn powers(x: f32) -> [f32; MAX_DEGREE + 1] {
-    let mut p = [1.0f32; MAX_DEGREE + 1];
-    for k in 1..=MAX_DEGREE {
-        p[k] = p[k - 1] * x;
-    }
-    p
-}
-
-/// `Σ_ij c_ij u^i v^j` for K outputs, the terms laid out `[(i·(P+1) + j)·K + k]`.
-#[inline(always)]
-fn sum<const K: usize>(
-    coefficients: &[f32],
-    (de, dp): (usize, usize),
-    pu: &[f32; MAX_DEGREE + 1],
-    pv: &[f32; MAX_DEGREE + 1],
-) -> [f32; K] {
-    let mut out = [0.0f32; K];
-    for (i, &u) in pu.iter().enumerate().take(de + 1) {
-        let mut row = [0.0f32; K];
-        for (j, &v) in pv.iter().enumerate().take(dp + 1) {
-            let start = (i * (dp + 1) + j) * K;
-            let term = &coefficients[start..start + K];
-            for k in 0..K {
-                row[k] += term[k] * v;
-            }
-        }
-        for k in 0..K {
-            out[k] += row[k] * u;
-        }
-    }
-    out
+    let turn = select(x > 180.0, -360.0, 0.0);
+    x + select(x <= -180.0, 360.0, turn)
 }
 
 fn terms((de, dp): (usize, usize)) -> usize {
@@ -344,7 +344,12 @@ struct Point {
 
 impl BakedMap {
     /// Fits every patch of `extension` on `source`.
-    pub(crate) fn new(extension: &Extension, source: &impl CellSource) -> BakedMap {
+    /// Answers within `edge_tolerance_deg` of the table count as inside it.
+    pub(crate) fn new(
+        extension: &Extension,
+        source: &impl CellSource,
+        edge_tolerance_deg: f64,
+    ) -> BakedMap {
         let bands = extension.bands();
         let sectors = extension.sectors();
         let mut map = BakedMap {
@@ -356,6 +361,11 @@ impl BakedMap {
             coefficients: Vec::new(),
             grid: Vec::new(),
             worst_error_rad: 0.0,
+            table: NominalRectangle::new(
+                extension.table_elevations_deg(),
+                extension.table_planes_deg(),
+                edge_tolerance_deg,
+            ),
         };
         let budget = PIECES_PER_PATCH * bands.len() * sectors.len();
         for &(band, elevation) in &bands {
@@ -417,11 +427,10 @@ impl BakedMap {
                     splits,
                 });
                 for (mut piece, fit) in fitted {
-                    if let Some((coefficients, degrees, error)) = fit {
+                    if let Some((coefficients, fit, error)) = fit {
                         piece.fit = Some(Fit {
-                            nominal_degrees: degrees.0,
-                            girdle_degrees: degrees.1,
                             offset: self.coefficients.len(),
+                            ..fit
                         });
                         self.coefficients.extend(coefficients);
                         self.worst_error_rad = self.worst_error_rad.max(error);
@@ -448,7 +457,20 @@ impl BakedMap {
     /// The nominal lookup: the piece that holds (θ, ψ).
     fn piece_at(&self, elevation_deg: f64, plane_deg: f64) -> usize {
         let elevation = elevation_deg.clamp(0.0, 180.0);
-        let plane = self.plane_start + (plane_deg - self.plane_start).rem_euclid(360.0);
+        // The turn's offset, as `rem_euclid` gives it, by one addition where
+        // it can be (the walk's planes lie within a turn of the start),
+        // sparing the run time a call to fmod.
+        let offset = plane_deg - self.plane_start;
+        let offset = if (-360.0..0.0).contains(&offset) {
+            offset + 360.0
+        } else if (0.0..360.0).contains(&offset) {
+            offset
+        } else if (360.0..720.0).contains(&offset) {
+            offset - 360.0
+        } else {
+            offset.rem_euclid(360.0)
+        };
+        let plane = self.plane_start + offset;
         let band = self
             .band_tops
             .partition_point(|&top| top < elevation)
@@ -535,8 +557,8 @@ impl BakedMap {
         let fit = piece.fit?;
         Some(nominal_of(
             piece,
+            &fit,
             &self.coefficients[fit.offset..],
-            fit.nominal_degrees,
             e,
             p,
         ))
@@ -562,12 +584,9 @@ impl BakedMap {
             }
             let nominal = self.nominal(piece, e, p)?;
             let [theta, psi] = nominal;
-            let b = &piece.bounds;
-            let inside = theta >= b[0]
-                && theta <= b[1]
-                && [psi, psi - 360.0, psi + 360.0, psi - 720.0, psi + 720.0]
-                    .iter()
-                    .any(|&x| x >= b[2] && x <= b[3]);
+            let [centre_theta, centre_psi] = piece.nominal_centre;
+            let inside = ((theta - centre_theta).abs() <= piece.half_extent[0])
+                & (wrap_half_turn(psi - centre_psi).abs() <= piece.half_extent[1]);
             if inside {
                 return Some((current, nominal));
             }
@@ -594,16 +613,10 @@ impl BakedMap {
         let piece = &self.pieces[index];
         let fit = piece.fit?;
         let coefficients = &self.coefficients[fit.offset..];
-        let [sc, ac, half] = girdle_of(
-            piece,
-            &coefficients[terms(fit.nominal_degrees) * NOMINAL..],
-            fit.girdle_degrees,
-            nominal,
-            twist,
-        );
+        let [sc, ac, half] = girdle_of(piece, &fit, coefficients, nominal, twist);
         Some(Baked {
             nominal_deg: nominal,
-            inside_table: piece.patch.inside_table(),
+            inside_table: piece.patch.inside_table() | self.table.holds(nominal),
             girdle: [sc, ac],
             twist: twist.then(|| half.normalize()),
         })
@@ -634,37 +647,31 @@ impl BakedMap {
 
 /// Stage 1: the nominal (θ, ψ) at direction angles (e, p).
 #[inline(always)]
-fn nominal_of(
-    piece: &Piece,
-    coefficients: &[f32],
-    degrees: (usize, usize),
-    e: f32,
-    p: f32,
-) -> [f32; 2] {
+fn nominal_of(piece: &Piece, fit: &Fit, coefficients: &[f32], e: f32, p: f32) -> [f32; 2] {
     let (u, v) = affine(piece.centre, piece.matrix, e, p);
-    let n = sum::<NOMINAL>(coefficients, degrees, &powers(u), &powers(v));
+    let n = (fit.nominal)(coefficients, u, v);
     [piece.base[0] + n[0], piece.base[1] + n[1]]
 }
 
 /// Stage 2: SC, AC (unit) and the twist's half-angle vector (as the y and w
-/// of a quaternion, only when asked; identity otherwise) at nominal (θ, ψ).
+/// of a quaternion, only when asked; identity otherwise) at nominal (θ, ψ);
+/// `coefficients` start with the piece's (stage 1's first).
 #[inline(always)]
 fn girdle_of(
     piece: &Piece,
+    fit: &Fit,
     coefficients: &[f32],
-    degrees: (usize, usize),
     nominal: [f32; 2],
     twist: bool,
 ) -> [Quat; 3] {
     let s = (nominal[0] - piece.nominal_centre[0]) * piece.nominal_scale[0];
     let t = (nominal[1] - piece.nominal_centre[1]) * piece.nominal_scale[1];
-    let (ps, pt) = (powers(s), powers(t));
     let b = &piece.base;
-    let g = sum::<GIRDLE>(coefficients, degrees, &ps, &pt);
+    let g = (fit.girdle)(&coefficients[fit.girdle_offset()..], s, t);
     let sc = Quat::from_xyzw(b[2] + g[0], b[3] + g[1], b[4] + g[2], b[5] + g[3]).normalize();
     let ac = Quat::from_xyzw(b[6] + g[4], b[7] + g[5], b[8] + g[6], b[9] + g[7]).normalize();
     let half = if twist {
-        let h = sum::<TWIST>(&coefficients[terms(degrees) * GIRDLE..], degrees, &ps, &pt);
+        let h = (fit.twist)(&coefficients[fit.twist_offset()..], s, t);
         Quat::from_xyzw(0.0, b[11] + h[1], 0.0, b[10] + h[0])
     } else {
         Quat::IDENTITY
@@ -743,11 +750,7 @@ fn fit_piece(
     patch: Patch,
     elevation_deg: [f64; 2],
     plane_deg: [f64; 2],
-) -> (
-    Piece,
-    Option<(Vec<f32>, ((usize, usize), (usize, usize)), f64)>,
-    f64,
-) {
+) -> (Piece, Option<(Vec<f32>, Fit, f64)>, f64) {
     let [e0, e1] = elevation_deg;
     let [p0, p1] = plane_deg;
     let margin_e = (e1 - e0) * MARGIN;
@@ -850,13 +853,11 @@ fn fit_piece(
             reach[3].max(local),
         ];
     }
-    let mut piece = Piece {
+    let piece = Piece {
         patch,
-        bounds: [
-            (e0 - MEMBERSHIP_MARGIN_DEG) as f32,
-            (e1 + MEMBERSHIP_MARGIN_DEG) as f32,
-            (p0 - MEMBERSHIP_MARGIN_DEG) as f32,
-            (p1 + MEMBERSHIP_MARGIN_DEG) as f32,
+        half_extent: [
+            ((e1 - e0) / 2.0 + MEMBERSHIP_MARGIN_DEG) as f32,
+            ((p1 - p0) / 2.0 + MEMBERSHIP_MARGIN_DEG) as f32,
         ],
         centre,
         matrix,
@@ -888,11 +889,12 @@ fn fit_piece(
         .filter(|&&degrees| samples.len() >= 2 * terms(degrees))
         .filter_map(|&degrees| {
             let coefficients = equations.solve(degrees)?;
+            let nominal = kernel::<NOMINAL>(degrees)?;
             let worst = checks
                 .iter()
                 .zip(&check_inputs)
                 .map(|(s, &(u, v))| {
-                    let n = sum::<NOMINAL>(&coefficients, degrees, &powers(u), &powers(v));
+                    let n = nominal(&coefficients, u, v);
                     (f64::from(base[0] + n[0]) - s.outputs[0])
                         .abs()
                         .max((f64::from(base[1] + n[1]) - s.outputs[1]).abs())
@@ -908,12 +910,14 @@ fn fit_piece(
         if samples.len() < 2 * terms(degrees) {
             continue;
         }
-        let Some(coefficients) = equations.solve(degrees) else {
+        let (Some(coefficients), Some(nominal)) =
+            (equations.solve(degrees), kernel::<NOMINAL>(degrees))
+        else {
             continue;
         };
         let mut worst_nominal: f64 = 0.0;
         let ok = checks.iter().zip(&check_inputs).all(|(s, &(u, v))| {
-            let n = sum::<NOMINAL>(&coefficients, degrees, &powers(u), &powers(v));
+            let n = nominal(&coefficients, u, v);
             let theta = f64::from(base[0] + n[0]);
             let psi = f64::from(base[1] + n[1]);
             worst_nominal = worst_nominal
@@ -926,11 +930,11 @@ fn fit_piece(
             best_miss = best_miss.min(worst_nominal / NOMINAL_TOLERANCE_DEG);
         }
         if ok {
-            stage_one = Some((coefficients, degrees));
+            stage_one = Some((coefficients, degrees, nominal));
             break;
         }
     }
-    let Some((nominal_coefficients, nominal_degrees)) = stage_one else {
+    let Some((nominal_coefficients, nominal_degrees, nominal)) = stage_one else {
         return (piece, None, best_miss);
     };
     best_miss = f64::INFINITY;
@@ -940,12 +944,7 @@ fn fit_piece(
         inputs
             .iter()
             .map(|&(u, v)| {
-                let n = sum::<NOMINAL>(
-                    &nominal_coefficients,
-                    nominal_degrees,
-                    &powers(u),
-                    &powers(v),
-                );
+                let n = nominal(&nominal_coefficients, u, v);
                 let nominal = [base[0] + n[0], base[1] + n[1]];
                 (
                     (nominal[0] - piece.nominal_centre[0]) * piece.nominal_scale[0],
@@ -966,11 +965,12 @@ fn fit_piece(
         if samples.len() < 2 * terms(degrees) {
             continue;
         }
-        let Some(girdle_and_twist) = equations.solve(degrees) else {
+        let (Some(girdle_and_twist), Some(fit)) =
+            (equations.solve(degrees), Fit::new(nominal_degrees, degrees))
+        else {
             continue;
         };
         // Stored by group: the girdle's terms, then the twist's.
-        let n = terms(degrees);
         let mut coefficients = nominal_coefficients.clone();
         for term in girdle_and_twist.chunks_exact(GIRDLE + TWIST) {
             coefficients.extend(&term[..GIRDLE]);
@@ -978,14 +978,7 @@ fn fit_piece(
         for term in girdle_and_twist.chunks_exact(GIRDLE + TWIST) {
             coefficients.extend(&term[GIRDLE..]);
         }
-        let _ = n;
-        piece.fit = Some(Fit {
-            nominal_degrees,
-            girdle_degrees: degrees,
-            offset: 0,
-        });
         // The check: the run time's own computation, in f32.
-        let stage_two = &coefficients[terms(nominal_degrees) * NOMINAL..];
         let mut worst_girdle: f64 = 0.0;
         let mut worst_twist: f64 = 0.0;
         let ok = checks.iter().zip(&check_nominal).all(|(s, &(u, v))| {
@@ -993,7 +986,7 @@ fn fit_piece(
                 u / piece.nominal_scale[0] + piece.nominal_centre[0],
                 v / piece.nominal_scale[1] + piece.nominal_centre[1],
             ];
-            let [sc, ac, half] = girdle_of(&piece, stage_two, degrees, n, true);
+            let [sc, ac, half] = girdle_of(&piece, &fit, &coefficients, n, true);
             let o = &s.outputs;
             let girdle_error =
                 angle_between(sc.as_dquat(), DQuat::from_xyzw(o[2], o[3], o[4], o[5])).max(
@@ -1007,17 +1000,11 @@ fn fit_piece(
             girdle_error <= GIRDLE_TOLERANCE_RAD && twist_error <= TWIST_TOLERANCE_RAD
         });
         if ok {
-            piece.fit = None;
-            return (
-                piece,
-                Some((coefficients, (nominal_degrees, degrees), worst_girdle)),
-                0.0,
-            );
+            return (piece, Some((coefficients, fit, worst_girdle)), 0.0);
         }
         best_miss = best_miss
             .min((worst_girdle / GIRDLE_TOLERANCE_RAD).max(worst_twist / TWIST_TOLERANCE_RAD));
     }
-    piece.fit = None;
     (piece, None, best_miss)
 }
 

@@ -380,6 +380,19 @@ impl Extension {
             && (lowest - margin_deg..=highest + margin_deg).contains(&plane)
     }
 
+    /// The table's lowest and highest elevations (degrees).
+    pub(crate) fn table_elevations_deg(&self) -> [f64; 2] {
+        [
+            self.elevations[0],
+            self.elevations[self.elevations.len() - 1],
+        ]
+    }
+
+    /// The table's lowest and highest planes (degrees).
+    pub(crate) fn table_planes_deg(&self) -> [f64; 2] {
+        [self.planes[0], self.planes[self.planes.len() - 1]]
+    }
+
     /// A plane brought into the turn of [`Extension::sectors`].
     pub(crate) fn wrap_plane(&self, plane_deg: f64) -> f64 {
         let start = self.planes[0] - self.hold_deg;

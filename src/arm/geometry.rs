@@ -63,40 +63,51 @@ pub(crate) fn swing_from_hanging_f32(direction: Vec3) -> Quat {
     Quat::from_xyzw(-z, 0.0, x, w).normalize()
 }
 
+/// `yes` where `condition` holds, `no` otherwise: between two values
+/// already computed, in the float registers, which compilers turn into a
+/// compare mask and no branch (a mask on the integer bits would be turned
+/// into a conditional move, and that, in loops, back into a branch).
+#[inline(always)]
+pub(crate) fn select(condition: bool, yes: f32, no: f32) -> f32 {
+    if condition {
+        yes
+    } else {
+        no
+    }
+}
+
 /// [`approximate_atan2`] in f32 for the run time's direction angles, within
 /// 3e-7 rad: five terms of the series after the same reduction (truncation
 /// x¹¹/11 ≤ 4.7e-8; the rest is f32 rounding, half an ulp of π alone 1.2e-7).
+/// Both sides of every case are computed and one is selected, without
+/// branches: scattered directions fall on either side at random, and a
+/// mispredicted branch costs more than the work it would skip.
 #[inline]
 pub(crate) fn approximate_atan2_f32(y: f32, x: f32) -> f32 {
     use std::f32::consts::{FRAC_PI_2, FRAC_PI_6, PI};
     const TAN_15_DEG: f32 = 0.267_949_2;
     const SQRT_3: f32 = 1.732_050_8;
     let (ax, ay) = (x.abs(), y.abs());
-    let (small, large) = if ay > ax { (ax, ay) } else { (ay, ax) };
+    let steep = ay > ax;
+    let (small, large) = (select(steep, ax, ay), select(steep, ay, ax));
     if large == 0.0 {
         return 0.0;
     }
     let ratio = small / large;
-    let (reduced, base) = if ratio > TAN_15_DEG {
-        ((ratio * SQRT_3 - 1.0) / (ratio + SQRT_3), FRAC_PI_6)
-    } else {
-        (ratio, 0.0)
-    };
+    let far = ratio > TAN_15_DEG;
+    // The reduction blended in by arithmetic, not selected: compilers turn a
+    // select whose one side is a division into a branch around it.
+    let weight = f32::from(u8::from(far));
+    let reduced = ratio + weight * ((ratio * SQRT_3 - 1.0) / (ratio + SQRT_3) - ratio);
+    let base = weight * FRAC_PI_6;
     let square = reduced * reduced;
-    let series =
-        1.0 + square * (-1.0 / 3.0 + square * (1.0 / 5.0 + square * (-1.0 / 7.0 + square / 9.0)));
-    let mut angle = base + reduced * series;
-    if ay > ax {
-        angle = FRAC_PI_2 - angle;
-    }
-    if x < 0.0 {
-        angle = PI - angle;
-    }
-    if y < 0.0 {
-        -angle
-    } else {
-        angle
-    }
+    let series = 1.0
+        + square
+            * (-1.0 / 3.0 + square * (1.0 / 5.0 + square * (-1.0 / 7.0 + square * (1.0 / 9.0))));
+    let angle = base + reduced * series;
+    let angle = select(steep, FRAC_PI_2 - angle, angle);
+    let angle = select(x < 0.0, PI - angle, angle);
+    select(y < 0.0, -angle, angle)
 }
 
 /// The twist (radians) of a humerus orientation about its own axis, after the

@@ -27,6 +27,7 @@
 mod baked;
 mod extension;
 mod geometry;
+mod kernel;
 mod reference;
 
 pub(crate) use extension::CellSource;
@@ -79,7 +80,7 @@ impl ArmModel {
     /// (the same data, as the fast path gives it).
     pub(crate) fn new(exact: &impl CellSource, fast: &impl CellSource) -> ArmModel {
         let extension = Extension::new(exact);
-        let baked = BakedMap::new(&extension, fast);
+        let baked = BakedMap::new(&extension, fast, EDGE_TOLERANCE_DEG);
         ArmModel { extension, baked }
     }
 
@@ -123,14 +124,7 @@ impl ArmModel {
     /// which meets the data there.
     #[inline]
     pub(crate) fn fast(&self, direction: Vec3, twist: bool) -> Option<Baked> {
-        let mut baked = self.baked.evaluate(direction, twist)?;
-        if !baked.inside_table {
-            let [elevation, plane] = baked.nominal_deg.map(f64::from);
-            baked.inside_table = self
-                .extension
-                .within_table(elevation, plane, EDGE_TOLERANCE_DEG);
-        }
-        Some(baked)
+        self.baked.evaluate(direction, twist)
     }
 
     /// The reference inversion on `exact`, with the twist and the residual.

@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
+//! The baked map's polynomials, one compiled evaluation per degree pair.
+//!
+//! A piece's tensor polynomial `Σ_ij c_ij u^i v^j` has the degrees its fit
+//! needed, which differ from piece to piece. Evaluated by loops over those
+//! degrees, the loop counts change from call to call (a mispredicted branch
+//! each) and every coefficient's index is checked; compiled once per degree
+//! pair instead, each evaluation is straight-line code, chosen when the
+//! piece is fitted and called through a function pointer.
+
+/// Evaluates a tensor polynomial for K outputs at (u, v); the coefficients
+/// are laid out `[(i · (dp + 1) + j) · K + k]` for `u^i v^j` and output k.
+pub(super) type Kernel<const K: usize> = fn(&[f32], f32, f32) -> [f32; K];
+
+/// `Σ_ij c_ij u^i v^j` with `ROWS − 1` and `COLUMNS − 1` the degrees in u
+/// and v: each row's sum over v first, then the rows weighted by powers of u.
+#[inline(always)]
+fn tensor<const K: usize, const ROWS: usize, const COLUMNS: usize>(
+    coefficients: &[f32],
+    u: f32,
+    v: f32,
+) -> [f32; K] {
+    let coefficients = &coefficients[..ROWS * COLUMNS * K];
+    let mut power_v = [1.0f32; COLUMNS];
+    for j in 1..COLUMNS {
+        power_v[j] = power_v[j - 1] * v;
+    }
+    let mut out = [0.0f32; K];
+    let mut power_u = 1.0f32;
+    for (i, row_terms) in coefficients.chunks_exact(COLUMNS * K).enumerate() {
+        let mut row = [0.0f32; K];
+        for (term, &pv) in row_terms.chunks_exact(K).zip(&power_v) {
+            for k in 0..K {
+                row[k] += term[k] * pv;
+            }
+        }
+        for k in 0..K {
+            out[k] += row[k] * power_u;
+        }
+        if i + 1 < ROWS {
+            power_u *= u;
+        }
+    }
+    out
+}
+
+/// The degree pairs (elevation, plane) the fits try, cheapest first, and
+/// the compiled evaluation of each: one list, so that they cannot disagree.
+macro_rules! degree_pairs {
+    ($(($e:literal, $p:literal)),* $(,)?) => {
+        /// Degree pairs (elevation, plane) tried in order, cheapest first, for both stages.
+        pub(super) const DEGREES: [(usize, usize); [$($e),*].len()] = [$(($e, $p)),*];
+
+        /// The compiled evaluation of a degree pair of [`DEGREES`].
+        pub(super) fn kernel<const K: usize>(degrees: (usize, usize)) -> Option<Kernel<K>> {
+            match degrees {
+                $(($e, $p) => Some(tensor::<K, { $e + 1 }, { $p + 1 }>),)*
+                _ => None,
+            }
+        }
+    };
+}
+
+degree_pairs![
+    (2, 0),
+    (3, 0),
+    (4, 0),
+    (5, 0),
+    (3, 1),
+    (5, 1),
+    (3, 2),
+    (5, 2),
+    (3, 3),
+    (4, 3),
+    (3, 5),
+    (4, 4),
+    (4, 5),
+    (5, 5),
+    (7, 0),
+    (7, 1),
+    (6, 3),
+    (3, 7),
+    (7, 4),
+    (5, 7),
+];
+
+/// The highest degree in either variable.
+pub(super) const MAX_DEGREE: usize = 7;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every pair has its kernel, within the highest degree, and each
+    /// kernel evaluates its own degrees' monomials (and no others).
+    #[test]
+    fn every_pair_has_a_kernel_of_its_degrees() {
+        for &(de, dp) in &DEGREES {
+            assert!(de <= MAX_DEGREE && dp <= MAX_DEGREE);
+            let kernel = kernel::<2>((de, dp)).unwrap();
+            let terms = (de + 1) * (dp + 1);
+            let (u, v) = (0.7f32, -1.3f32);
+            for i in 0..=de {
+                for j in 0..=dp {
+                    let mut c = vec![0.0f32; terms * 2];
+                    c[(i * (dp + 1) + j) * 2 + 1] = 1.0;
+                    let out = kernel(&c, u, v);
+                    let expected = u.powi(i as i32) * v.powi(j as i32);
+                    assert_eq!(out[0], 0.0);
+                    assert!((out[1] - expected).abs() <= 1e-6 * expected.abs().max(1.0));
+                }
+            }
+        }
+        assert!(kernel::<8>((1, 1)).is_none());
+    }
+}

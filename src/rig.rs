@@ -39,7 +39,7 @@
 //! does the hand: run hand IK after rig mode where hand targets matter.
 //! `docs/rigging.md` has worked examples.
 
-use crate::arm::blend_slerp;
+use crate::arm::{blend_slerp, blend_slerp_f32};
 use crate::axes::{quat_to_isb, vec3_to_isb, Axes};
 use crate::error::Error;
 use crate::rotation::mirror_sagittal_f64;
@@ -750,7 +750,7 @@ impl Rig {
             }
             let blend = |from: Quat, to: Quat| {
                 let to = if from.dot(to) < 0.0 { -to } else { to };
-                from.slerp(to, weight).normalize()
+                blend_slerp_f32(from, to, weight)
             };
             (
                 blend(to_isb(input.clavicle_local.normalize()), data_clavicle),

@@ -175,6 +175,40 @@ pub(crate) fn blend_slerp(from: DQuat, to: DQuat, t: f64) -> DQuat {
     (from * weight_from + to * weight_to).normalize()
 }
 
+/// [`blend_slerp`] in f32 for rig mode's per-frame blend: the arc from
+/// [`approximate_atan2_f32`] (3e-7 rad) and sines to degree 11 (5.7e-8 on
+/// [0, π/2]); no libm call, where glam's slerp makes four.
+#[inline]
+pub(crate) fn blend_slerp_f32(from: Quat, to: Quat, t: f32) -> Quat {
+    let arc = 2.0 * approximate_atan2_f32((from - to).length(), (from + to).length());
+    if arc < 1e-3 {
+        // Slerp and the normalised lerp differ by about arc³/12 here.
+        return (from * (1.0 - t) + to * t).normalize();
+    }
+    let sin_arc = taylor_sin_f32(arc);
+    let weight_from = taylor_sin_f32((1.0 - t) * arc) / sin_arc;
+    let weight_to = taylor_sin_f32(t * arc) / sin_arc;
+    (from * weight_from + to * weight_to).normalize()
+}
+
+/// `sin(x)` for x in [0, π] in f32: the Taylor series to degree 11 after
+/// folding x into [0, π/2] (truncation below 5.7e-8).
+#[inline]
+fn taylor_sin_f32(x: f32) -> f32 {
+    let x = if x > std::f32::consts::FRAC_PI_2 {
+        std::f32::consts::PI - x
+    } else {
+        x
+    };
+    let square = x * x;
+    let sum = 1.0
+        - square / 6.0
+            * (1.0
+                - square / 20.0
+                    * (1.0 - square / 42.0 * (1.0 - square / 72.0 * (1.0 - square / 110.0))));
+    x * sum
+}
+
 /// `sin(x)` for x in [0, π], by the Taylor series to degree 15 about 0 after
 /// folding x into [0, π/2] (error below 6.1e-12).
 pub(super) fn taylor_sin(x: f64) -> f64 {
@@ -319,5 +353,29 @@ mod tests {
             }
         }
         assert!(worst < 3e-9, "{worst}");
+    }
+
+    /// The f32 blend: its sines, and the blend against the f64 slerp over
+    /// pairs from nearly equal to a half turn apart.
+    #[test]
+    fn f32_blend_slerp_agrees_with_slerp() {
+        assert!((0..=1000)
+            .map(|k| k as f32 * std::f32::consts::PI / 1000.0)
+            .all(|x| (f64::from(taylor_sin_f32(x)) - f64::from(x).sin()).abs() < 3e-7));
+        let mut worst: f64 = 0.0;
+        for k in 0..500 {
+            let a = DQuat::from_euler(glam::EulerRot::YXZ, 0.1 * k as f64, 0.3, -0.2);
+            let b = DQuat::from_euler(glam::EulerRot::YXZ, -0.7, 0.013 * k as f64, 1.1);
+            let b = align_hemisphere(a, b);
+            let near = (a * DQuat::from_rotation_x(1e-4 * k as f64)).normalize();
+            for to in [b, near] {
+                for t in [0.0f32, 0.1, 0.5, 0.77, 1.0] {
+                    let fast = blend_slerp_f32(a.as_quat(), to.as_quat(), t).as_dquat();
+                    let exact = crate::interpolation::slerp(a, to, f64::from(t));
+                    worst = worst.max(angle_between(fast, exact));
+                }
+            }
+        }
+        assert!(worst < 1e-6, "{worst}");
     }
 }

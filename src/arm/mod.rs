@@ -31,8 +31,8 @@ mod kernel;
 mod reference;
 
 pub(crate) use extension::CellSource;
-pub(crate) use geometry::blend_slerp;
 pub(crate) use geometry::swing_from_hanging_f32;
+pub(crate) use geometry::{blend_slerp, blend_slerp_f32};
 pub use geometry::{
     direction_angles_deg, direction_from_angles_deg, swing_from_hanging, HUMERUS_AXIS,
 };

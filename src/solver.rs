@@ -405,10 +405,7 @@ impl Solver {
                 .evaluate_arm_f64(humerus_in_thorax.as_dquat())
                 .map(ShoulderPose::from);
         };
-        self.reject_outside_f32(&baked)?;
-        let [sc, ac] = baked.girdle;
-        let gh = ((sc * ac).conjugate() * humerus).normalize();
-        Ok(self.for_side_f32(ShoulderPose { sc, ac, gh }))
+        self.pose_from_baked(&baked, humerus)
     }
 
     /// [`Solver::evaluate_arm`] in f64. The chain closes on the input in f64
@@ -441,11 +438,8 @@ impl Solver {
                 .evaluate_direction_f64(humerus_axis_in_thorax.as_dvec3())
                 .map(ShoulderPose::from);
         };
-        self.reject_outside_f32(&baked)?;
-        let [sc, ac] = baked.girdle;
         let humerus = swing_from_hanging_f32(direction) * baked.twist.unwrap_or(Quat::IDENTITY);
-        let gh = ((sc * ac).conjugate() * humerus).normalize();
-        Ok(self.for_side_f32(ShoulderPose { sc, ac, gh }))
+        self.pose_from_baked(&baked, humerus)
     }
 
     /// [`Solver::evaluate_direction`] in f64, with the girdle's precision as
@@ -542,6 +536,17 @@ impl Solver {
         let solution = self.arm.solve(&self.paper, direction, twist);
         self.reject_outside(&solution)?;
         Ok(solution)
+    }
+
+    /// The fast path's pose from the baked girdle and the right humerus
+    /// (unit): a rejecting solver's error outside the table, else GH closing
+    /// the chain (GH = (SC·AC)⁻¹·H) and the pose on this solver's side.
+    #[inline]
+    fn pose_from_baked(&self, baked: &Baked, humerus: Quat) -> Result<ShoulderPose, Error> {
+        self.reject_outside_f32(baked)?;
+        let [sc, ac] = baked.girdle;
+        let gh = (baked.chain.conjugate() * humerus).normalize();
+        Ok(self.for_side_f32(ShoulderPose { sc, ac, gh }))
     }
 
     /// [`Solver::reject_outside`] for the f32 fast path's answer.

@@ -200,6 +200,10 @@ pub(crate) struct Baked {
     pub(crate) inside_table: bool,
     /// SC and AC (right side, unit).
     pub(crate) girdle: [Quat; 2],
+    /// SC · AC from the polynomials' values before normalisation: a positive
+    /// multiple of the unit product, so that the chain's GH = (SC·AC)⁻¹·H,
+    /// normalised, need not wait for SC and AC to be normalised first.
+    pub(crate) chain: Quat,
     /// The data's twist about the humerus axis as a rotation about y (unit),
     /// when asked for.
     pub(crate) twist: Option<Quat>,
@@ -613,11 +617,12 @@ impl BakedMap {
         let piece = &self.pieces[index];
         let fit = piece.fit?;
         let coefficients = &self.coefficients[fit.offset..];
-        let [sc, ac, half] = girdle_of(piece, &fit, coefficients, nominal, twist);
+        let ([sc, ac, half], chain) = girdle_of(piece, &fit, coefficients, nominal, twist);
         Some(Baked {
             nominal_deg: nominal,
             inside_table: piece.patch.inside_table() | self.table.holds(nominal),
             girdle: [sc, ac],
+            chain,
             twist: twist.then(|| half.normalize()),
         })
     }
@@ -663,20 +668,21 @@ fn girdle_of(
     coefficients: &[f32],
     nominal: [f32; 2],
     twist: bool,
-) -> [Quat; 3] {
+) -> ([Quat; 3], Quat) {
     let s = (nominal[0] - piece.nominal_centre[0]) * piece.nominal_scale[0];
     let t = (nominal[1] - piece.nominal_centre[1]) * piece.nominal_scale[1];
     let b = &piece.base;
     let g = (fit.girdle)(&coefficients[fit.girdle_offset()..], s, t);
-    let sc = Quat::from_xyzw(b[2] + g[0], b[3] + g[1], b[4] + g[2], b[5] + g[3]).normalize();
-    let ac = Quat::from_xyzw(b[6] + g[4], b[7] + g[5], b[8] + g[6], b[9] + g[7]).normalize();
+    let sc = Quat::from_xyzw(b[2] + g[0], b[3] + g[1], b[4] + g[2], b[5] + g[3]);
+    let ac = Quat::from_xyzw(b[6] + g[4], b[7] + g[5], b[8] + g[6], b[9] + g[7]);
+    let chain = sc * ac;
     let half = if twist {
         let h = (fit.twist)(&coefficients[fit.twist_offset()..], s, t);
         Quat::from_xyzw(0.0, b[11] + h[1], 0.0, b[10] + h[0])
     } else {
         Quat::IDENTITY
     };
-    [sc, ac, half]
+    ([sc.normalize(), ac.normalize(), half], chain)
 }
 
 /// Whether a piece's polynomials reach direction angles (e, p).
@@ -986,7 +992,7 @@ fn fit_piece(
                 u / piece.nominal_scale[0] + piece.nominal_centre[0],
                 v / piece.nominal_scale[1] + piece.nominal_centre[1],
             ];
-            let [sc, ac, half] = girdle_of(&piece, &fit, &coefficients, n, true);
+            let ([sc, ac, half], _) = girdle_of(&piece, &fit, &coefficients, n, true);
             let o = &s.outputs;
             let girdle_error =
                 angle_between(sc.as_dquat(), DQuat::from_xyzw(o[2], o[3], o[4], o[5])).max(

@@ -160,36 +160,46 @@ pub(crate) fn approximate_atan2(y: f64, x: f64) -> f64 {
     }
 }
 
-/// Spherical linear interpolation of unit quaternions for the extension's
-/// blends, without libm calls: the arc from [`approximate_atan2`] (2.8e-9
-/// rad) and sines from their Taylor series to degree 15 (6.1e-12 on [0, π/2]).
-/// Agrees with [`crate::interpolation::slerp`] within 3e-9 rad.
-pub(crate) fn blend_slerp(from: DQuat, to: DQuat, t: f64) -> DQuat {
-    let arc = 2.0 * approximate_atan2((from - to).length(), (from + to).length());
-    if arc < 1e-6 {
-        return (from * (1.0 - t) + to * t).normalize();
-    }
-    let sin_arc = taylor_sin(arc);
-    let weight_from = taylor_sin((1.0 - t) * arc) / sin_arc;
-    let weight_to = taylor_sin(t * arc) / sin_arc;
-    (from * weight_from + to * weight_to).normalize()
+/// A slerp of unit quaternions without libm calls, for one float type: the
+/// arc from the polynomial atan2, sines from their Taylor series, and the
+/// normalised lerp below `small_arc` (where the two differ by about arc³/12).
+macro_rules! blend_slerp {
+    ($(#[$attribute:meta])* $name:ident($quat:ty, $float:ty), $atan2:ident, $sin:ident, $small_arc:expr) => {
+        $(#[$attribute])*
+        pub(crate) fn $name(from: $quat, to: $quat, t: $float) -> $quat {
+            let arc = 2.0 * $atan2((from - to).length(), (from + to).length());
+            if arc < $small_arc {
+                return (from * (1.0 - t) + to * t).normalize();
+            }
+            let sin_arc = $sin(arc);
+            let weight_from = $sin((1.0 - t) * arc) / sin_arc;
+            let weight_to = $sin(t * arc) / sin_arc;
+            (from * weight_from + to * weight_to).normalize()
+        }
+    };
 }
 
-/// [`blend_slerp`] in f32 for rig mode's per-frame blend: the arc from
-/// [`approximate_atan2_f32`] (3e-7 rad) and sines to degree 11 (5.7e-8 on
-/// [0, π/2]); no libm call, where glam's slerp makes four.
-#[inline]
-pub(crate) fn blend_slerp_f32(from: Quat, to: Quat, t: f32) -> Quat {
-    let arc = 2.0 * approximate_atan2_f32((from - to).length(), (from + to).length());
-    if arc < 1e-3 {
-        // Slerp and the normalised lerp differ by about arc³/12 here.
-        return (from * (1.0 - t) + to * t).normalize();
-    }
-    let sin_arc = taylor_sin_f32(arc);
-    let weight_from = taylor_sin_f32((1.0 - t) * arc) / sin_arc;
-    let weight_to = taylor_sin_f32(t * arc) / sin_arc;
-    (from * weight_from + to * weight_to).normalize()
-}
+blend_slerp!(
+    /// Spherical linear interpolation of unit quaternions for the extension's
+    /// blends, without libm calls: the arc from [`approximate_atan2`] (2.8e-9
+    /// rad) and sines from their Taylor series to degree 15 (6.1e-12 on [0, π/2]).
+    /// Agrees with [`crate::interpolation::slerp`] within 3e-9 rad.
+    blend_slerp(DQuat, f64),
+    approximate_atan2,
+    taylor_sin,
+    1e-6
+);
+
+blend_slerp!(
+    /// [`blend_slerp`] in f32 for rig mode's per-frame blend: the arc from
+    /// [`approximate_atan2_f32`] (3e-7 rad) and sines to degree 11 (5.7e-8 on
+    /// [0, π/2]); no libm call, where glam's slerp makes four.
+    #[inline]
+    blend_slerp_f32(Quat, f32),
+    approximate_atan2_f32,
+    taylor_sin_f32,
+    1e-3
+);
 
 /// `sin(x)` for x in [0, π] in f32: the Taylor series to degree 11 after
 /// folding x into [0, π/2] (truncation below 5.7e-8).

@@ -72,11 +72,10 @@ const OUTPUTS: usize = NOMINAL + GIRDLE + TWIST;
 #[derive(Clone, Debug)]
 struct Piece {
     patch: Patch,
-    /// Half the piece's nominal extent (degrees) widened by
-    /// [`MEMBERSHIP_MARGIN_DEG`], elevation and plane, in f32 for the run
-    /// time's membership test: (θ, ψ) is in the piece when it lies within
-    /// them of `nominal_centre`.
-    half_extent: [f32; 2],
+    /// The piece's nominal rectangle (planes in the extension's turn)
+    /// widened by [`MEMBERSHIP_MARGIN_DEG`]: the run time's membership test;
+    /// its centre is also stage 2's origin.
+    nominal: NominalRectangle,
     /// Stage 1's inputs: `(u, v) = M · (e − e_c, wrap(p − p_c))`, an affine
     /// map fitted so that the piece's nominal rectangle lands near [−1, 1]²:
     /// it takes up the direction map's linear part and keeps the polynomial
@@ -87,8 +86,8 @@ struct Piece {
     /// `reach[1]`, p from `reach[2]` to `reach[3]` around `centre[1]`. Its
     /// polynomials are trusted only there.
     reach: [f32; 4],
-    /// Stage 2's inputs: the nominal angles scaled to [−1, 1] on the piece.
-    nominal_centre: [f32; 2],
+    /// Stage 2's inputs: the nominal angles less the rectangle's centre,
+    /// scaled to [−1, 1] on the piece.
     nominal_scale: [f32; 2],
     /// The outputs at the piece's centre (θ, ψ, SC, AC, the twist's
     /// half-angle vector): the polynomials give differences from them, which
@@ -588,10 +587,7 @@ impl BakedMap {
             }
             let nominal = self.nominal(piece, e, p)?;
             let [theta, psi] = nominal;
-            let [centre_theta, centre_psi] = piece.nominal_centre;
-            let inside = ((theta - centre_theta).abs() <= piece.half_extent[0])
-                & (wrap_half_turn(psi - centre_psi).abs() <= piece.half_extent[1]);
-            if inside {
+            if piece.nominal.holds(nominal) {
                 return Some((current, nominal));
             }
             let next = self.piece_at(f64::from(theta), f64::from(psi));
@@ -669,8 +665,8 @@ fn girdle_of(
     nominal: [f32; 2],
     twist: bool,
 ) -> ([Quat; 3], Quat) {
-    let s = (nominal[0] - piece.nominal_centre[0]) * piece.nominal_scale[0];
-    let t = (nominal[1] - piece.nominal_centre[1]) * piece.nominal_scale[1];
+    let s = (nominal[0] - piece.nominal.centre[0]) * piece.nominal_scale[0];
+    let t = (nominal[1] - piece.nominal.centre[1]) * piece.nominal_scale[1];
     let b = &piece.base;
     let g = (fit.girdle)(&coefficients[fit.girdle_offset()..], s, t);
     let sc = Quat::from_xyzw(b[2] + g[0], b[3] + g[1], b[4] + g[2], b[5] + g[3]);
@@ -861,14 +857,10 @@ fn fit_piece(
     }
     let piece = Piece {
         patch,
-        half_extent: [
-            ((e1 - e0) / 2.0 + MEMBERSHIP_MARGIN_DEG) as f32,
-            ((p1 - p0) / 2.0 + MEMBERSHIP_MARGIN_DEG) as f32,
-        ],
+        nominal: NominalRectangle::new(elevation_deg, plane_deg, MEMBERSHIP_MARGIN_DEG),
         centre,
         matrix,
         reach,
-        nominal_centre: [((e0 + e1) / 2.0) as f32, ((p0 + p1) / 2.0) as f32],
         nominal_scale: [
             (2.0 / (e1 - e0).max(1e-9)) as f32,
             (2.0 / (p1 - p0).max(1e-9)) as f32,
@@ -953,8 +945,8 @@ fn fit_piece(
                 let n = nominal(&nominal_coefficients, u, v);
                 let nominal = [base[0] + n[0], base[1] + n[1]];
                 (
-                    (nominal[0] - piece.nominal_centre[0]) * piece.nominal_scale[0],
-                    (nominal[1] - piece.nominal_centre[1]) * piece.nominal_scale[1],
+                    (nominal[0] - piece.nominal.centre[0]) * piece.nominal_scale[0],
+                    (nominal[1] - piece.nominal.centre[1]) * piece.nominal_scale[1],
                 )
             })
             .collect()
@@ -989,8 +981,8 @@ fn fit_piece(
         let mut worst_twist: f64 = 0.0;
         let ok = checks.iter().zip(&check_nominal).all(|(s, &(u, v))| {
             let n = [
-                u / piece.nominal_scale[0] + piece.nominal_centre[0],
-                v / piece.nominal_scale[1] + piece.nominal_centre[1],
+                u / piece.nominal_scale[0] + piece.nominal.centre[0],
+                v / piece.nominal_scale[1] + piece.nominal.centre[1],
             ];
             let ([sc, ac, half], _) = girdle_of(&piece, &fit, &coefficients, n, true);
             let o = &s.outputs;

@@ -370,11 +370,8 @@ impl Extension {
 
     /// Whether a nominal point lies in the table, up to `margin_deg` beyond it.
     pub(crate) fn within_table(&self, elevation_deg: f64, plane_deg: f64, margin_deg: f64) -> bool {
-        let (low, high) = (
-            self.elevations[0],
-            self.elevations[self.elevations.len() - 1],
-        );
-        let (lowest, highest) = (self.planes[0], self.planes[self.planes.len() - 1]);
+        let [low, high] = self.table_elevations_deg();
+        let [lowest, highest] = self.table_planes_deg();
         let plane = self.wrap_plane(plane_deg);
         (low - margin_deg..=high + margin_deg).contains(&elevation_deg)
             && (lowest - margin_deg..=highest + margin_deg).contains(&plane)

@@ -211,13 +211,24 @@ fn taylor_sin_f32(x: f32) -> f32 {
         x
     };
     let square = x * x;
-    let sum = 1.0
-        - square / 6.0
-            * (1.0
-                - square / 20.0
-                    * (1.0 - square / 42.0 * (1.0 - square / 72.0 * (1.0 - square / 110.0))));
+    let mut sum = 1.0;
+    for &ratio in SINE_RATIOS[..5].iter().rev() {
+        sum = 1.0 - sum * square * ratio as f32;
+    }
     x * sum
 }
+
+/// 1 / ((2k)(2k + 1)) for k = 1..=7, so that Horner's scheme over the
+/// Taylor terms x^(2k+1) / (2k+1)! of the sine needs no division.
+const SINE_RATIOS: [f64; 7] = [
+    1.0 / 6.0,
+    1.0 / 20.0,
+    1.0 / 42.0,
+    1.0 / 72.0,
+    1.0 / 110.0,
+    1.0 / 156.0,
+    1.0 / 210.0,
+];
 
 /// `sin(x)` for x in [0, π], by the Taylor series to degree 15 about 0 after
 /// folding x into [0, π/2] (error below 6.1e-12).
@@ -227,20 +238,9 @@ pub(super) fn taylor_sin(x: f64) -> f64 {
     } else {
         x
     };
-    // 1 / ((2k)(2k + 1)) for k = 1..=7, so that Horner's scheme over the
-    // terms x^(2k+1) / (2k+1)! needs no division.
-    const RATIOS: [f64; 7] = [
-        1.0 / 6.0,
-        1.0 / 20.0,
-        1.0 / 42.0,
-        1.0 / 72.0,
-        1.0 / 110.0,
-        1.0 / 156.0,
-        1.0 / 210.0,
-    ];
     let square = x * x;
     let mut sum = 1.0;
-    for ratio in RATIOS.iter().rev() {
+    for ratio in SINE_RATIOS.iter().rev() {
         sum = 1.0 - sum * square * ratio;
     }
     x * sum

@@ -7,8 +7,8 @@
 //! of threads. Evaluation allocates nothing.
 
 use crate::arm::{
-    swing_from_hanging, swing_from_hanging_f32, ArmModel, ArmSolution, Baked, CellSource,
-    HUMERUS_AXIS,
+    scaled_rotation, swing_from_hanging, swing_from_hanging_f32, ArmModel, ArmSolution, Baked,
+    CellSource, HUMERUS_AXIS,
 };
 use crate::cell::Cell;
 use crate::error::Error;
@@ -396,9 +396,23 @@ impl Solver {
         // The fast path in f32 (the baked girdle is f32 already); inputs f32
         // cannot normalise, and directions without a fit, take the f64 path,
         // which also gives the errors.
-        let fast = unit_f32(humerus_in_thorax.to_array()).and_then(|components| {
-            let humerus = self.to_right_f32(Quat::from_array(components));
-            Some((humerus, self.arm.fast(humerus * Vec3::NEG_Y, false)?))
+        // A length whose squares f32 holds comfortably needs no normalising
+        // first: the direction's angles do not depend on its scale, and GH
+        // is normalised at the end (a square root and a division fewer at
+        // the start of every evaluation's chain of dependent steps).
+        let length_squared = humerus_in_thorax.length_squared();
+        let humerus = if (1e-8..1e8).contains(&length_squared) {
+            Some(humerus_in_thorax)
+        } else {
+            unit_f32(humerus_in_thorax.to_array()).map(Quat::from_array)
+        };
+        let fast = humerus.and_then(|humerus| {
+            let humerus = self.to_right_f32(humerus);
+            Some((
+                humerus,
+                self.arm
+                    .fast(scaled_rotation(humerus, Vec3::NEG_Y), false)?,
+            ))
         });
         let Some((humerus, baked)) = fast else {
             return self

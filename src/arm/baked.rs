@@ -60,6 +60,8 @@ const HOPELESS: f64 = 10.0;
 const GRID_STEP_DEG: f64 = 3.0;
 const GRID_ROWS: usize = 60;
 const GRID_COLUMNS: usize = 120;
+/// Directions per side of a grid cell that name its candidates.
+const GRID_SPREAD: usize = 3;
 
 /// Outputs of a fit: θ, ψ; SC and AC (x, y, z, w); the twist's half-angle
 /// vector (cos, sin).
@@ -152,8 +154,8 @@ pub(crate) struct BakedMap {
     patches: Vec<PatchPieces>,
     pieces: Vec<Piece>,
     coefficients: Vec<f32>,
-    /// Candidate piece per direction-grid node.
-    grid: Vec<u16>,
+    /// Two candidate pieces per direction-grid node.
+    grid: Vec<[u16; 2]>,
     /// The largest fit error found on the check points (radians, girdle).
     worst_error_rad: f64,
     /// The table's nominal rectangle widened by the edge tolerance.
@@ -502,29 +504,45 @@ impl BakedMap {
         patch.first + a * patch.splits[1] + b
     }
 
-    /// Names a candidate piece for every node of the direction grid: the
-    /// pieces whose (θ, ψ) polynomial puts the node inside them, and the
-    /// nearest named node for the rest.
+    /// Names two candidate pieces for every node of the direction grid: the
+    /// pieces that hold the answer most often over a spread of directions
+    /// in the node's cell (the most frequent first; the second is where a
+    /// piece boundary crosses the cell), as the walk finds them from the
+    /// nominal lookup of the direction's own angles. Nodes where the walk
+    /// never settles take a named neighbour's candidates.
     fn fill_grid(&mut self) {
-        let mut grid = vec![u16::MAX; GRID_ROWS * GRID_COLUMNS];
+        const UNNAMED: [u16; 2] = [u16::MAX; 2];
+        let mut grid = vec![UNNAMED; GRID_ROWS * GRID_COLUMNS];
+        let mut held: Vec<(usize, usize)> = Vec::new();
         for row in 0..GRID_ROWS {
             for column in 0..GRID_COLUMNS {
-                let e = ((row as f64 + 0.5) * GRID_STEP_DEG) as f32;
-                let p = (-180.0 + (column as f64 + 0.5) * GRID_STEP_DEG) as f32;
-                // A first guess from the nominal lookup of the direction's
-                // own angles, then the walk the run time takes.
-                let start = self.piece_at(f64::from(e), f64::from(p));
-                if let Some((piece, _)) = self.walk(start, e, p) {
-                    grid[row * GRID_COLUMNS + column] = piece as u16;
+                held.clear();
+                for k in 0..GRID_SPREAD * GRID_SPREAD {
+                    let [a, b] = [k / GRID_SPREAD, k % GRID_SPREAD]
+                        .map(|i| (i as f64 + 0.5) / GRID_SPREAD as f64);
+                    let e = ((row as f64 + a) * GRID_STEP_DEG) as f32;
+                    let p = (-180.0 + (column as f64 + b) * GRID_STEP_DEG) as f32;
+                    let start = self.piece_at(f64::from(e), f64::from(p));
+                    if let Some((piece, _)) = self.walk(start, e, p) {
+                        match held.iter_mut().find(|(named, _)| *named == piece) {
+                            Some((_, count)) => *count += 1,
+                            None => held.push((piece, 1)),
+                        }
+                    }
+                }
+                held.sort_by_key(|&(piece, count)| (std::cmp::Reverse(count), piece));
+                if let Some(&(first, _)) = held.first() {
+                    let second = held.get(1).map_or(first, |&(piece, _)| piece);
+                    grid[row * GRID_COLUMNS + column] = [first as u16, second as u16];
                 }
             }
         }
-        // Unnamed nodes take a named neighbour's piece.
+        // Unnamed nodes take a named neighbour's candidates.
         for _ in 0..GRID_ROWS + GRID_COLUMNS {
             let mut changed = false;
             for row in 0..GRID_ROWS {
                 for column in 0..GRID_COLUMNS {
-                    if grid[row * GRID_COLUMNS + column] != u16::MAX {
+                    if grid[row * GRID_COLUMNS + column] != UNNAMED {
                         continue;
                     }
                     let neighbours = [
@@ -535,7 +553,7 @@ impl BakedMap {
                     ];
                     if let Some(&(r, c)) = neighbours
                         .iter()
-                        .find(|&&(r, c)| r < GRID_ROWS && grid[r * GRID_COLUMNS + c] != u16::MAX)
+                        .find(|&&(r, c)| r < GRID_ROWS && grid[r * GRID_COLUMNS + c] != UNNAMED)
                     {
                         grid[row * GRID_COLUMNS + column] = grid[r * GRID_COLUMNS + c];
                         changed = true;
@@ -547,11 +565,24 @@ impl BakedMap {
             }
         }
         for node in grid.iter_mut() {
-            if *node == u16::MAX {
-                *node = 0;
+            if *node == UNNAMED {
+                *node = [0, 0];
             }
         }
         self.grid = grid;
+    }
+
+    /// A candidate piece's (θ, ψ) at (e, p) when the piece has a fit that
+    /// reaches (e, p) and holds the answer there.
+    #[inline(always)]
+    fn settles(&self, index: usize, e: f32, p: f32) -> Option<(usize, [f32; 2])> {
+        let piece = &self.pieces[index];
+        let fit = piece.fit?;
+        if !reaches(piece, e, p) {
+            return None;
+        }
+        let nominal = nominal_of(piece, &fit, &self.coefficients[fit.offset..], e, p);
+        piece.nominal.holds(nominal).then_some((index, nominal))
     }
 
     /// The nominal (θ, ψ) a piece's first polynomial gives at (e, p), if it has one.
@@ -570,6 +601,8 @@ impl BakedMap {
     /// From a candidate piece to the one whose (θ, ψ) it holds, with that
     /// (θ, ψ); `None` when the walk does not settle or lands on a piece
     /// without a fit.
+    #[cold]
+    #[inline(never)]
     fn walk(&self, start: usize, e: f32, p: f32) -> Option<(usize, [f32; 2])> {
         let mut current = start;
         if !reaches(&self.pieces[current], e, p) {
@@ -608,8 +641,16 @@ impl BakedMap {
         let p = approximate_atan2_f32(direction.x, direction.z).to_degrees();
         let row = ((e * (1.0 / GRID_STEP_DEG as f32)) as usize).min(GRID_ROWS - 1);
         let column = (((p + 180.0) * (1.0 / GRID_STEP_DEG as f32)) as usize).min(GRID_COLUMNS - 1);
-        let start = usize::from(self.grid[row * GRID_COLUMNS + column]);
-        let (index, nominal) = self.walk(start, e, p)?;
+        let [first, second] = self.grid[row * GRID_COLUMNS + column].map(usize::from);
+        // Nearly always one of the grid's two candidates holds the answer;
+        // otherwise the walk finds the piece that does.
+        let settled = self
+            .settles(first, e, p)
+            .or_else(|| self.settles(second, e, p));
+        let (index, nominal) = match settled {
+            Some(settled) => settled,
+            None => self.walk(first, e, p)?,
+        };
         let piece = &self.pieces[index];
         let fit = piece.fit?;
         let coefficients = &self.coefficients[fit.offset..];
@@ -626,7 +667,7 @@ impl BakedMap {
     /// Heap bytes held.
     pub(crate) fn heap_bytes(&self) -> usize {
         self.coefficients.capacity() * 4
-            + self.grid.capacity() * 2
+            + self.grid.capacity() * 4
             + self.pieces.capacity() * std::mem::size_of::<Piece>()
             + self.patches.capacity() * std::mem::size_of::<PatchPieces>()
             + (self.band_tops.capacity() + self.sector_ends.capacity()) * 8
@@ -687,10 +728,10 @@ fn reaches(piece: &Piece, e: f32, p: f32) -> bool {
     const SLACK_DEG: f32 = 1e-3;
     let local = wrap_half_turn(p - piece.centre[1]);
     let r = piece.reach;
-    e >= r[0] - SLACK_DEG
-        && e <= r[1] + SLACK_DEG
-        && local >= r[2] - SLACK_DEG
-        && local <= r[3] + SLACK_DEG
+    (e >= r[0] - SLACK_DEG)
+        & (e <= r[1] + SLACK_DEG)
+        & (local >= r[2] - SLACK_DEG)
+        & (local <= r[3] + SLACK_DEG)
 }
 
 /// The affine input map of a piece.

@@ -63,6 +63,16 @@ pub(crate) fn swing_from_hanging_f32(direction: Vec3) -> Quat {
     Quat::from_xyzw(-z, 0.0, x, w).normalize()
 }
 
+/// `v` rotated by `q`, times `q`'s squared length: the homogeneous form of
+/// the rotation, which needs no unit `q` (so no square root and division
+/// before it: where only a direction matters, its scale does not).
+#[inline(always)]
+pub(crate) fn scaled_rotation(q: Quat, v: Vec3) -> Vec3 {
+    let axis = Vec3::new(q.x, q.y, q.z);
+    let w = q.w;
+    v * (w * w - axis.length_squared()) + axis * (2.0 * axis.dot(v)) + axis.cross(v) * (2.0 * w)
+}
+
 /// `yes` where `condition` holds, `no` otherwise: between two values
 /// already computed, in the float registers, which compilers turn into a
 /// compare mask and no branch (a mask on the integer bits would be turned
@@ -77,16 +87,42 @@ pub(crate) fn select(condition: bool, yes: f32, no: f32) -> f32 {
 }
 
 /// [`approximate_atan2`] in f32 for the run time's direction angles, within
-/// 3e-7 rad: five terms of the series after the same reduction (truncation
-/// x¹¹/11 ≤ 4.7e-8; the rest is f32 rounding, half an ulp of π alone 1.2e-7).
-/// Both sides of every case are computed and one is selected, without
-/// branches: scattered directions fall on either side at random, and a
-/// mispredicted branch costs more than the work it would skip.
+/// 3e-7 rad: the ratio of the smaller to the larger coordinate (in [0, 1])
+/// in Hastings' odd polynomial of degree 17 (Abramowitz and Stegun 4.4.49,
+/// within 2e-8 rad on [0, 1]; the rest is f32 rounding, half an ulp of π
+/// alone 1.2e-7), evaluated by Estrin's scheme. One division and a
+/// polynomial four products deep: these angles start every evaluation, so
+/// the length of their chain of dependent steps is the run time's (a second
+/// division for a range reduction and a Horner series cost about twice as
+/// long). Both sides of every case are computed and one is selected,
+/// without branches: scattered directions fall on either side at random,
+/// and a mispredicted branch costs more than the work it would skip.
 #[inline]
 pub(crate) fn approximate_atan2_f32(y: f32, x: f32) -> f32 {
-    use std::f32::consts::{FRAC_PI_2, FRAC_PI_6, PI};
-    const TAN_15_DEG: f32 = 0.267_949_2;
-    const SQRT_3: f32 = 1.732_050_8;
+    use std::f32::consts::{FRAC_PI_2, PI};
+    /// Abramowitz and Stegun 4.4.49: atan x = x Σ a_k x^2k on [0, 1].
+    const A64: [f64; 9] = [
+        1.0, // the leading term, added exactly
+        -0.333_331_452_8,
+        0.199_935_508_5,
+        -0.142_088_994_4,
+        0.106_562_639_3,
+        -0.075_289_640_0,
+        0.042_909_613_8,
+        -0.016_165_736_7,
+        0.002_866_225_7,
+    ];
+    const A: [f32; 9] = [
+        A64[0] as f32,
+        A64[1] as f32,
+        A64[2] as f32,
+        A64[3] as f32,
+        A64[4] as f32,
+        A64[5] as f32,
+        A64[6] as f32,
+        A64[7] as f32,
+        A64[8] as f32,
+    ];
     let (ax, ay) = (x.abs(), y.abs());
     let steep = ay > ax;
     let (small, large) = (select(steep, ax, ay), select(steep, ay, ax));
@@ -94,17 +130,14 @@ pub(crate) fn approximate_atan2_f32(y: f32, x: f32) -> f32 {
         return 0.0;
     }
     let ratio = small / large;
-    let far = ratio > TAN_15_DEG;
-    // The reduction blended in by arithmetic, not selected: compilers turn a
-    // select whose one side is a division into a branch around it.
-    let weight = f32::from(u8::from(far));
-    let reduced = ratio + weight * ((ratio * SQRT_3 - 1.0) / (ratio + SQRT_3) - ratio);
-    let base = weight * FRAC_PI_6;
-    let square = reduced * reduced;
-    let series = 1.0
-        + square
-            * (-1.0 / 3.0 + square * (1.0 / 5.0 + square * (-1.0 / 7.0 + square * (1.0 / 9.0))));
-    let angle = base + reduced * series;
+    let t = ratio * ratio;
+    let t2 = t * t;
+    let t4 = t2 * t2;
+    // x + x·t·(a₁ + a₂t + …): the leading term exact, the correction (at
+    // most a fifth of it) carrying the rounding.
+    let low = (A[1] + A[2] * t) + (A[3] + A[4] * t) * t2;
+    let high = (A[5] + A[6] * t) + (A[7] + A[8] * t) * t2;
+    let angle = ratio + (ratio * t) * (low + high * t4);
     let angle = select(steep, FRAC_PI_2 - angle, angle);
     let angle = select(x < 0.0, PI - angle, angle);
     select(y < 0.0, -angle, angle)
@@ -312,6 +345,26 @@ mod tests {
         for twist in [-2.0, -0.5, 0.0, 1.0, 3.0] {
             let h = swing_from_hanging(d) * DQuat::from_rotation_y(twist);
             assert!((twist_rad(h) - twist).abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn scaled_rotation_is_the_rotation_times_the_squared_length() {
+        for k in 0..1000 {
+            let a = k as f32 * 0.731;
+            let q = Quat::from_xyzw(a.sin(), (1.7 * a).cos(), (0.3 * a).sin(), (2.9 * a).cos());
+            let v = Vec3::new(
+                (0.4 * a).cos(),
+                (1.1 * a).sin() - 0.5,
+                (2.3 * a).cos() * 2.0,
+            );
+            let scale = 10f32.powf((k % 7) as f32 - 3.0);
+            let expected = q.normalize() * v * q.length_squared() * scale * scale;
+            let rotated = scaled_rotation(q * scale, v);
+            assert!(
+                (rotated - expected).length() <= 1e-6 * expected.length(),
+                "{q:?} {v:?} {scale}"
+            );
         }
     }
 

@@ -14,6 +14,11 @@ pub(super) type Kernel<const K: usize> = fn(&[f32], f32, f32) -> [f32; K];
 
 /// `Σ_ij c_ij u^i v^j` with `ROWS − 1` and `COLUMNS − 1` the degrees in u
 /// and v: each row's sum over v first, then the rows weighted by powers of u.
+///
+/// The powers come by squaring and the sums pairwise, so that the longest
+/// chain of dependent operations grows with the logarithm of the degrees
+/// rather than with the degrees: the run time is bound by that chain (one
+/// evaluation's steps wait on each other), not by the operation count.
 #[inline(always)]
 fn tensor<const K: usize, const ROWS: usize, const COLUMNS: usize>(
     coefficients: &[f32],
@@ -21,27 +26,61 @@ fn tensor<const K: usize, const ROWS: usize, const COLUMNS: usize>(
     v: f32,
 ) -> [f32; K] {
     let coefficients = &coefficients[..ROWS * COLUMNS * K];
-    let mut power_v = [1.0f32; COLUMNS];
-    for j in 1..COLUMNS {
-        power_v[j] = power_v[j - 1] * v;
-    }
-    let mut out = [0.0f32; K];
-    let mut power_u = 1.0f32;
-    for (i, row_terms) in coefficients.chunks_exact(COLUMNS * K).enumerate() {
-        let mut row = [0.0f32; K];
-        for (term, &pv) in row_terms.chunks_exact(K).zip(&power_v) {
+    let power_u = powers::<ROWS>(u);
+    let power_v = powers::<COLUMNS>(v);
+    let mut rows = [[0.0f32; K]; ROWS];
+    for (row, row_terms) in rows.iter_mut().zip(coefficients.chunks_exact(COLUMNS * K)) {
+        let mut terms = [[0.0f32; K]; COLUMNS];
+        for ((term, coefficient), &pv) in terms
+            .iter_mut()
+            .zip(row_terms.chunks_exact(K))
+            .zip(&power_v)
+        {
             for k in 0..K {
-                row[k] += term[k] * pv;
+                term[k] = coefficient[k] * pv;
             }
         }
-        for k in 0..K {
-            out[k] += row[k] * power_u;
-        }
-        if i + 1 < ROWS {
-            power_u *= u;
+        *row = pairwise_sum(&mut terms);
+    }
+    for (row, &pu) in rows.iter_mut().zip(&power_u) {
+        for value in row.iter_mut() {
+            *value *= pu;
         }
     }
-    out
+    pairwise_sum(&mut rows)
+}
+
+/// `[1, x, x², …]`, each power the product of two lower ones of about half
+/// its degree.
+#[inline(always)]
+fn powers<const N: usize>(x: f32) -> [f32; N] {
+    let mut power = [1.0f32; N];
+    if N > 1 {
+        power[1] = x;
+    }
+    for j in 2..N {
+        power[j] = power[j / 2] * power[j - j / 2];
+    }
+    power
+}
+
+/// The sum of `values` by pairs of neighbours, level by level (the slice is
+/// overwritten).
+#[inline(always)]
+fn pairwise_sum<const K: usize>(values: &mut [[f32; K]]) -> [f32; K] {
+    let mut count = values.len();
+    while count > 1 {
+        let half = count / 2;
+        for i in 0..half {
+            let (a, b) = (values[2 * i], values[2 * i + 1]);
+            values[i] = std::array::from_fn(|k| a[k] + b[k]);
+        }
+        if count % 2 == 1 {
+            values[half] = values[count - 1];
+        }
+        count = half + count % 2;
+    }
+    values[0]
 }
 
 /// The degree pairs (elevation, plane) the fits try, cheapest first, and

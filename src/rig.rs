@@ -39,7 +39,7 @@
 //! does the hand: run hand IK after rig mode where hand targets matter.
 //! `docs/rigging.md` has worked examples.
 
-use crate::arm::{blend_slerp, blend_slerp_f32};
+use crate::arm::{blend_slerp, blend_slerp_f32, scaled_rotation};
 use crate::axes::{quat_to_isb, vec3_to_isb, Axes};
 use crate::error::Error;
 use crate::rotation::mirror_sagittal_f64;
@@ -695,7 +695,16 @@ impl Rig {
             let v = f.axes_to_isb * Vec3::new(q.x, q.y, q.z) * f.handedness;
             Quat::from_xyzw(v.x, v.y, v.z, q.w)
         };
-        let upper_arm = to_isb(relative * length_squared.sqrt().recip());
+        // Th⁻¹ · U need not be unit where its squares stay well inside f32:
+        // the arm direction's scale does not matter and the upper arm's
+        // local rotation is normalised at the end (a square root and a
+        // division fewer at the start of the frame's chain of steps).
+        let relative = if (1e-8..1e8).contains(&length_squared) {
+            relative
+        } else {
+            relative * length_squared.sqrt().recip()
+        };
+        let upper_arm = to_isb(relative);
         let g = f.anatomy_in_thorax;
         let mirror_vec = |v: Vec3| match self.side {
             Side::Right => v,
@@ -705,7 +714,7 @@ impl Rig {
             Side::Right => q,
             Side::Left => Quat::from_xyzw(-q.x, -q.y, q.z, q.w),
         };
-        let arm = mirror_vec(g.conjugate() * (upper_arm * f.elbow_in_upper_arm));
+        let arm = mirror_vec(g.conjugate() * scaled_rotation(upper_arm, f.elbow_in_upper_arm));
         let Some([sc, ac]) = self.solver.girdle_right_fast(arm)? else {
             return Ok(None);
         };
@@ -723,25 +732,33 @@ impl Rig {
                 ))
         };
         let horizontal = (line.x * line.x + line.z * line.z).sqrt();
-        let length = (horizontal * horizontal + line.y * line.y).sqrt();
+        let length = line.length();
         let turn = |[cos, sin]: [f32; 2], x: f32, y: f32| (cos * x - sin * y, sin * x + cos * y);
         let (e_cos, e_sin) = turn(f.aim_elevation, horizontal, line.y);
         let (p_cos, p_sin) = turn(f.aim_protraction, line.z, line.x);
         let (ec, es) = (length + e_cos, e_sin);
         let (pc, ps) = (horizontal + p_cos, p_sin);
         let aim = Quat::from_xyzw(-pc * es, ps * ec, ps * es, pc * ec);
-        let aim_length = aim.length();
-        if aim_length.is_nan() || aim_length <= 0.0 {
+        let aim_length_squared = aim.length_squared();
+        if aim_length_squared.is_nan() || aim_length_squared <= 0.0 {
             return Ok(None);
         }
-        let data_clavicle = g * mirror_quat(aim / aim_length) * f.clavicle_after_aim;
+        let weight = input.weight;
+        // Unit only where the clavicle's scale would reach an output (the
+        // scapula's, the blend); otherwise the outputs' own normalisation
+        // removes it.
+        let aim = if self.has_scapula || weight < 1.0 {
+            aim * aim_length_squared.sqrt().recip()
+        } else {
+            aim
+        };
+        let data_clavicle = g * mirror_quat(aim) * f.clavicle_after_aim;
         let data_scapula = if self.has_scapula {
             let scapula_turn = mirror_quat(sc * ac * f.scapula_data_bind_inverse);
             data_clavicle.conjugate() * g * scapula_turn * f.scapula_in_anatomy_bind
         } else {
             Quat::IDENTITY
         };
-        let weight = input.weight;
         let (clavicle, scapula) = if weight >= 1.0 {
             (data_clavicle, data_scapula)
         } else {

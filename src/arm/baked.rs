@@ -23,10 +23,10 @@
 
 use super::extension::{CellSource, Extension, Patch};
 use super::geometry::{approximate_atan2_f32, select};
-use super::kernel::{kernel, Kernel, DEGREES, MAX_DEGREE};
+use super::kernel::{kernel, pack, packed_len, Kernel, DEGREES, MAX_DEGREE};
 use crate::interpolation::align_hemisphere;
 use crate::rotation::{angle_between, wrap_angle};
-use glam::{DQuat, Quat, Vec3};
+use glam::{DQuat, Quat, Vec3, Vec4};
 
 /// Fit tolerances: the girdle and the twist (radians), and the nominal
 /// angles (degrees), on the check points.
@@ -128,12 +128,12 @@ impl Fit {
 
     /// Where stage 2's coefficients start, after stage 1's.
     fn girdle_offset(&self) -> usize {
-        terms(self.nominal_degrees) * NOMINAL
+        packed_len::<NOMINAL>(self.nominal_degrees)
     }
 
     /// Where the twist's coefficients start, after the girdle's.
     fn twist_offset(&self) -> usize {
-        self.girdle_offset() + terms(self.girdle_degrees) * GIRDLE
+        self.girdle_offset() + packed_len::<GIRDLE>(self.girdle_degrees)
     }
 }
 
@@ -153,7 +153,8 @@ pub(crate) struct BakedMap {
     plane_start: f64,
     patches: Vec<PatchPieces>,
     pieces: Vec<Piece>,
-    coefficients: Vec<f32>,
+    /// Every piece's coefficients, packed ([`pack`]) stage by stage.
+    coefficients: Vec<Vec4>,
     /// Two candidate pieces per direction-grid node.
     grid: Vec<[u16; 2]>,
     /// The largest fit error found on the check points (radians, girdle).
@@ -666,7 +667,7 @@ impl BakedMap {
 
     /// Heap bytes held.
     pub(crate) fn heap_bytes(&self) -> usize {
-        self.coefficients.capacity() * 4
+        self.coefficients.capacity() * std::mem::size_of::<Vec4>()
             + self.grid.capacity() * 4
             + self.pieces.capacity() * std::mem::size_of::<Piece>()
             + self.patches.capacity() * std::mem::size_of::<PatchPieces>()
@@ -689,7 +690,7 @@ impl BakedMap {
 
 /// Stage 1: the nominal (θ, ψ) at direction angles (e, p).
 #[inline(always)]
-fn nominal_of(piece: &Piece, fit: &Fit, coefficients: &[f32], e: f32, p: f32) -> [f32; 2] {
+fn nominal_of(piece: &Piece, fit: &Fit, coefficients: &[Vec4], e: f32, p: f32) -> [f32; 2] {
     let (u, v) = affine(piece.centre, piece.matrix, e, p);
     let n = (fit.nominal)(coefficients, u, v);
     [piece.base[0] + n[0], piece.base[1] + n[1]]
@@ -702,7 +703,7 @@ fn nominal_of(piece: &Piece, fit: &Fit, coefficients: &[f32], e: f32, p: f32) ->
 fn girdle_of(
     piece: &Piece,
     fit: &Fit,
-    coefficients: &[f32],
+    coefficients: &[Vec4],
     nominal: [f32; 2],
     twist: bool,
 ) -> ([Quat; 3], Quat) {
@@ -793,7 +794,7 @@ fn fit_piece(
     patch: Patch,
     elevation_deg: [f64; 2],
     plane_deg: [f64; 2],
-) -> (Piece, Option<(Vec<f32>, Fit, f64)>, f64) {
+) -> (Piece, Option<(Vec<Vec4>, Fit, f64)>, f64) {
     let [e0, e1] = elevation_deg;
     let [p0, p1] = plane_deg;
     let margin_e = (e1 - e0) * MARGIN;
@@ -927,7 +928,7 @@ fn fit_piece(
         .iter()
         .filter(|&&degrees| samples.len() >= 2 * terms(degrees))
         .filter_map(|&degrees| {
-            let coefficients = equations.solve(degrees)?;
+            let coefficients = pack::<NOMINAL>(&equations.solve(degrees)?, degrees);
             let nominal = kernel::<NOMINAL>(degrees)?;
             let worst = checks
                 .iter()
@@ -954,6 +955,7 @@ fn fit_piece(
         else {
             continue;
         };
+        let coefficients = pack::<NOMINAL>(&coefficients, degrees);
         let mut worst_nominal: f64 = 0.0;
         let ok = checks.iter().zip(&check_inputs).all(|(s, &(u, v))| {
             let n = nominal(&coefficients, u, v);
@@ -1010,13 +1012,14 @@ fn fit_piece(
             continue;
         };
         // Stored by group: the girdle's terms, then the twist's.
+        let (mut girdle, mut twist) = (Vec::new(), Vec::new());
+        for term in girdle_and_twist.chunks_exact(GIRDLE + TWIST) {
+            girdle.extend(&term[..GIRDLE]);
+            twist.extend(&term[GIRDLE..]);
+        }
         let mut coefficients = nominal_coefficients.clone();
-        for term in girdle_and_twist.chunks_exact(GIRDLE + TWIST) {
-            coefficients.extend(&term[..GIRDLE]);
-        }
-        for term in girdle_and_twist.chunks_exact(GIRDLE + TWIST) {
-            coefficients.extend(&term[GIRDLE..]);
-        }
+        coefficients.extend(pack::<GIRDLE>(&girdle, degrees));
+        coefficients.extend(pack::<TWIST>(&twist, degrees));
         // The check: the run time's own computation, in f32.
         let mut worst_girdle: f64 = 0.0;
         let mut worst_twist: f64 = 0.0;

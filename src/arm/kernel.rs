@@ -8,46 +8,100 @@
 //! pair instead, each evaluation is straight-line code, chosen when the
 //! piece is fitted and called through a function pointer.
 
-/// Evaluates a tensor polynomial for K outputs at (u, v); the coefficients
-/// are laid out `[(i · (dp + 1) + j) · K + k]` for `u^i v^j` and output k.
-pub(super) type Kernel<const K: usize> = fn(&[f32], f32, f32) -> [f32; K];
+use glam::Vec4;
+
+/// Evaluates a tensor polynomial for K outputs at (u, v) from its packed
+/// coefficients ([`pack`]).
+pub(super) type Kernel<const K: usize> = fn(&[Vec4], f32, f32) -> [f32; K];
+
+/// The highest number of terms per row (a degree of [`MAX_DEGREE`] plus one).
+const MAX_COLUMNS: usize = MAX_DEGREE + 1;
+
+/// Four-lane groups per row of a polynomial with `columns` terms per row and
+/// `k` outputs: the row's `columns · k` coefficients, term-major, in fours
+/// (zeros after the last).
+const fn chunks_per_row(columns: usize, k: usize) -> usize {
+    (columns * k).div_ceil(4)
+}
+
+/// The length in four-lane groups of a polynomial of `degrees` with K outputs.
+pub(super) fn packed_len<const K: usize>((de, dp): (usize, usize)) -> usize {
+    (de + 1) * chunks_per_row(dp + 1, K)
+}
+
+/// Coefficients laid out `[(i · (dp + 1) + j) · K + k]` for `u^i v^j` and
+/// output k, as the run time reads them: each row's in four-lane groups,
+/// aligned, so that one packed product covers four coefficients (two terms
+/// of a two-output polynomial, half a term of an eight-output one).
+pub(super) fn pack<const K: usize>(coefficients: &[f32], (de, dp): (usize, usize)) -> Vec<Vec4> {
+    let row = (dp + 1) * K;
+    let chunks = chunks_per_row(dp + 1, K);
+    let mut packed = Vec::with_capacity((de + 1) * chunks);
+    for i in 0..=de {
+        for c in 0..chunks {
+            let lane = |l: usize| {
+                let f = 4 * c + l;
+                if f < row {
+                    coefficients[i * row + f]
+                } else {
+                    0.0
+                }
+            };
+            packed.push(Vec4::new(lane(0), lane(1), lane(2), lane(3)));
+        }
+    }
+    packed
+}
 
 /// `Σ_ij c_ij u^i v^j` with `ROWS − 1` and `COLUMNS − 1` the degrees in u
 /// and v: each row's sum over v first, then the rows weighted by powers of u.
 ///
-/// The powers come by squaring and the sums pairwise, so that the longest
-/// chain of dependent operations grows with the logarithm of the degrees
-/// rather than with the degrees: the run time is bound by that chain (one
-/// evaluation's steps wait on each other), not by the operation count.
+/// Four coefficients per packed product: the lanes of a group are weighted
+/// by the power of v of their own term, and summed into the outputs they
+/// belong to at the end. The powers come by squaring and the sums pairwise,
+/// so that the longest chain of dependent operations grows with the
+/// logarithm of the degrees rather than with the degrees.
 #[inline(always)]
 fn tensor<const K: usize, const ROWS: usize, const COLUMNS: usize>(
-    coefficients: &[f32],
+    coefficients: &[Vec4],
     u: f32,
     v: f32,
 ) -> [f32; K] {
-    let coefficients = &coefficients[..ROWS * COLUMNS * K];
+    // Lane groups summed apart: two for eight outputs (outputs 0–3 and
+    // 4–7), one for two (the lanes hold outputs 0, 1, 0, 1).
+    let groups = K.div_ceil(4);
+    let chunks = chunks_per_row(COLUMNS, K);
+    let coefficients = &coefficients[..ROWS * chunks];
     let power_u = powers::<ROWS>(u);
     let power_v = powers::<COLUMNS>(v);
-    let mut rows = [[0.0f32; K]; ROWS];
-    for (row, row_terms) in rows.iter_mut().zip(coefficients.chunks_exact(COLUMNS * K)) {
-        let mut terms = [[0.0f32; K]; COLUMNS];
-        for ((term, coefficient), &pv) in terms
-            .iter_mut()
-            .zip(row_terms.chunks_exact(K))
-            .zip(&power_v)
-        {
-            for k in 0..K {
-                term[k] = coefficient[k] * pv;
+    let weight = |c: usize| {
+        let lane = |l: usize| {
+            let term = (4 * c + l) / K;
+            if term < COLUMNS {
+                power_v[term]
+            } else {
+                0.0
             }
+        };
+        Vec4::new(lane(0), lane(1), lane(2), lane(3))
+    };
+    let mut rows = [[Vec4::ZERO; 2]; MAX_DEGREE + 1];
+    for (i, row) in rows.iter_mut().enumerate().take(ROWS) {
+        let mut terms = [[Vec4::ZERO; 2]; 2 * MAX_COLUMNS];
+        for c in 0..chunks {
+            terms[c / groups][c % groups] = coefficients[i * chunks + c] * weight(c);
         }
-        *row = pairwise_sum(&mut terms);
+        let sum = pairwise_sum(&mut terms[..chunks.div_ceil(groups)]);
+        *row = sum.map(|group| group * power_u[i]);
     }
-    for (row, &pu) in rows.iter_mut().zip(&power_u) {
-        for value in row.iter_mut() {
-            *value *= pu;
+    let [low, high] = pairwise_sum(&mut rows[..ROWS]);
+    std::array::from_fn(|k| {
+        if K >= 4 {
+            [low, high][k / 4][k % 4]
+        } else {
+            (0..4).filter(|l| l % K == k).map(|l| low[l]).sum()
         }
-    }
-    pairwise_sum(&mut rows)
+    })
 }
 
 /// `[1, x, x², …]`, each power the product of two lower ones of about half
@@ -67,13 +121,13 @@ fn powers<const N: usize>(x: f32) -> [f32; N] {
 /// The sum of `values` by pairs of neighbours, level by level (the slice is
 /// overwritten).
 #[inline(always)]
-fn pairwise_sum<const K: usize>(values: &mut [[f32; K]]) -> [f32; K] {
+fn pairwise_sum(values: &mut [[Vec4; 2]]) -> [Vec4; 2] {
     let mut count = values.len();
     while count > 1 {
         let half = count / 2;
         for i in 0..half {
             let (a, b) = (values[2 * i], values[2 * i + 1]);
-            values[i] = std::array::from_fn(|k| a[k] + b[k]);
+            values[i] = [a[0] + b[0], a[1] + b[1]];
         }
         if count % 2 == 1 {
             values[half] = values[count - 1];
@@ -134,22 +188,36 @@ mod tests {
     /// kernel evaluates its own degrees' monomials (and no others).
     #[test]
     fn every_pair_has_a_kernel_of_its_degrees() {
-        for &(de, dp) in &DEGREES {
-            assert!(de <= MAX_DEGREE && dp <= MAX_DEGREE);
-            let kernel = kernel::<2>((de, dp)).unwrap();
-            let terms = (de + 1) * (dp + 1);
-            let (u, v) = (0.7f32, -1.3f32);
-            for i in 0..=de {
-                for j in 0..=dp {
-                    let mut c = vec![0.0f32; terms * 2];
-                    c[(i * (dp + 1) + j) * 2 + 1] = 1.0;
-                    let out = kernel(&c, u, v);
-                    let expected = u.powi(i as i32) * v.powi(j as i32);
-                    assert_eq!(out[0], 0.0);
-                    assert!((out[1] - expected).abs() <= 1e-6 * expected.abs().max(1.0));
+        fn check<const K: usize>() {
+            for &(de, dp) in &DEGREES {
+                assert!(de <= MAX_DEGREE && dp <= MAX_DEGREE);
+                let kernel = kernel::<K>((de, dp)).unwrap();
+                let terms = (de + 1) * (dp + 1);
+                let (u, v) = (0.7f32, -1.3f32);
+                for i in 0..=de {
+                    for j in 0..=dp {
+                        for output in 0..K {
+                            let mut c = vec![0.0f32; terms * K];
+                            c[(i * (dp + 1) + j) * K + output] = 1.0;
+                            let packed = pack::<K>(&c, (de, dp));
+                            assert_eq!(packed.len(), packed_len::<K>((de, dp)));
+                            let out = kernel(&packed, u, v);
+                            let expected = u.powi(i as i32) * v.powi(j as i32);
+                            for (k, &value) in out.iter().enumerate() {
+                                if k == output {
+                                    let error = (value - expected).abs();
+                                    assert!(error <= 1e-6 * expected.abs().max(1.0));
+                                } else {
+                                    assert_eq!(value, 0.0, "{K} {de} {dp} {i} {j} {k}");
+                                }
+                            }
+                        }
+                    }
                 }
             }
         }
+        check::<2>();
+        check::<8>();
         assert!(kernel::<8>((1, 1)).is_none());
     }
 }

@@ -39,7 +39,7 @@
 //! does the hand: run hand IK after rig mode where hand targets matter.
 //! `docs/rigging.md` has worked examples.
 
-use crate::arm::{blend_slerp, blend_slerp_f32, scaled_rotation};
+use crate::arm::{blend_slerp, blend_slerp_f32, blend_slerp_f32_unscaled, scaled_rotation};
 use crate::axes::{quat_to_isb, vec3_to_isb, Axes};
 use crate::error::Error;
 use crate::rotation::mirror_sagittal_f64;
@@ -765,14 +765,19 @@ impl Rig {
             if !(1e-30..1e30).contains(&input.clavicle_local.length_squared()) {
                 return Ok(None);
             }
-            let blend = |from: Quat, to: Quat| {
-                let to = if from.dot(to) < 0.0 { -to } else { to };
-                blend_slerp_f32(from, to, weight)
+            let near = |from: Quat, to: Quat| if from.dot(to) < 0.0 { -to } else { to };
+            let animated = to_isb(input.clavicle_local.normalize());
+            // The clavicle's scale is removed by the outputs' normalisation;
+            // the scapula's output is not normalised again.
+            let clavicle =
+                blend_slerp_f32_unscaled(animated, near(animated, data_clavicle), weight);
+            let scapula = if self.has_scapula {
+                let bind = f.scapula_local_bind;
+                blend_slerp_f32(bind, near(bind, data_scapula), weight)
+            } else {
+                data_scapula
             };
-            (
-                blend(to_isb(input.clavicle_local.normalize()), data_clavicle),
-                blend(f.scapula_local_bind, data_scapula),
-            )
+            (clavicle, scapula)
         };
         let upper_arm_local = ((clavicle * scapula).conjugate() * upper_arm).normalize();
         let out = |q: Quat| {

@@ -197,17 +197,22 @@ pub(crate) fn approximate_atan2(y: f64, x: f64) -> f64 {
 /// arc from the polynomial atan2, sines from their Taylor series, and the
 /// normalised lerp below `small_arc` (where the two differ by about arc³/12).
 macro_rules! blend_slerp {
-    ($(#[$attribute:meta])* $name:ident($quat:ty, $float:ty), $atan2:ident, $sin:ident, $small_arc:expr) => {
+    ($(#[$attribute:meta])* $name:ident, $unscaled:ident($quat:ty, $float:ty), $atan2:ident, $sin:ident, $small_arc:expr) => {
         $(#[$attribute])*
         pub(crate) fn $name(from: $quat, to: $quat, t: $float) -> $quat {
+            $unscaled(from, to, t).normalize()
+        }
+
+        /// The blend times a positive factor (`sin` of the arc, or about 1
+        /// on a small arc), for callers that normalise later anyway: the
+        /// weights need no division.
+        #[inline]
+        pub(crate) fn $unscaled(from: $quat, to: $quat, t: $float) -> $quat {
             let arc = 2.0 * $atan2((from - to).length(), (from + to).length());
             if arc < $small_arc {
-                return (from * (1.0 - t) + to * t).normalize();
+                return from * (1.0 - t) + to * t;
             }
-            let sin_arc = $sin(arc);
-            let weight_from = $sin((1.0 - t) * arc) / sin_arc;
-            let weight_to = $sin(t * arc) / sin_arc;
-            (from * weight_from + to * weight_to).normalize()
+            from * $sin((1.0 - t) * arc) + to * $sin(t * arc)
         }
     };
 }
@@ -217,7 +222,8 @@ blend_slerp!(
     /// blends, without libm calls: the arc from [`approximate_atan2`] (2.8e-9
     /// rad) and sines from their Taylor series to degree 15 (6.1e-12 on [0, π/2]).
     /// Agrees with [`crate::interpolation::slerp`] within 3e-9 rad.
-    blend_slerp(DQuat, f64),
+    blend_slerp,
+    blend_slerp_unscaled(DQuat, f64),
     approximate_atan2,
     taylor_sin,
     1e-6
@@ -228,7 +234,8 @@ blend_slerp!(
     /// [`approximate_atan2_f32`] (3e-7 rad) and sines to degree 11 (5.7e-8 on
     /// [0, π/2]); no libm call, where glam's slerp makes four.
     #[inline]
-    blend_slerp_f32(Quat, f32),
+    blend_slerp_f32,
+    blend_slerp_f32_unscaled(Quat, f32),
     approximate_atan2_f32,
     taylor_sin_f32,
     1e-3

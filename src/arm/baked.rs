@@ -105,9 +105,11 @@ struct Piece {
 /// evaluations: stage 1's (θ, ψ), then stage 2's girdle and twist.
 #[derive(Clone, Copy, Debug)]
 struct Fit {
-    nominal_degrees: (usize, usize),
-    girdle_degrees: (usize, usize),
     offset: usize,
+    /// Where stage 2's girdle and twist coefficients start, after stage
+    /// 1's (from the piece's first): kept, not recomputed per call.
+    girdle_offset: usize,
+    twist_offset: usize,
     nominal: Kernel<NOMINAL>,
     girdle: Kernel<GIRDLE>,
     twist: Kernel<TWIST>,
@@ -116,24 +118,15 @@ struct Fit {
 impl Fit {
     /// The kernels of a degree pair per stage (`None` for a pair without one).
     fn new(nominal_degrees: (usize, usize), girdle_degrees: (usize, usize)) -> Option<Fit> {
+        let girdle_offset = packed_len::<NOMINAL>(nominal_degrees);
         Some(Fit {
-            nominal_degrees,
-            girdle_degrees,
             offset: 0,
+            girdle_offset,
+            twist_offset: girdle_offset + packed_len::<GIRDLE>(girdle_degrees),
             nominal: kernel(nominal_degrees)?,
             girdle: kernel(girdle_degrees)?,
             twist: kernel(girdle_degrees)?,
         })
-    }
-
-    /// Where stage 2's coefficients start, after stage 1's.
-    fn girdle_offset(&self) -> usize {
-        packed_len::<NOMINAL>(self.nominal_degrees)
-    }
-
-    /// Where the twist's coefficients start, after the girdle's.
-    fn twist_offset(&self) -> usize {
-        self.girdle_offset() + packed_len::<GIRDLE>(self.girdle_degrees)
     }
 }
 
@@ -640,8 +633,12 @@ impl BakedMap {
         let horizontal = (direction.x * direction.x + direction.z * direction.z).sqrt();
         let e = approximate_atan2_f32(horizontal, -direction.y).to_degrees();
         let p = approximate_atan2_f32(direction.x, direction.z).to_degrees();
-        let row = ((e * (1.0 / GRID_STEP_DEG as f32)) as usize).min(GRID_ROWS - 1);
-        let column = (((p + 180.0) * (1.0 / GRID_STEP_DEG as f32)) as usize).min(GRID_COLUMNS - 1);
+        // Through i32, whose conversion is one instruction and a clamp
+        // (to usize it takes a dozen).
+        let cell = |angle: f32, count: usize| {
+            ((angle * (1.0 / GRID_STEP_DEG as f32)) as i32).clamp(0, count as i32 - 1) as usize
+        };
+        let (row, column) = (cell(e, GRID_ROWS), cell(p + 180.0, GRID_COLUMNS));
         let [first, second] = self.grid[row * GRID_COLUMNS + column].map(usize::from);
         // Nearly always one of the grid's two candidates holds the answer;
         // otherwise the walk finds the piece that does.
@@ -710,12 +707,12 @@ fn girdle_of(
     let s = (nominal[0] - piece.nominal.centre[0]) * piece.nominal_scale[0];
     let t = (nominal[1] - piece.nominal.centre[1]) * piece.nominal_scale[1];
     let b = &piece.base;
-    let g = (fit.girdle)(&coefficients[fit.girdle_offset()..], s, t);
+    let g = (fit.girdle)(&coefficients[fit.girdle_offset..], s, t);
     let sc = Quat::from_xyzw(b[2] + g[0], b[3] + g[1], b[4] + g[2], b[5] + g[3]);
     let ac = Quat::from_xyzw(b[6] + g[4], b[7] + g[5], b[8] + g[6], b[9] + g[7]);
     let chain = sc * ac;
     let half = if twist {
-        let h = (fit.twist)(&coefficients[fit.twist_offset()..], s, t);
+        let h = (fit.twist)(&coefficients[fit.twist_offset..], s, t);
         Quat::from_xyzw(0.0, b[11] + h[1], 0.0, b[10] + h[0])
     } else {
         Quat::IDENTITY

@@ -140,7 +140,10 @@ pub(crate) fn approximate_atan2_f32(y: f32, x: f32) -> f32 {
     let angle = ratio + (ratio * t) * (low + high * t4);
     let angle = select(steep, FRAC_PI_2 - angle, angle);
     let angle = select(x < 0.0, PI - angle, angle);
-    select(y < 0.0, -angle, angle)
+    // The sign by its bit, not a select: compilers made that one a branch,
+    // which the sign of a scattered direction's coordinate mispredicts half
+    // the time (atan2(−0, x) is then −angle, as IEEE's atan2 has it).
+    angle.copysign(y)
 }
 
 /// The twist (radians) of a humerus orientation about its own axis, after the

@@ -452,6 +452,8 @@ impl Solver {
                 .evaluate_direction_f64(humerus_axis_in_thorax.as_dvec3())
                 .map(ShoulderPose::from);
         };
+        // Neither the swing nor the twist is unit: GH's normalisation at the
+        // end takes their scale out.
         let humerus = swing_from_hanging_f32(direction) * baked.twist.unwrap_or(Quat::IDENTITY);
         self.pose_from_baked(&baked, humerus)
     }
@@ -553,7 +555,7 @@ impl Solver {
     }
 
     /// The fast path's pose from the baked girdle and the right humerus
-    /// (unit): a rejecting solver's error outside the table, else GH closing
+    /// (any positive scale): a rejecting solver's error outside the table, else GH closing
     /// the chain (GH = (SC·AC)⁻¹·H) and the pose on this solver's side.
     #[inline]
     fn pose_from_baked(&self, baked: &Baked, humerus: Quat) -> Result<ShoulderPose, Error> {

@@ -199,8 +199,9 @@ pub(crate) struct Baked {
     /// multiple of the unit product, so that the chain's GH = (SC·AC)⁻¹·H,
     /// normalised, need not wait for SC and AC to be normalised first.
     pub(crate) chain: Quat,
-    /// The data's twist about the humerus axis as a rotation about y (unit),
-    /// when asked for.
+    /// The data's twist about the humerus axis as a rotation about y, times
+    /// a positive factor (the polynomial's half-angle vector, within its fit
+    /// of unit length), when asked for.
     pub(crate) twist: Option<Quat>,
 }
 
@@ -658,7 +659,7 @@ impl BakedMap {
             inside_table: piece.patch.inside_table() | self.table.holds(nominal),
             girdle: [sc, ac],
             chain,
-            twist: twist.then(|| half.normalize()),
+            twist: twist.then_some(half),
         })
     }
 

@@ -43,24 +43,23 @@ pub fn swing_from_hanging(direction: DVec3) -> DQuat {
     }
 }
 
-/// [`swing_from_hanging`] in f32 for a unit direction, with `1 − y` taken
+/// [`swing_from_hanging`] in f32 for a unit direction, times a positive
+/// factor (callers normalise what they build from it), with `1 − y` taken
 /// as `(x² + z²) / (1 + y)` above the horizon, where the subtraction would
-/// lose the digits that place an arm near straight up.
+/// lose the digits that place an arm near straight up: both computed and
+/// one selected, since the sign of y over scattered directions is a coin
+/// flip that a branch would mispredict half the time.
 #[inline]
 pub(crate) fn swing_from_hanging_f32(direction: Vec3) -> Quat {
     let Vec3 { x, y, z } = direction;
     let horizontal_squared = x * x + z * z;
     // Straight up as the f64 swing sees it (its quaternion shorter than
     // 1e-12): the same limit, 180° about z.
-    if y > 0.0 && horizontal_squared < 1e-24 {
+    if (y > 0.0) & (horizontal_squared < 1e-24) {
         return Quat::from_xyzw(0.0, 0.0, 1.0, 0.0);
     }
-    let w = if y > 0.0 {
-        horizontal_squared / (1.0 + y)
-    } else {
-        1.0 - y
-    };
-    Quat::from_xyzw(-z, 0.0, x, w).normalize()
+    let w = select(y > 0.0, horizontal_squared / (1.0 + y), 1.0 - y);
+    Quat::from_xyzw(-z, 0.0, x, w)
 }
 
 /// `v` rotated by `q`, times `q`'s squared length: the homogeneous form of
@@ -342,7 +341,7 @@ mod tests {
             DVec3::Y,
             DVec3::NEG_Y,
         ] {
-            let f32_swing = swing_from_hanging_f32(d.as_vec3()).as_dquat();
+            let f32_swing = swing_from_hanging_f32(d.as_vec3()).normalize().as_dquat();
             let error = crate::rotation::angle_between(f32_swing, swing_from_hanging(d));
             assert!(error < 1e-5, "{d:?}: {error}");
         }

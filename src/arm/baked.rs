@@ -512,13 +512,21 @@ impl BakedMap {
         for row in 0..GRID_ROWS {
             for column in 0..GRID_COLUMNS {
                 held.clear();
-                for k in 0..GRID_SPREAD * GRID_SPREAD {
+                // The cell's centre first (GRID_SPREAD is odd), from the
+                // nominal lookup of its own angles; the other directions
+                // start from the centre's piece, which nearly always holds
+                // them (one polynomial each, where the lookup's guess would
+                // take a walk of several).
+                let mut start = None;
+                let centre = GRID_SPREAD * GRID_SPREAD / 2;
+                for k in (centre..GRID_SPREAD * GRID_SPREAD).chain(0..centre) {
                     let [a, b] = [k / GRID_SPREAD, k % GRID_SPREAD]
                         .map(|i| (i as f64 + 0.5) / GRID_SPREAD as f64);
                     let e = ((row as f64 + a) * GRID_STEP_DEG) as f32;
                     let p = (-180.0 + (column as f64 + b) * GRID_STEP_DEG) as f32;
-                    let start = self.piece_at(f64::from(e), f64::from(p));
-                    if let Some((piece, _)) = self.walk(start, e, p) {
+                    let from = start.unwrap_or_else(|| self.piece_at(f64::from(e), f64::from(p)));
+                    if let Some((piece, _)) = self.walk(from, e, p) {
+                        start = start.or(Some(piece));
                         match held.iter_mut().find(|(named, _)| *named == piece) {
                             Some((_, count)) => *count += 1,
                             None => held.push((piece, 1)),

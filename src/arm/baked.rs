@@ -242,6 +242,7 @@ impl NormalEquations {
         let width = MAX_DEGREE + 1;
         let mut moments = vec![0.0; MOMENTS * MOMENTS];
         let mut right = vec![0.0; width * width * outputs];
+        let mut scaled = Vec::with_capacity(width * outputs);
         for (&(u, v), target) in inputs.iter().zip(targets) {
             let (u, v) = (f64::from(u), f64::from(v));
             let mut pu = [1.0f64; MOMENTS];
@@ -250,18 +251,20 @@ impl NormalEquations {
                 pu[k] = pu[k - 1] * u;
                 pv[k] = pv[k - 1] * v;
             }
-            for (p, row) in moments.chunks_exact_mut(MOMENTS).enumerate() {
-                for (q, m) in row.iter_mut().enumerate() {
-                    *m += pu[p] * pv[q];
+            for (row, &power_u) in moments.chunks_exact_mut(MOMENTS).zip(&pu) {
+                for (m, &power_v) in row.iter_mut().zip(&pv) {
+                    *m += power_u * power_v;
                 }
             }
-            for (i, &power_u) in pu.iter().take(width).enumerate() {
-                for (j, &power_v) in pv.iter().take(width).enumerate() {
-                    let monomial = power_u * power_v;
-                    let start = (i * width + j) * outputs;
-                    for (r, y) in right[start..start + outputs].iter_mut().zip(target) {
-                        *r += monomial * y;
-                    }
+            // v^j · y_k for every (j, k), then each power of u times that
+            // whole row at once (long, even loops that compilers vectorise).
+            scaled.clear();
+            for &power_v in pv.iter().take(width) {
+                scaled.extend(target.iter().map(|y| power_v * y));
+            }
+            for (row, &power_u) in right.chunks_exact_mut(width * outputs).zip(&pu) {
+                for (r, &v) in row.iter_mut().zip(&scaled) {
+                    *r += power_u * v;
                 }
             }
         }
@@ -285,10 +288,11 @@ impl NormalEquations {
         for a in 0..n {
             for b in 0..=a {
                 let (i, j) = (pairs[a].0 + pairs[b].0, pairs[a].1 + pairs[b].1);
-                let mut sum = self.moments[i * MOMENTS + j];
-                for k in 0..b {
-                    sum -= l[a * n + k] * l[b * n + k];
-                }
+                let (row_a, row_b) = (&l[a * n..a * n + b], &l[b * n..b * n + b]);
+                let sum = row_a
+                    .iter()
+                    .zip(row_b)
+                    .fold(self.moments[i * MOMENTS + j], |sum, (x, y)| sum - x * y);
                 if a == b {
                     if sum <= 0.0 {
                         return None;
@@ -304,10 +308,10 @@ impl NormalEquations {
         for k in 0..self.outputs {
             for a in 0..n {
                 let (i, j) = pairs[a];
-                let mut sum = self.right[(i * width + j) * self.outputs + k];
-                for b in 0..a {
-                    sum -= l[a * n + b] * z[b];
-                }
+                let sum = l[a * n..a * n + a].iter().zip(&z[..a]).fold(
+                    self.right[(i * width + j) * self.outputs + k],
+                    |sum, (x, y)| sum - x * y,
+                );
                 z[a] = sum / l[a * n + a];
             }
             for a in (0..n).rev() {

@@ -17,9 +17,10 @@
 //! run time's own f32 arithmetic; a patch whose fit misses is split, and one
 //! that still misses is left to the reference inversion.
 //!
-//! At run time: the direction's angles, a grid over (e, p) that names a
-//! candidate patch, the candidate's (θ, ψ) to confirm it (or to name the
-//! patch that holds the answer), then its girdle from (θ, ψ).
+//! At run time: the direction's angles, a grid over (e, p) that names two
+//! candidate pieces per cell (the second where a piece boundary crosses the
+//! cell), a candidate's (θ, ψ) to confirm it (or, rarely, a walk to the
+//! piece that holds the answer), then its girdle from (θ, ψ).
 
 use super::extension::{CellSource, Extension, Patch};
 use super::geometry::{approximate_atan2_f32, select};
@@ -56,7 +57,7 @@ const PIECES_PER_PATCH: usize = 3;
 /// them only costs build time).
 const HOPELESS: f64 = 10.0;
 
-/// Resolution (degrees) of the direction grid that names candidate patches.
+/// Resolution (degrees) of the direction grid that names candidate pieces.
 const GRID_STEP_DEG: f64 = 3.0;
 const GRID_ROWS: usize = 60;
 const GRID_COLUMNS: usize = 120;

@@ -85,8 +85,9 @@ pub(crate) fn select(condition: bool, yes: f32, no: f32) -> f32 {
     }
 }
 
-/// [`approximate_atan2`] in f32 for the run time's direction angles, within
-/// 3e-7 rad: the ratio of the smaller to the larger coordinate (in [0, 1])
+/// `atan2(y, x)` in f32 for the run time's direction angles, within 3e-7
+/// rad (0 for (0, 0); the f64 [`approximate_atan2`] reduces the range
+/// instead, for its 2.8e-9 rad): the ratio of the smaller to the larger coordinate (in [0, 1])
 /// in Hastings' odd polynomial of degree 17 (Abramowitz and Stegun 4.4.49,
 /// within 2e-8 rad on [0, 1]; the rest is f32 rounding, half an ulp of π
 /// alone 1.2e-7), evaluated by Estrin's scheme. One division and a

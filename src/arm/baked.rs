@@ -34,6 +34,9 @@ use glam::{DQuat, Quat, Vec3, Vec4};
 pub(crate) const GIRDLE_TOLERANCE_RAD: f64 = 1e-6;
 const TWIST_TOLERANCE_RAD: f64 = 2e-6;
 const NOMINAL_TOLERANCE_DEG: f64 = 3e-4;
+/// The share of the tolerances a stage 2 fitted at exact (θ, ψ) may take:
+/// the rest is left to stage 1's error, which its answers carry into it.
+const EXACT_SHARE: f64 = 0.6;
 
 /// How far (degrees of nominal angle) a patch's (θ, ψ) may lie outside it
 /// and still count as in it: the two patches of a boundary agree there to
@@ -117,8 +120,14 @@ struct Fit {
 }
 
 impl Fit {
-    /// The kernels of a degree pair per stage (`None` for a pair without one).
-    fn new(nominal_degrees: (usize, usize), girdle_degrees: (usize, usize)) -> Option<Fit> {
+    /// The kernels of a degree pair per polynomial (`None` for a pair
+    /// without one): stage 1's, the girdle's and the twist's (the twist,
+    /// read by direction calls only, may need other degrees than the girdle).
+    fn new(
+        nominal_degrees: (usize, usize),
+        girdle_degrees: (usize, usize),
+        twist_degrees: (usize, usize),
+    ) -> Option<Fit> {
         let girdle_offset = packed_len::<NOMINAL>(nominal_degrees);
         Some(Fit {
             offset: 0,
@@ -126,7 +135,7 @@ impl Fit {
             twist_offset: girdle_offset + packed_len::<GIRDLE>(girdle_degrees),
             nominal: kernel(nominal_degrees)?,
             girdle: kernel(girdle_degrees)?,
-            twist: kernel(girdle_degrees)?,
+            twist: kernel(twist_degrees)?,
         })
     }
 }
@@ -928,9 +937,6 @@ fn fit_piece(
             .collect()
     };
     let (sample_inputs, check_inputs) = (stage_one_inputs(&samples), stage_one_inputs(&checks));
-    // Stage 1: the cheapest degrees whose (θ, ψ) meet their tolerance.
-    let mut stage_one = None;
-    let mut best_miss = f64::INFINITY;
     let equations = NormalEquations::new(&sample_inputs, &targets(&samples, &base, 0, NOMINAL));
     // First the two richest degree pairs: where even they miss by more than
     // HOPELESS (the direction map folds, or bends too fast), no cheaper fit
@@ -957,89 +963,42 @@ fn fit_piece(
     if probe_miss > HOPELESS {
         return (piece, None, probe_miss);
     }
-    for degrees in DEGREES {
+    // A stage 1 of `degrees`: its packed coefficients, kernel and worst (θ, ψ)
+    // error on the check points (degrees).
+    let stage_one = |degrees: (usize, usize)| {
         if samples.len() < 2 * terms(degrees) {
-            continue;
+            return None;
         }
-        let (Some(coefficients), Some(nominal)) =
-            (equations.solve(degrees), kernel::<NOMINAL>(degrees))
-        else {
-            continue;
-        };
-        let coefficients = pack::<NOMINAL>(&coefficients, degrees);
-        let mut worst_nominal: f64 = 0.0;
-        let ok = checks.iter().zip(&check_inputs).all(|(s, &(u, v))| {
-            let n = nominal(&coefficients, u, v);
-            let theta = f64::from(base[0] + n[0]);
-            let psi = f64::from(base[1] + n[1]);
-            worst_nominal = worst_nominal
-                .max((theta - s.outputs[0]).abs())
-                .max((psi - s.outputs[1]).abs());
-            (theta - s.outputs[0]).abs() <= NOMINAL_TOLERANCE_DEG
-                && (psi - s.outputs[1]).abs() <= NOMINAL_TOLERANCE_DEG
-        });
-        if !ok {
-            best_miss = best_miss.min(worst_nominal / NOMINAL_TOLERANCE_DEG);
-        }
-        if ok {
-            stage_one = Some((coefficients, degrees, nominal));
-            break;
-        }
-    }
-    let Some((nominal_coefficients, nominal_degrees, nominal)) = stage_one else {
-        return (piece, None, best_miss);
+        let coefficients = pack::<NOMINAL>(&equations.solve(degrees)?, degrees);
+        let nominal = kernel::<NOMINAL>(degrees)?;
+        let worst = checks
+            .iter()
+            .zip(&check_inputs)
+            .map(|(s, &(u, v))| {
+                let n = nominal(&coefficients, u, v);
+                (f64::from(base[0] + n[0]) - s.outputs[0])
+                    .abs()
+                    .max((f64::from(base[1] + n[1]) - s.outputs[1]).abs())
+            })
+            .fold(0.0f64, f64::max);
+        Some((coefficients, nominal, worst))
     };
-    best_miss = f64::INFINITY;
-    // Stage 2's inputs: stage 1's own (f32) answers, scaled; so stage 2
-    // absorbs stage 1's error.
-    let stage_two_inputs = |inputs: &[(f32, f32)]| -> Vec<(f32, f32)> {
-        inputs
+    // Stage 1's (θ, ψ) at the check points.
+    let stage_one_nominals = |nominal: Kernel<NOMINAL>, coefficients: &[Vec4]| -> Vec<[f32; 2]> {
+        check_inputs
             .iter()
             .map(|&(u, v)| {
-                let n = nominal(&nominal_coefficients, u, v);
-                let nominal = [base[0] + n[0], base[1] + n[1]];
-                (
-                    (nominal[0] - piece.nominal.centre[0]) * piece.nominal_scale[0],
-                    (nominal[1] - piece.nominal.centre[1]) * piece.nominal_scale[1],
-                )
+                let n = nominal(coefficients, u, v);
+                [base[0] + n[0], base[1] + n[1]]
             })
             .collect()
     };
-    let (sample_nominal, check_nominal) = (
-        stage_two_inputs(&sample_inputs),
-        stage_two_inputs(&check_inputs),
-    );
-    let equations = NormalEquations::new(
-        &sample_nominal,
-        &targets(&samples, &base, NOMINAL, GIRDLE + TWIST),
-    );
-    for degrees in DEGREES {
-        if samples.len() < 2 * terms(degrees) {
-            continue;
-        }
-        let (Some(girdle_and_twist), Some(fit)) =
-            (equations.solve(degrees), Fit::new(nominal_degrees, degrees))
-        else {
-            continue;
-        };
-        // Stored by group: the girdle's terms, then the twist's.
-        let (mut girdle, mut twist) = (Vec::new(), Vec::new());
-        for term in girdle_and_twist.chunks_exact(GIRDLE + TWIST) {
-            girdle.extend(&term[..GIRDLE]);
-            twist.extend(&term[GIRDLE..]);
-        }
-        let mut coefficients = nominal_coefficients.clone();
-        coefficients.extend(pack::<GIRDLE>(&girdle, degrees));
-        coefficients.extend(pack::<TWIST>(&twist, degrees));
-        // The check: the run time's own computation, in f32.
-        let mut worst_girdle: f64 = 0.0;
-        let mut worst_twist: f64 = 0.0;
-        let ok = checks.iter().zip(&check_nominal).all(|(s, &(u, v))| {
-            let n = [
-                u / piece.nominal_scale[0] + piece.nominal.centre[0],
-                v / piece.nominal_scale[1] + piece.nominal.centre[1],
-            ];
-            let ([sc, ac, half], _) = girdle_of(&piece, &fit, &coefficients, n, true);
+    // The worst girdle and twist errors (radians) of the run time's stage 2
+    // at the check points, from the given (θ, ψ) there.
+    let girdle_errors = |fit: &Fit, coefficients: &[Vec4], nominals: &[[f32; 2]]| {
+        let mut worst = (0.0f64, 0.0f64);
+        for (s, &n) in checks.iter().zip(nominals) {
+            let ([sc, ac, half], _) = girdle_of(&piece, fit, coefficients, n, true);
             let o = &s.outputs;
             let girdle_error =
                 angle_between(sc.as_dquat(), DQuat::from_xyzw(o[2], o[3], o[4], o[5])).max(
@@ -1048,15 +1007,178 @@ fn fit_piece(
             let twist = 2.0 * f64::from(half.y).atan2(f64::from(half.w));
             let exact_twist = 2.0 * o[11].atan2(o[10]);
             let twist_error = wrap_angle(twist - exact_twist, std::f64::consts::PI).abs();
-            worst_girdle = worst_girdle.max(girdle_error);
-            worst_twist = worst_twist.max(twist_error);
-            girdle_error <= GIRDLE_TOLERANCE_RAD && twist_error <= TWIST_TOLERANCE_RAD
-        });
-        if ok {
-            return (piece, Some((coefficients, fit, worst_girdle)), 0.0);
+            worst = (worst.0.max(girdle_error), worst.1.max(twist_error));
         }
-        best_miss = best_miss
-            .min((worst_girdle / GIRDLE_TOLERANCE_RAD).max(worst_twist / TWIST_TOLERANCE_RAD));
+        worst
+    };
+    // Stage 2's least-squares solution (girdle and twist per term), packed:
+    // the girdle's part, and the twist's.
+    let part = |girdle_and_twist: &[f32], degrees: (usize, usize), twist: bool| -> Vec<Vec4> {
+        let outputs = if twist {
+            GIRDLE..GIRDLE + TWIST
+        } else {
+            0..GIRDLE
+        };
+        let values: Vec<f32> = girdle_and_twist
+            .chunks_exact(GIRDLE + TWIST)
+            .flat_map(|term| term[outputs.clone()].iter().copied())
+            .collect();
+        if twist {
+            pack::<TWIST>(&values, degrees)
+        } else {
+            pack::<GIRDLE>(&values, degrees)
+        }
+    };
+    let within = |(girdle, twist): (f64, f64), share: f64| {
+        girdle <= share * GIRDLE_TOLERANCE_RAD && twist <= share * TWIST_TOLERANCE_RAD
+    };
+
+    // Stage 2 first, on samples of the piece itself at their exact (θ, ψ),
+    // where the girdle is as smooth as the table's interpolation (a cubic
+    // each way fits most table cells), within EXACT_SHARE of the
+    // tolerances; then the cheapest stage 1 whose answers keep the run
+    // time's whole path within them.
+    let exact_fit = 'exact: {
+        let own_e = lobatto(e0, e1, FIT_SAMPLES[0]);
+        let own_p = lobatto(p0, p1, FIT_SAMPLES[1]);
+        let own: Vec<Point> = own_e
+            .iter()
+            .flat_map(|&theta| own_p.iter().map(move |&psi| (theta, psi)))
+            .map(|(theta, psi)| at(theta, psi, Some(&reference)))
+            .collect();
+        let exact = |s: &Point| [s.outputs[0] as f32, s.outputs[1] as f32];
+        let inputs: Vec<(f32, f32)> = own
+            .iter()
+            .map(|s| {
+                let [theta, psi] = exact(s);
+                (
+                    (theta - piece.nominal.centre[0]) * piece.nominal_scale[0],
+                    (psi - piece.nominal.centre[1]) * piece.nominal_scale[1],
+                )
+            })
+            .collect();
+        let equations =
+            NormalEquations::new(&inputs, &targets(&own, &base, NOMINAL, GIRDLE + TWIST));
+        let check_exact: Vec<[f32; 2]> = checks.iter().map(exact).collect();
+        // Stage 2 alone, after a stage 1 of zeros (replaced below): the
+        // cheapest girdle and the cheapest twist, each within its share.
+        let placeholder = DEGREES[0];
+        let (mut girdle_part, mut twist_part) = (None, None);
+        for degrees in DEGREES {
+            if own.len() < 2 * terms(degrees) {
+                continue;
+            }
+            let (Some(girdle_and_twist), Some(fit)) = (
+                equations.solve(degrees),
+                Fit::new(placeholder, degrees, degrees),
+            ) else {
+                continue;
+            };
+            let mut coefficients = vec![Vec4::ZERO; packed_len::<NOMINAL>(placeholder)];
+            coefficients.extend(part(&girdle_and_twist, degrees, false));
+            coefficients.extend(part(&girdle_and_twist, degrees, true));
+            let (girdle, twist) = girdle_errors(&fit, &coefficients, &check_exact);
+            if girdle_part.is_none() && girdle <= EXACT_SHARE * GIRDLE_TOLERANCE_RAD {
+                girdle_part = Some((part(&girdle_and_twist, degrees, false), degrees));
+            }
+            if twist_part.is_none() && twist <= EXACT_SHARE * TWIST_TOLERANCE_RAD {
+                twist_part = Some((part(&girdle_and_twist, degrees, true), degrees));
+            }
+            if girdle_part.is_some() && twist_part.is_some() {
+                break;
+            }
+        }
+        let (Some((girdle_packed, girdle_degrees)), Some((twist_packed, twist_degrees))) =
+            (girdle_part, twist_part)
+        else {
+            break 'exact None;
+        };
+        for degrees in DEGREES {
+            let Some((mut coefficients, nominal, worst)) = stage_one(degrees) else {
+                continue;
+            };
+            let Some(fit) = Fit::new(degrees, girdle_degrees, twist_degrees) else {
+                continue;
+            };
+            if worst > NOMINAL_TOLERANCE_DEG {
+                continue;
+            }
+            let nominals = stage_one_nominals(nominal, &coefficients);
+            coefficients.extend(&girdle_packed);
+            coefficients.extend(&twist_packed);
+            let errors = girdle_errors(&fit, &coefficients, &nominals);
+            if within(errors, 1.0) {
+                break 'exact Some((coefficients, fit, errors.0));
+            }
+        }
+        None
+    };
+    if let Some(found) = exact_fit {
+        return (piece, Some(found), 0.0);
+    }
+
+    // Otherwise the cheapest stage 1 within its tolerance, and stage 2 on
+    // its own answers over the samples, which absorbs stage 1's error (at
+    // higher degrees).
+    let mut best_miss = f64::INFINITY;
+    let mut stage_one_fit = None;
+    for degrees in DEGREES {
+        let Some((coefficients, nominal, worst)) = stage_one(degrees) else {
+            continue;
+        };
+        if worst <= NOMINAL_TOLERANCE_DEG {
+            stage_one_fit = Some((coefficients, degrees, nominal));
+            break;
+        }
+        best_miss = best_miss.min(worst / NOMINAL_TOLERANCE_DEG);
+    }
+    let Some((nominal_coefficients, nominal_degrees, nominal)) = stage_one_fit else {
+        return (piece, None, best_miss);
+    };
+    best_miss = f64::INFINITY;
+    let at_stage_one = |inputs: &[(f32, f32)]| -> Vec<[f32; 2]> {
+        inputs
+            .iter()
+            .map(|&(u, v)| {
+                let n = nominal(&nominal_coefficients, u, v);
+                [base[0] + n[0], base[1] + n[1]]
+            })
+            .collect()
+    };
+    let check_nominals = at_stage_one(&check_inputs);
+    let sample_nominal: Vec<(f32, f32)> = at_stage_one(&sample_inputs)
+        .iter()
+        .map(|n| {
+            (
+                (n[0] - piece.nominal.centre[0]) * piece.nominal_scale[0],
+                (n[1] - piece.nominal.centre[1]) * piece.nominal_scale[1],
+            )
+        })
+        .collect();
+    let equations = NormalEquations::new(
+        &sample_nominal,
+        &targets(&samples, &base, NOMINAL, GIRDLE + TWIST),
+    );
+    for degrees in DEGREES {
+        if samples.len() < 2 * terms(degrees) {
+            continue;
+        }
+        let (Some(girdle_and_twist), Some(fit)) = (
+            equations.solve(degrees),
+            Fit::new(nominal_degrees, degrees, degrees),
+        ) else {
+            continue;
+        };
+        let mut coefficients = nominal_coefficients.clone();
+        coefficients.extend(part(&girdle_and_twist, degrees, false));
+        coefficients.extend(part(&girdle_and_twist, degrees, true));
+        // The check: the run time's own computation, in f32.
+        let errors = girdle_errors(&fit, &coefficients, &check_nominals);
+        if within(errors, 1.0) {
+            return (piece, Some((coefficients, fit, errors.0)), 0.0);
+        }
+        best_miss =
+            best_miss.min((errors.0 / GIRDLE_TOLERANCE_RAD).max(errors.1 / TWIST_TOLERANCE_RAD));
     }
     (piece, None, best_miss)
 }

@@ -26,7 +26,7 @@ use super::extension::{CellSource, Extension, Patch};
 use super::geometry::{approximate_atan2_f32, select};
 use super::kernel::{kernel, pack, packed_len, Kernel, DEGREES, MAX_DEGREE};
 use crate::interpolation::align_hemisphere;
-use crate::rotation::{angle_between, wrap_angle};
+use crate::rotation::wrap_angle;
 use glam::{DQuat, Quat, Vec3, Vec4};
 
 /// Fit tolerances: the girdle and the twist (radians), and the nominal
@@ -995,21 +995,33 @@ fn fit_piece(
     };
     // The worst girdle and twist errors (radians) of the run time's stage 2
     // at the check points, from the given (θ, ψ) there.
-    let girdle_errors = |fit: &Fit, coefficients: &[Vec4], nominals: &[[f32; 2]]| {
-        let mut worst = (0.0f64, 0.0f64);
-        for (s, &n) in checks.iter().zip(nominals) {
-            let ([sc, ac, half], _) = girdle_of(&piece, fit, coefficients, n, true);
+    // The exact rotations at the check points: SC, AC and the twist's half
+    // angle (about y).
+    let exact: Vec<[DQuat; 3]> = checks
+        .iter()
+        .map(|s| {
             let o = &s.outputs;
-            let girdle_error =
-                angle_between(sc.as_dquat(), DQuat::from_xyzw(o[2], o[3], o[4], o[5])).max(
-                    angle_between(ac.as_dquat(), DQuat::from_xyzw(o[6], o[7], o[8], o[9])),
-                );
-            let twist = 2.0 * f64::from(half.y).atan2(f64::from(half.w));
-            let exact_twist = 2.0 * o[11].atan2(o[10]);
-            let twist_error = wrap_angle(twist - exact_twist, std::f64::consts::PI).abs();
-            worst = (worst.0.max(girdle_error), worst.1.max(twist_error));
+            [
+                DQuat::from_xyzw(o[2], o[3], o[4], o[5]),
+                DQuat::from_xyzw(o[6], o[7], o[8], o[9]),
+                DQuat::from_xyzw(0.0, o[11], 0.0, o[10]),
+            ]
+        })
+        .collect();
+    let girdle_errors = |fit: &Fit, coefficients: &[Vec4], nominals: &[[f32; 2]]| {
+        // The tangent of half the angle between two rotations (any scale),
+        // which grows with the angle: one arctangent per call, not per point.
+        let tan_half = |a: Quat, b: DQuat| {
+            let relative = a.as_dquat().conjugate() * b;
+            relative.xyz().length() / relative.w.abs()
+        };
+        let mut worst = (0.0f64, 0.0f64);
+        for (exact, &n) in exact.iter().zip(nominals) {
+            let ([sc, ac, half], _) = girdle_of(&piece, fit, coefficients, n, true);
+            let girdle = tan_half(sc, exact[0]).max(tan_half(ac, exact[1]));
+            worst = (worst.0.max(girdle), worst.1.max(tan_half(half, exact[2])));
         }
-        worst
+        (2.0 * worst.0.atan(), 2.0 * worst.1.atan())
     };
     // Stage 2's least-squares solution (girdle and twist per term), packed:
     // the girdle's part, and the twist's.

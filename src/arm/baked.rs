@@ -938,31 +938,6 @@ fn fit_piece(
     };
     let (sample_inputs, check_inputs) = (stage_one_inputs(&samples), stage_one_inputs(&checks));
     let equations = NormalEquations::new(&sample_inputs, &targets(&samples, &base, 0, NOMINAL));
-    // First the two richest degree pairs: where even they miss by more than
-    // HOPELESS (the direction map folds, or bends too fast), no cheaper fit
-    // and no split will do, and the piece goes to the reference at once.
-    let probe_miss = DEGREES[DEGREES.len() - 2..]
-        .iter()
-        .filter(|&&degrees| samples.len() >= 2 * terms(degrees))
-        .filter_map(|&degrees| {
-            let coefficients = pack::<NOMINAL>(&equations.solve(degrees)?, degrees);
-            let nominal = kernel::<NOMINAL>(degrees)?;
-            let worst = checks
-                .iter()
-                .zip(&check_inputs)
-                .map(|(s, &(u, v))| {
-                    let n = nominal(&coefficients, u, v);
-                    (f64::from(base[0] + n[0]) - s.outputs[0])
-                        .abs()
-                        .max((f64::from(base[1] + n[1]) - s.outputs[1]).abs())
-                })
-                .fold(0.0f64, f64::max);
-            Some(worst / NOMINAL_TOLERANCE_DEG)
-        })
-        .fold(f64::INFINITY, f64::min);
-    if probe_miss > HOPELESS {
-        return (piece, None, probe_miss);
-    }
     // A stage 1 of `degrees`: its packed coefficients, kernel and worst (θ, ψ)
     // error on the check points (degrees).
     let stage_one = |degrees: (usize, usize)| {
@@ -983,6 +958,17 @@ fn fit_piece(
             .fold(0.0f64, f64::max);
         Some((coefficients, nominal, worst))
     };
+    // First the two richest degree pairs: where even they miss by more than
+    // HOPELESS (the direction map folds, or bends too fast), no cheaper fit
+    // and no split will do, and the piece goes to the reference at once.
+    let probe_miss = DEGREES[DEGREES.len() - 2..]
+        .iter()
+        .filter_map(|&degrees| stage_one(degrees))
+        .map(|(_, _, worst)| worst / NOMINAL_TOLERANCE_DEG)
+        .fold(f64::INFINITY, f64::min);
+    if probe_miss > HOPELESS {
+        return (piece, None, probe_miss);
+    }
     // Stage 1's (θ, ψ) at the check points.
     let stage_one_nominals = |nominal: Kernel<NOMINAL>, coefficients: &[Vec4]| -> Vec<[f32; 2]> {
         check_inputs

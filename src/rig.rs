@@ -779,7 +779,13 @@ impl Rig {
             };
             (clavicle, scapula)
         };
-        let upper_arm_local = ((clavicle * scapula).conjugate() * upper_arm).normalize();
+        // The upper arm's parent: the scapula bone, or the clavicle itself.
+        let parent = if self.has_scapula {
+            clavicle * scapula
+        } else {
+            clavicle
+        };
+        let upper_arm_local = (parent.conjugate() * upper_arm).normalize();
         let out = |q: Quat| {
             let v = f.isb_to_axes * Vec3::new(q.x, q.y, q.z) * f.handedness;
             Quat::from_xyzw(v.x, v.y, v.z, q.w)

@@ -43,7 +43,7 @@ use crate::arm::{blend_slerp, blend_slerp_f32, blend_slerp_f32_unscaled, scaled_
 use crate::axes::{quat_to_isb, vec3_to_isb, Axes};
 use crate::error::Error;
 use crate::rotation::mirror_sagittal_f64;
-use crate::solver::{unit, Side, Solver};
+use crate::solver::{at_working_scale, unit, Side, Solver};
 use glam::{DMat3, DQuat, DVec3, Mat3, Quat, Vec3};
 
 /// The length of the clavicle from SC to AC (metres) in the landmark model
@@ -686,23 +686,14 @@ impl Rig {
     #[inline]
     fn evaluate_fast(&self, input: &RigInput) -> Result<Option<RigOutput>, Error> {
         let f = &self.fast;
-        let relative = input.thorax.conjugate() * input.upper_arm;
-        let length_squared = relative.length_squared();
-        if !(1e-30..1e30).contains(&length_squared) {
+        // Th⁻¹ · U need not be unit: the arm direction's scale does not
+        // matter and the upper arm's local rotation is normalised at the end.
+        let Some(relative) = at_working_scale(input.thorax.conjugate() * input.upper_arm) else {
             return Ok(None);
-        }
+        };
         let to_isb = |q: Quat| {
             let v = f.axes_to_isb * Vec3::new(q.x, q.y, q.z) * f.handedness;
             Quat::from_xyzw(v.x, v.y, v.z, q.w)
-        };
-        // Th⁻¹ · U need not be unit where its squares stay well inside f32:
-        // the arm direction's scale does not matter and the upper arm's
-        // local rotation is normalised at the end (a square root and a
-        // division fewer at the start of the frame's chain of steps).
-        let relative = if (1e-8..1e8).contains(&length_squared) {
-            relative
-        } else {
-            relative * length_squared.sqrt().recip()
         };
         let upper_arm = to_isb(relative);
         let g = f.anatomy_in_thorax;

@@ -396,17 +396,9 @@ impl Solver {
         // The fast path in f32 (the baked girdle is f32 already); inputs f32
         // cannot normalise, and directions without a fit, take the f64 path,
         // which also gives the errors.
-        // A length whose squares f32 holds comfortably needs no normalising
-        // first: the direction's angles do not depend on its scale, and GH
-        // is normalised at the end (a square root and a division fewer at
-        // the start of every evaluation's chain of dependent steps).
-        let length_squared = humerus_in_thorax.length_squared();
-        let humerus = if (1e-8..1e8).contains(&length_squared) {
-            Some(humerus_in_thorax)
-        } else {
-            unit_f32(humerus_in_thorax.to_array()).map(Quat::from_array)
-        };
-        let fast = humerus.and_then(|humerus| {
+        // The direction's angles do not depend on the humerus's scale, and
+        // GH is normalised at the end.
+        let fast = at_working_scale(humerus_in_thorax).and_then(|humerus| {
             let humerus = self.to_right_f32(humerus);
             Some((
                 humerus,
@@ -723,6 +715,21 @@ fn in_batch(index: usize) -> impl Fn(Error) -> Error {
 fn pose_from([sc, ac]: [DQuat; 2], humerus: DQuat) -> ShoulderPoseF64 {
     let gh = ((sc * ac).conjugate() * humerus).normalize();
     ShoulderPoseF64 { sc, ac, gh }
+}
+
+/// `q` at a scale whose squares f32 holds comfortably, for callers that
+/// read only its direction or normalise what they build from it: `q`
+/// itself when its squared length is within 1e-8..1e8 (a square root and a
+/// division fewer at the start of an evaluation's chain of dependent
+/// steps), else `q` normalised as [`unit_f32`] does; `None` where that
+/// cannot (the f64 path normalises or refuses).
+#[inline]
+pub(crate) fn at_working_scale(q: Quat) -> Option<Quat> {
+    if (1e-8..1e8).contains(&q.length_squared()) {
+        Some(q)
+    } else {
+        unit_f32(q.to_array()).map(Quat::from_array)
+    }
 }
 
 /// The components scaled to unit length in f32 when their squares sum to a

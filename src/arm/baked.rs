@@ -594,11 +594,10 @@ impl BakedMap {
     #[inline(always)]
     fn settles(&self, index: usize, e: f32, p: f32) -> Option<(usize, [f32; 2])> {
         let piece = &self.pieces[index];
-        let fit = piece.fit?;
         if !reaches(piece, e, p) {
             return None;
         }
-        let nominal = nominal_of(piece, &fit, &self.coefficients[fit.offset..], e, p);
+        let nominal = self.nominal(piece, e, p)?;
         piece.nominal.holds(nominal).then_some((index, nominal))
     }
 
@@ -649,8 +648,9 @@ impl BakedMap {
         None
     }
 
-    /// The baked answer for a unit direction of the right humerus, the
-    /// twist only if asked; `None` where the reference must answer.
+    /// The baked answer for a direction of the right humerus (any positive
+    /// scale: only its angles are read), the twist only if asked; `None`
+    /// where the reference must answer.
     #[inline]
     pub(crate) fn evaluate(&self, direction: Vec3, twist: bool) -> Option<Baked> {
         let horizontal = (direction.x * direction.x + direction.z * direction.z).sqrt();
@@ -688,7 +688,7 @@ impl BakedMap {
     /// Heap bytes held.
     pub(crate) fn heap_bytes(&self) -> usize {
         self.coefficients.capacity() * std::mem::size_of::<Vec4>()
-            + self.grid.capacity() * 4
+            + self.grid.capacity() * std::mem::size_of::<[u16; 2]>()
             + self.pieces.capacity() * std::mem::size_of::<Piece>()
             + self.patches.capacity() * std::mem::size_of::<PatchPieces>()
             + (self.band_tops.capacity() + self.sector_ends.capacity()) * 8
@@ -727,8 +727,7 @@ fn girdle_of(
     nominal: [f32; 2],
     twist: bool,
 ) -> ([Quat; 3], Quat) {
-    let s = (nominal[0] - piece.nominal.centre[0]) * piece.nominal_scale[0];
-    let t = (nominal[1] - piece.nominal.centre[1]) * piece.nominal_scale[1];
+    let (s, t) = stage_two_input(piece, nominal);
     let b = &piece.base;
     let g = (fit.girdle)(&coefficients[fit.girdle_offset..], s, t);
     let sc = Quat::from_xyzw(b[2] + g[0], b[3] + g[1], b[4] + g[2], b[5] + g[3]);
@@ -741,6 +740,16 @@ fn girdle_of(
         Quat::IDENTITY
     };
     ([sc.normalize(), ac.normalize(), half], chain)
+}
+
+/// Stage 2's input for nominal angles: less the piece's centre, scaled to
+/// [−1, 1] on the piece (the fits are fitted on exactly these values).
+#[inline(always)]
+fn stage_two_input(piece: &Piece, [theta, psi]: [f32; 2]) -> (f32, f32) {
+    (
+        (theta - piece.nominal.centre[0]) * piece.nominal_scale[0],
+        (psi - piece.nominal.centre[1]) * piece.nominal_scale[1],
+    )
 }
 
 /// Whether a piece's polynomials reach direction angles (e, p).
@@ -969,18 +978,17 @@ fn fit_piece(
     if probe_miss > HOPELESS {
         return (piece, None, probe_miss);
     }
-    // Stage 1's (θ, ψ) at the check points.
-    let stage_one_nominals = |nominal: Kernel<NOMINAL>, coefficients: &[Vec4]| -> Vec<[f32; 2]> {
-        check_inputs
-            .iter()
-            .map(|&(u, v)| {
-                let n = nominal(coefficients, u, v);
-                [base[0] + n[0], base[1] + n[1]]
-            })
-            .collect()
-    };
-    // The worst girdle and twist errors (radians) of the run time's stage 2
-    // at the check points, from the given (θ, ψ) there.
+    // A stage 1's (θ, ψ) at the given inputs (u, v).
+    let at_stage_one =
+        |nominal: Kernel<NOMINAL>, coefficients: &[Vec4], inputs: &[(f32, f32)]| -> Vec<[f32; 2]> {
+            inputs
+                .iter()
+                .map(|&(u, v)| {
+                    let n = nominal(coefficients, u, v);
+                    [base[0] + n[0], base[1] + n[1]]
+                })
+                .collect()
+        };
     // The exact rotations at the check points: SC, AC and the twist's half
     // angle (about y).
     let exact: Vec<[DQuat; 3]> = checks
@@ -994,6 +1002,8 @@ fn fit_piece(
             ]
         })
         .collect();
+    // The worst girdle and twist errors (radians) of the run time's stage 2
+    // at the check points, from the given (θ, ψ) there.
     let girdle_errors = |fit: &Fit, coefficients: &[Vec4], nominals: &[[f32; 2]]| {
         // The tangent of half the angle between two rotations (any scale),
         // which grows with the angle: one arctangent per call, not per point.
@@ -1044,20 +1054,14 @@ fn fit_piece(
             .flat_map(|&theta| own_p.iter().map(move |&psi| (theta, psi)))
             .map(|(theta, psi)| at(theta, psi, Some(&reference)))
             .collect();
-        let exact = |s: &Point| [s.outputs[0] as f32, s.outputs[1] as f32];
+        let exact_nominal = |s: &Point| [s.outputs[0] as f32, s.outputs[1] as f32];
         let inputs: Vec<(f32, f32)> = own
             .iter()
-            .map(|s| {
-                let [theta, psi] = exact(s);
-                (
-                    (theta - piece.nominal.centre[0]) * piece.nominal_scale[0],
-                    (psi - piece.nominal.centre[1]) * piece.nominal_scale[1],
-                )
-            })
+            .map(|s| stage_two_input(&piece, exact_nominal(s)))
             .collect();
         let equations =
             NormalEquations::new(&inputs, &targets(&own, &base, NOMINAL, GIRDLE + TWIST));
-        let check_exact: Vec<[f32; 2]> = checks.iter().map(exact).collect();
+        let check_exact: Vec<[f32; 2]> = checks.iter().map(exact_nominal).collect();
         // Stage 2 alone, after a stage 1 of zeros (replaced below): the
         // cheapest girdle and the cheapest twist, each within its share.
         let placeholder = DEGREES[0];
@@ -1072,15 +1076,19 @@ fn fit_piece(
             ) else {
                 continue;
             };
+            let (girdle, twist) = (
+                part(&girdle_and_twist, degrees, false),
+                part(&girdle_and_twist, degrees, true),
+            );
             let mut coefficients = vec![Vec4::ZERO; packed_len::<NOMINAL>(placeholder)];
-            coefficients.extend(part(&girdle_and_twist, degrees, false));
-            coefficients.extend(part(&girdle_and_twist, degrees, true));
-            let (girdle, twist) = girdle_errors(&fit, &coefficients, &check_exact);
-            if girdle_part.is_none() && girdle <= EXACT_SHARE * GIRDLE_TOLERANCE_RAD {
-                girdle_part = Some((part(&girdle_and_twist, degrees, false), degrees));
+            coefficients.extend(&girdle);
+            coefficients.extend(&twist);
+            let errors = girdle_errors(&fit, &coefficients, &check_exact);
+            if girdle_part.is_none() && errors.0 <= EXACT_SHARE * GIRDLE_TOLERANCE_RAD {
+                girdle_part = Some((girdle, degrees));
             }
-            if twist_part.is_none() && twist <= EXACT_SHARE * TWIST_TOLERANCE_RAD {
-                twist_part = Some((part(&girdle_and_twist, degrees, true), degrees));
+            if twist_part.is_none() && errors.1 <= EXACT_SHARE * TWIST_TOLERANCE_RAD {
+                twist_part = Some((twist, degrees));
             }
             if girdle_part.is_some() && twist_part.is_some() {
                 break;
@@ -1095,13 +1103,13 @@ fn fit_piece(
             let Some((mut coefficients, nominal, worst)) = stage_one(degrees) else {
                 continue;
             };
-            let Some(fit) = Fit::new(degrees, girdle_degrees, twist_degrees) else {
-                continue;
-            };
             if worst > NOMINAL_TOLERANCE_DEG {
                 continue;
             }
-            let nominals = stage_one_nominals(nominal, &coefficients);
+            let Some(fit) = Fit::new(degrees, girdle_degrees, twist_degrees) else {
+                continue;
+            };
+            let nominals = at_stage_one(nominal, &coefficients, &check_inputs);
             coefficients.extend(&girdle_packed);
             coefficients.extend(&twist_packed);
             let errors = girdle_errors(&fit, &coefficients, &nominals);
@@ -1134,25 +1142,12 @@ fn fit_piece(
         return (piece, None, best_miss);
     };
     best_miss = f64::INFINITY;
-    let at_stage_one = |inputs: &[(f32, f32)]| -> Vec<[f32; 2]> {
-        inputs
-            .iter()
-            .map(|&(u, v)| {
-                let n = nominal(&nominal_coefficients, u, v);
-                [base[0] + n[0], base[1] + n[1]]
-            })
-            .collect()
-    };
-    let check_nominals = at_stage_one(&check_inputs);
-    let sample_nominal: Vec<(f32, f32)> = at_stage_one(&sample_inputs)
-        .iter()
-        .map(|n| {
-            (
-                (n[0] - piece.nominal.centre[0]) * piece.nominal_scale[0],
-                (n[1] - piece.nominal.centre[1]) * piece.nominal_scale[1],
-            )
-        })
-        .collect();
+    let check_nominals = at_stage_one(nominal, &nominal_coefficients, &check_inputs);
+    let sample_nominal: Vec<(f32, f32)> =
+        at_stage_one(nominal, &nominal_coefficients, &sample_inputs)
+            .into_iter()
+            .map(|n| stage_two_input(&piece, n))
+            .collect();
     let equations = NormalEquations::new(
         &sample_nominal,
         &targets(&samples, &base, NOMINAL, GIRDLE + TWIST),

@@ -193,8 +193,9 @@ impl Aim {
 /// A rig built from a bind pose, for the side of its solver. Immutable and
 /// `Send + Sync`: evaluate it from any number of threads.
 ///
-/// Internally everything is in f64 and in ISB axes (the rig's model axes
-/// converted), with `Th` the thorax bone's model rotation, `A = Th · G` the
+/// The reference path works in f64 and in ISB axes (the rig's model axes
+/// converted; the per-frame fast path in the rig's own axes), with `Th`
+/// the thorax bone's model rotation, `A = Th · G` the
 /// anatomical thorax frame (x forward, y up, z right), `C`, `S`, `U` the
 /// clavicle, scapula and upper arm, and `_b` their bind values.
 #[derive(Clone, Debug)]
@@ -235,20 +236,46 @@ pub struct Rig {
 /// A rig's per-frame constants in f32 (glam's SIMD types): what
 /// [`Rig::evaluate`] computes with; the f64 path stays for inputs f32 cannot
 /// normalise, directions the baked map has no fit for, and the reference.
+///
+/// The fast path stays in the rig's own axes: only the arm direction goes
+/// into the data's (anatomical, right-side) frame and only the clavicle's
+/// aim (and the data's scapula) comes back, each by one constant matrix that
+/// folds the axes change, the anatomical frame and the side's mirror
+/// together. So no input or output is converted between axes per frame.
 #[derive(Clone, Copy, Debug)]
 struct FastRig {
-    axes_to_isb: Mat3,
-    isb_to_axes: Mat3,
-    handedness: f32,
-    anatomy_in_thorax: Quat,
+    /// `S · G⁻¹ · P`, with `P` the rig's axes to ISB and `S` the side's
+    /// mirror (z → −z on the left): the arm direction in the data's frame
+    /// from the elbow's direction in the rig's thorax frame.
+    arm_from_thorax: Mat3,
+    /// The elbow's direction in the upper arm's frame, rig axes.
     elbow_in_upper_arm: Vec3,
+    /// `G` in rig axes.
+    anatomy_in_thorax: Quat,
+    /// A data-frame rotation's vector part in rig axes after the side's
+    /// mirror: `det P · Pᵀ · S_q` (`S_q` = diag(−1, −1, 1) on the left);
+    /// its scalar part is unchanged.
+    data_to_rig: Mat3,
+    /// In rig axes: `C_b⁻¹ · S_b`, `A_b⁻¹ · S_b` (identity without a scapula bone).
     scapula_local_bind: Quat,
     scapula_in_anatomy_bind: Quat,
+    /// The data's scapula at bind, inverted (data frame).
     scapula_data_bind_inverse: Quat,
     /// The aim offset's elevation and protraction turns, (cos, sin).
     aim_elevation: [f32; 2],
     aim_protraction: [f32; 2],
+    /// [`Rig::clavicle_after_aim`] in rig axes.
     clavicle_after_aim: Quat,
+}
+
+impl FastRig {
+    /// A data-frame (right-side) rotation as a rotation in the rig's axes,
+    /// mirrored for the side.
+    #[inline(always)]
+    fn data_in_rig_axes(&self, q: Quat) -> Quat {
+        let v = self.data_to_rig * Vec3::new(q.x, q.y, q.z);
+        Quat::from_xyzw(v.x, v.y, v.z, q.w)
+    }
 }
 
 /// A quaternion input is finite and not zero, or the error naming it.
@@ -449,11 +476,10 @@ impl Rig {
                 * (thorax.conjugate() * clavicle),
             upper_arm_in_thorax_bind: thorax.conjugate() * upper_arm,
             fast: FastRig {
-                axes_to_isb: Mat3::IDENTITY,
-                isb_to_axes: Mat3::IDENTITY,
-                handedness: 1.0,
-                anatomy_in_thorax: Quat::IDENTITY,
+                arm_from_thorax: Mat3::IDENTITY,
                 elbow_in_upper_arm: Vec3::ZERO,
+                anatomy_in_thorax: Quat::IDENTITY,
+                data_to_rig: Mat3::IDENTITY,
                 scapula_local_bind: Quat::IDENTITY,
                 scapula_in_anatomy_bind: Quat::IDENTITY,
                 scapula_data_bind_inverse: Quat::IDENTITY,
@@ -476,26 +502,44 @@ impl Rig {
             rig.scapula_in_anatomy_bind = anatomy_bind.conjugate() * scapula_rotation;
             rig.scapula_data_bind_inverse = (sc * ac).conjugate();
         }
-        rig.fast = FastRig {
-            axes_to_isb: rig.axes_to_isb.as_mat3(),
-            isb_to_axes: rig.isb_to_axes.as_mat3(),
-            handedness: rig.handedness as f32,
-            anatomy_in_thorax: rig.anatomy_in_thorax.as_quat(),
-            elbow_in_upper_arm: rig.elbow_in_upper_arm.as_vec3(),
-            scapula_local_bind: rig.scapula_local_bind.as_quat(),
-            scapula_in_anatomy_bind: rig.scapula_in_anatomy_bind.as_quat(),
-            scapula_data_bind_inverse: rig.scapula_data_bind_inverse.as_quat(),
+        rig.fast = rig.fast_constants();
+        Ok(rig)
+    }
+
+    /// The f64 constants in the form the fast path reads (see [`FastRig`]).
+    fn fast_constants(&self) -> FastRig {
+        let to_isb = self.axes_to_isb;
+        let mirror = match self.side {
+            Side::Right => DVec3::ONE,
+            Side::Left => DVec3::new(1.0, 1.0, -1.0),
+        };
+        let quat_mirror = match self.side {
+            Side::Right => DVec3::ONE,
+            Side::Left => DVec3::new(-1.0, -1.0, 1.0),
+        };
+        let to_rig = |q: DQuat| self.in_rig_axes(q).as_quat();
+        FastRig {
+            arm_from_thorax: (DMat3::from_diagonal(mirror)
+                * DMat3::from_quat(self.anatomy_in_thorax.conjugate())
+                * to_isb)
+                .as_mat3(),
+            elbow_in_upper_arm: (to_isb.transpose() * self.elbow_in_upper_arm).as_vec3(),
+            anatomy_in_thorax: to_rig(self.anatomy_in_thorax),
+            data_to_rig: (self.isb_to_axes * DMat3::from_diagonal(quat_mirror) * self.handedness)
+                .as_mat3(),
+            scapula_local_bind: to_rig(self.scapula_local_bind),
+            scapula_in_anatomy_bind: to_rig(self.scapula_in_anatomy_bind),
+            scapula_data_bind_inverse: self.scapula_data_bind_inverse.as_quat(),
             aim_elevation: [
-                rig.aim_offset.elevation.cos as f32,
-                rig.aim_offset.elevation.sin as f32,
+                self.aim_offset.elevation.cos as f32,
+                self.aim_offset.elevation.sin as f32,
             ],
             aim_protraction: [
-                rig.aim_offset.protraction.cos as f32,
-                rig.aim_offset.protraction.sin as f32,
+                self.aim_offset.protraction.cos as f32,
+                self.aim_offset.protraction.sin as f32,
             ],
-            clavicle_after_aim: rig.clavicle_after_aim.as_quat(),
-        };
-        Ok(rig)
+            clavicle_after_aim: to_rig(self.clavicle_after_aim),
+        }
     }
 
     /// The side the rig poses (its solver's).
@@ -551,10 +595,7 @@ impl Rig {
 
     /// The three local rotations, converted back to the rig's axes.
     fn output(&self, clavicle: DQuat, scapula: DQuat, upper_arm: DQuat) -> RigOutput {
-        let out = |q: DQuat| {
-            let v = self.isb_to_axes * q.xyz() * self.handedness;
-            Quat::from_xyzw(v.x as f32, v.y as f32, v.z as f32, q.w as f32)
-        };
+        let out = |q: DQuat| self.in_rig_axes(q).as_quat();
         RigOutput {
             clavicle_local: out(clavicle),
             scapula_local: out(scapula),
@@ -659,6 +700,12 @@ impl Rig {
         DQuat::from_xyzw(v.x, v.y, v.z, q.w)
     }
 
+    /// A rotation in ISB axes, in the rig's axes.
+    fn in_rig_axes(&self, q: DQuat) -> DQuat {
+        let v = self.isb_to_axes * q.xyz() * self.handedness;
+        DQuat::from_xyzw(v.x, v.y, v.z, q.w)
+    }
+
     /// The clavicle's turn from its bind aim for a data line (right-side
     /// axes, not unit): its aim is the bind aim plus the line's change, and
     /// `R = q_y(protraction) · q_x(−elevation)` is built from the half
@@ -680,47 +727,40 @@ impl Rig {
         }
     }
 
-    /// [`Rig::evaluate_checked`] in f32 for a checked input; `None` where
-    /// the f64 path must answer (an upper arm relative to the thorax whose
-    /// components f32 cannot normalise, a direction without a baked fit).
+    /// [`Rig::evaluate_checked`] in f32 for a checked input, in the rig's
+    /// own axes ([`FastRig`]); `None` where the f64 path must answer (an
+    /// upper arm relative to the thorax whose components f32 cannot
+    /// normalise, a direction without a baked fit).
     #[inline]
     fn evaluate_fast(&self, input: &RigInput) -> Result<Option<RigOutput>, Error> {
         let f = &self.fast;
         // Th⁻¹ · U need not be unit: the arm direction's scale does not
         // matter and the upper arm's local rotation is normalised at the end.
-        let Some(relative) = at_working_scale(input.thorax.conjugate() * input.upper_arm) else {
+        let Some(upper_arm) = at_working_scale(input.thorax.conjugate() * input.upper_arm) else {
             return Ok(None);
         };
-        let to_isb = |q: Quat| {
-            let v = f.axes_to_isb * Vec3::new(q.x, q.y, q.z) * f.handedness;
-            Quat::from_xyzw(v.x, v.y, v.z, q.w)
-        };
-        let upper_arm = to_isb(relative);
-        let g = f.anatomy_in_thorax;
-        let mirror_vec = |v: Vec3| match self.side {
-            Side::Right => v,
-            Side::Left => Vec3::new(v.x, v.y, -v.z),
-        };
-        let mirror_quat = |q: Quat| match self.side {
-            Side::Right => q,
-            Side::Left => Quat::from_xyzw(-q.x, -q.y, q.z, q.w),
-        };
-        let arm = mirror_vec(g.conjugate() * scaled_rotation(upper_arm, f.elbow_in_upper_arm));
-        let Some([sc, ac]) = self.solver.girdle_right_fast(arm)? else {
+        let arm = f.arm_from_thorax * scaled_rotation(upper_arm, f.elbow_in_upper_arm);
+        let Some(baked) = self.solver.girdle_right_fast(arm)? else {
             return Ok(None);
         };
         // The data line (SC → GH, or SC → AC with a scapula bone) and the
-        // clavicle's aim from it, as clavicle_aim does in f64.
+        // clavicle's aim from it, as clavicle_aim does in f64. Only the
+        // line's direction is read, so SC and AC need not be unit: with
+        // both rotations homogeneous, AC's part is scaled to SC's by |AC|².
+        let [sc, ac] = baked.girdle;
         let ac_in_clavicle = Vec3::new(0.0, 0.0, CLAVICLE_LENGTH as f32);
         let line = if self.has_scapula {
-            sc * ac_in_clavicle
+            scaled_rotation(sc, ac_in_clavicle)
         } else {
-            sc * (ac_in_clavicle
-                + ac * Vec3::new(
-                    GH_IN_SCAPULA[0] as f32,
-                    GH_IN_SCAPULA[1] as f32,
-                    GH_IN_SCAPULA[2] as f32,
-                ))
+            let gh_in_scapula = Vec3::new(
+                GH_IN_SCAPULA[0] as f32,
+                GH_IN_SCAPULA[1] as f32,
+                GH_IN_SCAPULA[2] as f32,
+            );
+            scaled_rotation(
+                sc,
+                ac_in_clavicle * ac.length_squared() + scaled_rotation(ac, gh_in_scapula),
+            )
         };
         let horizontal = (line.x * line.x + line.z * line.z).sqrt();
         let length = line.length();
@@ -743,10 +783,14 @@ impl Rig {
         } else {
             aim
         };
-        let data_clavicle = g * mirror_quat(aim) * f.clavicle_after_aim;
+        let data_clavicle = f.anatomy_in_thorax * f.data_in_rig_axes(aim) * f.clavicle_after_aim;
         let data_scapula = if self.has_scapula {
-            let scapula_turn = mirror_quat(sc * ac * f.scapula_data_bind_inverse);
-            data_clavicle.conjugate() * g * scapula_turn * f.scapula_in_anatomy_bind
+            let scapula_turn =
+                f.data_in_rig_axes(baked.chain.normalize() * f.scapula_data_bind_inverse);
+            data_clavicle.conjugate()
+                * f.anatomy_in_thorax
+                * scapula_turn
+                * f.scapula_in_anatomy_bind
         } else {
             Quat::IDENTITY
         };
@@ -757,7 +801,7 @@ impl Rig {
                 return Ok(None);
             }
             let near = |from: Quat, to: Quat| if from.dot(to) < 0.0 { -to } else { to };
-            let animated = to_isb(input.clavicle_local.normalize());
+            let animated = input.clavicle_local.normalize();
             // The clavicle's scale is removed by the outputs' normalisation;
             // the scapula's output is not normalised again.
             let clavicle =
@@ -776,20 +820,15 @@ impl Rig {
         } else {
             clavicle
         };
-        let upper_arm_local = (parent.conjugate() * upper_arm).normalize();
-        let out = |q: Quat| {
-            let v = f.isb_to_axes * Vec3::new(q.x, q.y, q.z) * f.handedness;
-            Quat::from_xyzw(v.x, v.y, v.z, q.w)
-        };
         Ok(Some(RigOutput {
             clavicle_local: if weight == 0.0 {
                 // Exactly the animation's own rotation, not its round trip.
                 input.clavicle_local
             } else {
-                out(clavicle.normalize())
+                clavicle.normalize()
             },
-            scapula_local: out(scapula),
-            upper_arm_local: out(upper_arm_local),
+            scapula_local: scapula,
+            upper_arm_local: (parent.conjugate() * upper_arm).normalize(),
         }))
     }
 

@@ -522,16 +522,17 @@ impl Solver {
         Ok(self.solve_right(direction, false)?.girdle)
     }
 
-    /// [`Solver::girdle_right`] in f32 from the baked map alone, with the
-    /// range policy; `Ok(None)` where the baked map has no fit (the f64 path
-    /// answers).
+    /// [`Solver::girdle_right`] in f32 from the baked map alone (SC and AC
+    /// not normalised, and their product: see [`Baked`]), with the range
+    /// policy; `Ok(None)` where the baked map has no fit (the f64 path
+    /// answers). `direction` may have any positive scale.
     #[inline]
-    pub(crate) fn girdle_right_fast(&self, direction: Vec3) -> Result<Option<[Quat; 2]>, Error> {
+    pub(crate) fn girdle_right_fast(&self, direction: Vec3) -> Result<Option<Baked>, Error> {
         let Some(baked) = self.arm.fast(direction, false) else {
             return Ok(None);
         };
         self.reject_outside_f32(&baked)?;
-        Ok(Some(baked.girdle))
+        Ok(Some(baked))
     }
 
     /// [`Solver::girdle_right`] by the reference inversion (no fast path).
@@ -552,7 +553,7 @@ impl Solver {
     #[inline]
     fn pose_from_baked(&self, baked: &Baked, humerus: Quat) -> Result<ShoulderPose, Error> {
         self.reject_outside_f32(baked)?;
-        let [sc, ac] = baked.girdle;
+        let [sc, ac] = baked.unit_girdle();
         let gh = (baked.chain.conjugate() * humerus).normalize();
         Ok(self.for_side_f32(ShoulderPose { sc, ac, gh }))
     }

@@ -779,3 +779,47 @@ fn bad_descriptions_and_inputs_are_errors() {
     rig.evaluate_batch(&inputs, &mut out).unwrap();
     assert!(out.iter().all(|o| *o == rig.evaluate(&ok).unwrap()));
 }
+
+/// The per-frame fast path (f32, in the rig's own axes, the baked girdle)
+/// gives the reference's outputs (f64 in ISB axes, the exact inversion):
+/// every rig, every clip every 8th frame, weights 1, 0.6 and 0 with an
+/// animated clavicle away from its bind; each output unit and within
+/// 1e-5 rad of the reference's.
+#[test]
+fn the_fast_path_gives_the_reference_outputs() {
+    let solvers = [solver(Side::Right), solver(Side::Left)];
+    let (mut worst, mut worst_length, mut cases): (f64, f64, usize) = (0.0, 0.0, 0);
+    for (engine, bind, side, scapula) in every_rig() {
+        let synthetic = synthetic(engine, bind, side, scapula);
+        let rig = Rig::new(&solvers[side as usize], &synthetic.description).unwrap();
+        let animated = (q64(synthetic.description.thorax.rotation).conjugate()
+            * q64(synthetic.description.clavicle.rotation)
+            * DQuat::from_rotation_z(0.2))
+        .as_quat();
+        for (name, clip) in all_clips() {
+            for pose in clip.iter().step_by(8) {
+                for weight in [1.0, 0.6, 0.0] {
+                    let input = input(&synthetic, bind, pose, weight, animated);
+                    let fast = rig.evaluate(&input).unwrap();
+                    let exact = rig.evaluate_exact(&input).unwrap();
+                    for (got, want) in [
+                        (fast.clavicle_local, exact.clavicle_local),
+                        (fast.scapula_local, exact.scapula_local),
+                        (fast.upper_arm_local, exact.upper_arm_local),
+                    ] {
+                        let error = angle_between(got.as_dquat(), q64(want));
+                        worst = worst.max(error);
+                        worst_length = worst_length.max((got.as_dquat().length() - 1.0).abs());
+                        assert!(
+                            error < 1e-5,
+                            "{engine:?} {bind:?} {side:?} scapula {scapula} {name} w {weight}: {error}"
+                        );
+                    }
+                    cases += 1;
+                }
+            }
+        }
+    }
+    assert!(worst_length < 1e-6, "{worst_length}");
+    println!("{cases} frames: fast within {worst:.1e} rad of the reference, unit within {worst_length:.1e}");
+}

@@ -203,7 +203,10 @@ pub(crate) struct Baked {
     /// Whether the answer lies in the table: its piece is a table cell, or
     /// its (θ, ψ) is within the edge tolerance of the table.
     pub(crate) inside_table: bool,
-    /// SC and AC (right side, unit).
+    /// SC and AC (right side) as the polynomials give them: positive
+    /// multiples of the unit rotations, within the fit of unit length.
+    /// Normalised by whoever needs them unit ([`Baked::unit_girdle`]); rig
+    /// mode reads only their directions and saves the two square roots.
     pub(crate) girdle: [Quat; 2],
     /// SC · AC from the polynomials' values before normalisation: a positive
     /// multiple of the unit product, so that the chain's GH = (SC·AC)⁻¹·H,
@@ -213,6 +216,14 @@ pub(crate) struct Baked {
     /// a positive factor (the polynomial's half-angle vector, within its fit
     /// of unit length), when asked for.
     pub(crate) twist: Option<Quat>,
+}
+
+impl Baked {
+    /// SC and AC normalised.
+    #[inline(always)]
+    pub(crate) fn unit_girdle(&self) -> [Quat; 2] {
+        self.girdle.map(Quat::normalize)
+    }
 }
 
 /// An angle difference (degrees, within a turn and a half of zero) wrapped into
@@ -716,7 +727,7 @@ fn nominal_of(piece: &Piece, fit: &Fit, coefficients: &[Vec4], e: f32, p: f32) -
     [piece.base[0] + n[0], piece.base[1] + n[1]]
 }
 
-/// Stage 2: SC, AC (unit) and the twist's half-angle vector (as the y and w
+/// Stage 2: SC, AC (not normalised) and the twist's half-angle vector (as the y and w
 /// of a quaternion, only when asked; identity otherwise) at nominal (θ, ψ);
 /// `coefficients` start with the piece's (stage 1's first).
 #[inline(always)]
@@ -739,7 +750,7 @@ fn girdle_of(
     } else {
         Quat::IDENTITY
     };
-    ([sc.normalize(), ac.normalize(), half], chain)
+    ([sc, ac, half], chain)
 }
 
 /// Stage 2's input for nominal angles: less the piece's centre, scaled to
@@ -1014,7 +1025,8 @@ fn fit_piece(
         let mut worst = (0.0f64, 0.0f64);
         for (exact, &n) in exact.iter().zip(nominals) {
             let ([sc, ac, half], _) = girdle_of(&piece, fit, coefficients, n, true);
-            let girdle = tan_half(sc, exact[0]).max(tan_half(ac, exact[1]));
+            // Unit, as the run time's poses give them.
+            let girdle = tan_half(sc.normalize(), exact[0]).max(tan_half(ac.normalize(), exact[1]));
             worst = (worst.0.max(girdle), worst.1.max(tan_half(half, exact[2])));
         }
         (2.0 * worst.0.atan(), 2.0 * worst.1.atan())

@@ -108,7 +108,7 @@ impl ArmModel {
                 elevation_deg: f64::from(baked.nominal_deg[0]),
                 plane_deg: f64::from(baked.nominal_deg[1]),
                 inside_table: baked.inside_table,
-                girdle: baked.girdle.map(|q| q.as_dquat()),
+                girdle: baked.unit_girdle().map(|q| q.as_dquat()),
                 twist_rad: baked
                     .twist
                     .map(|q| 2.0 * f64::from(q.y).atan2(f64::from(q.w))),

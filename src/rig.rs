@@ -44,7 +44,7 @@ use crate::axes::{quat_to_isb, vec3_to_isb, Axes};
 use crate::error::Error;
 use crate::rotation::mirror_sagittal_f64;
 use crate::solver::{at_working_scale, unit, Side, Solver};
-use glam::{DMat3, DQuat, DVec3, Mat3, Quat, Vec3};
+use glam::{DMat3, DQuat, DVec3, Mat3, Quat, Vec3, Vec4};
 
 /// The length of the clavicle from SC to AC (metres) in the landmark model
 /// that places GH for the data's clavicle line: a rounded adult value, the
@@ -293,6 +293,34 @@ fn check_quat(q: Quat, field: &'static str) -> Result<(), Error> {
 /// An input's rotations are finite and not zero, its weight in 0..=1; or why not.
 #[inline]
 fn validate(input: &RigInput) -> Result<(), Error> {
+    if valid_at_a_glance(input) {
+        return Ok(());
+    }
+    explain_invalid(input)
+}
+
+/// [`validate`]'s answer for every valid input, by whole-register tests
+/// without a branch per component: `0 · q` is zero in every lane exactly
+/// when each component is finite (infinities and NaN give NaN).
+#[inline(always)]
+fn valid_at_a_glance(input: &RigInput) -> bool {
+    let [thorax, upper_arm, clavicle] =
+        [input.thorax, input.upper_arm, input.clavicle_local].map(Vec4::from);
+    let finite = (thorax * 0.0 + upper_arm * 0.0 + clavicle * 0.0)
+        .cmpeq(Vec4::ZERO)
+        .all();
+    let not_zero = |q: Vec4| q.cmpne(Vec4::ZERO).any();
+    finite
+        & not_zero(thorax)
+        & not_zero(upper_arm)
+        & not_zero(clavicle)
+        & (0.0..=1.0).contains(&input.weight)
+}
+
+/// The first of an invalid input's faults, in field order.
+#[cold]
+#[inline(never)]
+fn explain_invalid(input: &RigInput) -> Result<(), Error> {
     check_quat(input.thorax, "input.thorax")?;
     check_quat(input.upper_arm, "input.upper_arm")?;
     check_quat(input.clavicle_local, "input.clavicle_local")?;

@@ -3,8 +3,14 @@
 // mode straight from the seed paper with GLM's own glm::squad,
 // glm::intermediate and glm::mix on the same table — measured in the same run
 // as the library's single and batch calls through the C ABI, on the same
-// random inputs. Prints ns per evaluation and the ratios, and fails when the
-// peer and the library disagree by more than 1e-4 rad (same method, same data).
+// random inputs; then arm mode and rig mode on four sets of humeri. Prints ns
+// per evaluation and the ratios, and fails when the peer and the library
+// disagree by more than 1e-4 rad (same method, same data) or an arm does not
+// land where it was asked.
+//
+// Every candidate is timed once per round and the rounds interleave (best of
+// R per candidate): a machine whose speed drifts during the run slows every
+// candidate of a round alike, so the ratios are same-run ratios.
 //
 // Usage: glm_peer data/ludewig2009.csv [--count N] [--repeats R]
 #include <shoulder_ik.hpp>
@@ -20,6 +26,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <random>
 #include <sstream>
@@ -144,17 +151,35 @@ float angle_between(const glm::quat &a, const glm::quat &b) {
     return 2.0f * std::atan2(glm::length(glm::vec3(d.x, d.y, d.z)), std::fabs(d.w));
 }
 
-template <typename F>
-double best_ns_per_item(F &&run, size_t items, int repeats) {
-    double best = 1e300;
-    for (int r = 0; r < repeats; ++r) {
-        const auto start = std::chrono::steady_clock::now();
-        run();
-        const auto stop = std::chrono::steady_clock::now();
-        best = std::min(best, std::chrono::duration<double, std::nano>(stop - start).count() / items);
+/// Candidates timed in interleaved rounds: each runs once per round, and
+/// each keeps its best time per item.
+class Race {
+public:
+    /// Adds a candidate of `items` evaluations per run; returns its index.
+    size_t add(std::function<void()> run, size_t items) {
+        candidates_.push_back({std::move(run), items, 1e300});
+        return candidates_.size() - 1;
     }
-    return best;
-}
+    void run(int rounds) {
+        for (int r = 0; r < rounds; ++r) {
+            for (Candidate &c : candidates_) {
+                const auto start = std::chrono::steady_clock::now();
+                c.run();
+                const auto stop = std::chrono::steady_clock::now();
+                c.best_ns = std::min(c.best_ns, std::chrono::duration<double, std::nano>(stop - start).count() / c.items);
+            }
+        }
+    }
+    double best_ns(size_t index) const { return candidates_[index].best_ns; }
+
+private:
+    struct Candidate {
+        std::function<void()> run;
+        size_t items;
+        double best_ns;
+    };
+    std::vector<Candidate> candidates_;
+};
 
 volatile float sink;
 
@@ -190,22 +215,24 @@ int main(int argc, char **argv) {
     std::vector<std::array<glm::quat, 3>> peer(count);
     std::vector<SikQuat> humeri(count);
 
-    const double peer_ns = best_ns_per_item(
+    Race race;
+    const size_t peer_run = race.add(
         [&] {
             for (size_t i = 0; i < count; ++i) peer[i] = peer_evaluate(table, elevations[i], planes[i]);
         },
-        count, repeats);
-    const double single_ns = best_ns_per_item(
+        count);
+    const size_t single_run = race.add(
         [&] {
             for (size_t i = 0; i < count; ++i) sik_solver_evaluate(solver.get(), elevations[i], planes[i], &single[i]);
         },
-        count, repeats);
-    const double batch_ns = best_ns_per_item(
+        count);
+    const size_t batch_run = race.add(
         [&] { sik::check(sik_solver_evaluate_batch(solver.get(), elevations.data(), planes.data(), count, batch.data())); },
-        count, repeats);
+        count);
     for (size_t i = 0; i < count; ++i) {
-        const sik::GlmPose pose = sik::to_glm(single[i]);
-        humeri[i] = sik::from_glm(pose.humerus_in_thorax());
+        SikShoulderPose pose;
+        sik::check(sik_solver_evaluate(solver.get(), elevations[i], planes[i], &pose));
+        humeri[i] = sik::from_glm(sik::to_glm(pose).humerus_in_thorax());
     }
     // Arm mode on four sets of humeri, single calls and batches, beside paper
     // mode in the same run: the data's own chain, uniformly random
@@ -225,40 +252,82 @@ int main(int argc, char **argv) {
         }
         return out;
     };
+    // Rig mode on the same humeri: an ISB-axes rig whose upper arm bone is
+    // the humerus frame (bind rotations identity, elbow straight down), so
+    // that the rig's upper arm input is the humerus; the data's clavicle
+    // (weight 1) and a blend with the animation's (0.5).
+    SikRigDesc desc = sik::rig_desc_default();
+    desc.axes = SIK_AXES_ISB;
+    const SikQuat identity{0.0f, 0.0f, 0.0f, 1.0f};
+    desc.thorax = SikBone{identity, SikVec3{0.0f, 0.0f, 0.0f}};
+    desc.clavicle = SikBone{identity, SikVec3{0.02f, 0.0f, 0.025f}};
+    desc.upper_arm = SikBone{identity, SikVec3{-0.02f, 0.01f, 0.19f}};
+    desc.elbow = SikVec3{-0.02f, -0.28f, 0.19f};
+    const sik::Rig rig(solver, desc);
+    const float weights[2] = {1.0f, 0.5f};
     struct ArmSet {
         const char *name;
         std::vector<SikQuat> humeri;
-        double single_ns = 0.0, batch_ns = 0.0;
-        float worst_chain = 0.0f;
+        std::vector<SikRigInput> rig_inputs[2];
+        size_t single_run = 0, batch_run = 0, rig_run[2] = {0, 0}, rig_batch_run = 0;
+        float worst_chain = 0.0f, worst_rig_arm = 0.0f;
         bool batch_identical = true;
     };
     std::vector<ArmSet> sets;
-    sets.push_back({"data chain", std::vector<SikQuat>(humeri.begin(), humeri.begin() + arm_count)});
+    sets.push_back({"data chain", std::vector<SikQuat>(humeri.begin(), humeri.begin() + arm_count), {}});
     {
         std::vector<SikQuat> random_humeri(arm_count);
         for (auto &q : random_humeri) {
             q = sik::from_glm(glm::normalize(glm::quat(gaussian(random), gaussian(random), gaussian(random), gaussian(random))));
         }
-        sets.push_back({"uniformly random", random_humeri});
+        sets.push_back({"uniformly random", random_humeri, {}});
     }
-    sets.push_back({"hanging (5-25 deg)", band(5.0f, 25.0f)});
-    sets.push_back({"overhead (125-175 deg)", band(125.0f, 175.0f)});
+    sets.push_back({"hanging (5-25 deg)", band(5.0f, 25.0f), {}});
+    sets.push_back({"overhead (125-175 deg)", band(125.0f, 175.0f), {}});
     std::vector<SikShoulderPose> arm(arm_count), arm_batch(arm_count);
+    std::vector<SikRigOutput> rig_out(arm_count), rig_batch(arm_count);
     for (ArmSet &set : sets) {
-        set.single_ns = best_ns_per_item(
+        for (int w = 0; w < 2; ++w) {
+            for (const SikQuat &h : set.humeri) set.rig_inputs[w].push_back(SikRigInput{identity, h, identity, weights[w]});
+        }
+        set.single_run = race.add(
             [&] {
                 for (size_t i = 0; i < arm_count; ++i) sik_solver_evaluate_arm(solver.get(), set.humeri[i], &arm[i]);
             },
-            arm_count, repeats);
-        set.batch_ns = best_ns_per_item(
+            arm_count);
+        set.batch_run = race.add(
             [&] { sik::check(sik_solver_evaluate_arm_batch(solver.get(), set.humeri.data(), arm_count, arm_batch.data())); },
-            arm_count, repeats);
+            arm_count);
+        for (int w = 0; w < 2; ++w) {
+            set.rig_run[w] = race.add(
+                [&, w] {
+                    for (size_t i = 0; i < arm_count; ++i) sik_rig_evaluate(rig.get(), &set.rig_inputs[w][i], &rig_out[i]);
+                },
+                arm_count);
+        }
+        set.rig_batch_run = race.add(
+            [&] { rig.evaluate_batch(set.rig_inputs[0].data(), arm_count, rig_batch.data()); }, arm_count);
+    }
+    race.run(repeats);
+    for (ArmSet &set : sets) {
+        sik::check(sik_solver_evaluate_arm_batch(solver.get(), set.humeri.data(), arm_count, arm_batch.data()));
+        rig.evaluate_batch(set.rig_inputs[0].data(), arm_count, rig_batch.data());
         for (size_t i = 0; i < arm_count; ++i) {
+            sik::check(sik_solver_evaluate_arm(solver.get(), set.humeri[i], &arm[i]));
             const sik::GlmPose a = sik::to_glm(arm[i]);
             set.worst_chain = std::max(set.worst_chain, angle_between(a.humerus_in_thorax(), sik::to_glm(set.humeri[i])));
             set.batch_identical = set.batch_identical && std::memcmp(&arm[i], &arm_batch[i], sizeof arm[i]) == 0;
+            // Thorax identity, no scapula bone: the upper arm's model rotation
+            // is clavicle_local * upper_arm_local.
+            const SikRigOutput o = rig.evaluate(set.rig_inputs[0][i]);
+            set.worst_rig_arm = std::max(
+                set.worst_rig_arm, angle_between(sik::to_glm(o.clavicle_local) * sik::to_glm(o.upper_arm_local),
+                                                 sik::to_glm(set.humeri[i])));
+            set.batch_identical = set.batch_identical && std::memcmp(&o, &rig_batch[i], sizeof o) == 0;
         }
     }
+    const double peer_ns = race.best_ns(peer_run), single_ns = race.best_ns(single_run),
+                 batch_ns = race.best_ns(batch_run);
 
     // Same method, same data: the peer and the library agree.
     float worst = 0.0f, worst_batch = 0.0f, worst_arm = 0.0f;
@@ -268,28 +337,40 @@ int main(int argc, char **argv) {
         for (int j = 0; j < 3; ++j) worst = std::max(worst, angle_between(mine[j], peer[i][j]));
         worst_batch = std::max(worst_batch, std::memcmp(&single[i], &batch[i], sizeof batch[i]) == 0 ? 0.0f : 1.0f);
     }
+    float worst_rig_arm = 0.0f;
     for (const ArmSet &set : sets) {
         worst_arm = std::max(worst_arm, set.worst_chain);
+        worst_rig_arm = std::max(worst_rig_arm, set.worst_rig_arm);
         if (!set.batch_identical) worst_batch = 1.0f;
     }
     sink = worst;
 
-    std::printf("paper mode, seed squad, %zu random inputs in the table, best of %d runs:\n", count, repeats);
+    std::printf("paper mode, seed squad, %zu random inputs in the table, best of %d rounds:\n", count, repeats);
     std::printf("  %-40s %9.1f ns/evaluation\n", "GLM peer (glm::squad, glm::intermediate)", peer_ns);
     std::printf("  %-40s %9.1f ns/evaluation   %6.1fx faster than the peer\n", "sik_solver_evaluate", single_ns,
                 peer_ns / single_ns);
     std::printf("  %-40s %9.1f ns/evaluation   %6.1fx faster than the peer\n", "sik_solver_evaluate_batch", batch_ns,
                 peer_ns / batch_ns);
-    std::printf("arm mode, %zu humeri per set, best of %d runs (ratio to sik_solver_evaluate in this run):\n",
+    std::printf("arm mode, %zu humeri per set, best of %d rounds (ratio to sik_solver_evaluate in this run):\n",
                 arm_count, repeats);
     for (const ArmSet &set : sets) {
-        std::printf("  %-24s single %7.1f ns (%4.2fx paper)   batch %7.1f ns (%4.2fx paper)\n", set.name,
-                    set.single_ns, set.single_ns / single_ns, set.batch_ns, set.batch_ns / single_ns);
+        const double arm_single = race.best_ns(set.single_run), arm_batch_ns = race.best_ns(set.batch_run);
+        std::printf("  %-24s single %7.1f ns (%4.2fx paper)   batch %7.1f ns (%4.2fx paper)\n", set.name, arm_single,
+                    arm_single / single_ns, arm_batch_ns, arm_batch_ns / single_ns);
+    }
+    std::printf("rig mode, same humeri, best of %d rounds (ratio to sik_solver_evaluate_arm on the set in this run):\n",
+                repeats);
+    for (const ArmSet &set : sets) {
+        const double arm_single = race.best_ns(set.single_run);
+        const double w1 = race.best_ns(set.rig_run[0]), half = race.best_ns(set.rig_run[1]),
+                     batch1 = race.best_ns(set.rig_batch_run);
+        std::printf("  %-24s weight 1 %7.1f ns (%4.2fx arm)   weight 0.5 %7.1f ns (%4.2fx arm)   batch %7.1f ns (%4.2fx arm)\n",
+                    set.name, w1, w1 / arm_single, half, half / arm_single, batch1, batch1 / race.best_ns(set.batch_run));
     }
     std::printf("agreement: library vs GLM peer <= %.2e rad (limit 1e-4); batches identical to single calls: %s; "
-                "arm chain vs input <= %.2e rad\n",
-                worst, worst_batch == 0.0f ? "yes" : "NO", worst_arm);
-    const bool ok = worst <= 1e-4f && worst_batch == 0.0f && worst_arm <= 1e-6f;
+                "arm chain vs input <= %.2e rad; rig upper arm vs input <= %.2e rad\n",
+                worst, worst_batch == 0.0f ? "yes" : "NO", worst_arm, worst_rig_arm);
+    const bool ok = worst <= 1e-4f && worst_batch == 0.0f && worst_arm <= 1e-6f && worst_rig_arm <= 1e-5f;
     std::printf("glm_peer: %s\n", ok ? "agreement holds" : "DISAGREEMENT");
     return ok ? 0 : 1;
 }

@@ -773,8 +773,10 @@ impl Rig {
         };
         // The data line (SC → GH, or SC → AC with a scapula bone) and the
         // clavicle's aim from it, as clavicle_aim does in f64. Only the
-        // line's direction is read, so SC and AC need not be unit: with
-        // both rotations homogeneous, AC's part is scaled to SC's by |AC|².
+        // line's direction is read, so SC and AC need not be unit: SC → GH
+        // is SC·(AC → GH in the clavicle) = SC·ac_in_clavicle + (SC·AC)·GH,
+        // both rotations homogeneous (and side by side rather than nested),
+        // the first scaled by |AC|² to match the second's |SC|²·|AC|².
         let [sc, ac] = baked.girdle;
         let ac_in_clavicle = Vec3::new(0.0, 0.0, CLAVICLE_LENGTH as f32);
         let line = if self.has_scapula {
@@ -785,10 +787,8 @@ impl Rig {
                 GH_IN_SCAPULA[1] as f32,
                 GH_IN_SCAPULA[2] as f32,
             );
-            scaled_rotation(
-                sc,
-                ac_in_clavicle * ac.length_squared() + scaled_rotation(ac, gh_in_scapula),
-            )
+            scaled_rotation(sc, ac_in_clavicle) * ac.length_squared()
+                + scaled_rotation(baked.chain, gh_in_scapula)
         };
         let horizontal = (line.x * line.x + line.z * line.z).sqrt();
         let length = line.length();

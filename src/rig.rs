@@ -803,15 +803,16 @@ impl Rig {
             return Ok(None);
         }
         let weight = input.weight;
+        let data_clavicle = f.anatomy_in_thorax * f.data_in_rig_axes(aim) * f.clavicle_after_aim;
         // Unit only where the clavicle's scale would reach an output (the
         // scapula's, the blend); otherwise the outputs' own normalisation
-        // removes it.
-        let aim = if self.has_scapula || weight < 1.0 {
-            aim * aim_length_squared.sqrt().recip()
+        // removes it. Scaled after the products (the same rotation), so
+        // that the square root runs beside them rather than before.
+        let data_clavicle = if self.has_scapula || weight < 1.0 {
+            data_clavicle * aim_length_squared.sqrt().recip()
         } else {
-            aim
+            data_clavicle
         };
-        let data_clavicle = f.anatomy_in_thorax * f.data_in_rig_axes(aim) * f.clavicle_after_aim;
         let data_scapula = if self.has_scapula {
             let scapula_turn =
                 f.data_in_rig_axes(baked.chain.normalize() * f.scapula_data_bind_inverse);

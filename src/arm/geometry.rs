@@ -198,9 +198,10 @@ pub(crate) fn approximate_atan2(y: f64, x: f64) -> f64 {
 
 /// A slerp of unit quaternions without libm calls, for one float type: the
 /// arc from the polynomial atan2, sines from their Taylor series, and the
-/// normalised lerp below `small_arc` (where the two differ by about arc³/12).
+/// normalised lerp below `small_arc` (where the two differ by about arc³/12);
+/// before all that, `near_weights(dot, t)` may give the weights outright.
 macro_rules! blend_slerp {
-    ($(#[$attribute:meta])* $name:ident, $unscaled:ident($quat:ty, $float:ty), $atan2:ident, $sin:ident, $small_arc:expr) => {
+    ($(#[$attribute:meta])* $name:ident, $unscaled:ident($quat:ty, $float:ty), $atan2:ident, $sin:ident, $small_arc:expr, $near_weights:expr) => {
         $(#[$attribute])*
         pub(crate) fn $name(from: $quat, to: $quat, t: $float) -> $quat {
             $unscaled(from, to, t).normalize()
@@ -211,6 +212,10 @@ macro_rules! blend_slerp {
         /// weights need no division.
         #[inline]
         pub(crate) fn $unscaled(from: $quat, to: $quat, t: $float) -> $quat {
+            let near_weights: fn($float, $float) -> Option<[$float; 2]> = $near_weights;
+            if let Some([from_weight, to_weight]) = near_weights(from.dot(to), t) {
+                return from * from_weight + to * to_weight;
+            }
             let arc = 2.0 * $atan2((from - to).length(), (from + to).length());
             if arc < $small_arc {
                 return from * (1.0 - t) + to * t;
@@ -229,20 +234,64 @@ blend_slerp!(
     blend_slerp_unscaled(DQuat, f64),
     approximate_atan2,
     taylor_sin,
-    1e-6
+    1e-6,
+    |_, _| None
 );
 
 blend_slerp!(
-    /// [`blend_slerp`] in f32 for rig mode's per-frame blend: the arc from
-    /// [`approximate_atan2_f32`] (3e-7 rad) and sines to degree 11 (5.7e-8 on
-    /// [0, π/2]); no libm call, where glam's slerp makes four.
+    /// [`blend_slerp`] in f32 for rig mode's per-frame blend: rotations
+    /// within 57.9° of each other by [`near_slerp_weights_f32`]; wider ones
+    /// by the arc from [`approximate_atan2_f32`] (3e-7 rad) and sines to
+    /// degree 11 (5.7e-8 on [0, π/2]); no libm call, where glam's slerp
+    /// makes four.
     #[inline]
     blend_slerp_f32,
     blend_slerp_f32_unscaled(Quat, f32),
     approximate_atan2_f32,
     taylor_sin_f32,
-    1e-3
+    1e-3,
+    near_slerp_weights_f32
 );
+
+/// Slerp's weights `sin((1 − t)Ω) / sin Ω` and `sin(tΩ) / sin Ω` for unit
+/// quaternions `dot = cos Ω` apart, when Ω ≤ 28.9° (rotations within 57.9° of
+/// each other, where rig mode's blends between the animation's clavicle and
+/// the data's nearly always are), with no square root, arctangent or sine:
+/// the hypergeometric series `sin(tΩ) / sin Ω = t · Σ a_k z^k` in
+/// `z = sin²(Ω/2) = (1 − dot) / 2`, `a_0 = 1`,
+/// `a_k = a_(k−1) · (k² − t²) / (k (k + ½))`. For t in [0, 1] every a_k is in
+/// [0, 1], so the seven terms kept are within `z⁷ / (1 − z)` ≤ 2.9e-9 of the
+/// sum for z ≤ 1/16 (cos Ω ≥ 7/8). `None` for wider arcs (and NaN).
+#[inline(always)]
+fn near_slerp_weights_f32(dot: f32, t: f32) -> Option<[f32; 2]> {
+    const Z_MAX: f32 = 1.0 / 16.0;
+    let z = 0.5 * (1.0 - dot);
+    // Below zero only by rounding for unit inputs; false for NaN.
+    if !(-1e-3..=Z_MAX).contains(&z) {
+        return None;
+    }
+    let (z2, z4) = (z * z, z * z * z * z);
+    // Σ a_k z^k for one weight's t: the a_k by products of about half
+    // their length, the sum in Estrin's form (both to keep the chain of
+    // dependent operations short).
+    let sum = |t: f32| {
+        let square = t * t;
+        let ratio = |k: f32| (k * k - square) * (1.0 / (k * (k + 0.5)));
+        let (r1, r2, r3, r4, r5, r6) = (
+            ratio(1.0),
+            ratio(2.0),
+            ratio(3.0),
+            ratio(4.0),
+            ratio(5.0),
+            ratio(6.0),
+        );
+        let a2 = r1 * r2;
+        let a4 = a2 * (r3 * r4);
+        let (a3, a5, a6) = (a2 * r3, a4 * r5, a4 * (r5 * r6));
+        (1.0 + r1 * z) + z2 * (a2 + a3 * z) + z4 * (a4 + a5 * z + a6 * z2)
+    };
+    Some([(1.0 - t) * sum(1.0 - t), t * sum(t)])
+}
 
 /// `sin(x)` for x in [0, π] in f32: the Taylor series to degree 11 after
 /// folding x into [0, π/2] (truncation below 5.7e-8).
@@ -428,6 +477,35 @@ mod tests {
         assert!(worst < 3e-9, "{worst}");
     }
 
+    /// The series weights against slerp's sine ratios (f64) for arcs up to
+    /// the limit, and no answer beyond it.
+    #[test]
+    fn near_slerp_weights_are_the_sine_ratios() {
+        let mut worst: f64 = 0.0;
+        for k in 0..=289 {
+            let arc = (0.1 * k as f64).to_radians();
+            for j in 0..=20 {
+                let t = j as f64 / 20.0;
+                let [from, to] = near_slerp_weights_f32(arc.cos() as f32, t as f32).unwrap();
+                let exact = |t: f64| {
+                    if arc == 0.0 {
+                        t
+                    } else {
+                        (t * arc).sin() / arc.sin()
+                    }
+                };
+                worst = worst
+                    .max((f64::from(from) - exact(1.0 - t)).abs())
+                    .max((f64::from(to) - exact(t)).abs());
+            }
+        }
+        println!("series weights within {worst:.1e}");
+        assert!(worst < 2e-7, "{worst}");
+        assert_eq!(near_slerp_weights_f32(1.0, 0.3), Some([1.0 - 0.3, 0.3]));
+        assert!(near_slerp_weights_f32(30f32.to_radians().cos(), 0.5).is_none());
+        assert!(near_slerp_weights_f32(f32::NAN, 0.5).is_none());
+    }
+
     /// The f32 blend: its sines, and the blend against the f64 slerp over
     /// pairs from nearly equal to a half turn apart.
     #[test]
@@ -441,7 +519,9 @@ mod tests {
             let b = DQuat::from_euler(glam::EulerRot::YXZ, -0.7, 0.013 * k as f64, 1.1);
             let b = align_hemisphere(a, b);
             let near = (a * DQuat::from_rotation_x(1e-4 * k as f64)).normalize();
-            for to in [b, near] {
+            // Rotations 0.2° to 100° apart: across the series' 57.9° limit.
+            let apart = (a * DQuat::from_rotation_y((0.2 * k as f64).to_radians())).normalize();
+            for to in [b, near, apart] {
                 for t in [0.0f32, 0.1, 0.5, 0.77, 1.0] {
                     let fast = blend_slerp_f32(a.as_quat(), to.as_quat(), t).as_dquat();
                     let exact = crate::interpolation::slerp(a, to, f64::from(t));

@@ -357,13 +357,6 @@ fn invalid(field: &'static str, problem: impl Into<String>) -> Error {
     }
 }
 
-/// The shortest-arc slerp from `from` to `to` by `t` (without libm calls;
-/// within 3e-9 rad of slerp).
-fn blend(from: DQuat, to: DQuat, t: f64) -> DQuat {
-    let to = if from.dot(to) < 0.0 { -to } else { to };
-    blend_slerp(from, to, t)
-}
-
 /// The model axes' default up and forward.
 fn default_up_forward(axes: Axes) -> (Vec3, Vec3) {
     match axes {
@@ -829,15 +822,12 @@ impl Rig {
             if !(1e-30..1e30).contains(&input.clavicle_local.length_squared()) {
                 return Ok(None);
             }
-            let near = |from: Quat, to: Quat| if from.dot(to) < 0.0 { -to } else { to };
             let animated = input.clavicle_local.normalize();
             // The clavicle's scale is removed by the outputs' normalisation;
             // the scapula's output is not normalised again.
-            let clavicle =
-                blend_slerp_f32_unscaled(animated, near(animated, data_clavicle), weight);
+            let clavicle = blend_slerp_f32_unscaled(animated, data_clavicle, weight);
             let scapula = if self.has_scapula {
-                let bind = f.scapula_local_bind;
-                blend_slerp_f32(bind, near(bind, data_scapula), weight)
+                blend_slerp_f32(f.scapula_local_bind, data_scapula, weight)
             } else {
                 data_scapula
             };
@@ -892,12 +882,12 @@ impl Rig {
             (data_clavicle, data_scapula)
         } else {
             (
-                blend(
+                blend_slerp(
                     self.to_isb(frame.clavicle_local.normalize()),
                     data_clavicle,
                     weight,
                 ),
-                blend(self.scapula_local_bind, data_scapula, weight),
+                blend_slerp(self.scapula_local_bind, data_scapula, weight),
             )
         };
         let upper_arm = (clavicle * scapula).conjugate() * frame.upper_arm_in_thorax;

@@ -178,13 +178,7 @@ impl Sample {
             elevation_offset: mix(self.elevation_offset, other.elevation_offset),
             plane_offset: self.plane_offset
                 + wrap_angle(other.plane_offset - self.plane_offset, 180.0) * weight,
-            girdle: [0, 1].map(|k| {
-                blend_slerp(
-                    self.girdle[k],
-                    align_hemisphere(self.girdle[k], other.girdle[k]),
-                    weight,
-                )
-            }),
+            girdle: [0, 1].map(|k| blend_slerp(self.girdle[k], other.girdle[k], weight)),
             twist: self.twist + wrap_angle(other.twist - self.twist, std::f64::consts::PI) * weight,
         }
     }
@@ -278,13 +272,7 @@ impl Extension {
             .min_by(|a, b| a.plane_deg.abs().total_cmp(&b.plane_deg.abs()))
             .map(|column| at(0.0, column))
             .expect("a table has planes");
-        let rest = [0, 1].map(|k| {
-            blend_slerp(
-                mean_rest[k],
-                align_hemisphere(mean_rest[k], frontal[k]),
-                REST_FRONTAL_PULL,
-            )
-        });
+        let rest = [0, 1].map(|k| blend_slerp(mean_rest[k], frontal[k], REST_FRONTAL_PULL));
         let twists: Vec<f64> = columns
             .iter()
             .map(|c| extension.data_sample(source, 0, 0.0, c).twist)

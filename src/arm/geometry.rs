@@ -196,7 +196,7 @@ pub(crate) fn approximate_atan2(y: f64, x: f64) -> f64 {
     }
 }
 
-/// A slerp of unit quaternions without libm calls, for one float type: the
+/// A shortest-arc slerp of unit quaternions without libm calls, for one float type: the
 /// arc from the polynomial atan2, sines from their Taylor series, and the
 /// normalised lerp below `small_arc` (where the two differ by about arc³/12);
 /// before all that, `near_weights(dot, t)` may give the weights outright.
@@ -212,8 +212,12 @@ macro_rules! blend_slerp {
         /// weights need no division.
         #[inline]
         pub(crate) fn $unscaled(from: $quat, to: $quat, t: $float) -> $quat {
+            // The shorter way round: `to` or `−to`, whichever lies in
+            // `from`'s hemisphere, by the dot product's sign (no branch).
+            let dot = from.dot(to);
+            let (to, dot) = (to * (1.0 as $float).copysign(dot), dot.abs());
             let near_weights: fn($float, $float) -> Option<[$float; 2]> = $near_weights;
-            if let Some([from_weight, to_weight]) = near_weights(from.dot(to), t) {
+            if let Some([from_weight, to_weight]) = near_weights(dot, t) {
                 return from * from_weight + to * to_weight;
             }
             let arc = 2.0 * $atan2((from - to).length(), (from + to).length());

@@ -816,8 +816,15 @@ impl Rig {
         } else {
             Quat::IDENTITY
         };
-        let (clavicle, scapula) = if weight >= 1.0 {
-            (data_clavicle, data_scapula)
+        let (clavicle, scapula, clavicle_length_squared) = if weight >= 1.0 {
+            // G and the constant after the aim are unit: the data clavicle's
+            // squared length is the aim's, or 1 where it was normalised.
+            let length_squared = if self.has_scapula {
+                1.0
+            } else {
+                aim_length_squared
+            };
+            (data_clavicle, data_scapula, length_squared)
         } else {
             if !(1e-30..1e30).contains(&input.clavicle_local.length_squared()) {
                 return Ok(None);
@@ -831,7 +838,7 @@ impl Rig {
             } else {
                 data_scapula
             };
-            (clavicle, scapula)
+            (clavicle, scapula, clavicle.length_squared())
         };
         // The upper arm's parent: the scapula bone, or the clavicle itself.
         let parent = if self.has_scapula {
@@ -839,15 +846,27 @@ impl Rig {
         } else {
             clavicle
         };
+        // The outputs' lengths are known before their products
+        // (|parent⁻¹ · U| = |clavicle| · |scapula| · |U|): their square
+        // roots run beside the products instead of after them.
+        let parent_length_squared = if self.has_scapula {
+            clavicle_length_squared * scapula.length_squared()
+        } else {
+            clavicle_length_squared
+        };
+        let clavicle_scale = clavicle_length_squared.sqrt().recip();
+        let upper_arm_scale = (parent_length_squared * upper_arm.length_squared())
+            .sqrt()
+            .recip();
         Ok(Some(RigOutput {
             clavicle_local: if weight == 0.0 {
                 // Exactly the animation's own rotation, not its round trip.
                 input.clavicle_local
             } else {
-                clavicle.normalize()
+                clavicle * clavicle_scale
             },
             scapula_local: scapula,
-            upper_arm_local: (parent.conjugate() * upper_arm).normalize(),
+            upper_arm_local: (parent.conjugate() * upper_arm) * upper_arm_scale,
         }))
     }
 

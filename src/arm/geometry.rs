@@ -275,26 +275,26 @@ fn near_slerp_weights_f32(dot: f32, t: f32) -> Option<[f32; 2]> {
         return None;
     }
     let (z2, z4) = (z * z, z * z * z * z);
-    // Σ a_k z^k for one weight's t: the a_k by products of about half
-    // their length, the sum in Estrin's form (both to keep the chain of
-    // dependent operations short).
-    let sum = |t: f32| {
-        let square = t * t;
-        let ratio = |k: f32| (k * k - square) * (1.0 / (k * (k + 0.5)));
-        let (r1, r2, r3, r4, r5, r6) = (
-            ratio(1.0),
-            ratio(2.0),
-            ratio(3.0),
-            ratio(4.0),
-            ratio(5.0),
-            ratio(6.0),
-        );
-        let a2 = r1 * r2;
-        let a4 = a2 * (r3 * r4);
-        let (a3, a5, a6) = (a2 * r3, a4 * r5, a4 * (r5 * r6));
-        (1.0 + r1 * z) + z2 * (a2 + a3 * z) + z4 * (a4 + a5 * z + a6 * z2)
-    };
-    Some([(1.0 - t) * sum(1.0 - t), t * sum(t)])
+    // Σ a_k z^k for both weights at once (lanes 1 − t and t): the a_k by
+    // products of about half their length, the sum in Estrin's form (both
+    // to keep the chain of dependent operations short).
+    let lanes = glam::Vec4::new(1.0 - t, t, 0.0, 0.0);
+    let square = lanes * lanes;
+    let ratio = |k: f32| (glam::Vec4::splat(k * k) - square) * (1.0 / (k * (k + 0.5)));
+    let (r1, r2, r3, r4, r5, r6) = (
+        ratio(1.0),
+        ratio(2.0),
+        ratio(3.0),
+        ratio(4.0),
+        ratio(5.0),
+        ratio(6.0),
+    );
+    let a2 = r1 * r2;
+    let a4 = a2 * (r3 * r4);
+    let (a3, a5, a6) = (a2 * r3, a4 * r5, a4 * (r5 * r6));
+    let sum = (1.0 + r1 * z) + (a2 + a3 * z) * z2 + (a4 + a5 * z + a6 * z2) * z4;
+    let weights = lanes * sum;
+    Some([weights.x, weights.y])
 }
 
 /// `sin(x)` for x in [0, π] in f32: the Taylor series to degree 11 after

@@ -39,7 +39,7 @@
 //! does the hand: run hand IK after rig mode where hand targets matter.
 //! `docs/rigging.md` has worked examples.
 
-use crate::arm::{blend_slerp, blend_slerp_f32, blend_slerp_f32_unscaled, scaled_rotation};
+use crate::arm::{blend_slerp, blend_slerp_f32, scaled_rotation};
 use crate::axes::{quat_to_isb, vec3_to_isb, Axes};
 use crate::error::Error;
 use crate::rotation::mirror_sagittal_f64;
@@ -830,15 +830,14 @@ impl Rig {
                 return Ok(None);
             }
             let animated = input.clavicle_local.normalize();
-            // The clavicle's scale is removed by the outputs' normalisation;
-            // the scapula's output is not normalised again.
-            let clavicle = blend_slerp_f32_unscaled(animated, data_clavicle, weight);
+            // Both blends unit (to the blend's precision).
+            let clavicle = blend_slerp_f32(animated, data_clavicle, weight);
             let scapula = if self.has_scapula {
                 blend_slerp_f32(f.scapula_local_bind, data_scapula, weight)
             } else {
                 data_scapula
             };
-            (clavicle, scapula, clavicle.length_squared())
+            (clavicle, scapula, 1.0)
         };
         // The upper arm's parent: the scapula bone, or the clavicle itself.
         let parent = if self.has_scapula {

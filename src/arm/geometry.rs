@@ -196,22 +196,15 @@ pub(crate) fn approximate_atan2(y: f64, x: f64) -> f64 {
     }
 }
 
-/// A shortest-arc slerp of unit quaternions without libm calls, for one float type: the
-/// arc from the polynomial atan2, sines from their Taylor series, and the
-/// normalised lerp below `small_arc` (where the two differ by about arc³/12);
-/// before all that, `near_weights(dot, t)` may give the weights outright.
+/// A shortest-arc slerp of unit quaternions without libm calls, for one
+/// float type: where `near_weights(cos Ω, t)` gives slerp's weights outright,
+/// their sum (unit to the weights' precision); otherwise the arc from the
+/// polynomial atan2, sines from their Taylor series, or the lerp below
+/// `small_arc` (where the two differ by about arc³/12), normalised.
 macro_rules! blend_slerp {
-    ($(#[$attribute:meta])* $name:ident, $unscaled:ident($quat:ty, $float:ty), $atan2:ident, $sin:ident, $small_arc:expr, $near_weights:expr) => {
+    ($(#[$attribute:meta])* $name:ident($quat:ty, $float:ty), $atan2:ident, $sin:ident, $small_arc:expr, $near_weights:expr) => {
         $(#[$attribute])*
         pub(crate) fn $name(from: $quat, to: $quat, t: $float) -> $quat {
-            $unscaled(from, to, t).normalize()
-        }
-
-        /// The blend times a positive factor (`sin` of the arc, or about 1
-        /// on a small arc), for callers that normalise later anyway: the
-        /// weights need no division.
-        #[inline]
-        pub(crate) fn $unscaled(from: $quat, to: $quat, t: $float) -> $quat {
             // The shorter way round: `to` or `−to`, whichever lies in
             // `from`'s hemisphere, by the dot product's sign (no branch).
             let dot = from.dot(to);
@@ -221,10 +214,12 @@ macro_rules! blend_slerp {
                 return from * from_weight + to * to_weight;
             }
             let arc = 2.0 * $atan2((from - to).length(), (from + to).length());
-            if arc < $small_arc {
-                return from * (1.0 - t) + to * t;
-            }
-            from * $sin((1.0 - t) * arc) + to * $sin(t * arc)
+            let blend = if arc < $small_arc {
+                from * (1.0 - t) + to * t
+            } else {
+                from * $sin((1.0 - t) * arc) + to * $sin(t * arc)
+            };
+            blend.normalize()
         }
     };
 }
@@ -234,8 +229,7 @@ blend_slerp!(
     /// blends, without libm calls: the arc from [`approximate_atan2`] (2.8e-9
     /// rad) and sines from their Taylor series to degree 15 (6.1e-12 on [0, π/2]).
     /// Agrees with [`crate::interpolation::slerp`] within 3e-9 rad.
-    blend_slerp,
-    blend_slerp_unscaled(DQuat, f64),
+    blend_slerp(DQuat, f64),
     approximate_atan2,
     taylor_sin,
     1e-6,
@@ -244,13 +238,13 @@ blend_slerp!(
 
 blend_slerp!(
     /// [`blend_slerp`] in f32 for rig mode's per-frame blend: rotations
-    /// within 57.9° of each other by [`near_slerp_weights_f32`]; wider ones
+    /// within 57.9° of each other by [`near_slerp_weights_f32`] (unit within
+    /// 4e-7, not normalised again); wider ones
     /// by the arc from [`approximate_atan2_f32`] (3e-7 rad) and sines to
     /// degree 11 (5.7e-8 on [0, π/2]); no libm call, where glam's slerp
     /// makes four.
     #[inline]
-    blend_slerp_f32,
-    blend_slerp_f32_unscaled(Quat, f32),
+    blend_slerp_f32(Quat, f32),
     approximate_atan2_f32,
     taylor_sin_f32,
     1e-3,
@@ -517,7 +511,7 @@ mod tests {
         assert!((0..=1000)
             .map(|k| k as f32 * std::f32::consts::PI / 1000.0)
             .all(|x| (f64::from(taylor_sin_f32(x)) - f64::from(x).sin()).abs() < 3e-7));
-        let mut worst: f64 = 0.0;
+        let (mut worst, mut worst_length): (f64, f64) = (0.0, 0.0);
         for k in 0..500 {
             let a = DQuat::from_euler(glam::EulerRot::YXZ, 0.1 * k as f64, 0.3, -0.2);
             let b = DQuat::from_euler(glam::EulerRot::YXZ, -0.7, 0.013 * k as f64, 1.1);
@@ -530,9 +524,12 @@ mod tests {
                     let fast = blend_slerp_f32(a.as_quat(), to.as_quat(), t).as_dquat();
                     let exact = crate::interpolation::slerp(a, to, f64::from(t));
                     worst = worst.max(angle_between(fast, exact));
+                    worst_length = worst_length.max((fast.length() - 1.0).abs());
                 }
             }
         }
         assert!(worst < 1e-6, "{worst}");
+        // Unit: normalised, or the series' weights (not normalised again).
+        assert!(worst_length < 4e-7, "{worst_length}");
     }
 }

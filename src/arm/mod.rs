@@ -31,7 +31,7 @@ mod kernel;
 mod reference;
 
 pub(crate) use extension::CellSource;
-pub(crate) use geometry::{blend_slerp, blend_slerp_f32, blend_slerp_f32_unscaled};
+pub(crate) use geometry::{blend_slerp, blend_slerp_f32};
 pub use geometry::{
     direction_angles_deg, direction_from_angles_deg, swing_from_hanging, HUMERUS_AXIS,
 };

@@ -92,22 +92,32 @@ fn batch_equals_single_calls() {
             }
             assert_eq!(out[i], single);
         }
-        let humeri: Vec<Quat> = (0..300)
+        // An odd count (batches go two at a time), scaled humeri, and one
+        // whose scale f32 cannot square (the f64 path, in a pair).
+        let humeri: Vec<Quat> = (0..301)
             .map(|i| {
                 let d = DVec3::new(
                     (i as f64 * 0.7).sin(),
                     (i as f64 * 0.3).cos(),
                     (i as f64 * 1.1).sin(),
                 );
-                (DQuat::from_rotation_arc(HUMERUS_AXIS, d.normalize())
+                let q = (DQuat::from_rotation_arc(HUMERUS_AXIS, d.normalize())
                     * DQuat::from_rotation_y(i as f64))
-                .as_quat()
+                .as_quat();
+                match i {
+                    100 => q * 1e-21,
+                    _ if i % 7 == 0 => q * 3.0,
+                    _ => q,
+                }
             })
             .collect();
-        let mut arm_out = out[..300].to_vec();
-        solver.evaluate_arm_batch(&humeri, &mut arm_out).unwrap();
-        for (h, pose) in humeri.iter().zip(&arm_out) {
-            assert_eq!(*pose, solver.evaluate_arm(*h).unwrap());
+        for side in Side::ALL {
+            let solver = self::solver(method, side);
+            let mut arm_out = out[..301].to_vec();
+            solver.evaluate_arm_batch(&humeri, &mut arm_out).unwrap();
+            for (h, pose) in humeri.iter().zip(&arm_out) {
+                assert_eq!(*pose, solver.evaluate_arm(*h).unwrap());
+            }
         }
     }
 }

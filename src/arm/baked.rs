@@ -23,7 +23,7 @@
 //! piece that holds the answer), then its girdle from (θ, ψ).
 
 use super::extension::{CellSource, Extension, Patch};
-use super::geometry::{approximate_atan2_f32, select};
+use super::geometry::{approximate_atan2_f32x4, select};
 use super::kernel::{kernel, pack, packed_len, Kernel, DEGREES, MAX_DEGREE};
 use crate::interpolation::align_hemisphere;
 use crate::rotation::wrap_angle;
@@ -665,8 +665,12 @@ impl BakedMap {
     #[inline]
     pub(crate) fn evaluate(&self, direction: Vec3, twist: bool) -> Option<Baked> {
         let horizontal = (direction.x * direction.x + direction.z * direction.z).sqrt();
-        let e = approximate_atan2_f32(horizontal, -direction.y).to_degrees();
-        let p = approximate_atan2_f32(direction.x, direction.z).to_degrees();
+        // Both angles in the lanes of one evaluation.
+        let angles = approximate_atan2_f32x4(
+            Vec4::new(horizontal, direction.x, 0.0, 0.0),
+            Vec4::new(-direction.y, direction.z, 1.0, 1.0),
+        );
+        let (e, p) = (angles.x.to_degrees(), angles.y.to_degrees());
         // Through i32, whose conversion is one instruction and a clamp
         // (to usize it takes a dozen).
         let cell = |angle: f32, count: usize| {

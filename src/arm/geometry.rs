@@ -4,7 +4,7 @@
 //! mode (a polynomial atan2 for the baked map's inputs, a slerp without libm
 //! calls for the extension's blends, 2 × 2 solves for the reference).
 
-use glam::{DQuat, DVec3, Quat, Vec3};
+use glam::{DQuat, DVec3, Quat, Vec3, Vec4};
 
 /// The humerus axis from GH to the elbow, in the humerus frame (ISB y runs from the elbow to GH).
 pub const HUMERUS_AXIS: DVec3 = DVec3::NEG_Y;
@@ -85,6 +85,32 @@ pub(crate) fn select(condition: bool, yes: f32, no: f32) -> f32 {
     }
 }
 
+/// Abramowitz and Stegun 4.4.49: atan x = x Σ a_k x^2k on [0, 1].
+const ATAN_SERIES_F64: [f64; 9] = [
+    1.0, // the leading term, added exactly
+    -0.333_331_452_8,
+    0.199_935_508_5,
+    -0.142_088_994_4,
+    0.106_562_639_3,
+    -0.075_289_640_0,
+    0.042_909_613_8,
+    -0.016_165_736_7,
+    0.002_866_225_7,
+];
+
+/// [`ATAN_SERIES_F64`] in f32.
+const ATAN_SERIES: [f32; 9] = [
+    ATAN_SERIES_F64[0] as f32,
+    ATAN_SERIES_F64[1] as f32,
+    ATAN_SERIES_F64[2] as f32,
+    ATAN_SERIES_F64[3] as f32,
+    ATAN_SERIES_F64[4] as f32,
+    ATAN_SERIES_F64[5] as f32,
+    ATAN_SERIES_F64[6] as f32,
+    ATAN_SERIES_F64[7] as f32,
+    ATAN_SERIES_F64[8] as f32,
+];
+
 /// `atan2(y, x)` in f32 for the run time's direction angles, within 3e-7
 /// rad (0 for (0, 0); the f64 [`approximate_atan2`] reduces the range
 /// instead, for its 2.8e-9 rad): the ratio of the smaller to the larger coordinate (in [0, 1])
@@ -99,51 +125,35 @@ pub(crate) fn select(condition: bool, yes: f32, no: f32) -> f32 {
 /// and a mispredicted branch costs more than the work it would skip.
 #[inline]
 pub(crate) fn approximate_atan2_f32(y: f32, x: f32) -> f32 {
+    approximate_atan2_f32x4(Vec4::splat(y), Vec4::splat(x)).x
+}
+
+/// [`approximate_atan2_f32`] of four (y, x) pairs at once, lane by lane the
+/// same operations (so each lane is the scalar answer, bit for bit): the
+/// run time's two direction angles for the price of one.
+#[inline(always)]
+pub(crate) fn approximate_atan2_f32x4(y: Vec4, x: Vec4) -> Vec4 {
     use std::f32::consts::{FRAC_PI_2, PI};
-    /// Abramowitz and Stegun 4.4.49: atan x = x Σ a_k x^2k on [0, 1].
-    const A64: [f64; 9] = [
-        1.0, // the leading term, added exactly
-        -0.333_331_452_8,
-        0.199_935_508_5,
-        -0.142_088_994_4,
-        0.106_562_639_3,
-        -0.075_289_640_0,
-        0.042_909_613_8,
-        -0.016_165_736_7,
-        0.002_866_225_7,
-    ];
-    const A: [f32; 9] = [
-        A64[0] as f32,
-        A64[1] as f32,
-        A64[2] as f32,
-        A64[3] as f32,
-        A64[4] as f32,
-        A64[5] as f32,
-        A64[6] as f32,
-        A64[7] as f32,
-        A64[8] as f32,
-    ];
     let (ax, ay) = (x.abs(), y.abs());
-    let steep = ay > ax;
-    let (small, large) = (select(steep, ax, ay), select(steep, ay, ax));
-    if large == 0.0 {
-        return 0.0;
-    }
+    let steep = ay.cmpgt(ax);
+    let (small, large) = (Vec4::select(steep, ax, ay), Vec4::select(steep, ay, ax));
     let ratio = small / large;
     let t = ratio * ratio;
     let t2 = t * t;
     let t4 = t2 * t2;
+    let a = |k: usize| Vec4::splat(ATAN_SERIES[k]);
     // x + x·t·(a₁ + a₂t + …): the leading term exact, the correction (at
     // most a fifth of it) carrying the rounding.
-    let low = (A[1] + A[2] * t) + (A[3] + A[4] * t) * t2;
-    let high = (A[5] + A[6] * t) + (A[7] + A[8] * t) * t2;
+    let low = (a(1) + a(2) * t) + (a(3) + a(4) * t) * t2;
+    let high = (a(5) + a(6) * t) + (a(7) + a(8) * t) * t2;
     let angle = ratio + (ratio * t) * (low + high * t4);
-    let angle = select(steep, FRAC_PI_2 - angle, angle);
-    let angle = select(x < 0.0, PI - angle, angle);
+    let angle = Vec4::select(steep, Vec4::splat(FRAC_PI_2) - angle, angle);
+    let angle = Vec4::select(x.cmplt(Vec4::ZERO), Vec4::splat(PI) - angle, angle);
     // The sign by its bit, not a select: compilers made that one a branch,
     // which the sign of a scattered direction's coordinate mispredicts half
-    // the time (atan2(−0, x) is then −angle, as IEEE's atan2 has it).
-    angle.copysign(y)
+    // the time (atan2(−0, x) is then −angle, as IEEE's atan2 has it); 0 for
+    // (0, 0), where the ratio is 0/0.
+    Vec4::select(large.cmpeq(Vec4::ZERO), Vec4::ZERO, angle.copysign(y))
 }
 
 /// The twist (radians) of a humerus orientation about its own axis, after the

@@ -18,8 +18,10 @@
 use crate::cell::Cell;
 use crate::interpolation::align_hemisphere;
 use crate::paper::PaperModel;
+use crate::parallel::{build_threads, map_indices};
 use crate::rotation::angle_between;
 use glam::{DQuat, DVec4, Quat, Vec4};
+use std::sync::Arc;
 
 /// Samples (polynomial degree + 1) along elevation and across planes per cell.
 pub(crate) const ELEVATION_SAMPLES: usize = 4;
@@ -207,10 +209,14 @@ impl CellPolynomials {
         let plane_nodes = lobatto(PLANE_SAMPLES);
         let to_elevation = inverse_vandermonde(&elevation_nodes);
         let to_plane = inverse_vandermonde(&plane_nodes);
-        let mut cells = Vec::with_capacity((elevations.len() - 1) * (planes.len() - 1));
-        let mut worst_error_rad: f64 = 0.0;
-        for plane_cell in 0..planes.len() - 1 {
-            for elevation_cell in 0..elevations.len() - 1 {
+        let elevation_cells = elevations.len() - 1;
+        let cell_count = elevation_cells * (planes.len() - 1);
+        // Cells plane by plane, each on its own (on up to build_threads(),
+        // which share a copy of the model).
+        let paper = Arc::new(paper.clone());
+        let fitted = map_indices(cell_count, build_threads(), move |index| {
+            let (plane_cell, elevation_cell) = (index / elevation_cells, index % elevation_cells);
+            {
                 let at = |t_e: f64, t_p: f64| {
                     paper.pose_in_cells(
                         Cell {
@@ -270,14 +276,13 @@ impl CellPolynomials {
                     }
                 }
                 fit.accurate = cell_error <= FIT_TOLERANCE_RAD;
-                worst_error_rad = worst_error_rad.max(cell_error);
-                cells.push(fit);
+                (fit, cell_error)
             }
-        }
+        });
         CellPolynomials {
-            elevation_cells: elevations.len() - 1,
-            cells,
-            worst_error_rad,
+            elevation_cells,
+            worst_error_rad: fitted.iter().fold(0.0, |worst, (_, e)| worst.max(*e)),
+            cells: fitted.into_iter().map(|(fit, _)| fit).collect(),
         }
     }
 

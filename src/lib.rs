@@ -24,7 +24,8 @@
 //! `paper` (paper mode) → `fast` (paper mode's per-cell polynomials) → `arm`
 //! (the inversion of the data map over the sphere) → `solver` (options, left
 //! side, validation) → `rig` (game skeletons) → `c_api` (the C ABI). `axes`
-//! (engine coordinate axes) stands beside them. The README's "Architecture"
+//! (engine coordinate axes) stands beside them, and `parallel` (the build's
+//! work spread over cores) below the fits. The README's "Architecture"
 //! section walks through them.
 //!
 //! `unsafe` is denied in the whole crate and allowed in `c_api` alone.
@@ -57,6 +58,7 @@ mod error;
 mod fast;
 mod interpolation;
 mod paper;
+mod parallel;
 pub mod rig;
 mod rotation;
 mod solver;

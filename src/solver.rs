@@ -18,6 +18,7 @@ use crate::paper::PaperModel;
 use crate::rotation::{mirror_sagittal, mirror_sagittal_f64, EulerSequence};
 use crate::table::{Joint, MotionTable};
 use glam::{DQuat, DVec3, Quat, Vec3};
+use std::sync::Arc;
 
 /// Which shoulder the solver poses. The table is of right shoulders; a left
 /// solver returns their mirror image across the sagittal plane, in the same
@@ -135,13 +136,14 @@ pub struct Solver {
 }
 
 /// Paper mode through the cell polynomials where they are accurate, exact
-/// elsewhere: the source arm mode's baked map is fitted on.
-struct FastPaper<'a> {
-    paper: &'a PaperModel,
-    fast: &'a CellPolynomials,
+/// elsewhere: the source arm mode's baked map is fitted on (copies shared by
+/// the build's threads).
+struct FastPaper {
+    paper: Arc<PaperModel>,
+    fast: Arc<CellPolynomials>,
 }
 
-impl CellSource for FastPaper<'_> {
+impl CellSource for FastPaper {
     fn elevations(&self) -> &[f64] {
         self.paper.table().elevations_deg()
     }
@@ -197,6 +199,12 @@ impl Solver {
     pub const FAST_PATH_TOLERANCE_RAD: f64 = crate::fast::FIT_TOLERANCE_RAD;
 
     /// A solver on the embedded table (Ludewig et al. 2009); needs no file.
+    ///
+    /// Building fits both fast paths to the table (tens of milliseconds for
+    /// the embedded one); arm mode's patches are fitted by up to four
+    /// threads (this one and scoped helpers, which end before the call
+    /// returns) where the platform can start them, else on this thread
+    /// alone. The solver is the same either way.
     pub fn new(options: Options) -> Result<Solver, Error> {
         Ok(Solver::from_table(MotionTable::embedded()?, options))
     }
@@ -212,10 +220,10 @@ impl Solver {
         let fast = CellPolynomials::new(&paper);
         let arm = ArmModel::new(
             &paper,
-            &FastPaper {
-                paper: &paper,
-                fast: &fast,
-            },
+            Arc::new(FastPaper {
+                paper: Arc::new(paper.clone()),
+                fast: Arc::new(fast.clone()),
+            }),
         );
         Solver {
             options,

@@ -26,8 +26,10 @@ use super::extension::{CellSource, Extension, Patch};
 use super::geometry::{approximate_atan2_f32x4, select};
 use super::kernel::{kernel, pack, packed_len, Kernel, DEGREES, MAX_DEGREE};
 use crate::interpolation::align_hemisphere;
+use crate::parallel::{build_threads, map_indices};
 use crate::rotation::wrap_angle;
 use glam::{DQuat, Quat, Vec3, Vec4};
+use std::sync::Arc;
 
 /// Fit tolerances: the girdle and the twist (radians), and the nominal
 /// angles (degrees), on the check points.
@@ -372,7 +374,7 @@ impl BakedMap {
     /// Answers within `edge_tolerance_deg` of the table count as inside it.
     pub(crate) fn new(
         extension: &Extension,
-        source: &impl CellSource,
+        source: Arc<impl CellSource + Send + Sync + 'static>,
         edge_tolerance_deg: f64,
     ) -> BakedMap {
         let bands = extension.bands();
@@ -393,16 +395,10 @@ impl BakedMap {
             ),
         };
         let budget = PIECES_PER_PATCH * bands.len() * sectors.len();
-        for &(band, elevation) in &bands {
-            for &(sector, plane) in &sectors {
-                let patch = Patch {
-                    band,
-                    sector,
-                    elevation_deg: elevation,
-                    plane_deg: plane,
-                };
-                map.fit_patch(extension, source, patch, budget);
-            }
+        let patches = patches_of(extension).into();
+        let shared = Arc::new(extension.clone());
+        for fitted in fit_patches(&shared, &source, &patches, budget, build_threads()) {
+            map.add_patch(fitted);
         }
         map.fill_grid();
         map.coefficients.shrink_to_fit();
@@ -411,71 +407,23 @@ impl BakedMap {
         map
     }
 
-    /// Fits a patch, split until every part meets the tolerances (or the
-    /// splits or the budget run out, or splitting cannot help: the parts
-    /// that miss are left to the reference).
-    fn fit_patch(
-        &mut self,
-        extension: &Extension,
-        source: &impl CellSource,
-        patch: Patch,
-        budget: usize,
-    ) {
-        let mut splits = [1usize, 1usize];
-        loop {
-            let mut fitted = Vec::new();
-            let mut all = true;
-            let mut hopeless = false;
-            for a in 0..splits[0] {
-                for b in 0..splits[1] {
-                    let [e0, e1] = patch.elevation_deg;
-                    let [p0, p1] = patch.plane_deg;
-                    let elevation = [
-                        e0 + (e1 - e0) * a as f64 / splits[0] as f64,
-                        e0 + (e1 - e0) * (a + 1) as f64 / splits[0] as f64,
-                    ];
-                    let plane = [
-                        p0 + (p1 - p0) * b as f64 / splits[1] as f64,
-                        p0 + (p1 - p0) * (b + 1) as f64 / splits[1] as f64,
-                    ];
-                    let (piece, fit, miss) = fit_piece(extension, source, patch, elevation, plane);
-                    all &= fit.is_some();
-                    hopeless |= fit.is_none() && miss > HOPELESS;
-                    fitted.push((piece, fit));
-                }
-            }
-            let can_split = (splits[0] * 2 <= MAX_SPLITS || splits[1] * 2 <= MAX_SPLITS)
-                && self.pieces.len() + 2 * splits[0] * splits[1] <= budget;
-            if all || hopeless || !can_split {
-                self.patches.push(PatchPieces {
-                    first: self.pieces.len(),
-                    splits,
+    /// Appends a fitted patch: its pieces, their coefficients (each fit's
+    /// offset set to where they land) and its worst error.
+    fn add_patch(&mut self, fitted: FittedPatch) {
+        self.patches.push(PatchPieces {
+            first: self.pieces.len(),
+            splits: fitted.splits,
+        });
+        for (mut piece, fit) in fitted.pieces {
+            if let Some((coefficients, fit, error)) = fit {
+                piece.fit = Some(Fit {
+                    offset: self.coefficients.len(),
+                    ..fit
                 });
-                for (mut piece, fit) in fitted {
-                    if let Some((coefficients, fit, error)) = fit {
-                        piece.fit = Some(Fit {
-                            offset: self.coefficients.len(),
-                            ..fit
-                        });
-                        self.coefficients.extend(coefficients);
-                        self.worst_error_rad = self.worst_error_rad.max(error);
-                    }
-                    self.pieces.push(piece);
-                }
-                return;
+                self.coefficients.extend(coefficients);
+                self.worst_error_rad = self.worst_error_rad.max(error);
             }
-            // Split the longer side (planes count at a quarter: they span more).
-            let [e0, e1] = patch.elevation_deg;
-            let [p0, p1] = patch.plane_deg;
-            let elevation_part = (e1 - e0) / splits[0] as f64;
-            let plane_part = (p1 - p0) / splits[1] as f64 / 4.0;
-            if (elevation_part >= plane_part && splits[0] * 2 <= MAX_SPLITS)
-                || splits[1] * 2 > MAX_SPLITS
-            {
-                splits[0] *= 2;
-            } else {
-                splits[1] *= 2;
-            }
+            self.pieces.push(piece);
         }
     }
 
@@ -532,10 +480,13 @@ impl BakedMap {
     /// never settles take a named neighbour's candidates.
     fn fill_grid(&mut self) {
         const UNNAMED: [u16; 2] = [u16::MAX; 2];
-        let mut grid = vec![UNNAMED; GRID_ROWS * GRID_COLUMNS];
-        let mut held: Vec<(usize, usize)> = Vec::new();
-        for row in 0..GRID_ROWS {
-            for column in 0..GRID_COLUMNS {
+        // Row by row, each on its own (on up to build_threads(), which
+        // share a copy of the map).
+        let map = Arc::new(self.clone());
+        let rows = map_indices(GRID_ROWS, build_threads(), move |row| {
+            let mut nodes = vec![UNNAMED; GRID_COLUMNS];
+            let mut held: Vec<(usize, usize)> = Vec::new();
+            for (column, node) in nodes.iter_mut().enumerate() {
                 held.clear();
                 // The cell's centre first (GRID_SPREAD is odd), from the
                 // nominal lookup of its own angles; the other directions
@@ -549,8 +500,8 @@ impl BakedMap {
                         .map(|i| (i as f64 + 0.5) / GRID_SPREAD as f64);
                     let e = ((row as f64 + a) * GRID_STEP_DEG) as f32;
                     let p = (-180.0 + (column as f64 + b) * GRID_STEP_DEG) as f32;
-                    let from = start.unwrap_or_else(|| self.piece_at(f64::from(e), f64::from(p)));
-                    if let Some((piece, _)) = self.walk(from, e, p) {
+                    let from = start.unwrap_or_else(|| map.piece_at(f64::from(e), f64::from(p)));
+                    if let Some((piece, _)) = map.walk(from, e, p) {
                         start = start.or(Some(piece));
                         match held.iter_mut().find(|(named, _)| *named == piece) {
                             Some((_, count)) => *count += 1,
@@ -561,10 +512,12 @@ impl BakedMap {
                 held.sort_by_key(|&(piece, count)| (std::cmp::Reverse(count), piece));
                 if let Some(&(first, _)) = held.first() {
                     let second = held.get(1).map_or(first, |&(piece, _)| piece);
-                    grid[row * GRID_COLUMNS + column] = [first as u16, second as u16];
+                    *node = [first as u16, second as u16];
                 }
             }
-        }
+            nodes
+        });
+        let mut grid: Vec<[u16; 2]> = rows.concat();
         // Unnamed nodes take a named neighbour's candidates.
         for _ in 0..GRID_ROWS + GRID_COLUMNS {
             let mut changed = false;
@@ -720,6 +673,130 @@ impl BakedMap {
     /// The largest girdle fit error on the check points (radians).
     pub(crate) fn worst_error_rad(&self) -> f64 {
         self.worst_error_rad
+    }
+}
+
+/// The extension's patches, band by band, sector by sector.
+fn patches_of(extension: &Extension) -> Vec<Patch> {
+    let sectors = extension.sectors();
+    extension
+        .bands()
+        .iter()
+        .flat_map(|&(band, elevation)| {
+            sectors.iter().map(move |&(sector, plane)| Patch {
+                band,
+                sector,
+                elevation_deg: elevation,
+                plane_deg: plane,
+            })
+        })
+        .collect()
+}
+
+/// A patch's pieces as fitted, before they join the map: the uniform split
+/// and, per piece, its fit (coefficients, fit, worst error) if one met the
+/// tolerances.
+type FittedPieces = Vec<(Piece, Option<(Vec<Vec4>, Fit, f64)>)>;
+
+/// One patch's fit, ready for [`BakedMap::add_patch`].
+struct FittedPatch {
+    splits: [usize; 2],
+    pieces: FittedPieces,
+}
+
+/// Every patch fitted, exactly as fitting them one after another under the
+/// shared piece budget would: first all at once on up to `threads` threads
+/// without the budget (each patch's fit depends on nothing else), which
+/// gives the same pieces wherever the budget would not have stopped a
+/// split; from the first patch where it would have, one after another with
+/// it.
+fn fit_patches<S: CellSource + Send + Sync + 'static>(
+    extension: &Arc<Extension>,
+    source: &Arc<S>,
+    patches: &Arc<[Patch]>,
+    budget: usize,
+    threads: usize,
+) -> Vec<FittedPatch> {
+    let mut fitted = {
+        let (extension, source, patches) = (extension.clone(), source.clone(), patches.clone());
+        map_indices(patches.len(), threads, move |index| {
+            fit_patch(&extension, source.as_ref(), patches[index], 0, usize::MAX)
+        })
+    };
+    let mut before = 0;
+    for index in 0..fitted.len() {
+        // A patch of n > 1 pieces split last from n/2 to n, which the
+        // budget allows when the pieces before it and its n fit in it (and
+        // then its earlier, smaller splits too).
+        let count = fitted[index].pieces.len();
+        if count > 1 && before + count > budget {
+            fitted.truncate(index);
+            for &patch in &patches[index..] {
+                let patch = fit_patch(extension, source.as_ref(), patch, before, budget);
+                before += patch.pieces.len();
+                fitted.push(patch);
+            }
+            break;
+        }
+        before += count;
+    }
+    fitted
+}
+
+/// Fits a patch, split until every part meets the tolerances (or the splits
+/// or the budget run out, or splitting cannot help: the parts that miss are
+/// left to the reference). `pieces_before` is how many pieces the map holds
+/// already, counted against `budget`.
+fn fit_patch(
+    extension: &Extension,
+    source: &impl CellSource,
+    patch: Patch,
+    pieces_before: usize,
+    budget: usize,
+) -> FittedPatch {
+    let mut splits = [1usize, 1usize];
+    loop {
+        let mut fitted = Vec::new();
+        let mut all = true;
+        let mut hopeless = false;
+        for a in 0..splits[0] {
+            for b in 0..splits[1] {
+                let [e0, e1] = patch.elevation_deg;
+                let [p0, p1] = patch.plane_deg;
+                let elevation = [
+                    e0 + (e1 - e0) * a as f64 / splits[0] as f64,
+                    e0 + (e1 - e0) * (a + 1) as f64 / splits[0] as f64,
+                ];
+                let plane = [
+                    p0 + (p1 - p0) * b as f64 / splits[1] as f64,
+                    p0 + (p1 - p0) * (b + 1) as f64 / splits[1] as f64,
+                ];
+                let (piece, fit, miss) = fit_piece(extension, source, patch, elevation, plane);
+                all &= fit.is_some();
+                hopeless |= fit.is_none() && miss > HOPELESS;
+                fitted.push((piece, fit));
+            }
+        }
+        let can_split = (splits[0] * 2 <= MAX_SPLITS || splits[1] * 2 <= MAX_SPLITS)
+            && pieces_before.saturating_add(2 * splits[0] * splits[1]) <= budget;
+        if all || hopeless || !can_split {
+            return FittedPatch {
+                splits,
+                pieces: fitted,
+            };
+        }
+        // Split the longer side (planes count at a quarter: they span more).
+        let [e0, e1] = patch.elevation_deg;
+        let [p0, p1] = patch.plane_deg;
+        let elevation_part = (e1 - e0) / splits[0] as f64;
+        let plane_part = (p1 - p0) / splits[1] as f64 / 4.0;
+        if (elevation_part >= plane_part && splits[0] * 2 <= MAX_SPLITS)
+            || splits[1] * 2 > MAX_SPLITS
+        {
+            splits[0] *= 2;
+        } else {
+            splits[1] *= 2;
+        }
     }
 }
 
@@ -1192,9 +1269,89 @@ fn fit_piece(
     (piece, None, best_miss)
 }
 
+/// The benchmarks' synthetic tables (relative to this file's directory;
+/// `pub` there for the benchmarks).
+#[cfg(test)]
+#[allow(unreachable_pub)]
+#[path = "../../benches/synthetic_table.rs"]
+mod synthetic_table;
+
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::interpolation::Interpolation;
+    use crate::paper::PaperModel;
+    use crate::table::MotionTable;
+
+    /// The parallel build gives the pieces the one-by-one build gives, on
+    /// any number of threads, with a budget that never binds and with one
+    /// that stops splits part of the way (the fallback from there on).
+    #[test]
+    fn patches_fit_in_parallel_as_one_after_another() {
+        // 3 planes by 19 elevations, angles linear in the knots: narrow cells.
+        let table = MotionTable::parse(&synthetic_table::table(3, 19, false)).unwrap();
+        let paper = PaperModel::new(table, Interpolation::SeedSquad);
+        let extension = Extension::new(&paper);
+        // Patches of this table's extension that split in two (14, 34) and
+        // in eight (102), with unsplit ones between (asserted below).
+        let all = patches_of(&extension);
+        let patches: Vec<Patch> = [13, 14, 15, 34, 102].iter().map(|&i| all[i]).collect();
+        let one_by_one = |budget: usize| {
+            let mut before = 0;
+            patches
+                .iter()
+                .map(|&patch| {
+                    let fitted = fit_patch(&extension, &paper, patch, before, budget);
+                    before += fitted.pieces.len();
+                    fitted
+                })
+                .collect::<Vec<_>>()
+        };
+        let summary = |fitted: &[FittedPatch]| -> Vec<_> {
+            fitted
+                .iter()
+                .map(|patch| {
+                    let pieces: Vec<_> = patch
+                        .pieces
+                        .iter()
+                        .map(|(piece, fit)| {
+                            let fit = fit
+                                .as_ref()
+                                .map(|(c, f, e)| (c.clone(), f.girdle_offset, *e));
+                            (piece.centre, fit)
+                        })
+                        .collect();
+                    (patch.splits, pieces)
+                })
+                .collect()
+        };
+        let total = |fitted: &[FittedPatch]| fitted.iter().map(|p| p.pieces.len()).sum::<usize>();
+        let unlimited = total(&one_by_one(usize::MAX));
+        assert!(
+            unlimited > patches.len() + 2,
+            "some patches split: {unlimited}"
+        );
+        // 8: the last patch stops at two pieces instead of eight.
+        for budget in [usize::MAX, 8] {
+            let expected = one_by_one(budget);
+            for threads in [1, 2, 3] {
+                let fitted = fit_patches(
+                    &Arc::new(extension.clone()),
+                    &Arc::new(paper.clone()),
+                    &Arc::from(patches.as_slice()),
+                    budget,
+                    threads,
+                );
+                assert!(
+                    summary(&fitted) == summary(&expected),
+                    "budget {budget}, {threads} threads"
+                );
+            }
+            if budget != usize::MAX {
+                assert!(total(&expected) < unlimited, "the small budget binds");
+            }
+        }
+    }
 
     #[test]
     fn normal_equations_recover_a_polynomial() {

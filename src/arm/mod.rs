@@ -46,6 +46,7 @@ use baked::BakedMap;
 const EDGE_TOLERANCE_DEG: f64 = 1e-3;
 use extension::Extension;
 use glam::{DQuat, DVec3, Vec3};
+use std::sync::Arc;
 
 /// Where arm mode placed a direction on the data, and the girdle there.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -78,7 +79,10 @@ pub(crate) struct ArmModel {
 impl ArmModel {
     /// The extension of `exact`'s data and its inversion baked on `fast`
     /// (the same data, as the fast path gives it).
-    pub(crate) fn new(exact: &impl CellSource, fast: &impl CellSource) -> ArmModel {
+    pub(crate) fn new(
+        exact: &impl CellSource,
+        fast: Arc<impl CellSource + Send + Sync + 'static>,
+    ) -> ArmModel {
         let extension = Extension::new(exact);
         let baked = BakedMap::new(&extension, fast, EDGE_TOLERANCE_DEG);
         ArmModel { extension, baked }

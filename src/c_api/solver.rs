@@ -141,6 +141,11 @@ pub extern "C" fn sik_options_default() -> SikOptions {
 /// - `out_solver`: receives the new solver on success, untouched on failure.
 ///   The caller owns the solver and releases it with `sik_solver_free`.
 ///
+/// Building fits both fast paths to the table: tens of milliseconds for the
+/// embedded one, shared by up to four threads (this one and helpers that end
+/// before the call returns) where the platform can start them, else done on
+/// this thread alone; the solver is the same either way.
+///
 /// Returns `SIK_OK`, `SIK_ERROR_NULL_ARGUMENT` (`out_solver` NULL),
 /// `SIK_ERROR_INVALID_OPTIONS` or `SIK_ERROR_INVALID_ARGUMENT` (a misaligned
 /// pointer). Thread-safe.
@@ -178,6 +183,9 @@ pub unsafe extern "C" fn sik_solver_new(
 ///
 /// Limits (README, "Limits"): at most 16 MiB of text and at most 512 nodes
 /// (planes × elevations); larger tables are `SIK_ERROR_INVALID_TABLE`.
+///
+/// Building takes longer for larger tables (README, "Limits"), on threads as
+/// `sik_solver_new` describes.
 ///
 /// Returns `SIK_OK`, `SIK_ERROR_NULL_ARGUMENT`, `SIK_ERROR_INVALID_OPTIONS`,
 /// `SIK_ERROR_INVALID_ARGUMENT` (a misaligned pointer) or

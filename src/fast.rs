@@ -279,10 +279,13 @@ impl CellPolynomials {
                 (fit, cell_error)
             }
         });
+        // Unzipped into new vectors of exactly the cells' count (collecting
+        // in place would keep the larger allocation of the pairs).
+        let (cells, errors): (Vec<CellFit>, Vec<f64>) = fitted.into_iter().unzip();
         CellPolynomials {
             elevation_cells,
-            worst_error_rad: fitted.iter().fold(0.0, |worst, (_, e)| worst.max(*e)),
-            cells: fitted.into_iter().map(|(fit, _)| fit).collect(),
+            worst_error_rad: errors.into_iter().fold(0.0, f64::max),
+            cells,
         }
     }
 
@@ -327,6 +330,20 @@ impl CellPolynomials {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The cells are held in a vector of exactly their count (the heap the
+    /// solver reports is what it holds).
+    #[test]
+    fn cells_take_no_more_memory_than_they_fill() {
+        let table = crate::table::MotionTable::parse(&crate::synthetic_table::table(16, 16, false));
+        let paper = PaperModel::new(
+            table.unwrap(),
+            crate::interpolation::Interpolation::SeedSquad,
+        );
+        let fitted = CellPolynomials::new(&paper);
+        assert_eq!(fitted.cells.len(), 15 * 15);
+        assert_eq!(fitted.cells.capacity(), fitted.cells.len());
+    }
 
     #[test]
     fn vandermonde_inverse_recovers_a_polynomial() {

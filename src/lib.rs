@@ -62,6 +62,12 @@ mod parallel;
 pub mod rig;
 mod rotation;
 mod solver;
+/// The benchmarks' synthetic tables, for the build's tests (`pub` there
+/// for the benchmarks).
+#[cfg(test)]
+#[allow(unreachable_pub)]
+#[path = "../benches/synthetic_table.rs"]
+mod synthetic_table;
 mod table;
 
 pub use arm::{direction_angles_deg, direction_from_angles_deg, swing_from_hanging, HUMERUS_AXIS};

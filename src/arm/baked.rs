@@ -1269,13 +1269,6 @@ fn fit_piece(
     (piece, None, best_miss)
 }
 
-/// The benchmarks' synthetic tables (relative to this file's directory;
-/// `pub` there for the benchmarks).
-#[cfg(test)]
-#[allow(unreachable_pub)]
-#[path = "../../benches/synthetic_table.rs"]
-mod synthetic_table;
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -1289,7 +1282,7 @@ mod tests {
     #[test]
     fn patches_fit_in_parallel_as_one_after_another() {
         // 3 planes by 19 elevations, angles linear in the knots: narrow cells.
-        let table = MotionTable::parse(&synthetic_table::table(3, 19, false)).unwrap();
+        let table = MotionTable::parse(&crate::synthetic_table::table(3, 19, false)).unwrap();
         let paper = PaperModel::new(table, Interpolation::SeedSquad);
         let extension = Extension::new(&paper);
         // Patches of this table's extension that split in two (14, 34) and

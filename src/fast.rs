@@ -202,7 +202,8 @@ impl CellFit {
 
 impl CellPolynomials {
     /// Fits every cell of `paper` and checks each fit against the exact method.
-    pub(crate) fn new(paper: &PaperModel) -> CellPolynomials {
+    /// `paper` is shared with the build's helper threads.
+    pub(crate) fn new(paper: &Arc<PaperModel>) -> CellPolynomials {
         let elevations = paper.table().elevations_deg();
         let planes = paper.table().planes_deg();
         let elevation_nodes = lobatto(ELEVATION_SAMPLES);
@@ -211,9 +212,8 @@ impl CellPolynomials {
         let to_plane = inverse_vandermonde(&plane_nodes);
         let elevation_cells = elevations.len() - 1;
         let cell_count = elevation_cells * (planes.len() - 1);
-        // Cells plane by plane, each on its own (on up to build_threads(),
-        // which share a copy of the model).
-        let paper = Arc::new(paper.clone());
+        // Cells plane by plane, each on its own (on up to build_threads()).
+        let paper = Arc::clone(paper);
         let fitted = map_indices(cell_count, build_threads(), move |index| {
             let (plane_cell, elevation_cell) = (index / elevation_cells, index % elevation_cells);
             {
@@ -336,10 +336,10 @@ mod tests {
     #[test]
     fn cells_take_no_more_memory_than_they_fill() {
         let table = crate::table::MotionTable::parse(&crate::synthetic_table::table(16, 16, false));
-        let paper = PaperModel::new(
+        let paper = Arc::new(PaperModel::new(
             table.unwrap(),
             crate::interpolation::Interpolation::SeedSquad,
-        );
+        ));
         let fitted = CellPolynomials::new(&paper);
         assert_eq!(fitted.cells.len(), 15 * 15);
         assert_eq!(fitted.cells.capacity(), fitted.cells.len());

@@ -24,6 +24,13 @@ pub(crate) fn build_threads() -> usize {
     std::thread::available_parallelism().map_or(1, |n| n.get().min(MAX_THREADS))
 }
 
+/// The value back from an `Arc` the build shared with its helpers, once
+/// they are joined (no copy: the last owner takes it); a copy only if it is
+/// still shared.
+pub(crate) fn unshared<T: Clone>(shared: Arc<T>) -> T {
+    Arc::try_unwrap(shared).unwrap_or_else(|shared| (*shared).clone())
+}
+
 /// Helpers still to be joined: joined on drop too, so that none outlives
 /// the call even when the calling thread's own share panics.
 struct Helpers<T>(Vec<JoinHandle<Vec<(usize, T)>>>);
@@ -95,6 +102,13 @@ mod tests {
         }
         assert!(map_indices(0, 4, |i| i).is_empty());
         assert!(build_threads() >= 1);
+        // What the helpers shared comes back whole once they are joined.
+        let shared = Arc::new(vec![1, 2, 3]);
+        let held = Arc::clone(&shared);
+        let sums = map_indices(4, 2, move |i| held.iter().sum::<i32>() + i as i32);
+        assert_eq!(sums, [6, 7, 8, 9]);
+        assert_eq!(Arc::strong_count(&shared), 1);
+        assert_eq!(unshared(shared), [1, 2, 3]);
     }
 
     #[test]

@@ -15,6 +15,7 @@ use crate::error::Error;
 use crate::fast::CellPolynomials;
 use crate::interpolation::Interpolation;
 use crate::paper::PaperModel;
+use crate::parallel::unshared;
 use crate::rotation::{mirror_sagittal, mirror_sagittal_f64, EulerSequence};
 use crate::table::{Joint, MotionTable};
 use glam::{DQuat, DVec3, Quat, Vec3};
@@ -136,8 +137,8 @@ pub struct Solver {
 }
 
 /// Paper mode through the cell polynomials where they are accurate, exact
-/// elsewhere: the source arm mode's baked map is fitted on (copies shared by
-/// the build's threads).
+/// elsewhere: the source arm mode's baked map is fitted on (shared with the
+/// build's threads).
 struct FastPaper {
     paper: Arc<PaperModel>,
     fast: Arc<CellPolynomials>,
@@ -201,10 +202,9 @@ impl Solver {
     /// A solver on the embedded table (Ludewig et al. 2009); needs no file.
     ///
     /// Building fits both fast paths to the table (tens of milliseconds for
-    /// the embedded one); arm mode's patches are fitted by up to four
-    /// threads (this one and scoped helpers, which end before the call
-    /// returns) where the platform can start them, else on this thread
-    /// alone. The solver is the same either way.
+    /// the embedded one) on up to four threads (this one and helpers that
+    /// are joined before the call returns) where the platform can start
+    /// them, else on this thread alone. The solver is the same either way.
     pub fn new(options: Options) -> Result<Solver, Error> {
         Ok(Solver::from_table(MotionTable::embedded()?, options))
     }
@@ -216,19 +216,21 @@ impl Solver {
 
     /// A solver on an already validated table.
     pub fn from_table(table: MotionTable, options: Options) -> Solver {
-        let paper = PaperModel::new(table, options.interpolation);
-        let fast = CellPolynomials::new(&paper);
+        // Shared with the build's helper threads, and taken back whole once
+        // they are joined.
+        let paper = Arc::new(PaperModel::new(table, options.interpolation));
+        let fast = Arc::new(CellPolynomials::new(&paper));
         let arm = ArmModel::new(
-            &paper,
+            paper.as_ref(),
             Arc::new(FastPaper {
-                paper: Arc::new(paper.clone()),
-                fast: Arc::new(fast.clone()),
+                paper: Arc::clone(&paper),
+                fast: Arc::clone(&fast),
             }),
         );
         Solver {
             options,
-            paper,
-            fast,
+            paper: unshared(paper),
+            fast: unshared(fast),
             arm,
         }
     }

@@ -26,7 +26,7 @@ use super::extension::{CellSource, Extension, Patch};
 use super::geometry::{approximate_atan2_f32x4, select};
 use super::kernel::{kernel, pack, packed_len, Kernel, DEGREES, MAX_DEGREE};
 use crate::interpolation::align_hemisphere;
-use crate::parallel::{build_threads, map_indices};
+use crate::parallel::{build_threads, map_indices, unshared};
 use crate::rotation::wrap_angle;
 use glam::{DQuat, Quat, Vec3, Vec4};
 use std::sync::Arc;
@@ -373,7 +373,7 @@ impl BakedMap {
     /// Fits every patch of `extension` on `source`.
     /// Answers within `edge_tolerance_deg` of the table count as inside it.
     pub(crate) fn new(
-        extension: &Extension,
+        extension: &Arc<Extension>,
         source: Arc<impl CellSource + Send + Sync + 'static>,
         edge_tolerance_deg: f64,
     ) -> BakedMap {
@@ -396,11 +396,14 @@ impl BakedMap {
         };
         let budget = PIECES_PER_PATCH * bands.len() * sectors.len();
         let patches = patches_of(extension).into();
-        let shared = Arc::new(extension.clone());
-        for fitted in fit_patches(&shared, &source, &patches, budget, build_threads()) {
+        for fitted in fit_patches(extension, &source, &patches, budget, build_threads()) {
             map.add_patch(fitted);
         }
-        map.fill_grid();
+        // Shared with the grid's helper threads, then taken back whole.
+        let shared = Arc::new(map);
+        let grid = BakedMap::grid(&shared);
+        let mut map = unshared(shared);
+        map.grid = grid;
         map.coefficients.shrink_to_fit();
         map.pieces.shrink_to_fit();
         map.patches.shrink_to_fit();
@@ -472,17 +475,16 @@ impl BakedMap {
         patch.first + a * patch.splits[1] + b
     }
 
-    /// Names two candidate pieces for every node of the direction grid: the
+    /// The direction grid of a map of fitted pieces: two candidate pieces per node, the
     /// pieces that hold the answer most often over a spread of directions
     /// in the node's cell (the most frequent first; the second is where a
     /// piece boundary crosses the cell), as the walk finds them from the
     /// nominal lookup of the direction's own angles. Nodes where the walk
     /// never settles take a named neighbour's candidates.
-    fn fill_grid(&mut self) {
+    fn grid(map: &Arc<BakedMap>) -> Vec<[u16; 2]> {
         const UNNAMED: [u16; 2] = [u16::MAX; 2];
-        // Row by row, each on its own (on up to build_threads(), which
-        // share a copy of the map).
-        let map = Arc::new(self.clone());
+        // Row by row, each on its own (on up to build_threads()).
+        let map = Arc::clone(map);
         let rows = map_indices(GRID_ROWS, build_threads(), move |row| {
             let mut nodes = vec![UNNAMED; GRID_COLUMNS];
             let mut held: Vec<(usize, usize)> = Vec::new();
@@ -550,7 +552,7 @@ impl BakedMap {
                 *node = [0, 0];
             }
         }
-        self.grid = grid;
+        grid
     }
 
     /// A candidate piece's (θ, ψ) at (e, p) when the piece has a fit that

@@ -44,6 +44,7 @@ use baked::BakedMap;
 /// as inside it: above the baked map's precision of the nominal angles
 /// (3e-4°), so that directions of the data's own edge nodes are inside.
 const EDGE_TOLERANCE_DEG: f64 = 1e-3;
+use crate::parallel::unshared;
 use extension::Extension;
 use glam::{DQuat, DVec3, Vec3};
 use std::sync::Arc;
@@ -83,9 +84,13 @@ impl ArmModel {
         exact: &impl CellSource,
         fast: Arc<impl CellSource + Send + Sync + 'static>,
     ) -> ArmModel {
-        let extension = Extension::new(exact);
+        // Shared with the build's helper threads, then taken back whole.
+        let extension = Arc::new(Extension::new(exact));
         let baked = BakedMap::new(&extension, fast, EDGE_TOLERANCE_DEG);
-        ArmModel { extension, baked }
+        ArmModel {
+            extension: unshared(extension),
+            baked,
+        }
     }
 
     /// SC and AC with the arm hanging, the same for every plane.

@@ -43,7 +43,7 @@ use crate::arm::{blend_slerp, blend_slerp_f32, scaled_rotation};
 use crate::axes::{quat_to_isb, vec3_to_isb, Axes};
 use crate::error::Error;
 use crate::rotation::mirror_sagittal_f64;
-use crate::solver::{at_working_scale, unit, Side, Solver};
+use crate::solver::{at_working_scale, unit, unit_f32, Side, Solver};
 use glam::{DMat3, DQuat, DVec3, Mat3, Quat, Vec3, Vec4};
 
 /// The length of the clavicle from SC to AC (metres) in the landmark model
@@ -826,10 +826,10 @@ impl Rig {
             };
             (data_clavicle, data_scapula, length_squared)
         } else {
-            if !(1e-30..1e30).contains(&input.clavicle_local.length_squared()) {
+            let Some(animated) = unit_f32(input.clavicle_local.to_array()).map(Quat::from_array)
+            else {
                 return Ok(None);
-            }
-            let animated = input.clavicle_local.normalize();
+            };
             // Both blends unit (to the blend's precision).
             let clavicle = blend_slerp_f32(animated, data_clavicle, weight);
             let scapula = if self.has_scapula {

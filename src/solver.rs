@@ -747,7 +747,7 @@ pub(crate) fn at_working_scale(q: Quat) -> Option<Quat> {
 /// normal f32 number (every usual input); `None` otherwise (not finite,
 /// zero, subnormal or huge), for the f64 path to normalise or refuse.
 #[inline]
-fn unit_f32<const N: usize>(components: [f32; N]) -> Option<[f32; N]> {
+pub(crate) fn unit_f32<const N: usize>(components: [f32; N]) -> Option<[f32; N]> {
     let length_squared: f32 = components.iter().map(|c| c * c).sum();
     if (1e-30..1e30).contains(&length_squared) {
         let inverse = length_squared.sqrt().recip();

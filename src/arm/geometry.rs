@@ -282,9 +282,9 @@ fn near_slerp_weights_f32(dot: f32, t: f32) -> Option<[f32; 2]> {
     // Σ a_k z^k for both weights at once (lanes 1 − t and t): the a_k by
     // products of about half their length, the sum in Estrin's form (both
     // to keep the chain of dependent operations short).
-    let lanes = glam::Vec4::new(1.0 - t, t, 0.0, 0.0);
+    let lanes = Vec4::new(1.0 - t, t, 0.0, 0.0);
     let square = lanes * lanes;
-    let ratio = |k: f32| (glam::Vec4::splat(k * k) - square) * (1.0 / (k * (k + 0.5)));
+    let ratio = |k: f32| (Vec4::splat(k * k) - square) * (1.0 / (k * (k + 0.5)));
     let (r1, r2, r3, r4, r5, r6) = (
         ratio(1.0),
         ratio(2.0),

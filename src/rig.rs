@@ -39,7 +39,7 @@
 //! does the hand: run hand IK after rig mode where hand targets matter.
 //! `docs/rigging.md` has worked examples.
 
-use crate::arm::{blend_slerp, blend_slerp_f32, scaled_rotation};
+use crate::arm::{blend_slerp, blend_slerp_f32, scaled_rotation, Baked};
 use crate::axes::{quat_to_isb, vec3_to_isb, Axes};
 use crate::error::Error;
 use crate::rotation::mirror_sagittal_f64;
@@ -689,7 +689,14 @@ impl Rig {
                 self.evaluate_validated(&input).map_err(in_batch(index))?;
             }
         }
-        for index in 0..count {
+        // Four at a time: their direction angles side by side.
+        let mut index = 0;
+        while index + 4 <= count {
+            let inputs = std::array::from_fn(|k| input(index + k));
+            self.evaluate_four(inputs, |k, output| write(index + k, output))?;
+            index += 4;
+        }
+        for index in index..count {
             write(index, self.evaluate_validated(&input(index))?);
         }
         Ok(())
@@ -754,16 +761,89 @@ impl Rig {
     /// normalise, a direction without a baked fit).
     #[inline]
     fn evaluate_fast(&self, input: &RigInput) -> Result<Option<RigOutput>, Error> {
+        let Some((upper_arm, arm)) = self.fast_arm(input) else {
+            return Ok(None);
+        };
+        match self.solver.girdle_right_fast(arm)? {
+            Some(baked) => self.fast_output(input, upper_arm, &baked),
+            None => Ok(None),
+        }
+    }
+
+    /// [`Rig::evaluate_fast`] of four checked inputs, identical to four
+    /// calls, handing each output to `write(k, output)` in order: the baked
+    /// map for all four at once (their direction angles side by side), the
+    /// single call for any lane it does not answer.
+    #[inline]
+    fn evaluate_four(
+        &self,
+        inputs: [RigInput; 4],
+        mut write: impl FnMut(usize, RigOutput),
+    ) -> Result<(), Error> {
+        let arms = inputs.each_ref().map(|input| self.fast_arm(input));
+        // Nearly always all four in f32's range (one test, as in arm mode).
+        if !arms.iter().all(Option::is_some) {
+            for (k, input) in inputs.iter().enumerate() {
+                write(k, self.evaluate_validated(input)?);
+            }
+            return Ok(());
+        }
+        let arms = arms.map(|arm| arm.unwrap_or((Quat::IDENTITY, Vec3::NEG_Y)));
+        let baked = self
+            .solver
+            .girdle_right_fast_four(arms.map(|(_, arm)| arm))?;
+        for (k, input) in inputs.iter().enumerate() {
+            let fast = match &baked[k] {
+                Some(baked) => self.fast_output_once(input, arms[k].0, baked)?,
+                None => None,
+            };
+            let output = match fast {
+                Some(output) => output,
+                None => self.evaluate_validated(input)?,
+            };
+            write(k, output);
+        }
+        Ok(())
+    }
+
+    /// The fast path's upper arm relative to the thorax (any scale within
+    /// f32's working range) and the arm direction in the data's frame, or
+    /// `None` where f32 cannot scale Th⁻¹ · U.
+    #[inline(always)]
+    fn fast_arm(&self, input: &RigInput) -> Option<(Quat, Vec3)> {
         let f = &self.fast;
         // Th⁻¹ · U need not be unit: the arm direction's scale does not
         // matter and the upper arm's local rotation is normalised at the end.
-        let Some(upper_arm) = at_working_scale(input.thorax.conjugate() * input.upper_arm) else {
-            return Ok(None);
-        };
-        let arm = f.arm_from_thorax * scaled_rotation(upper_arm, f.elbow_in_upper_arm);
-        let Some(baked) = self.solver.girdle_right_fast(arm)? else {
-            return Ok(None);
-        };
+        let upper_arm = at_working_scale(input.thorax.conjugate() * input.upper_arm)?;
+        Some((
+            upper_arm,
+            f.arm_from_thorax * scaled_rotation(upper_arm, f.elbow_in_upper_arm),
+        ))
+    }
+
+    /// [`Rig::fast_output`] as one function that the four lanes of
+    /// [`Rig::evaluate_four`] share: inlined into each, the code was four
+    /// times as large and the batch slower.
+    #[inline(never)]
+    fn fast_output_once(
+        &self,
+        input: &RigInput,
+        upper_arm: Quat,
+        baked: &Baked,
+    ) -> Result<Option<RigOutput>, Error> {
+        self.fast_output(input, upper_arm, baked)
+    }
+
+    /// The fast path's outputs from the baked girdle of the input's arm
+    /// ([`Rig::fast_arm`]); `None` where the f64 path must answer.
+    #[inline(always)]
+    fn fast_output(
+        &self,
+        input: &RigInput,
+        upper_arm: Quat,
+        baked: &Baked,
+    ) -> Result<Option<RigOutput>, Error> {
+        let f = &self.fast;
         // The data line (SC → GH, or SC → AC with a scapula bone) and the
         // clavicle's aim from it, as clavicle_aim does in f64. Only the
         // line's direction is read, so SC and AC need not be unit: SC → GH

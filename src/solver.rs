@@ -350,8 +350,49 @@ impl Solver {
         for index in 0..count {
             self.check_arm(humerus(index)).map_err(in_batch(index))?;
         }
-        for index in 0..count {
+        // Four at a time: their direction angles side by side.
+        let mut index = 0;
+        while index + 4 <= count {
+            let humeri = std::array::from_fn(|k| humerus(index + k));
+            self.evaluate_arm_four(humeri, |k, pose| write(index + k, pose))?;
+            index += 4;
+        }
+        for index in index..count {
             write(index, self.evaluate_arm(humerus(index))?);
+        }
+        Ok(())
+    }
+
+    /// [`Solver::evaluate_arm`] of four humeri, identical to four calls,
+    /// handing each pose to `write(k, pose)` in order: the fast path of all
+    /// four at once ([`ArmModel::fast_four`]), the single call for any that
+    /// it does not answer.
+    #[inline]
+    fn evaluate_arm_four(
+        &self,
+        humeri: [Quat; 4],
+        mut write: impl FnMut(usize, ShoulderPose),
+    ) -> Result<(), Error> {
+        let scaled = humeri.map(at_working_scale);
+        // Nearly always all four in f32's range (one test and no branch per
+        // lane: measured 7% faster than choosing lane by lane).
+        if !scaled.iter().all(Option::is_some) {
+            for (k, &humerus) in humeri.iter().enumerate() {
+                write(k, self.evaluate_arm(humerus)?);
+            }
+            return Ok(());
+        }
+        let right = scaled.map(|humerus| self.to_right_f32(humerus.unwrap_or(Quat::IDENTITY)));
+        let baked = self.arm.fast_four(
+            right.map(|humerus| scaled_rotation(humerus, Vec3::NEG_Y)),
+            false,
+        );
+        for k in 0..4 {
+            let pose = match &baked[k] {
+                Some(baked) => self.pose_from_baked(baked, right[k])?,
+                None => self.evaluate_arm(humeri[k])?,
+            };
+            write(k, pose);
         }
         Ok(())
     }
@@ -543,6 +584,20 @@ impl Solver {
         };
         self.reject_outside_f32(&baked)?;
         Ok(Some(baked))
+    }
+
+    /// [`Solver::girdle_right_fast`] of four directions, identical to four
+    /// calls (the first error, if any, in lane order).
+    #[inline]
+    pub(crate) fn girdle_right_fast_four(
+        &self,
+        directions: [Vec3; 4],
+    ) -> Result<[Option<Baked>; 4], Error> {
+        let baked = self.arm.fast_four(directions, false);
+        for lane in baked.iter().flatten() {
+            self.reject_outside_f32(lane)?;
+        }
+        Ok(baked)
     }
 
     /// [`Solver::girdle_right`] by the reference inversion (no fast path).

@@ -92,8 +92,9 @@ fn batch_equals_single_calls() {
             }
             assert_eq!(out[i], single);
         }
-        // An odd count (batches go two at a time), scaled humeri, and one
-        // whose scale f32 cannot square (the f64 path, in a pair).
+        // A count that leaves one over (batches go four at a time), scaled
+        // humeri, and one whose scale f32 cannot square (the f64 path, in a
+        // group of four).
         let humeri: Vec<Quat> = (0..301)
             .map(|i| {
                 let d = DVec3::new(

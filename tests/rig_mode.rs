@@ -823,3 +823,42 @@ fn the_fast_path_gives_the_reference_outputs() {
     assert!(worst_length < 1e-6, "{worst_length}");
     println!("{cases} frames: fast within {worst:.1e} rad of the reference, unit within {worst_length:.1e}");
 }
+
+/// A batch gives exactly the single calls, element by element: every rig,
+/// a clip's frames at weights 1, 0.6 and 0 (a count that leaves three over
+/// the batch's groups of four), one frame with a thorax so small that f32
+/// cannot scale the arm (its group of four takes the single calls' f64
+/// path).
+#[test]
+fn a_batch_is_its_single_calls() {
+    let solvers = [solver(Side::Right), solver(Side::Left)];
+    let mut compared = 0;
+    for (engine, bind, side, scapula) in every_rig() {
+        let synthetic = synthetic(engine, bind, side, scapula);
+        let rig = Rig::new(&solvers[side as usize], &synthetic.description).unwrap();
+        let animated = (q64(synthetic.description.thorax.rotation).conjugate()
+            * q64(synthetic.description.clavicle.rotation)
+            * DQuat::from_rotation_z(0.2))
+        .as_quat();
+        let (_, clip) = &all_clips()[0];
+        let mut inputs: Vec<RigInput> = clip
+            .iter()
+            .step_by(3)
+            .enumerate()
+            .map(|(k, pose)| input(&synthetic, bind, pose, [1.0, 0.6, 0.0][k % 3], animated))
+            .collect();
+        inputs.truncate(4 * (inputs.len() / 4 - 1) + 3);
+        inputs[5].thorax *= 1e-21;
+        let mut out = vec![rig.bind_locals(); inputs.len()];
+        rig.evaluate_batch(&inputs, &mut out).unwrap();
+        for (input, output) in inputs.iter().zip(&out) {
+            assert_eq!(
+                *output,
+                rig.evaluate(input).unwrap(),
+                "{engine:?} {bind:?} {side:?}"
+            );
+            compared += 1;
+        }
+    }
+    assert!(compared > 50 * every_rig().len(), "{compared}");
+}

@@ -62,6 +62,10 @@ const PIECES_PER_PATCH: usize = 3;
 /// them only costs build time).
 const HOPELESS: f64 = 10.0;
 
+/// What `f32::to_degrees` multiplies by (the constant itself, not a
+/// rounded quotient), for four lanes at once.
+const DEGREES_PER_RADIAN: f32 = 1f32.to_degrees();
+
 /// Resolution (degrees) of the direction grid that names candidate pieces.
 const GRID_STEP_DEG: f64 = 3.0;
 const GRID_ROWS: usize = 60;
@@ -624,8 +628,32 @@ impl BakedMap {
         let angles = approximate_atan2_f32x4(
             Vec4::new(horizontal, direction.x, 0.0, 0.0),
             Vec4::new(-direction.y, direction.z, 1.0, 1.0),
-        );
-        let (e, p) = (angles.x.to_degrees(), angles.y.to_degrees());
+        ) * DEGREES_PER_RADIAN;
+        self.evaluate_at(angles.x, angles.y, twist)
+    }
+
+    /// [`BakedMap::evaluate`] of four directions, identical to four calls
+    /// (every lane computes what the single call's lanes do). Their angles
+    /// come four at a time: each angle's chain of dependent steps (a square
+    /// root, a division, the arctangent's polynomial) is most of what an
+    /// evaluation waits for before its pieces can be read, and side by side
+    /// the four chains cost one, in half the instructions.
+    #[inline]
+    pub(crate) fn evaluate_four(&self, directions: [Vec3; 4], twist: bool) -> [Option<Baked>; 4] {
+        let [a, b, c, d] = directions;
+        let x = Vec4::new(a.x, b.x, c.x, d.x);
+        let y = Vec4::new(a.y, b.y, c.y, d.y);
+        let z = Vec4::new(a.z, b.z, c.z, d.z);
+        let horizontal = (x * x + z * z).sqrt();
+        let elevation = approximate_atan2_f32x4(horizontal, -y) * DEGREES_PER_RADIAN;
+        let plane = approximate_atan2_f32x4(x, z) * DEGREES_PER_RADIAN;
+        std::array::from_fn(|k| self.evaluate_at(elevation[k], plane[k], twist))
+    }
+
+    /// The baked answer at the direction angles (e, p) (degrees): elevation
+    /// from hanging, plane from the front.
+    #[inline]
+    fn evaluate_at(&self, e: f32, p: f32, twist: bool) -> Option<Baked> {
         // Through i32, whose conversion is one instruction and a clamp
         // (to usize it takes a dozen).
         let cell = |angle: f32, count: usize| {

@@ -136,6 +136,12 @@ impl ArmModel {
         self.baked.evaluate(direction, twist)
     }
 
+    /// [`ArmModel::fast`] of four directions, identical to four calls.
+    #[inline]
+    pub(crate) fn fast_four(&self, directions: [Vec3; 4], twist: bool) -> [Option<Baked>; 4] {
+        self.baked.evaluate_four(directions, twist)
+    }
+
     /// The reference inversion on `exact`, with the twist and the residual.
     pub(crate) fn solve_exactly(&self, exact: &impl CellSource, direction: DVec3) -> ArmSolution {
         let inverted = reference::invert(&self.extension, exact, direction);

@@ -399,10 +399,15 @@ impl Solver {
 
     /// Whether [`Solver::evaluate_arm`] would succeed for this input.
     pub fn check_arm(&self, humerus_in_thorax: Quat) -> Result<(), Error> {
-        unit(
-            &humerus_in_thorax.as_dquat().to_array(),
-            "humerus_in_thorax",
-        )?;
+        // A squared length f32 holds as a normal number: finite and not zero
+        // (nearly every input, without a test per component); otherwise the
+        // f64 check, which names the fault.
+        if !(1e-30..1e30).contains(&humerus_in_thorax.length_squared()) {
+            unit(
+                &humerus_in_thorax.as_dquat().to_array(),
+                "humerus_in_thorax",
+            )?;
+        }
         if self.options.out_of_range == OutOfRange::Reject {
             self.evaluate_arm(humerus_in_thorax)?;
         }

@@ -181,6 +181,42 @@ fn a_bad_element_fails_the_whole_batch_and_writes_nothing() {
     assert!(out.iter().all(|pose| *pose == sentinel));
 }
 
+/// check_arm (what a batch checks first) accepts exactly the humeri that
+/// evaluate_arm accepts, and names the same fault: NaN and infinities in
+/// each component, zero, and lengths f32 cannot square (tiny, huge,
+/// subnormal), which are valid.
+#[test]
+fn the_batch_check_agrees_with_the_single_call() {
+    let solver = solver(Interpolation::SeedSquad, Side::Right);
+    let base = Quat::from_xyzw(0.1, -0.7, 0.2, 0.67);
+    let mut cases = vec![
+        base,
+        base * 1e-21,
+        base * 1e20,
+        Quat::from_xyzw(f32::MAX, 0.0, f32::MAX, 0.0),
+        Quat::from_xyzw(1e-40, 0.0, 0.0, 3e-41),
+        Quat::from_xyzw(0.0, 0.0, 0.0, 0.0),
+        Quat::from_xyzw(-0.0, 0.0, -0.0, 0.0),
+    ];
+    for k in 0..4 {
+        for bad in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
+            let mut components = base.to_array();
+            components[k] = bad;
+            cases.push(Quat::from_array(components));
+        }
+    }
+    let mut failures = 0;
+    for q in cases {
+        let (checked, evaluated) = (solver.check_arm(q), solver.evaluate_arm(q));
+        assert_eq!(checked.is_ok(), evaluated.is_ok(), "{q:?}");
+        if let (Err(a), Err(b)) = (checked, evaluated) {
+            assert_eq!(a, b, "{q:?}");
+            failures += 1;
+        }
+    }
+    assert_eq!(failures, 14);
+}
+
 /// A table with huge rotations inside each cell: the polynomials cannot fit
 /// them to the tolerance, so those cells are evaluated exactly, and the fast
 /// path still agrees with the exact method everywhere.

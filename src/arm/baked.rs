@@ -17,10 +17,12 @@
 //! run time's own f32 arithmetic; a patch whose fit misses is split, and one
 //! that still misses is left to the reference inversion.
 //!
-//! At run time: the direction's angles, a grid over (e, p) that names two
-//! candidate pieces per cell (the second where a piece boundary crosses the
-//! cell), a candidate's (θ, ψ) to confirm it (or, rarely, a walk to the
-//! piece that holds the answer), then its girdle from (θ, ψ).
+//! At run time: a grid over a chart of the directions that needs no square
+//! root or arctangent, so that its cell's two candidate pieces (the second
+//! where a piece boundary crosses the cell) are read while the direction's
+//! angles are computed; a candidate's (θ, ψ) from the angles to confirm it
+//! (or, rarely, a walk to the piece that holds the answer), then its girdle
+//! from (θ, ψ).
 
 use super::extension::{CellSource, Extension, Patch};
 use super::geometry::{approximate_atan2_f32x4, select};
@@ -66,8 +68,9 @@ const HOPELESS: f64 = 10.0;
 /// rounded quotient), for four lanes at once.
 const DEGREES_PER_RADIAN: f32 = 1f32.to_degrees();
 
-/// Resolution (degrees) of the direction grid that names candidate pieces.
-const GRID_STEP_DEG: f64 = 3.0;
+/// The direction grid that names candidate pieces: rows by the height
+/// coordinate, columns by the turn coordinate of [`grid_chart`] (cells of
+/// 1.4–2.7° of elevation by 1.9–3.8° of plane).
 const GRID_ROWS: usize = 60;
 const GRID_COLUMNS: usize = 120;
 /// Directions per side of a grid cell that name its candidates.
@@ -230,6 +233,70 @@ impl Baked {
     pub(crate) fn unit_girdle(&self) -> [Quat; 2] {
         self.girdle.map(Quat::normalize)
     }
+}
+
+/// A direction's angles (degrees): elevation from hanging (0 to 180) and
+/// plane from the front (−180 to 180), both in the lanes of one arctangent.
+#[inline(always)]
+fn direction_angles_deg(direction: Vec3) -> [f32; 2] {
+    let horizontal = (direction.x * direction.x + direction.z * direction.z).sqrt();
+    let angles = approximate_atan2_f32x4(
+        Vec4::new(horizontal, direction.x, 0.0, 0.0),
+        Vec4::new(-direction.y, direction.z, 1.0, 1.0),
+    ) * DEGREES_PER_RADIAN;
+    [angles.x, angles.y]
+}
+
+/// The grid's chart of the sphere of directions (any positive scale):
+/// height `y / (|x| + |y| + |z|)` from −1 (hanging) to 1 (straight up),
+/// and turn, a monotone stand-in for the plane angle from 0 (−180°)
+/// through 2 (0°, the front) to 4 (180°): the diamond angle of (x, z),
+/// `x / (|x| + |z|)` by quadrant. Neither needs a square root or an
+/// arctangent, so the grid and the pieces it names are read while the
+/// direction's angles are still being computed (rather than after them).
+#[inline(always)]
+fn grid_chart(direction: Vec3) -> [f32; 2] {
+    let Vec3 { x, y, z } = direction;
+    let around = x.abs() + z.abs();
+    // Both divisions in the lanes of one; straight up or down (no
+    // horizontal part), the front's turn, where the angles give plane 0.
+    let ratios = Vec4::new(y, x, 0.0, 0.0) / Vec4::new(around + y.abs(), around, 1.0, 1.0);
+    let across = select(around > 0.0, ratios.y, 0.0);
+    let turn = select(
+        z >= 0.0,
+        2.0 + across,
+        select(x >= 0.0, 4.0 - across, -across),
+    );
+    [ratios.x, turn]
+}
+
+/// The grid cell of a direction (any positive scale) by [`grid_chart`].
+#[inline(always)]
+fn grid_cell(direction: Vec3) -> usize {
+    let [height, turn] = grid_chart(direction);
+    // Through i32, whose conversion is one instruction and a clamp (to
+    // usize it takes a dozen).
+    let index =
+        |coordinate: f32, count: usize| (coordinate as i32).clamp(0, count as i32 - 1) as usize;
+    let row = index((height + 1.0) * (GRID_ROWS as f32 / 2.0), GRID_ROWS);
+    let column = index(turn * (GRID_COLUMNS as f32 / 4.0), GRID_COLUMNS);
+    row * GRID_COLUMNS + column
+}
+
+/// The direction (f32, unit in the chart's L1 sense) at chart coordinates
+/// (height, turn) of [`grid_chart`], for the grid's build.
+fn chart_direction(height: f64, turn: f64) -> Vec3 {
+    // The turn's point on the diamond |x| + |z| = 1, then scaled so that
+    // |x| + |y| + |z| = 1.
+    let (x, z) = if turn < 1.0 {
+        (-turn, -(1.0 - turn))
+    } else if turn <= 3.0 {
+        (turn - 2.0, 1.0 - (turn - 2.0).abs())
+    } else {
+        (4.0 - turn, -(1.0 - (4.0 - turn)))
+    };
+    let around = 1.0 - height.abs();
+    Vec3::new((around * x) as f32, height as f32, (around * z) as f32)
 }
 
 /// An angle difference (degrees, within a turn and a half of zero) wrapped into
@@ -481,7 +548,7 @@ impl BakedMap {
 
     /// The direction grid of a map of fitted pieces: two candidate pieces per node, the
     /// pieces that hold the answer most often over a spread of directions
-    /// in the node's cell (the most frequent first; the second is where a
+    /// in the node's cell of [`grid_chart`] (the most frequent first; the second is where a
     /// piece boundary crosses the cell), as the walk finds them from the
     /// nominal lookup of the direction's own angles. Nodes where the walk
     /// never settles take a named neighbour's candidates.
@@ -504,8 +571,10 @@ impl BakedMap {
                 for k in (centre..GRID_SPREAD * GRID_SPREAD).chain(0..centre) {
                     let [a, b] = [k / GRID_SPREAD, k % GRID_SPREAD]
                         .map(|i| (i as f64 + 0.5) / GRID_SPREAD as f64);
-                    let e = ((row as f64 + a) * GRID_STEP_DEG) as f32;
-                    let p = (-180.0 + (column as f64 + b) * GRID_STEP_DEG) as f32;
+                    let [e, p] = direction_angles_deg(chart_direction(
+                        -1.0 + (row as f64 + a) * 2.0 / GRID_ROWS as f64,
+                        (column as f64 + b) * 4.0 / GRID_COLUMNS as f64,
+                    ));
                     let from = start.unwrap_or_else(|| map.piece_at(f64::from(e), f64::from(p)));
                     if let Some((piece, _)) = map.walk(from, e, p) {
                         start = start.or(Some(piece));
@@ -623,13 +692,8 @@ impl BakedMap {
     /// where the reference must answer.
     #[inline]
     pub(crate) fn evaluate(&self, direction: Vec3, twist: bool) -> Option<Baked> {
-        let horizontal = (direction.x * direction.x + direction.z * direction.z).sqrt();
-        // Both angles in the lanes of one evaluation.
-        let angles = approximate_atan2_f32x4(
-            Vec4::new(horizontal, direction.x, 0.0, 0.0),
-            Vec4::new(-direction.y, direction.z, 1.0, 1.0),
-        ) * DEGREES_PER_RADIAN;
-        self.evaluate_at(angles.x, angles.y, twist)
+        let [e, p] = direction_angles_deg(direction);
+        self.evaluate_at(grid_cell(direction), e, p, twist)
     }
 
     /// [`BakedMap::evaluate`] of four directions, identical to four calls
@@ -647,20 +711,17 @@ impl BakedMap {
         let horizontal = (x * x + z * z).sqrt();
         let elevation = approximate_atan2_f32x4(horizontal, -y) * DEGREES_PER_RADIAN;
         let plane = approximate_atan2_f32x4(x, z) * DEGREES_PER_RADIAN;
-        std::array::from_fn(|k| self.evaluate_at(elevation[k], plane[k], twist))
+        std::array::from_fn(|k| {
+            self.evaluate_at(grid_cell(directions[k]), elevation[k], plane[k], twist)
+        })
     }
 
     /// The baked answer at the direction angles (e, p) (degrees): elevation
-    /// from hanging, plane from the front.
+    /// from hanging, plane from the front; `cell` is the direction's
+    /// [`grid_cell`].
     #[inline]
-    fn evaluate_at(&self, e: f32, p: f32, twist: bool) -> Option<Baked> {
-        // Through i32, whose conversion is one instruction and a clamp
-        // (to usize it takes a dozen).
-        let cell = |angle: f32, count: usize| {
-            ((angle * (1.0 / GRID_STEP_DEG as f32)) as i32).clamp(0, count as i32 - 1) as usize
-        };
-        let (row, column) = (cell(e, GRID_ROWS), cell(p + 180.0, GRID_COLUMNS));
-        let [first, second] = self.grid[row * GRID_COLUMNS + column].map(usize::from);
+    fn evaluate_at(&self, cell: usize, e: f32, p: f32, twist: bool) -> Option<Baked> {
+        let [first, second] = self.grid[cell].map(usize::from);
         // Nearly always one of the grid's two candidates holds the answer;
         // otherwise the walk finds the piece that does.
         let settled = self
@@ -1373,6 +1434,42 @@ mod tests {
             if budget != usize::MAX {
                 assert!(total(&expected) < unlimited, "the small budget binds");
             }
+        }
+    }
+
+    /// The grid's chart and its inverse agree at every cell's centre (for
+    /// directions of any scale), each centre lies in its own cell, the turn
+    /// grows with the plane angle all the way round, and the arm straight
+    /// down or up lies in the front's column, where the angles give plane 0.
+    #[test]
+    fn the_grid_chart_inverts_and_names_its_cells() {
+        for row in 0..GRID_ROWS {
+            for column in 0..GRID_COLUMNS {
+                let height = -1.0 + (row as f64 + 0.5) * 2.0 / GRID_ROWS as f64;
+                let turn = (column as f64 + 0.5) * 4.0 / GRID_COLUMNS as f64;
+                let direction = chart_direction(height, turn);
+                for scale in [1e-3, 1.0, 3.7e3] {
+                    let [h, t] = grid_chart(direction * scale);
+                    assert!((f64::from(h) - height).abs() < 1e-6, "{row} {column}");
+                    assert!((f64::from(t) - turn).abs() < 1e-6, "{row} {column}");
+                }
+                assert_eq!(grid_cell(direction), row * GRID_COLUMNS + column);
+            }
+        }
+        let mut last = f32::NEG_INFINITY;
+        for k in 0..3600 {
+            let plane = (-180.0 + 0.1 * k as f32 + 0.05).to_radians();
+            let [_, turn] = grid_chart(Vec3::new(plane.sin(), -0.3, plane.cos()));
+            assert!(turn > last, "{k}");
+            last = turn;
+        }
+        for scale in [1e-3, 1.0, 1e3] {
+            assert_eq!(grid_cell(Vec3::new(0.0, -scale, 0.0)), GRID_COLUMNS / 2);
+            assert_eq!(
+                grid_cell(Vec3::new(0.0, scale, -0.0)),
+                (GRID_ROWS - 1) * GRID_COLUMNS + GRID_COLUMNS / 2
+            );
+            assert_eq!(direction_angles_deg(Vec3::new(0.0, -scale, 0.0))[1], 0.0);
         }
     }
 

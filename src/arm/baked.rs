@@ -73,7 +73,11 @@ const DEGREES_PER_RADIAN: f32 = 1f32.to_degrees();
 /// 1.4–2.7° of elevation by 1.9–3.8° of plane).
 const GRID_ROWS: usize = 60;
 const GRID_COLUMNS: usize = 120;
-/// Directions per side of a grid cell that name its candidates.
+/// Directions per side of a grid cell that name its candidates, its edges
+/// and corners among them (the pieces that only enter a cell at its edge
+/// are named too: sampled inside it alone, the walk answered 1.4% of
+/// uniformly random humeri and 2.7% of the data chain's, with them 0.5% and
+/// 1.6%).
 const GRID_SPREAD: usize = 3;
 
 /// Outputs of a fit: θ, ψ; SC and AC (x, y, z, w); the twist's half-angle
@@ -570,7 +574,7 @@ impl BakedMap {
                 let centre = GRID_SPREAD * GRID_SPREAD / 2;
                 for k in (centre..GRID_SPREAD * GRID_SPREAD).chain(0..centre) {
                     let [a, b] = [k / GRID_SPREAD, k % GRID_SPREAD]
-                        .map(|i| (i as f64 + 0.5) / GRID_SPREAD as f64);
+                        .map(|i| i as f64 / (GRID_SPREAD - 1) as f64);
                     let [e, p] = direction_angles_deg(chart_direction(
                         -1.0 + (row as f64 + a) * 2.0 / GRID_ROWS as f64,
                         (column as f64 + b) * 4.0 / GRID_COLUMNS as f64,

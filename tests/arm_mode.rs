@@ -244,6 +244,34 @@ fn reject_refuses_directions_outside_the_data() {
     .unwrap();
     let inside = reject.evaluate_f64(75.0, 40.0).unwrap().humerus_in_thorax();
     assert!(reject.evaluate_arm_f64(inside).is_ok());
+    // The data's own humeri on the table's edges and corners are inside,
+    // in f32 and f64, whichever side of the edge the answer's piece lies.
+    for (elevation, plane) in [
+        (30.0, 45.0),
+        (120.0, 45.0),
+        (60.0, 0.0),
+        (60.0, 90.0),
+        (30.0, 0.0),
+        (120.0, 90.0),
+        (30.0, 90.0),
+        (120.0, 0.0),
+    ] {
+        let humerus = reject
+            .evaluate_f64(elevation, plane)
+            .unwrap()
+            .humerus_in_thorax();
+        assert!(
+            reject.evaluate_arm_f64(humerus).is_ok(),
+            "{elevation} {plane}"
+        );
+        assert!(
+            reject.evaluate_arm(humerus.as_quat()).is_ok(),
+            "{elevation} {plane}"
+        );
+        let batch = [humerus.as_quat(); 5];
+        let mut out = [reject.evaluate_arm(humerus.as_quat()).unwrap(); 5];
+        assert!(reject.evaluate_arm_batch(&batch, &mut out).is_ok());
+    }
     for (elevation, plane) in [(5.0, 40.0), (170.0, 40.0), (90.0, 180.0), (90.0, -60.0)] {
         let d = direction_from_angles_deg(elevation, plane);
         assert!(matches!(

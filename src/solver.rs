@@ -631,7 +631,7 @@ impl Solver {
     /// [`Solver::reject_outside`] for the f32 fast path's answer.
     #[inline]
     fn reject_outside_f32(&self, baked: &Baked) -> Result<(), Error> {
-        if self.options.out_of_range == OutOfRange::Reject && !self.arm.inside_table(baked) {
+        if self.options.out_of_range == OutOfRange::Reject && !baked.inside_table {
             return Err(Error::OutsideData {
                 elevation_deg: f64::from(baked.nominal_deg[0]),
                 plane_deg: f64::from(baked.nominal_deg[1]),

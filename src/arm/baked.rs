@@ -213,10 +213,9 @@ impl NominalRectangle {
 pub(crate) struct Baked {
     /// The nominal elevation and plane (degrees).
     pub(crate) nominal_deg: [f32; 2],
-    /// Whether its piece is a table cell; [`BakedMap::inside_table`] says
-    /// whether the answer lies in the table (only a rejecting solver asks,
-    /// so the rest of the test waits for it).
-    pub(crate) in_table_piece: bool,
+    /// Whether the answer lies in the table: its piece is a table cell, or
+    /// its (θ, ψ) is within the edge tolerance of the table.
+    pub(crate) inside_table: bool,
     /// SC and AC (right side) as the polynomials give them: positive
     /// multiples of the unit rotations, within the fit of unit length.
     /// Normalised by whoever needs them unit ([`Baked::unit_girdle`]); rig
@@ -742,18 +741,11 @@ impl BakedMap {
         let ([sc, ac, half], chain) = girdle_of(piece, &fit, coefficients, nominal, twist);
         Some(Baked {
             nominal_deg: nominal,
-            in_table_piece: piece.patch.inside_table(),
+            inside_table: piece.patch.inside_table() | self.table.holds(nominal),
             girdle: [sc, ac],
             chain,
             twist: twist.then_some(half),
         })
-    }
-
-    /// Whether a baked answer lies in the table: its piece is a table
-    /// cell, or its (θ, ψ) is within the edge tolerance of the table.
-    #[inline]
-    pub(crate) fn inside_table(&self, baked: &Baked) -> bool {
-        baked.in_table_piece | self.table.holds(baked.nominal_deg)
     }
 
     /// Heap bytes held.

@@ -116,7 +116,7 @@ impl ArmModel {
             Some(baked) => ArmSolution {
                 elevation_deg: f64::from(baked.nominal_deg[0]),
                 plane_deg: f64::from(baked.nominal_deg[1]),
-                inside_table: self.inside_table(&baked),
+                inside_table: baked.inside_table,
                 girdle: baked.unit_girdle().map(|q| q.as_dquat()),
                 twist_rad: baked
                     .twist
@@ -128,19 +128,12 @@ impl ArmModel {
     }
 
     /// The baked map's answer in f32 (the run time's fast path), or `None`
-    /// where the reference must answer. [`ArmModel::inside_table`] counts
-    /// answers on the table's edges as inside: they may come from the patch
-    /// beyond, which meets the data there.
+    /// where the reference must answer. `inside_table` counts answers on
+    /// the table's edges as inside: they may come from the patch beyond,
+    /// which meets the data there.
     #[inline]
     pub(crate) fn fast(&self, direction: Vec3, twist: bool) -> Option<Baked> {
         self.baked.evaluate(direction, twist)
-    }
-
-    /// Whether a baked answer lies in the table (on its edges counts as
-    /// inside, as in [`ArmModel::fast`]).
-    #[inline]
-    pub(crate) fn inside_table(&self, baked: &Baked) -> bool {
-        self.baked.inside_table(baked)
     }
 
     /// [`ArmModel::fast`] of four directions, identical to four calls.

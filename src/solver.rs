@@ -399,10 +399,10 @@ impl Solver {
 
     /// Whether [`Solver::evaluate_arm`] would succeed for this input.
     pub fn check_arm(&self, humerus_in_thorax: Quat) -> Result<(), Error> {
-        // A squared length f32 holds as a normal number: finite and not zero
-        // (nearly every input, without a test per component); otherwise the
-        // f64 check, which names the fault.
-        if !(1e-30..1e30).contains(&humerus_in_thorax.length_squared()) {
+        // A squared length f32 can normalise by belongs to a finite, non-zero
+        // quaternion (nearly every input, without a test per component);
+        // otherwise the f64 check, which names the fault.
+        if !normalisable_f32(humerus_in_thorax.length_squared()) {
             unit(
                 &humerus_in_thorax.as_dquat().to_array(),
                 "humerus_in_thorax",
@@ -803,13 +803,20 @@ pub(crate) fn at_working_scale(q: Quat) -> Option<Quat> {
     }
 }
 
+/// Whether f32 normalises by this squared length (a normal number, far
+/// from overflow): [`unit_f32`]'s range, which [`Solver::check_arm`] shares.
+#[inline(always)]
+fn normalisable_f32(length_squared: f32) -> bool {
+    (1e-30..1e30).contains(&length_squared)
+}
+
 /// The components scaled to unit length in f32 when their squares sum to a
 /// normal f32 number (every usual input); `None` otherwise (not finite,
 /// zero, subnormal or huge), for the f64 path to normalise or refuse.
 #[inline]
 pub(crate) fn unit_f32<const N: usize>(components: [f32; N]) -> Option<[f32; N]> {
     let length_squared: f32 = components.iter().map(|c| c * c).sum();
-    if (1e-30..1e30).contains(&length_squared) {
+    if normalisable_f32(length_squared) {
         let inverse = length_squared.sqrt().recip();
         Some(components.map(|c| c * inverse))
     } else {

@@ -264,6 +264,15 @@ fn all_clips() -> Vec<(&'static str, Vec<Pose>)> {
     clips
 }
 
+/// An animated clavicle away from its bind: the bind's local rotation
+/// turned 0.2 rad about its z axis.
+fn animated_clavicle(rig: &Synthetic) -> Quat {
+    (q64(rig.description.thorax.rotation).conjugate()
+        * q64(rig.description.clavicle.rotation)
+        * DQuat::from_rotation_z(0.2))
+    .as_quat()
+}
+
 /// The rig input for a pose: the thorax swayed, the upper arm turned from its
 /// bind direction to the pose's (shortest arc) and twisted about itself.
 fn input(rig: &Synthetic, bind: Bind, pose: &Pose, weight: f32, clavicle_local: Quat) -> RigInput {
@@ -792,10 +801,7 @@ fn the_fast_path_gives_the_reference_outputs() {
     for (engine, bind, side, scapula) in every_rig() {
         let synthetic = synthetic(engine, bind, side, scapula);
         let rig = Rig::new(&solvers[side as usize], &synthetic.description).unwrap();
-        let animated = (q64(synthetic.description.thorax.rotation).conjugate()
-            * q64(synthetic.description.clavicle.rotation)
-            * DQuat::from_rotation_z(0.2))
-        .as_quat();
+        let animated = animated_clavicle(&synthetic);
         for (name, clip) in all_clips() {
             for pose in clip.iter().step_by(8) {
                 for weight in [1.0, 0.6, 0.0] {
@@ -836,10 +842,7 @@ fn a_batch_is_its_single_calls() {
     for (engine, bind, side, scapula) in every_rig() {
         let synthetic = synthetic(engine, bind, side, scapula);
         let rig = Rig::new(&solvers[side as usize], &synthetic.description).unwrap();
-        let animated = (q64(synthetic.description.thorax.rotation).conjugate()
-            * q64(synthetic.description.clavicle.rotation)
-            * DQuat::from_rotation_z(0.2))
-        .as_quat();
+        let animated = animated_clavicle(&synthetic);
         let (_, clip) = &all_clips()[0];
         let mut inputs: Vec<RigInput> = clip
             .iter()

@@ -550,12 +550,13 @@ impl BakedMap {
         patch.first + a * patch.splits[1] + b
     }
 
-    /// The direction grid of a map of fitted pieces: two candidate pieces per node, the
-    /// pieces that hold the answer most often over a spread of directions
-    /// in the node's cell of [`grid_chart`] (the most frequent first; the second is where a
-    /// piece boundary crosses the cell), as the walk finds them from the
-    /// nominal lookup of the direction's own angles. Nodes where the walk
-    /// never settles take a named neighbour's candidates.
+    /// The direction grid of a map of fitted pieces: two candidate pieces
+    /// per node, the pieces that hold the answer most often over a spread
+    /// of directions in the node's cell of [`grid_chart`] (the most
+    /// frequent first; the second is where a piece boundary crosses the
+    /// cell), as the walk finds them from the nominal lookup of the
+    /// direction's own angles. Nodes where the walk never settles take a
+    /// named neighbour's candidates.
     fn grid(map: &Arc<BakedMap>) -> Vec<[u16; 2]> {
         const UNNAMED: [u16; 2] = [u16::MAX; 2];
         // Row by row, each on its own (on up to build_threads()).

@@ -7,7 +7,7 @@
 //! of threads. Evaluation allocates nothing.
 
 use crate::arm::{
-    scaled_rotation, swing_from_hanging, swing_from_hanging_f32, ArmModel, ArmSolution, Baked,
+    scaled_hanging_axis, swing_from_hanging, swing_from_hanging_f32, ArmModel, ArmSolution, Baked,
     CellSource, HUMERUS_AXIS,
 };
 use crate::cell::Cell;
@@ -383,10 +383,7 @@ impl Solver {
             return Ok(());
         }
         let right = scaled.map(|humerus| self.to_right_f32(humerus.unwrap_or(Quat::IDENTITY)));
-        let baked = self.arm.fast_four(
-            right.map(|humerus| scaled_rotation(humerus, Vec3::NEG_Y)),
-            false,
-        );
+        let baked = self.arm.fast_four(right.map(scaled_hanging_axis), false);
         for k in 0..4 {
             let pose = match &baked[k] {
                 Some(baked) => self.pose_from_baked(baked, right[k])?,
@@ -456,11 +453,7 @@ impl Solver {
         // GH is normalised at the end.
         let fast = at_working_scale(humerus_in_thorax).and_then(|humerus| {
             let humerus = self.to_right_f32(humerus);
-            Some((
-                humerus,
-                self.arm
-                    .fast(scaled_rotation(humerus, Vec3::NEG_Y), false)?,
-            ))
+            Some((humerus, self.arm.fast(scaled_hanging_axis(humerus), false)?))
         });
         let Some((humerus, baked)) = fast else {
             return self

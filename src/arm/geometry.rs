@@ -72,6 +72,21 @@ pub(crate) fn scaled_rotation(q: Quat, v: Vec3) -> Vec3 {
     v * (w * w - axis.length_squared()) + axis * (2.0 * axis.dot(v)) + axis.cross(v) * (2.0 * w)
 }
 
+/// [`scaled_rotation`] of the hanging axis (0, −1, 0): the humerus axis of
+/// a humerus orientation, times its squared length. Written out, because the
+/// general form multiplies the axis's zeros as well (f32 cannot drop `0 · x`:
+/// it is NaN for an infinite x), which costs arm mode half again its
+/// direction's instructions.
+#[inline(always)]
+pub(crate) fn scaled_hanging_axis(q: Quat) -> Vec3 {
+    let [x, y, z, w] = q.to_array();
+    Vec3::new(
+        2.0 * (w * z - x * y),
+        (x * x + z * z) - (w * w + y * y),
+        -2.0 * (y * z + w * x),
+    )
+}
+
 /// `yes` where `condition` holds, `no` otherwise: between two values
 /// already computed, in the float registers, which compilers turn into a
 /// compare mask and no branch (a mask on the integer bits would be turned
@@ -431,6 +446,21 @@ mod tests {
             assert!(
                 (rotated - expected).length() <= 1e-6 * expected.length(),
                 "{q:?} {v:?} {scale}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_scaled_hanging_axis_is_the_scaled_rotation_of_the_hanging_axis() {
+        for k in 0..1000 {
+            let a = k as f32 * 0.731;
+            let q = Quat::from_xyzw(a.sin(), (1.7 * a).cos(), (0.3 * a).sin(), (2.9 * a).cos());
+            let scale = 10f32.powf((k % 7) as f32 - 3.0);
+            let expected = scaled_rotation(q * scale, Vec3::NEG_Y);
+            let axis = scaled_hanging_axis(q * scale);
+            assert!(
+                (axis - expected).length() <= 1e-6 * expected.length(),
+                "{q:?} {scale}"
             );
         }
     }

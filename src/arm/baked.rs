@@ -206,6 +206,15 @@ impl NominalRectangle {
         ((theta - self.centre[0]).abs() <= self.half_extent[0])
             & (wrap_half_turn(psi - self.centre[1]).abs() <= self.half_extent[1])
     }
+
+    /// [`NominalRectangle::holds`] for a ψ in the rectangle's own turn (the
+    /// planes its centre is given in), such as a piece's stage 1 gives
+    /// for its own rectangle: no wrap needed.
+    #[inline(always)]
+    fn holds_in_turn(&self, [theta, psi]: [f32; 2]) -> bool {
+        ((theta - self.centre[0]).abs() <= self.half_extent[0])
+            & ((psi - self.centre[1]).abs() <= self.half_extent[1])
+    }
 }
 
 /// What the baked map gives for a direction, in the run time's f32.
@@ -638,23 +647,29 @@ impl BakedMap {
     #[inline(always)]
     fn settles(&self, index: usize, e: f32, p: f32) -> Option<(usize, [f32; 2])> {
         let piece = &self.pieces[index];
-        if !reaches(piece, e, p) {
+        let local = plane_from_centre(piece, p);
+        if !reaches(piece, e, local) {
             return None;
         }
-        let nominal = self.nominal(piece, e, p)?;
-        piece.nominal.holds(nominal).then_some((index, nominal))
+        let nominal = self.nominal(piece, e, local)?;
+        piece
+            .nominal
+            .holds_in_turn(nominal)
+            .then_some((index, nominal))
     }
 
-    /// The nominal (θ, ψ) a piece's first polynomial gives at (e, p), if it has one.
+    /// The nominal (θ, ψ) a piece's first polynomial gives at elevation `e`
+    /// and plane `local` from the piece's centre ([`plane_from_centre`]),
+    /// if it has one.
     #[inline]
-    fn nominal(&self, piece: &Piece, e: f32, p: f32) -> Option<[f32; 2]> {
+    fn nominal(&self, piece: &Piece, e: f32, local: f32) -> Option<[f32; 2]> {
         let fit = piece.fit?;
         Some(nominal_of(
             piece,
             &fit,
             &self.coefficients[fit.offset..],
             e,
-            p,
+            local,
         ))
     }
 
@@ -664,23 +679,24 @@ impl BakedMap {
     #[cold]
     #[inline(never)]
     fn walk(&self, start: usize, e: f32, p: f32) -> Option<(usize, [f32; 2])> {
+        let reached = |piece: &Piece| reaches(piece, e, plane_from_centre(piece, p));
         let mut current = start;
-        if !reaches(&self.pieces[current], e, p) {
+        if !reached(&self.pieces[current]) {
             // The candidate's polynomials do not reach this far: any piece
             // that does (rare: the grid names one that does almost always).
             current = self
                 .pieces
                 .iter()
-                .position(|piece| reaches(piece, e, p) && piece.fit.is_some())?;
+                .position(|piece| reached(piece) && piece.fit.is_some())?;
         }
         for _ in 0..6 {
             let piece = &self.pieces[current];
-            if !reaches(piece, e, p) {
+            if !reached(piece) {
                 return None;
             }
-            let nominal = self.nominal(piece, e, p)?;
+            let nominal = self.nominal(piece, e, plane_from_centre(piece, p))?;
             let [theta, psi] = nominal;
-            if piece.nominal.holds(nominal) {
+            if piece.nominal.holds_in_turn(nominal) {
                 return Some((current, nominal));
             }
             let next = self.piece_at(f64::from(theta), f64::from(psi));
@@ -896,10 +912,11 @@ fn fit_patch(
     }
 }
 
-/// Stage 1: the nominal (θ, ψ) at direction angles (e, p).
+/// Stage 1: the nominal (θ, ψ) at direction elevation `e` and plane
+/// `local` from the piece's centre.
 #[inline(always)]
-fn nominal_of(piece: &Piece, fit: &Fit, coefficients: &[Vec4], e: f32, p: f32) -> [f32; 2] {
-    let (u, v) = affine(piece.centre, piece.matrix, e, p);
+fn nominal_of(piece: &Piece, fit: &Fit, coefficients: &[Vec4], e: f32, local: f32) -> [f32; 2] {
+    let (u, v) = affine(piece.centre, piece.matrix, e, local);
     let n = (fit.nominal)(coefficients, u, v);
     [piece.base[0] + n[0], piece.base[1] + n[1]]
 }
@@ -940,11 +957,18 @@ fn stage_two_input(piece: &Piece, [theta, psi]: [f32; 2]) -> (f32, f32) {
     )
 }
 
-/// Whether a piece's polynomials reach direction angles (e, p).
+/// A direction's plane `p` from a piece's centre, wrapped into (−180, 180]:
+/// what the piece's reach and its stage 1 read (computed once for both).
+#[inline(always)]
+fn plane_from_centre(piece: &Piece, p: f32) -> f32 {
+    wrap_half_turn(p - piece.centre[1])
+}
+
+/// Whether a piece's polynomials reach direction elevation `e` and plane
+/// `local` from the piece's centre ([`plane_from_centre`]).
 #[inline]
-fn reaches(piece: &Piece, e: f32, p: f32) -> bool {
+fn reaches(piece: &Piece, e: f32, local: f32) -> bool {
     const SLACK_DEG: f32 = 1e-3;
-    let local = wrap_half_turn(p - piece.centre[1]);
     let r = piece.reach;
     (e >= r[0] - SLACK_DEG)
         & (e <= r[1] + SLACK_DEG)
@@ -952,12 +976,15 @@ fn reaches(piece: &Piece, e: f32, p: f32) -> bool {
         & (local <= r[3] + SLACK_DEG)
 }
 
-/// The affine input map of a piece.
+/// The affine input map of a piece, at elevation `e` and plane `local`
+/// from its centre.
 #[inline(always)]
-fn affine(centre: [f32; 2], m: [[f32; 2]; 2], e: f32, p: f32) -> (f32, f32) {
+fn affine(centre: [f32; 2], m: [[f32; 2]; 2], e: f32, local: f32) -> (f32, f32) {
     let de = e - centre[0];
-    let dp = wrap_half_turn(p - centre[1]);
-    (m[0][0] * de + m[0][1] * dp, m[1][0] * de + m[1][1] * dp)
+    (
+        m[0][0] * de + m[0][1] * local,
+        m[1][0] * de + m[1][1] * local,
+    )
 }
 
 /// The solution `X` (3 × 2) of `A X = B` for a symmetric 3 × 3 `A`, or
@@ -1130,7 +1157,10 @@ fn fit_piece(
     let stage_one_inputs = |points: &[Point]| -> Vec<(f32, f32)> {
         points
             .iter()
-            .map(|s| affine(centre, matrix, s.e as f32, wrap_angle(s.p, 180.0) as f32))
+            .map(|s| {
+                let p = wrap_angle(s.p, 180.0) as f32;
+                affine(centre, matrix, s.e as f32, wrap_half_turn(p - centre[1]))
+            })
             .collect()
     };
     let (sample_inputs, check_inputs) = (stage_one_inputs(&samples), stage_one_inputs(&checks));

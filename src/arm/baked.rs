@@ -935,8 +935,12 @@ fn girdle_of(
     let (s, t) = stage_two_input(piece, nominal);
     let b = &piece.base;
     let g = (fit.girdle)(&coefficients[fit.girdle_offset..], s, t);
-    let sc = Quat::from_xyzw(b[2] + g[0], b[3] + g[1], b[4] + g[2], b[5] + g[3]);
-    let ac = Quat::from_xyzw(b[6] + g[4], b[7] + g[5], b[8] + g[6], b[9] + g[7]);
+    // Four lanes at a time (written lane by lane, the compiler kept SC's
+    // four sums apart).
+    let quaternion = |k: usize| {
+        Quat::from_vec4(Vec4::from_slice(&b[2 + k..6 + k]) + Vec4::from_slice(&g[k..k + 4]))
+    };
+    let (sc, ac) = (quaternion(0), quaternion(4));
     let chain = sc * ac;
     let half = if twist {
         let h = (fit.twist)(&coefficients[fit.twist_offset..], s, t);

@@ -495,7 +495,7 @@ impl Solver {
         };
         // Neither the swing nor the twist is unit: GH's normalisation at the
         // end takes their scale out.
-        let humerus = swing_from_hanging_f32(direction) * baked.twist.unwrap_or(Quat::IDENTITY);
+        let humerus = swing_from_hanging_f32(direction) * baked.twist;
         self.pose_from_baked(&baked, humerus)
     }
 

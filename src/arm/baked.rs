@@ -236,8 +236,12 @@ pub(crate) struct Baked {
     pub(crate) chain: Quat,
     /// The data's twist about the humerus axis as a rotation about y, times
     /// a positive factor (the polynomial's half-angle vector, within its fit
-    /// of unit length), when asked for.
-    pub(crate) twist: Option<Quat>,
+    /// of unit length), when asked for; the identity otherwise. Not an
+    /// `Option`: whoever asks knows, and an `Option` here made the answer's
+    /// own `None` a 16-byte pattern, which callers tested by one wide load
+    /// over two narrower stores (a load the processor cannot forward from
+    /// them, so it waits until they are written out, on every call).
+    pub(crate) twist: Quat,
 }
 
 impl Baked {
@@ -761,7 +765,7 @@ impl BakedMap {
             inside_table: piece.patch.inside_table() | self.table.holds(nominal),
             girdle: [sc, ac],
             chain,
-            twist: twist.then_some(half),
+            twist: half,
         })
     }
 

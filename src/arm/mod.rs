@@ -118,9 +118,8 @@ impl ArmModel {
                 plane_deg: f64::from(baked.nominal_deg[1]),
                 inside_table: baked.inside_table,
                 girdle: baked.unit_girdle().map(|q| q.as_dquat()),
-                twist_rad: baked
-                    .twist
-                    .map(|q| 2.0 * f64::from(q.y).atan2(f64::from(q.w))),
+                twist_rad: twist
+                    .then(|| 2.0 * f64::from(baked.twist.y).atan2(f64::from(baked.twist.w))),
                 residual_deg: 0.0,
             },
             None => self.solve_exactly(exact, direction),

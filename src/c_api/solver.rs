@@ -12,6 +12,7 @@ use super::values::{allowed, decode, encode, INTERPOLATIONS, OUT_OF_RANGE, SIDES
 use crate::error::Error;
 use crate::solver::{Options, ShoulderPose, Solver};
 use crate::table::MotionTable;
+use glam::Quat;
 use std::ffi::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
@@ -311,12 +312,13 @@ pub unsafe extern "C" fn sik_solver_evaluate_arm(
     humerus_in_thorax: SikQuat,
     out_pose: *mut SikShoulderPose,
 ) -> SikStatus {
+    // Into glam's form before the closure: the C ABI passes the quaternion
+    // in two halves, and a closure capturing it by reference read it with
+    // one wide load from their two narrower stores, which the processor
+    // cannot forward (it waits until they are written out).
+    let humerus = Quat::from(humerus_in_thorax);
     // SAFETY: forwarded caller guarantees on `solver` and `out_pose`.
-    unsafe {
-        evaluate_into(solver, out_pose, |solver| {
-            solver.evaluate_arm(humerus_in_thorax.into())
-        })
-    }
+    unsafe { evaluate_into(solver, out_pose, move |solver| solver.evaluate_arm(humerus)) }
 }
 
 /// Arm mode from the direction of the humerus alone.

@@ -116,6 +116,14 @@ struct Piece {
     /// [`BakedMap::coefficients`]; `None` when no fit met the tolerances
     /// (the reference inversion answers).
     fit: Option<Fit>,
+    /// Whether the piece is part of a table cell (its answers lie in the
+    /// table), and the whole turns (degrees) that bring its planes into the
+    /// table rectangle's turn (`None` for a piece so wide that some of its
+    /// planes would need another turn, which the wrapped test answers):
+    /// kept, so that the table test of an answer on the piece needs neither
+    /// the patch's kinds nor, nearly always, a wrap.
+    in_table: bool,
+    table_turn: Option<f32>,
 }
 
 /// Where a piece's polynomials are, of which degrees, and their compiled
@@ -205,6 +213,16 @@ impl NominalRectangle {
     fn holds(&self, [theta, psi]: [f32; 2]) -> bool {
         ((theta - self.centre[0]).abs() <= self.half_extent[0])
             & (wrap_half_turn(psi - self.centre[1]).abs() <= self.half_extent[1])
+    }
+
+    /// [`NominalRectangle::holds`] for a ψ whose difference from the
+    /// rectangle's centre, plus `turn` (whole turns), is already within a half
+    /// turn wherever it can hold: the wrap's own result there, without its
+    /// two selects (a piece's [`Piece::table_turn`] for answers on it).
+    #[inline(always)]
+    fn holds_turned(&self, [theta, psi]: [f32; 2], turn: f32) -> bool {
+        ((theta - self.centre[0]).abs() <= self.half_extent[0])
+            & (((psi - self.centre[1]) + turn).abs() <= self.half_extent[1])
     }
 
     /// [`NominalRectangle::holds`] for a ψ in the rectangle's own turn (the
@@ -506,6 +524,12 @@ impl BakedMap {
             splits: fitted.splits,
         });
         for (mut piece, fit) in fitted.pieces {
+            // Within a half turn of the table's centre plane after the turn
+            // wherever the table test can hold, when the piece's and the
+            // table's half widths leave a gap between them around the back.
+            let (table, own) = (self.table.centre[1], piece.nominal.centre[1]);
+            let widths = piece.nominal.half_extent[1] + self.table.half_extent[1];
+            piece.table_turn = (widths < 179.0).then(|| 360.0 * ((table - own) / 360.0).round());
             if let Some((coefficients, fit, error)) = fit {
                 piece.fit = Some(Fit {
                     offset: self.coefficients.len(),
@@ -762,7 +786,11 @@ impl BakedMap {
         let ([sc, ac, half], chain) = girdle_of(piece, &fit, coefficients, nominal, twist);
         Some(Baked {
             nominal_deg: nominal,
-            inside_table: piece.patch.inside_table() | self.table.holds(nominal),
+            inside_table: piece.in_table
+                | match piece.table_turn {
+                    Some(turn) => self.table.holds_turned(nominal, turn),
+                    None => self.table.holds(nominal),
+                },
             girdle: [sc, ac],
             chain,
             twist: half,
@@ -1161,6 +1189,9 @@ fn fit_piece(
         ],
         base,
         fit: None,
+        in_table: patch.inside_table(),
+        // Set when the piece joins the map, which knows the table.
+        table_turn: None,
     };
     let stage_one_inputs = |points: &[Point]| -> Vec<(f32, f32)> {
         points
@@ -1476,6 +1507,70 @@ mod tests {
             }
             if budget != usize::MAX {
                 assert!(total(&expected) < unlimited, "the small budget binds");
+            }
+        }
+    }
+
+    /// The table test in each piece's own turn agrees with the wrapped one
+    /// on a grid over the piece's rectangle (membership margin and edges
+    /// included), on the shipped table and a synthetic one; only pieces too
+    /// wide for one turn keep the wrapped test. Both outcomes occur, and so
+    /// do turns other than zero (the pieces behind the back).
+    #[test]
+    fn the_table_test_in_each_pieces_turn_is_the_wrapped_one() {
+        let tables = [
+            MotionTable::embedded().unwrap(),
+            MotionTable::parse(&crate::synthetic_table::table(3, 4, false)).unwrap(),
+        ];
+        for table in tables {
+            let paper = PaperModel::new(table, Interpolation::SeedSquad);
+            let extension = Arc::new(Extension::new(&paper));
+            let map = BakedMap::new(&extension, Arc::new(paper), 1e-3);
+            let (mut inside, mut outside, mut turned) = (0, 0, 0);
+            for piece in &map.pieces {
+                let Some(turn) = piece.table_turn else {
+                    continue;
+                };
+                turned += usize::from(turn != 0.0);
+                let NominalRectangle {
+                    centre,
+                    half_extent,
+                } = piece.nominal;
+                for i in 0..=20 {
+                    for j in 0..=20 {
+                        let at = |k: usize, axis: usize| {
+                            centre[axis] + half_extent[axis] * (k as f32 / 10.0 - 1.0)
+                        };
+                        let nominal = [at(i, 0), at(j, 1)];
+                        let wrapped = map.table.holds(nominal);
+                        assert_eq!(
+                            map.table.holds_turned(nominal, turn),
+                            wrapped,
+                            "{nominal:?} on {:?}",
+                            piece.patch
+                        );
+                        inside += usize::from(wrapped);
+                        outside += usize::from(!wrapped);
+                    }
+                }
+            }
+            assert!(
+                inside > 0 && outside > 0 && turned > 0,
+                "{inside} {outside} {turned}"
+            );
+        }
+        // Answers given a turn away (the pieces of these tables that meet
+        // the table's edges share its turn, so the turn itself is tested
+        // here): around both plane edges, a turn up or down.
+        let table = NominalRectangle::new([30.0, 120.0], [-20.0, 160.0], 1e-3);
+        for k in 0..=400 {
+            let psi = -30.0 + k as f32 * 0.5;
+            for (theta, m) in [(50.0, 1.0), (60.0, -1.0), (150.0, 1.0)] {
+                assert_eq!(
+                    table.holds_turned([theta, psi + 360.0 * m], -360.0 * m),
+                    table.holds([theta, psi]),
+                    "{theta} {psi} {m}"
+                );
             }
         }
     }

@@ -47,6 +47,10 @@ const EXACT_SHARE: f64 = 0.6;
 /// their fit tolerance.
 const MEMBERSHIP_MARGIN_DEG: f64 = 1e-3;
 
+/// How far (degrees of direction angle) beyond its samples a piece's
+/// polynomials are still trusted.
+const REACH_SLACK_DEG: f32 = 1e-3;
+
 /// Samples per direction of a patch's fit (over the patch extended by
 /// [`MARGIN`] of its size on each side), and check points (between them).
 const FIT_SAMPLES: [usize; 2] = [10, 12];
@@ -101,9 +105,9 @@ struct Piece {
     /// well conditioned.
     centre: [f32; 2],
     matrix: [[f32; 2]; 2],
-    /// The direction angles its samples cover: e from `reach[0]` to
-    /// `reach[1]`, p from `reach[2]` to `reach[3]` around `centre[1]`. Its
-    /// polynomials are trusted only there.
+    /// The direction angles its samples cover, widened by [`REACH_SLACK_DEG`]:
+    /// e from `reach[0]` to `reach[1]`, p from `reach[2]` to `reach[3]`
+    /// around `centre[1]`. Its polynomials are trusted only there.
     reach: [f32; 4],
     /// Stage 2's inputs: the nominal angles less the rectangle's centre,
     /// scaled to [−1, 1] on the piece.
@@ -1004,12 +1008,8 @@ fn plane_from_centre(piece: &Piece, p: f32) -> f32 {
 /// `local` from the piece's centre ([`plane_from_centre`]).
 #[inline]
 fn reaches(piece: &Piece, e: f32, local: f32) -> bool {
-    const SLACK_DEG: f32 = 1e-3;
     let r = piece.reach;
-    (e >= r[0] - SLACK_DEG)
-        & (e <= r[1] + SLACK_DEG)
-        & (local >= r[2] - SLACK_DEG)
-        & (local <= r[3] + SLACK_DEG)
+    (e >= r[0]) & (e <= r[1]) & (local >= r[2]) & (local <= r[3])
 }
 
 /// The affine input map of a piece, at elevation `e` and plane `local`
@@ -1177,6 +1177,12 @@ fn fit_piece(
             reach[3].max(local),
         ];
     }
+    let reach = [
+        reach[0] - REACH_SLACK_DEG,
+        reach[1] + REACH_SLACK_DEG,
+        reach[2] - REACH_SLACK_DEG,
+        reach[3] + REACH_SLACK_DEG,
+    ];
     let piece = Piece {
         patch,
         nominal: NominalRectangle::new(elevation_deg, plane_deg, MEMBERSHIP_MARGIN_DEG),

@@ -39,7 +39,7 @@
 //! does the hand: run hand IK after rig mode where hand targets matter.
 //! `docs/rigging.md` has worked examples.
 
-use crate::arm::{blend_slerp, blend_slerp_f32, scaled_rotation, Baked};
+use crate::arm::{blend_slerp, blend_slerp_f32, scaled_rotation, scaled_z_axis, Baked};
 use crate::axes::{quat_to_isb, vec3_to_isb, Axes};
 use crate::error::Error;
 use crate::rotation::mirror_sagittal_f64;
@@ -851,17 +851,17 @@ impl Rig {
         // both rotations homogeneous (and side by side rather than nested),
         // the first scaled by |AC|² to match the second's |SC|²·|AC|².
         let [sc, ac] = baked.girdle;
-        let ac_in_clavicle = Vec3::new(0.0, 0.0, CLAVICLE_LENGTH as f32);
+        // AC in the clavicle is (0, 0, CLAVICLE_LENGTH).
+        let ac_in_clavicle = scaled_z_axis(sc) * CLAVICLE_LENGTH as f32;
         let line = if self.has_scapula {
-            scaled_rotation(sc, ac_in_clavicle)
+            ac_in_clavicle
         } else {
             let gh_in_scapula = Vec3::new(
                 GH_IN_SCAPULA[0] as f32,
                 GH_IN_SCAPULA[1] as f32,
                 GH_IN_SCAPULA[2] as f32,
             );
-            scaled_rotation(sc, ac_in_clavicle) * ac.length_squared()
-                + scaled_rotation(baked.chain, gh_in_scapula)
+            ac_in_clavicle * ac.length_squared() + scaled_rotation(baked.chain, gh_in_scapula)
         };
         let horizontal = (line.x * line.x + line.z * line.z).sqrt();
         let length = line.length();

@@ -87,6 +87,19 @@ pub(crate) fn scaled_hanging_axis(q: Quat) -> Vec3 {
     )
 }
 
+/// [`scaled_rotation`] of the z axis (0, 0, 1), written out for the reason
+/// [`scaled_hanging_axis`] is: the clavicle's line from SC to AC, in rig
+/// mode.
+#[inline(always)]
+pub(crate) fn scaled_z_axis(q: Quat) -> Vec3 {
+    let [x, y, z, w] = q.to_array();
+    Vec3::new(
+        2.0 * (x * z + w * y),
+        2.0 * (y * z - w * x),
+        (w * w + z * z) - (x * x + y * y),
+    )
+}
+
 /// `yes` where `condition` holds, `no` otherwise: between two values
 /// already computed, in the float registers, which compilers turn into a
 /// compare mask and no branch (a mask on the integer bits would be turned
@@ -458,6 +471,21 @@ mod tests {
             let scale = 10f32.powf((k % 7) as f32 - 3.0);
             let expected = scaled_rotation(q * scale, Vec3::NEG_Y);
             let axis = scaled_hanging_axis(q * scale);
+            assert!(
+                (axis - expected).length() <= 1e-6 * expected.length(),
+                "{q:?} {scale}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_scaled_z_axis_is_the_scaled_rotation_of_the_z_axis() {
+        for k in 0..1000 {
+            let a = k as f32 * 0.731;
+            let q = Quat::from_xyzw(a.sin(), (1.7 * a).cos(), (0.3 * a).sin(), (2.9 * a).cos());
+            let scale = 10f32.powf((k % 7) as f32 - 3.0);
+            let expected = scaled_rotation(q * scale, Vec3::Z);
+            let axis = scaled_z_axis(q * scale);
             assert!(
                 (axis - expected).length() <= 1e-6 * expected.length(),
                 "{q:?} {scale}"

@@ -35,7 +35,9 @@ pub(crate) use geometry::{blend_slerp, blend_slerp_f32};
 pub use geometry::{
     direction_angles_deg, direction_from_angles_deg, swing_from_hanging, HUMERUS_AXIS,
 };
-pub(crate) use geometry::{scaled_hanging_axis, scaled_rotation, swing_from_hanging_f32};
+pub(crate) use geometry::{
+    scaled_hanging_axis, scaled_rotation, scaled_z_axis, swing_from_hanging_f32,
+};
 
 pub(crate) use baked::Baked;
 use baked::BakedMap;

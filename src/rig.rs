@@ -759,7 +759,7 @@ impl Rig {
     /// own axes ([`FastRig`]); `None` where the f64 path must answer (an
     /// upper arm relative to the thorax whose components f32 cannot
     /// normalise, a direction without a baked fit).
-    #[inline]
+    #[inline(always)]
     fn evaluate_fast(&self, input: &RigInput) -> Result<Option<RigOutput>, Error> {
         let Some((upper_arm, arm)) = self.fast_arm(input) else {
             return Ok(None);

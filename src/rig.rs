@@ -44,7 +44,7 @@ use crate::axes::{quat_to_isb, vec3_to_isb, Axes};
 use crate::error::Error;
 use crate::rotation::mirror_sagittal_f64;
 use crate::solver::{at_working_scale, unit, unit_f32, Side, Solver};
-use glam::{DMat3, DQuat, DVec3, Mat3, Quat, Vec3, Vec4};
+use glam::{DMat3, DMat4, DQuat, DVec3, DVec4, Mat3, Mat4, Quat, Vec3, Vec4};
 
 /// The length of the clavicle from SC to AC (metres) in the landmark model
 /// that places GH for the data's clavicle line: a rounded adult value, the
@@ -264,8 +264,12 @@ struct FastRig {
     /// The aim offset's elevation and protraction turns, (cos, sin).
     aim_elevation: [f32; 2],
     aim_protraction: [f32; 2],
-    /// [`Rig::clavicle_after_aim`] in rig axes.
-    clavicle_after_aim: Quat,
+    /// The data's clavicle from the aim, `G · D(aim) · C` with `D` the
+    /// data's rotation in rig axes ([`FastRig::data_in_rig_axes`]) and `C`
+    /// [`Rig::clavicle_after_aim`]: linear in the aim's components, so one
+    /// 4 × 4 product (x, y, z, w order) instead of two quaternion products
+    /// and an axes change.
+    clavicle_from_aim: Mat4,
 }
 
 impl FastRig {
@@ -506,7 +510,7 @@ impl Rig {
                 scapula_data_bind_inverse: Quat::IDENTITY,
                 aim_elevation: [1.0, 0.0],
                 aim_protraction: [1.0, 0.0],
-                clavicle_after_aim: Quat::IDENTITY,
+                clavicle_from_aim: Mat4::IDENTITY,
             },
         };
         // The data at the bind arm direction.
@@ -539,6 +543,21 @@ impl Rig {
             Side::Left => DVec3::new(-1.0, -1.0, 1.0),
         };
         let to_rig = |q: DQuat| self.in_rig_axes(q).as_quat();
+        let data_to_rig = self.isb_to_axes * DMat3::from_diagonal(quat_mirror) * self.handedness;
+        // Column k: the product for the aim's k-th basis component (the
+        // vector part's through the axes change, the scalar's unchanged).
+        let (anatomy, after_aim) = (
+            self.in_rig_axes(self.anatomy_in_thorax),
+            self.in_rig_axes(self.clavicle_after_aim),
+        );
+        let column =
+            |aim_in_rig: DVec4| DVec4::from(anatomy * DQuat::from_vec4(aim_in_rig) * after_aim);
+        let clavicle_from_aim = DMat4::from_cols(
+            column(data_to_rig.x_axis.extend(0.0)),
+            column(data_to_rig.y_axis.extend(0.0)),
+            column(data_to_rig.z_axis.extend(0.0)),
+            column(DVec4::W),
+        );
         FastRig {
             arm_from_thorax: (DMat3::from_diagonal(mirror)
                 * DMat3::from_quat(self.anatomy_in_thorax.conjugate())
@@ -546,8 +565,7 @@ impl Rig {
                 .as_mat3(),
             elbow_in_upper_arm: (to_isb.transpose() * self.elbow_in_upper_arm).as_vec3(),
             anatomy_in_thorax: to_rig(self.anatomy_in_thorax),
-            data_to_rig: (self.isb_to_axes * DMat3::from_diagonal(quat_mirror) * self.handedness)
-                .as_mat3(),
+            data_to_rig: data_to_rig.as_mat3(),
             scapula_local_bind: to_rig(self.scapula_local_bind),
             scapula_in_anatomy_bind: to_rig(self.scapula_in_anatomy_bind),
             scapula_data_bind_inverse: self.scapula_data_bind_inverse.as_quat(),
@@ -559,7 +577,7 @@ impl Rig {
                 self.aim_offset.protraction.cos as f32,
                 self.aim_offset.protraction.sin as f32,
             ],
-            clavicle_after_aim: to_rig(self.clavicle_after_aim),
+            clavicle_from_aim: clavicle_from_aim.as_mat4(),
         }
     }
 
@@ -876,7 +894,7 @@ impl Rig {
             return Ok(None);
         }
         let weight = input.weight;
-        let data_clavicle = f.anatomy_in_thorax * f.data_in_rig_axes(aim) * f.clavicle_after_aim;
+        let data_clavicle = Quat::from_vec4(f.clavicle_from_aim * Vec4::from(aim));
         // Unit only where the clavicle's scale would reach an output (the
         // scapula's, the blend); otherwise the outputs' own normalisation
         // removes it. Scaled after the products (the same rotation), so

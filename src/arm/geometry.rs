@@ -463,33 +463,26 @@ mod tests {
         }
     }
 
+    /// The axes written out are the general scaled rotation of their axes,
+    /// over 1,000 rotations at seven scales.
     #[test]
-    fn the_scaled_hanging_axis_is_the_scaled_rotation_of_the_hanging_axis() {
-        for k in 0..1000 {
-            let a = k as f32 * 0.731;
-            let q = Quat::from_xyzw(a.sin(), (1.7 * a).cos(), (0.3 * a).sin(), (2.9 * a).cos());
-            let scale = 10f32.powf((k % 7) as f32 - 3.0);
-            let expected = scaled_rotation(q * scale, Vec3::NEG_Y);
-            let axis = scaled_hanging_axis(q * scale);
-            assert!(
-                (axis - expected).length() <= 1e-6 * expected.length(),
-                "{q:?} {scale}"
-            );
-        }
-    }
-
-    #[test]
-    fn the_scaled_z_axis_is_the_scaled_rotation_of_the_z_axis() {
-        for k in 0..1000 {
-            let a = k as f32 * 0.731;
-            let q = Quat::from_xyzw(a.sin(), (1.7 * a).cos(), (0.3 * a).sin(), (2.9 * a).cos());
-            let scale = 10f32.powf((k % 7) as f32 - 3.0);
-            let expected = scaled_rotation(q * scale, Vec3::Z);
-            let axis = scaled_z_axis(q * scale);
-            assert!(
-                (axis - expected).length() <= 1e-6 * expected.length(),
-                "{q:?} {scale}"
-            );
+    fn written_out_axes_are_the_scaled_rotations_of_their_axes() {
+        let axes = [
+            (scaled_hanging_axis as fn(Quat) -> Vec3, Vec3::NEG_Y),
+            (scaled_z_axis, Vec3::Z),
+        ];
+        for (written_out, axis) in axes {
+            for k in 0..1000 {
+                let a = k as f32 * 0.731;
+                let q = Quat::from_xyzw(a.sin(), (1.7 * a).cos(), (0.3 * a).sin(), (2.9 * a).cos());
+                let scale = 10f32.powf((k % 7) as f32 - 3.0);
+                let expected = scaled_rotation(q * scale, axis);
+                let got = written_out(q * scale);
+                assert!(
+                    (got - expected).length() <= 1e-6 * expected.length(),
+                    "{axis:?} {q:?} {scale}"
+                );
+            }
         }
     }
 

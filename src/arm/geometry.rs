@@ -281,7 +281,7 @@ blend_slerp!(
     /// by the arc from [`approximate_atan2_f32`] (3e-7 rad) and sines to
     /// degree 11 (5.7e-8 on [0, π/2]); no libm call, where glam's slerp
     /// makes four.
-    #[inline]
+    #[inline(always)]
     blend_slerp_f32(Quat, f32),
     approximate_atan2_f32,
     taylor_sin_f32,

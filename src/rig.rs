@@ -869,17 +869,18 @@ impl Rig {
         // both rotations homogeneous (and side by side rather than nested),
         // the first scaled by |AC|² to match the second's |SC|²·|AC|².
         let [sc, ac] = baked.girdle;
-        // AC in the clavicle is (0, 0, CLAVICLE_LENGTH).
-        let ac_in_clavicle = scaled_z_axis(sc) * CLAVICLE_LENGTH as f32;
+        // SC · (AC in the clavicle), AC in the clavicle being
+        // (0, 0, CLAVICLE_LENGTH): SC → AC, homogeneous.
+        let sc_to_ac = scaled_z_axis(sc) * CLAVICLE_LENGTH as f32;
         let line = if self.has_scapula {
-            ac_in_clavicle
+            sc_to_ac
         } else {
             let gh_in_scapula = Vec3::new(
                 GH_IN_SCAPULA[0] as f32,
                 GH_IN_SCAPULA[1] as f32,
                 GH_IN_SCAPULA[2] as f32,
             );
-            ac_in_clavicle * ac.length_squared() + scaled_rotation(baked.chain, gh_in_scapula)
+            sc_to_ac * ac.length_squared() + scaled_rotation(baked.chain, gh_in_scapula)
         };
         let horizontal = (line.x * line.x + line.z * line.z).sqrt();
         let length = line.length();

@@ -215,8 +215,7 @@ impl NominalRectangle {
     /// Whether (θ, ψ) lies in the rectangle (ψ in any turn).
     #[inline(always)]
     fn holds(&self, [theta, psi]: [f32; 2]) -> bool {
-        ((theta - self.centre[0]).abs() <= self.half_extent[0])
-            & (wrap_half_turn(psi - self.centre[1]).abs() <= self.half_extent[1])
+        self.holds_from_centre(theta, wrap_half_turn(psi - self.centre[1]))
     }
 
     /// [`NominalRectangle::holds`] for a ψ whose difference from the
@@ -225,8 +224,7 @@ impl NominalRectangle {
     /// two selects (a piece's [`Piece::table_turn`] for answers on it).
     #[inline(always)]
     fn holds_turned(&self, [theta, psi]: [f32; 2], turn: f32) -> bool {
-        ((theta - self.centre[0]).abs() <= self.half_extent[0])
-            & (((psi - self.centre[1]) + turn).abs() <= self.half_extent[1])
+        self.holds_from_centre(theta, (psi - self.centre[1]) + turn)
     }
 
     /// [`NominalRectangle::holds`] for a ψ in the rectangle's own turn (the
@@ -234,8 +232,15 @@ impl NominalRectangle {
     /// for its own rectangle: no wrap needed.
     #[inline(always)]
     fn holds_in_turn(&self, [theta, psi]: [f32; 2]) -> bool {
+        self.holds_from_centre(theta, psi - self.centre[1])
+    }
+
+    /// The test the three above share, with ψ's difference from the centre
+    /// (in whichever turn each brings it to).
+    #[inline(always)]
+    fn holds_from_centre(&self, theta: f32, psi_from_centre: f32) -> bool {
         ((theta - self.centre[0]).abs() <= self.half_extent[0])
-            & ((psi - self.centre[1]).abs() <= self.half_extent[1])
+            & (psi_from_centre.abs() <= self.half_extent[1])
     }
 }
 
@@ -723,10 +728,11 @@ impl BakedMap {
         }
         for _ in 0..6 {
             let piece = &self.pieces[current];
-            if !reached(piece) {
+            let local = plane_from_centre(piece, p);
+            if !reaches(piece, e, local) {
                 return None;
             }
-            let nominal = self.nominal(piece, e, plane_from_centre(piece, p))?;
+            let nominal = self.nominal(piece, e, local)?;
             let [theta, psi] = nominal;
             if piece.nominal.holds_in_turn(nominal) {
                 return Some((current, nominal));
@@ -1199,12 +1205,13 @@ fn fit_piece(
         // Set when the piece joins the map, which knows the table.
         table_turn: None,
     };
+    // The run time's own arithmetic from the f32 angles.
     let stage_one_inputs = |points: &[Point]| -> Vec<(f32, f32)> {
         points
             .iter()
             .map(|s| {
-                let p = wrap_angle(s.p, 180.0) as f32;
-                affine(centre, matrix, s.e as f32, wrap_half_turn(p - centre[1]))
+                let local = plane_from_centre(&piece, wrap_angle(s.p, 180.0) as f32);
+                affine(piece.centre, piece.matrix, s.e as f32, local)
             })
             .collect()
     };

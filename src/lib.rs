@@ -59,6 +59,7 @@ mod fast;
 mod interpolation;
 mod paper;
 mod parallel;
+mod report;
 pub mod rig;
 mod rotation;
 mod solver;
@@ -74,12 +75,11 @@ pub use arm::{direction_angles_deg, direction_from_angles_deg, swing_from_hangin
 pub use cell::Cell;
 pub use error::Error;
 pub use interpolation::Interpolation;
+pub use report::{ArmPieceFit, ArmPieceReport, FastPathReport};
 pub use rotation::{
     angle_between, humerothoracic_deg, mirror_sagittal, mirror_sagittal_f64, Axis, EulerSequence,
 };
-pub use solver::{
-    ArmPosture, FastPathReport, Options, OutOfRange, ShoulderPose, ShoulderPoseF64, Side, Solver,
-};
+pub use solver::{ArmPosture, Options, OutOfRange, ShoulderPose, ShoulderPoseF64, Side, Solver};
 pub use table::{
     Joint, MotionTable, TableError, TableErrorKind, EMBEDDED_TABLE, MAX_TABLE_BYTES,
     MAX_TABLE_NODES,

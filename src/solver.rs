@@ -16,6 +16,7 @@ use crate::fast::CellPolynomials;
 use crate::interpolation::Interpolation;
 use crate::paper::PaperModel;
 use crate::parallel::unshared;
+use crate::report::{ArmPieceReport, FastPathReport};
 use crate::rotation::{mirror_sagittal, mirror_sagittal_f64, EulerSequence};
 use crate::table::{Joint, MotionTable};
 use glam::{DQuat, DVec3, Quat, Vec3};
@@ -172,25 +173,6 @@ impl CellSource for FastPaper {
 
 /// Where arm mode found a humerus direction on the data (see [`Solver::arm_posture`]).
 pub type ArmPosture = ArmSolution;
-
-/// How well a solver's fast path fits the exact method ([`Solver::fast_path_report`]).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct FastPathReport {
-    /// Paper mode's table cells.
-    pub paper_cells: usize,
-    /// Cells whose polynomial missed [`Solver::FAST_PATH_TOLERANCE_RAD`] on
-    /// its check points, which are evaluated exactly instead.
-    pub paper_exact_cells: usize,
-    /// The largest error found on the check points (radians, any joint).
-    pub paper_worst_error_rad: f64,
-    /// Arm mode's baked pieces (patches of the extended map, or parts of them).
-    pub arm_pieces: usize,
-    /// Pieces whose fit missed its tolerances, answered by the reference
-    /// inversion instead (slowly).
-    pub arm_exact_pieces: usize,
-    /// The largest girdle error of arm mode's fits on their check points (radians).
-    pub arm_worst_error_rad: f64,
-}
 
 impl Solver {
     /// The fast path's accuracy: paper mode's [`Solver::evaluate`] is within
@@ -423,6 +405,16 @@ impl Solver {
             arm_exact_pieces,
             arm_worst_error_rad,
         }
+    }
+
+    /// Arm mode's baked map piece by piece: where each piece lies, which
+    /// polynomials it holds and how well they fit the exact inversion, in
+    /// the map's order (band by band from the hanging arm, sector by sector).
+    /// The worst of the pieces' girdle errors is
+    /// [`FastPathReport::arm_worst_error_rad`]. Builds the list (allocates):
+    /// for reports, not for the hot path.
+    pub fn arm_piece_reports(&self) -> Vec<ArmPieceReport> {
+        self.arm.piece_reports()
     }
 
     /// Heap bytes held by the solver, besides the `Solver` value itself.

@@ -590,3 +590,95 @@ fn arm_mode_works_on_other_tables() {
         }
     }
 }
+
+/// The fit report's pieces tile the sphere's nominal angles (every
+/// elevation, one turn of planes) without overlap, the table's own pieces
+/// tile the table, and the report's counts and worst error are the
+/// summary's; every fitted piece is within the fast path's tolerance. On
+/// the shipped table and on one of another shape, for every interpolation.
+#[test]
+fn the_fit_report_tiles_the_sphere_and_agrees_with_the_summary() {
+    let shifted = variant_table(|_, _| true, |p, e| (if p == 90.0 { 110.0 } else { p }, e));
+    for text in [shoulder_ik::EMBEDDED_TABLE, shifted.as_str()] {
+        let table = MotionTable::parse(text).unwrap();
+        let (elevations, planes) = (table.elevations_deg(), table.planes_deg());
+        let table_bounds = [
+            [elevations[0], elevations[elevations.len() - 1]],
+            [planes[0], planes[planes.len() - 1]],
+        ];
+        for method in Interpolation::ALL {
+            let options = Options {
+                interpolation: method,
+                ..Options::default()
+            };
+            let solver = Solver::from_table_text(text, options).unwrap();
+            let summary = solver.fast_path_report();
+            let pieces = solver.arm_piece_reports();
+            assert_eq!(pieces.len(), summary.arm_pieces);
+            let unfitted = pieces.iter().filter(|p| p.fit.is_none()).count();
+            assert_eq!(unfitted, summary.arm_exact_pieces);
+            let worst = pieces
+                .iter()
+                .filter_map(|p| p.fit)
+                .map(|f| f.girdle_error_rad)
+                .fold(0.0, f64::max);
+            assert_eq!(worst, summary.arm_worst_error_rad, "{method:?}");
+            for fit in pieces.iter().filter_map(|p| p.fit) {
+                assert!(fit.girdle_error_rad <= Solver::FAST_PATH_TOLERANCE_RAD);
+                assert!(fit.twist_error_rad <= Solver::FAST_PATH_TOLERANCE_RAD);
+                assert!(fit.coefficient_groups > 0);
+            }
+            let groups: usize = pieces
+                .iter()
+                .filter_map(|p| p.fit)
+                .map(|f| f.coefficient_groups)
+                .sum();
+            assert!(16 * groups < solver.heap_bytes());
+            // Areas: the pieces' sum to the sphere's rectangle of nominal
+            // angles, the table's pieces' to the table.
+            let area = |p: &&shoulder_ik::ArmPieceReport| {
+                (p.elevation_deg[1] - p.elevation_deg[0]) * (p.plane_deg[1] - p.plane_deg[0])
+            };
+            let total: f64 = pieces.iter().map(|p| area(&p)).sum();
+            assert!((total - 180.0 * 360.0).abs() < 1e-6, "{total}");
+            let inside: Vec<_> = pieces.iter().filter(|p| p.inside_table).collect();
+            let table_area = (table_bounds[0][1] - table_bounds[0][0])
+                * (table_bounds[1][1] - table_bounds[1][0]);
+            let inside_area: f64 = inside.iter().map(area).sum();
+            assert!((inside_area - table_area).abs() < 1e-6, "{inside_area}");
+            for piece in &pieces {
+                assert_eq!(
+                    piece.inside_table,
+                    piece.band == "table" && piece.sector == "table"
+                );
+                if piece.inside_table {
+                    for k in 0..2 {
+                        assert!(piece.elevation_deg[k] >= table_bounds[0][0] - 1e-9);
+                        assert!(piece.elevation_deg[k] <= table_bounds[0][1] + 1e-9);
+                        assert!(piece.plane_deg[k] >= table_bounds[1][0] - 1e-9);
+                        assert!(piece.plane_deg[k] <= table_bounds[1][1] + 1e-9);
+                    }
+                }
+            }
+            // No overlap: points off every boundary lie in exactly one piece.
+            let start = pieces
+                .iter()
+                .map(|p| p.plane_deg[0])
+                .fold(f64::INFINITY, f64::min);
+            for a in 0..90 {
+                for b in 0..120 {
+                    let elevation = (a as f64 + 0.37) * 2.0;
+                    let plane = start + (b as f64 + 0.41) * 3.0;
+                    let holding = pieces
+                        .iter()
+                        .filter(|p| {
+                            (p.elevation_deg[0]..p.elevation_deg[1]).contains(&elevation)
+                                && (p.plane_deg[0]..p.plane_deg[1]).contains(&plane)
+                        })
+                        .count();
+                    assert_eq!(holding, 1, "{method:?} at ({elevation}, {plane})");
+                }
+            }
+        }
+    }
+}

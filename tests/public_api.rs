@@ -28,6 +28,8 @@ const PUBLIC: &[&str] = &[
     "EulerSequence",
     "ArmPosture",
     "FastPathReport",
+    "ArmPieceReport",
+    "ArmPieceFit",
     "Options",
     "OutOfRange",
     "ShoulderPose",

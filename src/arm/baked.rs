@@ -29,6 +29,7 @@ use super::geometry::{approximate_atan2_f32x4, select};
 use super::kernel::{kernel, pack, packed_len, Kernel, DEGREES, MAX_DEGREE};
 use crate::interpolation::align_hemisphere;
 use crate::parallel::{build_threads, map_indices, unshared};
+use crate::report::{ArmPieceFit, ArmPieceReport};
 use crate::rotation::wrap_angle;
 use glam::{DQuat, Quat, Vec3, Vec4};
 use std::sync::Arc;
@@ -187,6 +188,9 @@ pub(crate) struct BakedMap {
     grid: Vec<[u16; 2]>,
     /// The largest fit error found on the check points (radians, girdle).
     worst_error_rad: f64,
+    /// Per piece, what the fit report tells of its fit (`None` where the
+    /// reference answers); never read at run time.
+    notes: Vec<Option<FitNotes>>,
     /// The table's nominal rectangle widened by the edge tolerance.
     table: NominalRectangle,
 }
@@ -503,6 +507,7 @@ impl BakedMap {
             coefficients: Vec::new(),
             grid: Vec::new(),
             worst_error_rad: 0.0,
+            notes: Vec::new(),
             table: NominalRectangle::new(
                 extension.table_elevations_deg(),
                 extension.table_planes_deg(),
@@ -522,6 +527,7 @@ impl BakedMap {
         map.coefficients.shrink_to_fit();
         map.pieces.shrink_to_fit();
         map.patches.shrink_to_fit();
+        map.notes.shrink_to_fit();
         map
     }
 
@@ -539,14 +545,15 @@ impl BakedMap {
             let (table, own) = (self.table.centre[1], piece.nominal.centre[1]);
             let widths = piece.nominal.half_extent[1] + self.table.half_extent[1];
             piece.table_turn = (widths < 179.0).then(|| 360.0 * ((table - own) / 360.0).round());
-            if let Some((coefficients, fit, error)) = fit {
+            if let Some(found) = &fit {
                 piece.fit = Some(Fit {
                     offset: self.coefficients.len(),
-                    ..fit
+                    ..found.fit
                 });
-                self.coefficients.extend(coefficients);
-                self.worst_error_rad = self.worst_error_rad.max(error);
+                self.coefficients.extend(&found.coefficients);
+                self.worst_error_rad = self.worst_error_rad.max(found.notes.girdle_error_rad);
             }
+            self.notes.push(fit.map(|found| found.notes));
             self.pieces.push(piece);
         }
     }
@@ -813,6 +820,7 @@ impl BakedMap {
             + self.grid.capacity() * std::mem::size_of::<[u16; 2]>()
             + self.pieces.capacity() * std::mem::size_of::<Piece>()
             + self.patches.capacity() * std::mem::size_of::<PatchPieces>()
+            + self.notes.capacity() * std::mem::size_of::<Option<FitNotes>>()
             + (self.band_tops.capacity() + self.sector_ends.capacity()) * 8
     }
 
@@ -827,6 +835,43 @@ impl BakedMap {
     /// The largest girdle fit error on the check points (radians).
     pub(crate) fn worst_error_rad(&self) -> f64 {
         self.worst_error_rad
+    }
+
+    /// Every piece as the fit report tells of it, in the map's order.
+    pub(crate) fn piece_reports(&self) -> Vec<ArmPieceReport> {
+        let mut reports = Vec::with_capacity(self.pieces.len());
+        for patch in &self.patches {
+            let [rows, columns] = patch.splits;
+            for a in 0..rows {
+                for b in 0..columns {
+                    let index = patch.first + a * columns + b;
+                    let piece = &self.pieces[index];
+                    let [elevation_deg, plane_deg] = piece_bounds(&piece.patch, patch.splits, a, b);
+                    let fit = piece.fit.zip(self.notes[index]).map(|(fit, notes)| {
+                        let [nominal, girdle, twist] =
+                            notes.degrees.map(|[e, p]| (usize::from(e), usize::from(p)));
+                        ArmPieceFit {
+                            nominal_degrees: nominal,
+                            girdle_degrees: girdle,
+                            twist_degrees: twist,
+                            girdle_error_rad: notes.girdle_error_rad,
+                            twist_error_rad: notes.twist_error_rad,
+                            // Stage 1's, the girdle's, then the twist's.
+                            coefficient_groups: fit.twist_offset + packed_len::<TWIST>(twist),
+                        }
+                    });
+                    reports.push(ArmPieceReport {
+                        elevation_deg,
+                        plane_deg,
+                        band: piece.patch.band.name(),
+                        sector: piece.patch.sector.name(),
+                        inside_table: piece.in_table,
+                        fit,
+                    });
+                }
+            }
+        }
+        reports
     }
 }
 
@@ -847,10 +892,53 @@ fn patches_of(extension: &Extension) -> Vec<Patch> {
         .collect()
 }
 
+/// A piece's fit that met the tolerances, as found.
+#[derive(Clone, Debug)]
+struct Found {
+    coefficients: Vec<Vec4>,
+    fit: Fit,
+    notes: FitNotes,
+}
+
+/// What the fit report tells of a fitted piece besides where it lies,
+/// kept small (the report is built from it on demand): the degree pairs
+/// (elevation, plane) of stage 1, the girdle and the twist, and the worst
+/// errors on the check points (radians).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct FitNotes {
+    degrees: [[u8; 2]; 3],
+    girdle_error_rad: f64,
+    twist_error_rad: f64,
+}
+
+impl FitNotes {
+    fn new(degrees: [(usize, usize); 3], (girdle_error_rad, twist_error_rad): (f64, f64)) -> Self {
+        FitNotes {
+            degrees: degrees.map(|(e, p)| [e as u8, p as u8]),
+            girdle_error_rad,
+            twist_error_rad,
+        }
+    }
+}
+
 /// A patch's pieces as fitted, before they join the map: the uniform split
-/// and, per piece, its fit (coefficients, fit, worst error) if one met the
-/// tolerances.
-type FittedPieces = Vec<(Piece, Option<(Vec<Vec4>, Fit, f64)>)>;
+/// and, per piece, its fit if one met the tolerances.
+type FittedPieces = Vec<(Piece, Option<Found>)>;
+
+/// The nominal bounds (elevation, plane) of part (`a`, `b`) of a patch
+/// split uniformly into `splits`.
+fn piece_bounds(patch: &Patch, splits: [usize; 2], a: usize, b: usize) -> [[f64; 2]; 2] {
+    let part = |[low, high]: [f64; 2], k: usize, n: usize| {
+        [
+            low + (high - low) * k as f64 / n as f64,
+            low + (high - low) * (k + 1) as f64 / n as f64,
+        ]
+    };
+    [
+        part(patch.elevation_deg, a, splits[0]),
+        part(patch.plane_deg, b, splits[1]),
+    ]
+}
 
 /// One patch's fit, ready for [`BakedMap::add_patch`].
 struct FittedPatch {
@@ -915,16 +1003,7 @@ fn fit_patch(
         let mut hopeless = false;
         for a in 0..splits[0] {
             for b in 0..splits[1] {
-                let [e0, e1] = patch.elevation_deg;
-                let [p0, p1] = patch.plane_deg;
-                let elevation = [
-                    e0 + (e1 - e0) * a as f64 / splits[0] as f64,
-                    e0 + (e1 - e0) * (a + 1) as f64 / splits[0] as f64,
-                ];
-                let plane = [
-                    p0 + (p1 - p0) * b as f64 / splits[1] as f64,
-                    p0 + (p1 - p0) * (b + 1) as f64 / splits[1] as f64,
-                ];
+                let [elevation, plane] = piece_bounds(&patch, splits, a, b);
                 let (piece, fit, miss) = fit_piece(extension, source, patch, elevation, plane);
                 all &= fit.is_some();
                 hopeless |= fit.is_none() && miss > HOPELESS;
@@ -1080,7 +1159,7 @@ fn fit_piece(
     patch: Patch,
     elevation_deg: [f64; 2],
     plane_deg: [f64; 2],
-) -> (Piece, Option<(Vec<Vec4>, Fit, f64)>, f64) {
+) -> (Piece, Option<Found>, f64) {
     let [e0, e1] = elevation_deg;
     let [p0, p1] = plane_deg;
     let margin_e = (e1 - e0) * MARGIN;
@@ -1385,7 +1464,11 @@ fn fit_piece(
             coefficients.extend(&twist_packed);
             let errors = girdle_errors(&fit, &coefficients, &nominals);
             if within(errors, 1.0) {
-                break 'exact Some((coefficients, fit, errors.0));
+                break 'exact Some(Found {
+                    coefficients,
+                    fit,
+                    notes: FitNotes::new([degrees, girdle_degrees, twist_degrees], errors),
+                });
             }
         }
         None
@@ -1439,7 +1522,12 @@ fn fit_piece(
         // The check: the run time's own computation, in f32.
         let errors = girdle_errors(&fit, &coefficients, &check_nominals);
         if within(errors, 1.0) {
-            return (piece, Some((coefficients, fit, errors.0)), 0.0);
+            let found = Found {
+                coefficients,
+                fit,
+                notes: FitNotes::new([nominal_degrees, degrees, degrees], errors),
+            };
+            return (piece, Some(found), 0.0);
         }
         best_miss =
             best_miss.min((errors.0 / GIRDLE_TOLERANCE_RAD).max(errors.1 / TWIST_TOLERANCE_RAD));
@@ -1488,7 +1576,7 @@ mod tests {
                         .map(|(piece, fit)| {
                             let fit = fit
                                 .as_ref()
-                                .map(|(c, f, e)| (c.clone(), f.girdle_offset, *e));
+                                .map(|f| (f.coefficients.clone(), f.fit.girdle_offset, f.notes));
                             (piece.centre, fit)
                         })
                         .collect();

@@ -126,6 +126,19 @@ pub(crate) enum Band {
     OverheadConverge,
 }
 
+impl Band {
+    /// The band's name in fit reports ([`crate::ArmPieceReport::band`]).
+    pub(crate) fn name(self) -> &'static str {
+        match self {
+            Band::RestConverge => "rest converging",
+            Band::Rest => "rest",
+            Band::Data(_) => "table",
+            Band::Overhead => "overhead",
+            Band::OverheadConverge => "overhead converging",
+        }
+    }
+}
+
 /// A sector of nominal planes of elevation.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum Sector {
@@ -137,6 +150,18 @@ pub(crate) enum Sector {
     HoldHigh,
     /// Behind the back: the highest plane blending into the lowest.
     Behind,
+}
+
+impl Sector {
+    /// The sector's name in fit reports ([`crate::ArmPieceReport::sector`]).
+    pub(crate) fn name(self) -> &'static str {
+        match self {
+            Sector::HoldLow => "held low",
+            Sector::Data(_) => "table",
+            Sector::HoldHigh => "held high",
+            Sector::Behind => "behind",
+        }
+    }
 }
 
 /// Where one formula of the extension holds: a band by a sector, with its

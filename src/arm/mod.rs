@@ -177,4 +177,9 @@ impl ArmModel {
         let (pieces, exact) = self.baked.piece_counts();
         (pieces, exact, self.baked.worst_error_rad())
     }
+
+    /// The baked map's pieces as the fit report tells of them.
+    pub(crate) fn piece_reports(&self) -> Vec<crate::report::ArmPieceReport> {
+        self.baked.piece_reports()
+    }
 }

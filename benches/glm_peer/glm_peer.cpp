@@ -351,12 +351,13 @@ int main(int argc, char **argv) {
                 peer_ns / single_ns);
     std::printf("  %-40s %9.1f ns/evaluation   %6.1fx faster than the peer\n", "sik_solver_evaluate_batch", batch_ns,
                 peer_ns / batch_ns);
-    std::printf("arm mode, %zu humeri per set, best of %d rounds (ratio to sik_solver_evaluate in this run):\n",
+    std::printf("arm mode, %zu humeri per set, best of %d rounds (single calls: ratio to sik_solver_evaluate, "
+                "batches: to sik_solver_evaluate_batch, in this run):\n",
                 arm_count, repeats);
     for (const ArmSet &set : sets) {
         const double arm_single = race.best_ns(set.single_run), arm_batch_ns = race.best_ns(set.batch_run);
-        std::printf("  %-24s single %7.1f ns (%4.2fx paper)   batch %7.1f ns (%4.2fx paper)\n", set.name, arm_single,
-                    arm_single / single_ns, arm_batch_ns, arm_batch_ns / single_ns);
+        std::printf("  %-24s single %7.1f ns (%4.2fx paper)   batch %7.1f ns (%4.2fx paper batch)\n", set.name,
+                    arm_single, arm_single / single_ns, arm_batch_ns, arm_batch_ns / batch_ns);
     }
     std::printf("rig mode, same humeri, best of %d rounds (ratio to sik_solver_evaluate_arm on the set in this run):\n",
                 repeats);

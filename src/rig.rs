@@ -651,6 +651,13 @@ impl Rig {
     /// ([`Error::InvalidWeight`]), and for a rejecting solver an arm outside
     /// the data ([`Error::OutsideData`]).
     pub fn evaluate(&self, input: &RigInput) -> Result<RigOutput, Error> {
+        self.evaluate_inline(input)
+    }
+
+    /// [`Rig::evaluate`], always inlined: what the C boundary's export
+    /// calls (see [`Solver::evaluate_arm_inline`]).
+    #[inline(always)]
+    pub(crate) fn evaluate_inline(&self, input: &RigInput) -> Result<RigOutput, Error> {
         validate(input)?;
         match self.evaluate_fast(input)? {
             Some(output) => Ok(output),

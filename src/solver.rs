@@ -438,6 +438,18 @@ impl Solver {
     /// the data gives for the direction of that humerus. Non-unit quaternions
     /// are normalised; zero, NaN or infinite ones are an error.
     pub fn evaluate_arm(&self, humerus_in_thorax: Quat) -> Result<ShoulderPose, Error> {
+        self.evaluate_arm_inline(humerus_in_thorax)
+    }
+
+    /// [`Solver::evaluate_arm`], always inlined: what the C boundary's
+    /// export calls, where a call and the copy of its result out of it cost
+    /// every single call about 10 ns (the batches' rare fallbacks call the
+    /// outlined one, which keeps their loops small).
+    #[inline(always)]
+    pub(crate) fn evaluate_arm_inline(
+        &self,
+        humerus_in_thorax: Quat,
+    ) -> Result<ShoulderPose, Error> {
         // The fast path in f32 (the baked girdle is f32 already); inputs f32
         // cannot normalise, and directions without a fit, take the f64 path,
         // which also gives the errors.

@@ -284,7 +284,7 @@ pub unsafe extern "C" fn sik_rig_evaluate(
         // SAFETY: the caller guarantees `input` is NULL or readable.
         let input = unsafe { read(input, "input") }?;
         check_output(out, "out")?;
-        let output = rig.evaluate(&input.into())?;
+        let output = rig.evaluate_inline(&input.into())?;
         // SAFETY: checked above; writable by the caller's guarantee.
         unsafe { write(out, output.into()) };
         Ok(())

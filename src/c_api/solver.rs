@@ -318,7 +318,11 @@ pub unsafe extern "C" fn sik_solver_evaluate_arm(
     // cannot forward (it waits until they are written out).
     let humerus = Quat::from(humerus_in_thorax);
     // SAFETY: forwarded caller guarantees on `solver` and `out_pose`.
-    unsafe { evaluate_into(solver, out_pose, move |solver| solver.evaluate_arm(humerus)) }
+    unsafe {
+        evaluate_into(solver, out_pose, move |solver| {
+            solver.evaluate_arm_inline(humerus)
+        })
+    }
 }
 
 /// Arm mode from the direction of the humerus alone.

@@ -484,6 +484,16 @@ impl Solver {
     /// and the girdle from the data. Non-unit vectors are normalised; zero,
     /// NaN or infinite ones are an error.
     pub fn evaluate_direction(&self, humerus_axis_in_thorax: Vec3) -> Result<ShoulderPose, Error> {
+        self.evaluate_direction_inline(humerus_axis_in_thorax)
+    }
+
+    /// [`Solver::evaluate_direction`], always inlined: what the C boundary's
+    /// export calls (see [`Solver::evaluate_arm_inline`]).
+    #[inline(always)]
+    pub(crate) fn evaluate_direction_inline(
+        &self,
+        humerus_axis_in_thorax: Vec3,
+    ) -> Result<ShoulderPose, Error> {
         let fast = unit_f32(humerus_axis_in_thorax.to_array()).and_then(|components| {
             let [x, y, z] = components;
             let direction = match self.options.side {

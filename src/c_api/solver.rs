@@ -351,7 +351,7 @@ pub unsafe extern "C" fn sik_solver_evaluate_direction(
     // SAFETY: forwarded caller guarantees on `solver` and `out_pose`.
     unsafe {
         evaluate_into(solver, out_pose, |solver| {
-            solver.evaluate_direction(humerus_axis_in_thorax.into())
+            solver.evaluate_direction_inline(humerus_axis_in_thorax.into())
         })
     }
 }

@@ -347,7 +347,7 @@ impl Solver {
 
     /// [`Solver::evaluate_arm`] of four humeri, identical to four calls,
     /// handing each pose to `write(k, pose)` in order: the fast path of all
-    /// four at once ([`ArmModel::fast_four`]), the single call for any that
+    /// four located at once ([`ArmModel::locate_four`]), the single call for any that
     /// it does not answer.
     #[inline]
     fn evaluate_arm_four(
@@ -365,10 +365,13 @@ impl Solver {
             return Ok(());
         }
         let right = scaled.map(|humerus| self.to_right_f32(humerus.unwrap_or(Quat::IDENTITY)));
-        let baked = self.arm.fast_four(right.map(scaled_hanging_axis), false);
+        // Located four at a time, then each lane answered and written in
+        // turn (not all four answers first: that kept four of them in memory
+        // between two loops).
+        let located = self.arm.locate_four(right.map(scaled_hanging_axis));
         for k in 0..4 {
-            let pose = match &baked[k] {
-                Some(baked) => self.pose_from_baked(baked, right[k])?,
+            let pose = match self.arm.fast_located(located[k], false) {
+                Some(baked) => self.pose_from_baked(&baked, right[k])?,
                 None => self.evaluate_arm(humeri[k])?,
             };
             write(k, pose);

@@ -295,6 +295,35 @@ fn direction_angles_deg(direction: Vec3) -> [f32; 2] {
     [angles.x, angles.y]
 }
 
+/// Where a direction lies for the baked map: its grid cell and its angles
+/// (elevation, plane; degrees), as a single call finds them.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Located {
+    cell: usize,
+    angles_deg: [f32; 2],
+}
+
+/// Four directions located at once (any positive scales), each lane as
+/// [`BakedMap::evaluate`] would locate it: the angles of all four side by
+/// side (each angle's chain of dependent steps, a square root, a division
+/// and the arctangent's polynomial, is most of what an evaluation waits for
+/// before its pieces can be read, and side by side the four chains cost
+/// one, in half the instructions).
+#[inline]
+pub(crate) fn locate_four(directions: [Vec3; 4]) -> [Located; 4] {
+    let [a, b, c, d] = directions;
+    let x = Vec4::new(a.x, b.x, c.x, d.x);
+    let y = Vec4::new(a.y, b.y, c.y, d.y);
+    let z = Vec4::new(a.z, b.z, c.z, d.z);
+    let horizontal = (x * x + z * z).sqrt();
+    let elevation = approximate_atan2_f32x4(horizontal, -y) * DEGREES_PER_RADIAN;
+    let plane = approximate_atan2_f32x4(x, z) * DEGREES_PER_RADIAN;
+    std::array::from_fn(|k| Located {
+        cell: grid_cell(directions[k]),
+        angles_deg: [elevation[k], plane[k]],
+    })
+}
+
 /// The grid's chart of the sphere of directions (any positive scale):
 /// height `y / (|x| + |y| + |z|)` from −1 (hanging) to 1 (straight up),
 /// and turn, a monotone stand-in for the plane angle from 0 (−180°)
@@ -763,23 +792,18 @@ impl BakedMap {
     }
 
     /// [`BakedMap::evaluate`] of four directions, identical to four calls
-    /// (every lane computes what the single call's lanes do). Their angles
-    /// come four at a time: each angle's chain of dependent steps (a square
-    /// root, a division, the arctangent's polynomial) is most of what an
-    /// evaluation waits for before its pieces can be read, and side by side
-    /// the four chains cost one, in half the instructions.
+    /// (every lane computes what the single call's lanes do), located four
+    /// at a time ([`locate_four`]).
     #[inline]
     pub(crate) fn evaluate_four(&self, directions: [Vec3; 4], twist: bool) -> [Option<Baked>; 4] {
-        let [a, b, c, d] = directions;
-        let x = Vec4::new(a.x, b.x, c.x, d.x);
-        let y = Vec4::new(a.y, b.y, c.y, d.y);
-        let z = Vec4::new(a.z, b.z, c.z, d.z);
-        let horizontal = (x * x + z * z).sqrt();
-        let elevation = approximate_atan2_f32x4(horizontal, -y) * DEGREES_PER_RADIAN;
-        let plane = approximate_atan2_f32x4(x, z) * DEGREES_PER_RADIAN;
-        std::array::from_fn(|k| {
-            self.evaluate_at(grid_cell(directions[k]), elevation[k], plane[k], twist)
-        })
+        locate_four(directions).map(|located| self.evaluate_located(located, twist))
+    }
+
+    /// [`BakedMap::evaluate`] of a direction located by [`locate_four`].
+    #[inline]
+    pub(crate) fn evaluate_located(&self, located: Located, twist: bool) -> Option<Baked> {
+        let Located { cell, angles_deg } = located;
+        self.evaluate_at(cell, angles_deg[0], angles_deg[1], twist)
     }
 
     /// The baked answer at the direction angles (e, p) (degrees): elevation

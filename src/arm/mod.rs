@@ -39,8 +39,8 @@ pub(crate) use geometry::{
     scaled_hanging_axis, scaled_rotation, scaled_z_axis, swing_from_hanging_f32,
 };
 
-pub(crate) use baked::Baked;
 use baked::BakedMap;
+pub(crate) use baked::{Baked, Located};
 
 /// How far (degrees of nominal angle) beyond the table an answer still counts
 /// as inside it: above the baked map's precision of the nominal angles
@@ -135,6 +135,19 @@ impl ArmModel {
     #[inline]
     pub(crate) fn fast(&self, direction: Vec3, twist: bool) -> Option<Baked> {
         self.baked.evaluate(direction, twist)
+    }
+
+    /// Four directions located for [`ArmModel::fast_located`] (their
+    /// angles side by side), each as [`ArmModel::fast`] locates it.
+    #[inline]
+    pub(crate) fn locate_four(&self, directions: [Vec3; 4]) -> [Located; 4] {
+        baked::locate_four(directions)
+    }
+
+    /// [`ArmModel::fast`] of a direction located by [`ArmModel::locate_four`].
+    #[inline]
+    pub(crate) fn fast_located(&self, located: Located, twist: bool) -> Option<Baked> {
+        self.baked.evaluate_located(located, twist)
     }
 
     /// [`ArmModel::fast`] of four directions, identical to four calls.

@@ -755,12 +755,18 @@ impl BakedMap {
         let reached = |piece: &Piece| reaches(piece, e, plane_from_centre(piece, p));
         let mut current = start;
         if !reached(&self.pieces[current]) {
-            // The candidate's polynomials do not reach this far: any piece
-            // that does (rare: the grid names one that does almost always).
-            current = self
-                .pieces
-                .iter()
-                .position(|piece| reached(piece) && piece.fit.is_some())?;
+            // The candidate's polynomials do not reach this far: the piece
+            // at the direction's own angles taken as nominal ones (they
+            // differ by the chain's offsets, a few degrees), which nearly
+            // always does; else any piece that does.
+            let usable =
+                |index: usize| reached(&self.pieces[index]) && self.pieces[index].fit.is_some();
+            let guess = self.piece_at(f64::from(e), f64::from(p));
+            current = if usable(guess) {
+                guess
+            } else {
+                (0..self.pieces.len()).find(|&index| usable(index))?
+            };
         }
         for _ in 0..6 {
             let piece = &self.pieces[current];

@@ -186,10 +186,9 @@ pub(crate) struct BakedMap {
     coefficients: Vec<Vec4>,
     /// Two candidate pieces per direction-grid node.
     grid: Vec<[u16; 2]>,
-    /// The largest fit error found on the check points (radians, girdle).
-    worst_error_rad: f64,
     /// Per piece, what the fit report tells of its fit (`None` where the
-    /// reference answers); never read at run time.
+    /// reference answers), its worst errors included; never read at run
+    /// time.
     notes: Vec<Option<FitNotes>>,
     /// The table's nominal rectangle widened by the edge tolerance.
     table: NominalRectangle,
@@ -535,7 +534,6 @@ impl BakedMap {
             pieces: Vec::new(),
             coefficients: Vec::new(),
             grid: Vec::new(),
-            worst_error_rad: 0.0,
             notes: Vec::new(),
             table: NominalRectangle::new(
                 extension.table_elevations_deg(),
@@ -561,7 +559,7 @@ impl BakedMap {
     }
 
     /// Appends a fitted patch: its pieces, their coefficients (each fit's
-    /// offset set to where they land) and its worst error.
+    /// offset set to where they land) and their fit notes.
     fn add_patch(&mut self, fitted: FittedPatch) {
         self.patches.push(PatchPieces {
             first: self.pieces.len(),
@@ -580,7 +578,6 @@ impl BakedMap {
                     ..found.fit
                 });
                 self.coefficients.extend(&found.coefficients);
-                self.worst_error_rad = self.worst_error_rad.max(found.notes.girdle_error_rad);
             }
             self.notes.push(fit.map(|found| found.notes));
             self.pieces.push(piece);
@@ -864,7 +861,11 @@ impl BakedMap {
 
     /// The largest girdle fit error on the check points (radians).
     pub(crate) fn worst_error_rad(&self) -> f64 {
-        self.worst_error_rad
+        self.notes
+            .iter()
+            .flatten()
+            .map(|notes| notes.girdle_error_rad)
+            .fold(0.0, f64::max)
     }
 
     /// Every piece as the fit report tells of it, in the map's order.

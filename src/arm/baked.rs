@@ -21,8 +21,8 @@
 //! root or arctangent, so that its cell's two candidate pieces (the second
 //! where a piece boundary crosses the cell) are read while the direction's
 //! angles are computed; a candidate's (θ, ψ) from the angles to confirm it
-//! (or, rarely, a walk to the piece that holds the answer), then its girdle
-//! from (θ, ψ).
+//! (or, rarely, one of up to two more that the cell names, or a walk to the
+//! piece that holds the answer), then its girdle from (θ, ψ).
 
 use super::extension::{CellSource, Extension, Patch};
 use super::geometry::{approximate_atan2_f32x4, select};
@@ -82,8 +82,12 @@ const GRID_COLUMNS: usize = 120;
 /// and corners among them (the pieces that only enter a cell at its edge
 /// are named too: sampled inside it alone, the walk answered 1.4% of
 /// uniformly random humeri and 2.7% of the data chain's, with them 0.5% and
-/// 1.6%).
+/// 1.6%; with up to four candidates per cell, 0.003% and 0.005%: the rest
+/// were cells around the table's knots, where three or four pieces meet).
 const GRID_SPREAD: usize = 3;
+
+/// The grid's mark of a candidate slot without a piece.
+const NO_PIECE: u16 = u16::MAX;
 
 /// Outputs of a fit: θ, ψ; SC and AC (x, y, z, w); the twist's half-angle
 /// vector (cos, sin).
@@ -186,6 +190,11 @@ pub(crate) struct BakedMap {
     coefficients: Vec<Vec4>,
     /// Two candidate pieces per direction-grid node.
     grid: Vec<[u16; 2]>,
+    /// Up to two more per node ([`NO_PIECE`] where there are none), where
+    /// three or four pieces meet in a cell (around the table's knots): read
+    /// only when neither of the first two holds the answer, so kept apart,
+    /// out of the way of the cache lines the first two share.
+    extra: Vec<[u16; 2]>,
     /// Per piece, what the fit report tells of its fit (`None` where the
     /// reference answers), its worst errors included; never read at run
     /// time.
@@ -534,6 +543,7 @@ impl BakedMap {
             pieces: Vec::new(),
             coefficients: Vec::new(),
             grid: Vec::new(),
+            extra: Vec::new(),
             notes: Vec::new(),
             table: NominalRectangle::new(
                 extension.table_elevations_deg(),
@@ -550,7 +560,8 @@ impl BakedMap {
         let shared = Arc::new(map);
         let grid = BakedMap::grid(&shared);
         let mut map = unshared(shared);
-        map.grid = grid;
+        map.grid = grid.iter().map(|&[a, b, _, _]| [a, b]).collect();
+        map.extra = grid.iter().map(|&[_, _, c, d]| [c, d]).collect();
         map.coefficients.shrink_to_fit();
         map.pieces.shrink_to_fit();
         map.patches.shrink_to_fit();
@@ -629,15 +640,16 @@ impl BakedMap {
         patch.first + a * patch.splits[1] + b
     }
 
-    /// The direction grid of a map of fitted pieces: two candidate pieces
-    /// per node, the pieces that hold the answer most often over a spread
+    /// The direction grid of a map of fitted pieces: up to four candidate
+    /// pieces per node ([`NO_PIECE`] after the second where there are
+    /// fewer), the pieces that hold the answer most often over a spread
     /// of directions in the node's cell of [`grid_chart`] (the most
     /// frequent first; the second is where a piece boundary crosses the
     /// cell), as the walk finds them from the nominal lookup of the
     /// direction's own angles. Nodes where the walk never settles take a
     /// named neighbour's candidates.
-    fn grid(map: &Arc<BakedMap>) -> Vec<[u16; 2]> {
-        const UNNAMED: [u16; 2] = [u16::MAX; 2];
+    fn grid(map: &Arc<BakedMap>) -> Vec<[u16; 4]> {
+        const UNNAMED: [u16; 4] = [NO_PIECE; 4];
         // Row by row, each on its own (on up to build_threads()).
         let map = Arc::clone(map);
         let rows = map_indices(GRID_ROWS, build_threads(), move |row| {
@@ -670,13 +682,19 @@ impl BakedMap {
                 }
                 held.sort_by_key(|&(piece, count)| (std::cmp::Reverse(count), piece));
                 if let Some(&(first, _)) = held.first() {
-                    let second = held.get(1).map_or(first, |&(piece, _)| piece);
-                    *node = [first as u16, second as u16];
+                    let named = |k: usize| held.get(k).map(|&(piece, _)| piece as u16);
+                    let second = named(1).unwrap_or(first as u16);
+                    *node = [
+                        first as u16,
+                        second,
+                        named(2).unwrap_or(NO_PIECE),
+                        named(3).unwrap_or(NO_PIECE),
+                    ];
                 }
             }
             nodes
         });
-        let mut grid: Vec<[u16; 2]> = rows.concat();
+        let mut grid: Vec<[u16; 4]> = rows.concat();
         // Unnamed nodes take a named neighbour's candidates.
         for _ in 0..GRID_ROWS + GRID_COLUMNS {
             let mut changed = false;
@@ -706,7 +724,7 @@ impl BakedMap {
         }
         for node in grid.iter_mut() {
             if *node == UNNAMED {
-                *node = [0, 0];
+                *node = [0, 0, NO_PIECE, NO_PIECE];
             }
         }
         grid
@@ -785,6 +803,24 @@ impl BakedMap {
         None
     }
 
+    /// Where neither of a cell's first two candidates holds the answer: its
+    /// extra candidates, then the walk from the first.
+    #[cold]
+    #[inline(never)]
+    fn settle_rarely(
+        &self,
+        cell: usize,
+        first: usize,
+        e: f32,
+        p: f32,
+    ) -> Option<(usize, [f32; 2])> {
+        self.extra[cell]
+            .iter()
+            .filter(|&&index| index != NO_PIECE)
+            .find_map(|&index| self.settles(usize::from(index), e, p))
+            .or_else(|| self.walk(first, e, p))
+    }
+
     /// The baked answer for a direction of the right humerus (any positive
     /// scale: only its angles are read), the twist only if asked; `None`
     /// where the reference must answer.
@@ -822,7 +858,7 @@ impl BakedMap {
             .or_else(|| self.settles(second, e, p));
         let (index, nominal) = match settled {
             Some(settled) => settled,
-            None => self.walk(first, e, p)?,
+            None => self.settle_rarely(cell, first, e, p)?,
         };
         let piece = &self.pieces[index];
         let fit = piece.fit?;
@@ -844,7 +880,7 @@ impl BakedMap {
     /// Heap bytes held.
     pub(crate) fn heap_bytes(&self) -> usize {
         self.coefficients.capacity() * std::mem::size_of::<Vec4>()
-            + self.grid.capacity() * std::mem::size_of::<[u16; 2]>()
+            + (self.grid.capacity() + self.extra.capacity()) * std::mem::size_of::<[u16; 2]>()
             + self.pieces.capacity() * std::mem::size_of::<Piece>()
             + self.patches.capacity() * std::mem::size_of::<PatchPieces>()
             + self.notes.capacity() * std::mem::size_of::<Option<FitNotes>>()
@@ -1740,6 +1776,64 @@ mod tests {
                 (GRID_ROWS - 1) * GRID_COLUMNS + GRID_COLUMNS / 2
             );
             assert_eq!(direction_angles_deg(Vec3::new(0.0, -scale, 0.0))[1], 0.0);
+        }
+    }
+
+    /// A cell's candidates hold nearly every direction in it: over the
+    /// data chain's humeri and uniformly random directions, the first two
+    /// hold most, the extra ones nearly all the rest, and the walk is all
+    /// but never needed (0.005% and 0.003% measured on the shipped table;
+    /// without the extra candidates it was 1.6% and 0.5%).
+    #[test]
+    fn the_grid_names_the_pieces_that_hold_its_directions() {
+        let table = MotionTable::embedded().unwrap();
+        let paper = PaperModel::new(table, Interpolation::SeedSquad);
+        let extension = Arc::new(Extension::new(&paper));
+        let map = BakedMap::new(&extension, Arc::new(paper.clone()), 1e-3);
+        let mut state = 0x9E37_79B9_7F4A_7C15u64;
+        let mut unit = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for chain in [true, false] {
+            // [first, second, an extra one, the walk or none].
+            let mut counts = [0usize; 4];
+            let count = 100_000;
+            for _ in 0..count {
+                let direction = if chain {
+                    let [sc, ac, gh] = paper.pose(30.0 + 90.0 * unit(), 90.0 * unit());
+                    ((sc * ac * gh) * crate::arm::HUMERUS_AXIS).as_vec3()
+                } else {
+                    let mut axis = || 2.0 * unit() as f32 - 1.0;
+                    Vec3::new(axis(), axis(), axis())
+                };
+                let [e, p] = direction_angles_deg(direction);
+                let cell = grid_cell(direction);
+                let [first, second] = map.grid[cell].map(usize::from);
+                let holds = |index: usize| map.settles(index, e, p).is_some();
+                let extra = map.extra[cell].iter().filter(|&&index| index != NO_PIECE);
+                let which = if holds(first) {
+                    0
+                } else if holds(second) {
+                    1
+                } else if extra.clone().any(|&index| holds(usize::from(index))) {
+                    2
+                } else {
+                    3
+                };
+                counts[which] += 1;
+            }
+            assert!(counts[0] > count / 2, "{chain} {counts:?}");
+            assert!(
+                counts[2] > 0,
+                "the extra candidates answer some: {counts:?}"
+            );
+            assert!(
+                counts[3] * 5_000 <= count,
+                "walks at most 0.02%: {chain} {counts:?}"
+            );
         }
     }
 

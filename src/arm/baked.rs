@@ -256,6 +256,18 @@ impl NominalRectangle {
     }
 }
 
+/// The piece that holds a direction's answer, as the run time found it:
+/// its fit, its coefficients (from stage 1's first) and the (θ, ψ) its
+/// stage 1 gave, all kept from the test that settled it rather than looked
+/// up again by index (each look-up a bounds check).
+#[derive(Clone, Copy)]
+struct Settled<'a> {
+    piece: &'a Piece,
+    fit: Fit,
+    coefficients: &'a [Vec4],
+    nominal: [f32; 2],
+}
+
 /// What the baked map gives for a direction, in the run time's f32.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Baked {
@@ -733,17 +745,21 @@ impl BakedMap {
     /// A candidate piece's (θ, ψ) at (e, p) when the piece has a fit that
     /// reaches (e, p) and holds the answer there.
     #[inline(always)]
-    fn settles(&self, index: usize, e: f32, p: f32) -> Option<(usize, [f32; 2])> {
+    fn settles(&self, index: usize, e: f32, p: f32) -> Option<Settled<'_>> {
         let piece = &self.pieces[index];
         let local = plane_from_centre(piece, p);
         if !reaches(piece, e, local) {
             return None;
         }
-        let nominal = self.nominal(piece, e, local)?;
-        piece
-            .nominal
-            .holds_in_turn(nominal)
-            .then_some((index, nominal))
+        let fit = piece.fit?;
+        let coefficients = &self.coefficients[fit.offset..];
+        let nominal = nominal_of(piece, &fit, coefficients, e, local);
+        piece.nominal.holds_in_turn(nominal).then_some(Settled {
+            piece,
+            fit,
+            coefficients,
+            nominal,
+        })
     }
 
     /// The nominal (θ, ψ) a piece's first polynomial gives at elevation `e`
@@ -807,18 +823,22 @@ impl BakedMap {
     /// extra candidates, then the walk from the first.
     #[cold]
     #[inline(never)]
-    fn settle_rarely(
-        &self,
-        cell: usize,
-        first: usize,
-        e: f32,
-        p: f32,
-    ) -> Option<(usize, [f32; 2])> {
+    fn settle_rarely(&self, cell: usize, first: usize, e: f32, p: f32) -> Option<Settled<'_>> {
         self.extra[cell]
             .iter()
             .filter(|&&index| index != NO_PIECE)
             .find_map(|&index| self.settles(usize::from(index), e, p))
-            .or_else(|| self.walk(first, e, p))
+            .or_else(|| {
+                let (index, nominal) = self.walk(first, e, p)?;
+                let piece = &self.pieces[index];
+                let fit = piece.fit?;
+                Some(Settled {
+                    piece,
+                    fit,
+                    coefficients: &self.coefficients[fit.offset..],
+                    nominal,
+                })
+            })
     }
 
     /// The baked answer for a direction of the right humerus (any positive
@@ -856,13 +876,15 @@ impl BakedMap {
         let settled = self
             .settles(first, e, p)
             .or_else(|| self.settles(second, e, p));
-        let (index, nominal) = match settled {
+        let Settled {
+            piece,
+            fit,
+            coefficients,
+            nominal,
+        } = match settled {
             Some(settled) => settled,
             None => self.settle_rarely(cell, first, e, p)?,
         };
-        let piece = &self.pieces[index];
-        let fit = piece.fit?;
-        let coefficients = &self.coefficients[fit.offset..];
         let ([sc, ac, half], chain) = girdle_of(piece, &fit, coefficients, nominal, twist);
         Some(Baked {
             nominal_deg: nominal,

@@ -96,8 +96,14 @@ const GIRDLE: usize = 8;
 const TWIST: usize = 2;
 const OUTPUTS: usize = NOMINAL + GIRDLE + TWIST;
 
-/// One fitted piece: a patch, or a part of one.
+/// One fitted piece: a patch, or a part of one. Aligned to a cache line
+/// (64 bytes), which makes it 256 bytes (from 240): a piece's address is its
+/// index shifted rather than multiplied, on the chain of loads from the
+/// grid to the polynomials, and its fields always fall on the same lines
+/// (a Rust loop 0.6–2% faster on every set, singles and batches; `glm_peer`
+/// within its noise, 0–1%).
 #[derive(Clone, Debug)]
+#[repr(align(64))]
 struct Piece {
     patch: Patch,
     /// The piece's nominal rectangle (planes in the extension's turn)

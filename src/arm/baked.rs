@@ -757,8 +757,7 @@ impl BakedMap {
         if !reaches(piece, e, local) {
             return None;
         }
-        let fit = piece.fit?;
-        let coefficients = &self.coefficients[fit.offset..];
+        let (fit, coefficients) = self.fitted(piece)?;
         let nominal = nominal_of(piece, &fit, coefficients, e, local);
         piece.nominal.holds_in_turn(nominal).then_some(Settled {
             piece,
@@ -773,14 +772,16 @@ impl BakedMap {
     /// if it has one.
     #[inline]
     fn nominal(&self, piece: &Piece, e: f32, local: f32) -> Option<[f32; 2]> {
+        let (fit, coefficients) = self.fitted(piece)?;
+        Some(nominal_of(piece, &fit, coefficients, e, local))
+    }
+
+    /// A piece's fit and its coefficients (from stage 1's first), if it
+    /// has one.
+    #[inline(always)]
+    fn fitted<'a>(&'a self, piece: &Piece) -> Option<(Fit, &'a [Vec4])> {
         let fit = piece.fit?;
-        Some(nominal_of(
-            piece,
-            &fit,
-            &self.coefficients[fit.offset..],
-            e,
-            local,
-        ))
+        Some((fit, &self.coefficients[fit.offset..]))
     }
 
     /// From a candidate piece to the one whose (θ, ψ) it holds, with that
@@ -837,11 +838,11 @@ impl BakedMap {
             .or_else(|| {
                 let (index, nominal) = self.walk(first, e, p)?;
                 let piece = &self.pieces[index];
-                let fit = piece.fit?;
+                let (fit, coefficients) = self.fitted(piece)?;
                 Some(Settled {
                     piece,
                     fit,
-                    coefficients: &self.coefficients[fit.offset..],
+                    coefficients,
                     nominal,
                 })
             })

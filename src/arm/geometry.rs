@@ -275,7 +275,7 @@ blend_slerp!(
 );
 
 blend_slerp!(
-    /// [`blend_slerp`] in f32 for rig mode's per-frame blend: rotations
+    /// [`blend_slerp`](fn@blend_slerp) in f32 for rig mode's per-frame blend: rotations
     /// within 57.9° of each other by [`near_slerp_weights_f32`] (unit within
     /// 4e-7, not normalised again); wider ones
     /// by the arc from [`approximate_atan2_f32`] (3e-7 rad) and sines to

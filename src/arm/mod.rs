@@ -11,7 +11,7 @@
 //!
 //! - [`extension`]: the extended map, patch by patch (the model outside
 //!   the table: rest and overhead zones, held and blended planes).
-//! - [`reference`]: its inversion by Newton's method, exact and slow: the
+//! - [`reference`](mod@reference): its inversion by Newton's method, exact and slow: the
 //!   reference the fast path is built from and checked against.
 //! - [`baked`]: the fast path: each patch's inverse fitted by polynomials in
 //!   the direction's angles when the solver is built; a lookup and a small

@@ -1,0 +1,210 @@
+//! The direction grid: a chart of the sphere that needs no square root or
+//! arctangent, and per cell the pieces that hold its directions' answers.
+
+use super::super::geometry::select;
+use super::lookup::direction_angles_deg;
+use super::BakedMap;
+use crate::parallel::{build_threads, map_indices};
+use glam::{Vec3, Vec4};
+use std::sync::Arc;
+
+/// The direction grid that names candidate pieces: rows by the height
+/// coordinate, columns by the turn coordinate of [`grid_chart`] (cells of
+/// 1.4–2.7° of elevation by 1.9–3.8° of plane).
+const GRID_ROWS: usize = 60;
+const GRID_COLUMNS: usize = 120;
+/// Directions per side of a grid cell that name its candidates, its edges
+/// and corners among them (the pieces that only enter a cell at its edge
+/// are named too: sampled inside it alone, the walk answered 1.4% of
+/// uniformly random humeri and 2.7% of the data chain's, with them 0.5% and
+/// 1.6%; with up to four candidates per cell, 0.003% and 0.005%: the rest
+/// were cells around the table's knots, where three or four pieces meet).
+const GRID_SPREAD: usize = 3;
+
+/// The grid's mark of a candidate slot without a piece.
+pub(super) const NO_PIECE: u16 = u16::MAX;
+
+/// The grid's chart of the sphere of directions (any positive scale):
+/// height `y / (|x| + |y| + |z|)` from −1 (hanging) to 1 (straight up),
+/// and turn, a monotone stand-in for the plane angle from 0 (−180°)
+/// through 2 (0°, the front) to 4 (180°): the diamond angle of (x, z),
+/// `x / (|x| + |z|)` by quadrant. Neither needs a square root or an
+/// arctangent, so the grid and the pieces it names are read while the
+/// direction's angles are still being computed (rather than after them).
+#[inline(always)]
+fn grid_chart(direction: Vec3) -> [f32; 2] {
+    let Vec3 { x, y, z } = direction;
+    let around = x.abs() + z.abs();
+    // Both divisions in the lanes of one; straight up or down (no
+    // horizontal part), the front's turn, where the angles give plane 0.
+    let ratios = Vec4::new(y, x, 0.0, 0.0) / Vec4::new(around + y.abs(), around, 1.0, 1.0);
+    let across = select(around > 0.0, ratios.y, 0.0);
+    let turn = select(
+        z >= 0.0,
+        2.0 + across,
+        select(x >= 0.0, 4.0 - across, -across),
+    );
+    [ratios.x, turn]
+}
+
+/// The grid cell of a direction (any positive scale) by [`grid_chart`].
+#[inline(always)]
+pub(super) fn grid_cell(direction: Vec3) -> usize {
+    let [height, turn] = grid_chart(direction);
+    // Through i32, whose conversion is one instruction and a clamp (to
+    // usize it takes a dozen).
+    let index =
+        |coordinate: f32, count: usize| (coordinate as i32).clamp(0, count as i32 - 1) as usize;
+    let row = index((height + 1.0) * (GRID_ROWS as f32 / 2.0), GRID_ROWS);
+    let column = index(turn * (GRID_COLUMNS as f32 / 4.0), GRID_COLUMNS);
+    row * GRID_COLUMNS + column
+}
+
+/// The direction (f32, unit in the chart's L1 sense) at chart coordinates
+/// (height, turn) of [`grid_chart`], for the grid's build.
+fn chart_direction(height: f64, turn: f64) -> Vec3 {
+    // The turn's point on the diamond |x| + |z| = 1, then scaled so that
+    // |x| + |y| + |z| = 1.
+    let (x, z) = if turn < 1.0 {
+        (-turn, -(1.0 - turn))
+    } else if turn <= 3.0 {
+        (turn - 2.0, 1.0 - (turn - 2.0).abs())
+    } else {
+        (4.0 - turn, -(1.0 - (4.0 - turn)))
+    };
+    let around = 1.0 - height.abs();
+    Vec3::new((around * x) as f32, height as f32, (around * z) as f32)
+}
+
+impl BakedMap {
+    /// The direction grid of a map of fitted pieces: up to four candidate
+    /// pieces per node ([`NO_PIECE`] after the second where there are
+    /// fewer), the pieces that hold the answer most often over a spread
+    /// of directions in the node's cell of [`grid_chart`] (the most
+    /// frequent first; the second is where a piece boundary crosses the
+    /// cell), as the walk finds them from the nominal lookup of the
+    /// direction's own angles. Nodes where the walk never settles take a
+    /// named neighbour's candidates.
+    pub(super) fn grid(map: &Arc<BakedMap>) -> Vec<[u16; 4]> {
+        const UNNAMED: [u16; 4] = [NO_PIECE; 4];
+        // Row by row, each on its own (on up to build_threads()).
+        let map = Arc::clone(map);
+        let rows = map_indices(GRID_ROWS, build_threads(), move |row| {
+            let mut nodes = vec![UNNAMED; GRID_COLUMNS];
+            let mut held: Vec<(usize, usize)> = Vec::new();
+            for (column, node) in nodes.iter_mut().enumerate() {
+                held.clear();
+                // The cell's centre first (GRID_SPREAD is odd), from the
+                // nominal lookup of its own angles; the other directions
+                // start from the centre's piece, which nearly always holds
+                // them (one polynomial each, where the lookup's guess would
+                // take a walk of several).
+                let mut start = None;
+                let centre = GRID_SPREAD * GRID_SPREAD / 2;
+                for k in (centre..GRID_SPREAD * GRID_SPREAD).chain(0..centre) {
+                    let [a, b] = [k / GRID_SPREAD, k % GRID_SPREAD]
+                        .map(|i| i as f64 / (GRID_SPREAD - 1) as f64);
+                    let [e, p] = direction_angles_deg(chart_direction(
+                        -1.0 + (row as f64 + a) * 2.0 / GRID_ROWS as f64,
+                        (column as f64 + b) * 4.0 / GRID_COLUMNS as f64,
+                    ));
+                    let from = start.unwrap_or_else(|| map.piece_at(f64::from(e), f64::from(p)));
+                    if let Some((piece, _)) = map.walk(from, e, p) {
+                        start = start.or(Some(piece));
+                        match held.iter_mut().find(|(named, _)| *named == piece) {
+                            Some((_, count)) => *count += 1,
+                            None => held.push((piece, 1)),
+                        }
+                    }
+                }
+                held.sort_by_key(|&(piece, count)| (std::cmp::Reverse(count), piece));
+                if let Some(&(first, _)) = held.first() {
+                    let named = |k: usize| held.get(k).map(|&(piece, _)| piece as u16);
+                    let second = named(1).unwrap_or(first as u16);
+                    *node = [
+                        first as u16,
+                        second,
+                        named(2).unwrap_or(NO_PIECE),
+                        named(3).unwrap_or(NO_PIECE),
+                    ];
+                }
+            }
+            nodes
+        });
+        let mut grid: Vec<[u16; 4]> = rows.concat();
+        // Unnamed nodes take a named neighbour's candidates.
+        for _ in 0..GRID_ROWS + GRID_COLUMNS {
+            let mut changed = false;
+            for row in 0..GRID_ROWS {
+                for column in 0..GRID_COLUMNS {
+                    if grid[row * GRID_COLUMNS + column] != UNNAMED {
+                        continue;
+                    }
+                    let neighbours = [
+                        (row.wrapping_sub(1), column),
+                        (row + 1, column),
+                        (row, (column + 1) % GRID_COLUMNS),
+                        (row, (column + GRID_COLUMNS - 1) % GRID_COLUMNS),
+                    ];
+                    if let Some(&(r, c)) = neighbours
+                        .iter()
+                        .find(|&&(r, c)| r < GRID_ROWS && grid[r * GRID_COLUMNS + c] != UNNAMED)
+                    {
+                        grid[row * GRID_COLUMNS + column] = grid[r * GRID_COLUMNS + c];
+                        changed = true;
+                    }
+                }
+            }
+            if !changed {
+                break;
+            }
+        }
+        for node in grid.iter_mut() {
+            if *node == UNNAMED {
+                *node = [0, 0, NO_PIECE, NO_PIECE];
+            }
+        }
+        grid
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The grid's chart and its inverse agree at every cell's centre (for
+    /// directions of any scale), each centre lies in its own cell, the turn
+    /// grows with the plane angle all the way round, and the arm straight
+    /// down or up lies in the front's column, where the angles give plane 0.
+    #[test]
+    fn the_grid_chart_inverts_and_names_its_cells() {
+        for row in 0..GRID_ROWS {
+            for column in 0..GRID_COLUMNS {
+                let height = -1.0 + (row as f64 + 0.5) * 2.0 / GRID_ROWS as f64;
+                let turn = (column as f64 + 0.5) * 4.0 / GRID_COLUMNS as f64;
+                let direction = chart_direction(height, turn);
+                for scale in [1e-3, 1.0, 3.7e3] {
+                    let [h, t] = grid_chart(direction * scale);
+                    assert!((f64::from(h) - height).abs() < 1e-6, "{row} {column}");
+                    assert!((f64::from(t) - turn).abs() < 1e-6, "{row} {column}");
+                }
+                assert_eq!(grid_cell(direction), row * GRID_COLUMNS + column);
+            }
+        }
+        let mut last = f32::NEG_INFINITY;
+        for k in 0..3600 {
+            let plane = (-180.0 + 0.1 * k as f32 + 0.05).to_radians();
+            let [_, turn] = grid_chart(Vec3::new(plane.sin(), -0.3, plane.cos()));
+            assert!(turn > last, "{k}");
+            last = turn;
+        }
+        for scale in [1e-3, 1.0, 1e3] {
+            assert_eq!(grid_cell(Vec3::new(0.0, -scale, 0.0)), GRID_COLUMNS / 2);
+            assert_eq!(
+                grid_cell(Vec3::new(0.0, scale, -0.0)),
+                (GRID_ROWS - 1) * GRID_COLUMNS + GRID_COLUMNS / 2
+            );
+            assert_eq!(direction_angles_deg(Vec3::new(0.0, -scale, 0.0))[1], 0.0);
+        }
+    }
+}

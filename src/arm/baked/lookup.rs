@@ -1,0 +1,328 @@
+//! The run time: from a direction to the piece that holds its answer (the
+//! grid's candidates, rarely a walk), then that piece's two stages.
+
+use super::super::geometry::approximate_atan2_f32x4;
+use super::grid::{grid_cell, NO_PIECE};
+use super::piece::{girdle_of, nominal_of, plane_from_centre, reaches, Fit, Piece};
+use super::BakedMap;
+use glam::{Quat, Vec3, Vec4};
+
+/// What `f32::to_degrees` multiplies by (the constant itself, not a
+/// rounded quotient), for four lanes at once.
+const DEGREES_PER_RADIAN: f32 = 1f32.to_degrees();
+
+/// The piece that holds a direction's answer, as the run time found it:
+/// its fit, its coefficients (from stage 1's first) and the (θ, ψ) its
+/// stage 1 gave, all kept from the test that settled it rather than looked
+/// up again by index (each look-up a bounds check).
+#[derive(Clone, Copy)]
+struct Settled<'a> {
+    piece: &'a Piece,
+    fit: Fit,
+    coefficients: &'a [Vec4],
+    nominal: [f32; 2],
+}
+
+/// What the baked map gives for a direction, in the run time's f32.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Baked {
+    /// The nominal elevation and plane (degrees).
+    pub(crate) nominal_deg: [f32; 2],
+    /// Whether the answer lies in the table: its piece is a table cell, or
+    /// its (θ, ψ) is within the edge tolerance of the table.
+    pub(crate) inside_table: bool,
+    /// SC and AC (right side) as the polynomials give them: positive
+    /// multiples of the unit rotations, within the fit of unit length.
+    /// Normalised by whoever needs them unit ([`Baked::unit_girdle`]); rig
+    /// mode reads only their directions and saves the two square roots.
+    pub(crate) girdle: [Quat; 2],
+    /// SC · AC from the polynomials' values before normalisation: a positive
+    /// multiple of the unit product, so that the chain's GH = (SC·AC)⁻¹·H,
+    /// normalised, need not wait for SC and AC to be normalised first.
+    pub(crate) chain: Quat,
+    /// The data's twist about the humerus axis as a rotation about y, times
+    /// a positive factor (the polynomial's half-angle vector, within its fit
+    /// of unit length), when asked for; the identity otherwise. Not an
+    /// `Option`: whoever asks knows, and an `Option` here made the answer's
+    /// own `None` a 16-byte pattern, which callers tested by one wide load
+    /// over two narrower stores (a load the processor cannot forward from
+    /// them, so it waits until they are written out, on every call).
+    pub(crate) twist: Quat,
+}
+
+impl Baked {
+    /// SC and AC normalised.
+    #[inline(always)]
+    pub(crate) fn unit_girdle(&self) -> [Quat; 2] {
+        self.girdle.map(Quat::normalize)
+    }
+}
+
+/// A direction's angles (degrees): elevation from hanging (0 to 180) and
+/// plane from the front (−180 to 180), both in the lanes of one arctangent.
+#[inline(always)]
+pub(super) fn direction_angles_deg(direction: Vec3) -> [f32; 2] {
+    let horizontal = (direction.x * direction.x + direction.z * direction.z).sqrt();
+    let angles = approximate_atan2_f32x4(
+        Vec4::new(horizontal, direction.x, 0.0, 0.0),
+        Vec4::new(-direction.y, direction.z, 1.0, 1.0),
+    ) * DEGREES_PER_RADIAN;
+    [angles.x, angles.y]
+}
+
+/// Where a direction lies for the baked map: its grid cell and its angles
+/// (elevation, plane; degrees), as a single call finds them.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Located {
+    cell: usize,
+    angles_deg: [f32; 2],
+}
+
+/// Four directions located at once (any positive scales), each lane as
+/// [`BakedMap::evaluate`] would locate it: the angles of all four side by
+/// side (each angle's chain of dependent steps, a square root, a division
+/// and the arctangent's polynomial, is most of what an evaluation waits for
+/// before its pieces can be read, and side by side the four chains cost
+/// one, in half the instructions).
+#[inline]
+pub(crate) fn locate_four(directions: [Vec3; 4]) -> [Located; 4] {
+    let [a, b, c, d] = directions;
+    let x = Vec4::new(a.x, b.x, c.x, d.x);
+    let y = Vec4::new(a.y, b.y, c.y, d.y);
+    let z = Vec4::new(a.z, b.z, c.z, d.z);
+    let horizontal = (x * x + z * z).sqrt();
+    let elevation = approximate_atan2_f32x4(horizontal, -y) * DEGREES_PER_RADIAN;
+    let plane = approximate_atan2_f32x4(x, z) * DEGREES_PER_RADIAN;
+    std::array::from_fn(|k| Located {
+        cell: grid_cell(directions[k]),
+        angles_deg: [elevation[k], plane[k]],
+    })
+}
+
+impl BakedMap {
+    /// A candidate piece's (θ, ψ) at (e, p) when the piece has a fit that
+    /// reaches (e, p) and holds the answer there.
+    #[inline(always)]
+    fn settles(&self, index: usize, e: f32, p: f32) -> Option<Settled<'_>> {
+        let piece = &self.pieces[index];
+        let local = plane_from_centre(piece, p);
+        if !reaches(piece, e, local) {
+            return None;
+        }
+        let (fit, coefficients) = self.fitted(piece)?;
+        let nominal = nominal_of(piece, &fit, coefficients, e, local);
+        piece.nominal.holds_in_turn(nominal).then_some(Settled {
+            piece,
+            fit,
+            coefficients,
+            nominal,
+        })
+    }
+
+    /// The nominal (θ, ψ) a piece's first polynomial gives at elevation `e`
+    /// and plane `local` from the piece's centre ([`plane_from_centre`]),
+    /// if it has one.
+    #[inline]
+    fn nominal(&self, piece: &Piece, e: f32, local: f32) -> Option<[f32; 2]> {
+        let (fit, coefficients) = self.fitted(piece)?;
+        Some(nominal_of(piece, &fit, coefficients, e, local))
+    }
+
+    /// A piece's fit and its coefficients (from stage 1's first), if it
+    /// has one.
+    #[inline(always)]
+    fn fitted<'a>(&'a self, piece: &Piece) -> Option<(Fit, &'a [Vec4])> {
+        let fit = piece.fit?;
+        Some((fit, &self.coefficients[fit.offset..]))
+    }
+
+    /// From a candidate piece to the one whose (θ, ψ) it holds, with that
+    /// (θ, ψ); `None` when the walk does not settle or lands on a piece
+    /// without a fit.
+    #[cold]
+    #[inline(never)]
+    pub(super) fn walk(&self, start: usize, e: f32, p: f32) -> Option<(usize, [f32; 2])> {
+        let reached = |piece: &Piece| reaches(piece, e, plane_from_centre(piece, p));
+        let mut current = start;
+        if !reached(&self.pieces[current]) {
+            // The candidate's polynomials do not reach this far: the piece
+            // at the direction's own angles taken as nominal ones (they
+            // differ by the chain's offsets, a few degrees), which nearly
+            // always does; else any piece that does.
+            let usable =
+                |index: usize| reached(&self.pieces[index]) && self.pieces[index].fit.is_some();
+            let guess = self.piece_at(f64::from(e), f64::from(p));
+            current = if usable(guess) {
+                guess
+            } else {
+                (0..self.pieces.len()).find(|&index| usable(index))?
+            };
+        }
+        for _ in 0..6 {
+            let piece = &self.pieces[current];
+            let local = plane_from_centre(piece, p);
+            if !reaches(piece, e, local) {
+                return None;
+            }
+            let nominal = self.nominal(piece, e, local)?;
+            let [theta, psi] = nominal;
+            if piece.nominal.holds_in_turn(nominal) {
+                return Some((current, nominal));
+            }
+            let next = self.piece_at(f64::from(theta), f64::from(psi));
+            if next == current {
+                return Some((current, nominal));
+            }
+            current = next;
+        }
+        None
+    }
+
+    /// Where neither of a cell's first two candidates holds the answer: its
+    /// extra candidates, then the walk from the first.
+    #[cold]
+    #[inline(never)]
+    fn settle_rarely(&self, cell: usize, first: usize, e: f32, p: f32) -> Option<Settled<'_>> {
+        self.extra[cell]
+            .iter()
+            .filter(|&&index| index != NO_PIECE)
+            .find_map(|&index| self.settles(usize::from(index), e, p))
+            .or_else(|| {
+                let (index, nominal) = self.walk(first, e, p)?;
+                let piece = &self.pieces[index];
+                let (fit, coefficients) = self.fitted(piece)?;
+                Some(Settled {
+                    piece,
+                    fit,
+                    coefficients,
+                    nominal,
+                })
+            })
+    }
+
+    /// The baked answer for a direction of the right humerus (any positive
+    /// scale: only its angles are read), the twist only if asked; `None`
+    /// where the reference must answer.
+    #[inline]
+    pub(crate) fn evaluate(&self, direction: Vec3, twist: bool) -> Option<Baked> {
+        let [e, p] = direction_angles_deg(direction);
+        self.evaluate_at(grid_cell(direction), e, p, twist)
+    }
+
+    /// [`BakedMap::evaluate`] of four directions, identical to four calls
+    /// (every lane computes what the single call's lanes do), located four
+    /// at a time ([`locate_four`]).
+    #[inline]
+    pub(crate) fn evaluate_four(&self, directions: [Vec3; 4], twist: bool) -> [Option<Baked>; 4] {
+        locate_four(directions).map(|located| self.evaluate_located(located, twist))
+    }
+
+    /// [`BakedMap::evaluate`] of a direction located by [`locate_four`].
+    #[inline]
+    pub(crate) fn evaluate_located(&self, located: Located, twist: bool) -> Option<Baked> {
+        let Located { cell, angles_deg } = located;
+        self.evaluate_at(cell, angles_deg[0], angles_deg[1], twist)
+    }
+
+    /// The baked answer at the direction angles (e, p) (degrees): elevation
+    /// from hanging, plane from the front; `cell` is the direction's
+    /// [`grid_cell`].
+    #[inline]
+    fn evaluate_at(&self, cell: usize, e: f32, p: f32, twist: bool) -> Option<Baked> {
+        let [first, second] = self.grid[cell].map(usize::from);
+        // Nearly always one of the grid's two candidates holds the answer;
+        // otherwise the walk finds the piece that does.
+        let settled = self
+            .settles(first, e, p)
+            .or_else(|| self.settles(second, e, p));
+        let Settled {
+            piece,
+            fit,
+            coefficients,
+            nominal,
+        } = match settled {
+            Some(settled) => settled,
+            None => self.settle_rarely(cell, first, e, p)?,
+        };
+        let ([sc, ac, half], chain) = girdle_of(piece, &fit, coefficients, nominal, twist);
+        Some(Baked {
+            nominal_deg: nominal,
+            inside_table: piece.in_table
+                | match piece.table_turn {
+                    Some(turn) => self.table.holds_turned(nominal, turn),
+                    None => self.table.holds(nominal),
+                },
+            girdle: [sc, ac],
+            chain,
+            twist: half,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::super::extension::Extension;
+    use super::*;
+    use crate::interpolation::Interpolation;
+    use crate::paper::PaperModel;
+    use crate::table::MotionTable;
+    use std::sync::Arc;
+
+    /// A cell's candidates hold nearly every direction in it: over the
+    /// data chain's humeri and uniformly random directions, the first two
+    /// hold most, the extra ones nearly all the rest, and the walk is all
+    /// but never needed (0.005% and 0.003% measured on the shipped table;
+    /// without the extra candidates it was 1.6% and 0.5%).
+    #[test]
+    fn the_grid_names_the_pieces_that_hold_its_directions() {
+        let table = MotionTable::embedded().unwrap();
+        let paper = PaperModel::new(table, Interpolation::SeedSquad);
+        let extension = Arc::new(Extension::new(&paper));
+        let map = BakedMap::new(&extension, Arc::new(paper.clone()), 1e-3);
+        let mut state = 0x9E37_79B9_7F4A_7C15u64;
+        let mut unit = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for chain in [true, false] {
+            // [first, second, an extra one, the walk or none].
+            let mut counts = [0usize; 4];
+            let count = 100_000;
+            for _ in 0..count {
+                let direction = if chain {
+                    let [sc, ac, gh] = paper.pose(30.0 + 90.0 * unit(), 90.0 * unit());
+                    ((sc * ac * gh) * crate::arm::HUMERUS_AXIS).as_vec3()
+                } else {
+                    let mut axis = || 2.0 * unit() as f32 - 1.0;
+                    Vec3::new(axis(), axis(), axis())
+                };
+                let [e, p] = direction_angles_deg(direction);
+                let cell = grid_cell(direction);
+                let [first, second] = map.grid[cell].map(usize::from);
+                let holds = |index: usize| map.settles(index, e, p).is_some();
+                let extra = map.extra[cell].iter().filter(|&&index| index != NO_PIECE);
+                let which = if holds(first) {
+                    0
+                } else if holds(second) {
+                    1
+                } else if extra.clone().any(|&index| holds(usize::from(index))) {
+                    2
+                } else {
+                    3
+                };
+                counts[which] += 1;
+            }
+            assert!(counts[0] > count / 2, "{chain} {counts:?}");
+            assert!(
+                counts[2] > 0,
+                "the extra candidates answer some: {counts:?}"
+            );
+            assert!(
+                counts[3] * 5_000 <= count,
+                "walks at most 0.02%: {chain} {counts:?}"
+            );
+        }
+    }
+}

@@ -1,0 +1,246 @@
+//! A baked piece: where its polynomials hold, and their evaluation at run
+//! time (stage 1 from the direction's angles, stage 2 from the nominal
+//! angles it gives).
+
+use super::super::extension::Patch;
+use super::super::geometry::select;
+use super::super::kernel::{kernel, packed_len, Kernel};
+use super::{GIRDLE, NOMINAL, OUTPUTS, TWIST};
+use glam::{Quat, Vec4};
+
+/// How far (degrees of nominal angle) a patch's (θ, ψ) may lie outside it
+/// and still count as in it: the two patches of a boundary agree there to
+/// their fit tolerance.
+pub(super) const MEMBERSHIP_MARGIN_DEG: f64 = 1e-3;
+
+/// How far (degrees of direction angle) beyond its samples a piece's
+/// polynomials are still trusted.
+pub(super) const REACH_SLACK_DEG: f32 = 1e-3;
+
+/// One fitted piece: a patch, or a part of one. Aligned to a cache line
+/// (64 bytes), which makes it 256 bytes (from 240): a piece's address is its
+/// index shifted rather than multiplied, on the chain of loads from the
+/// grid to the polynomials, and its fields always fall on the same lines
+/// (a Rust loop 0.6–2% faster on every set, singles and batches; `glm_peer`
+/// within its noise, 0–1%).
+#[derive(Clone, Debug)]
+#[repr(align(64))]
+pub(super) struct Piece {
+    pub(super) patch: Patch,
+    /// The piece's nominal rectangle (planes in the extension's turn)
+    /// widened by [`MEMBERSHIP_MARGIN_DEG`]: the run time's membership test;
+    /// its centre is also stage 2's origin.
+    pub(super) nominal: NominalRectangle,
+    /// Stage 1's inputs: `(u, v) = M · (e − e_c, wrap(p − p_c))`, an affine
+    /// map fitted so that the piece's nominal rectangle lands near [−1, 1]²:
+    /// it takes up the direction map's linear part and keeps the polynomial
+    /// well conditioned.
+    pub(super) centre: [f32; 2],
+    pub(super) matrix: [[f32; 2]; 2],
+    /// The direction angles its samples cover, widened by [`REACH_SLACK_DEG`]:
+    /// e from `reach[0]` to `reach[1]`, p from `reach[2]` to `reach[3]`
+    /// around `centre[1]`. Its polynomials are trusted only there.
+    pub(super) reach: [f32; 4],
+    /// Stage 2's inputs: the nominal angles less the rectangle's centre,
+    /// scaled to [−1, 1] on the piece.
+    pub(super) nominal_scale: [f32; 2],
+    /// The outputs at the piece's centre (θ, ψ, SC, AC, the twist's
+    /// half-angle vector): the polynomials give differences from them, which
+    /// keeps f32's rounding small.
+    pub(super) base: [f32; OUTPUTS],
+    /// The fits' degrees and where their coefficients start in
+    /// [`BakedMap::coefficients`](super::BakedMap::coefficients); `None` when no fit met the tolerances
+    /// (the reference inversion answers).
+    pub(super) fit: Option<Fit>,
+    /// Whether the piece is part of a table cell (its answers lie in the
+    /// table), and the whole turns (degrees) that bring its planes into the
+    /// table rectangle's turn (`None` for a piece so wide that some of its
+    /// planes would need another turn, which the wrapped test answers):
+    /// kept, so that the table test of an answer on the piece needs neither
+    /// the patch's kinds nor, nearly always, a wrap.
+    pub(super) in_table: bool,
+    pub(super) table_turn: Option<f32>,
+}
+
+/// Where a piece's polynomials are, of which degrees, and their compiled
+/// evaluations: stage 1's (θ, ψ), then stage 2's girdle and twist.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Fit {
+    pub(super) offset: usize,
+    /// Where stage 2's girdle and twist coefficients start, after stage
+    /// 1's (from the piece's first): kept, not recomputed per call.
+    pub(super) girdle_offset: usize,
+    pub(super) twist_offset: usize,
+    pub(super) nominal: Kernel<NOMINAL>,
+    pub(super) girdle: Kernel<GIRDLE>,
+    pub(super) twist: Kernel<TWIST>,
+}
+
+impl Fit {
+    /// The kernels of a degree pair per polynomial (`None` for a pair
+    /// without one): stage 1's, the girdle's and the twist's (the twist,
+    /// read by direction calls only, may need other degrees than the girdle).
+    pub(super) fn new(
+        nominal_degrees: (usize, usize),
+        girdle_degrees: (usize, usize),
+        twist_degrees: (usize, usize),
+    ) -> Option<Fit> {
+        let girdle_offset = packed_len::<NOMINAL>(nominal_degrees);
+        Some(Fit {
+            offset: 0,
+            girdle_offset,
+            twist_offset: girdle_offset + packed_len::<GIRDLE>(girdle_degrees),
+            nominal: kernel(nominal_degrees)?,
+            girdle: kernel(girdle_degrees)?,
+            twist: kernel(twist_degrees)?,
+        })
+    }
+}
+
+/// A rectangle of nominal angles as its centre and half extents (degrees),
+/// for a membership test without branches in f32.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct NominalRectangle {
+    pub(super) centre: [f32; 2],
+    pub(super) half_extent: [f32; 2],
+}
+
+impl NominalRectangle {
+    pub(super) fn new(
+        elevation_deg: [f64; 2],
+        plane_deg: [f64; 2],
+        margin_deg: f64,
+    ) -> NominalRectangle {
+        let [e0, e1] = elevation_deg;
+        let [p0, p1] = plane_deg;
+        NominalRectangle {
+            centre: [((e0 + e1) / 2.0) as f32, ((p0 + p1) / 2.0) as f32],
+            half_extent: [
+                ((e1 - e0) / 2.0 + margin_deg) as f32,
+                ((p1 - p0) / 2.0 + margin_deg) as f32,
+            ],
+        }
+    }
+
+    /// Whether (θ, ψ) lies in the rectangle (ψ in any turn).
+    #[inline(always)]
+    pub(super) fn holds(&self, [theta, psi]: [f32; 2]) -> bool {
+        self.holds_from_centre(theta, wrap_half_turn(psi - self.centre[1]))
+    }
+
+    /// [`NominalRectangle::holds`] for a ψ whose difference from the
+    /// rectangle's centre, plus `turn` (whole turns), is already within a half
+    /// turn wherever it can hold: the wrap's own result there, without its
+    /// two selects (a piece's [`Piece::table_turn`] for answers on it).
+    #[inline(always)]
+    pub(super) fn holds_turned(&self, [theta, psi]: [f32; 2], turn: f32) -> bool {
+        self.holds_from_centre(theta, (psi - self.centre[1]) + turn)
+    }
+
+    /// [`NominalRectangle::holds`] for a ψ in the rectangle's own turn (the
+    /// planes its centre is given in), such as a piece's stage 1 gives
+    /// for its own rectangle: no wrap needed.
+    #[inline(always)]
+    pub(super) fn holds_in_turn(&self, [theta, psi]: [f32; 2]) -> bool {
+        self.holds_from_centre(theta, psi - self.centre[1])
+    }
+
+    /// The test the three above share, with ψ's difference from the centre
+    /// (in whichever turn each brings it to).
+    #[inline(always)]
+    fn holds_from_centre(&self, theta: f32, psi_from_centre: f32) -> bool {
+        ((theta - self.centre[0]).abs() <= self.half_extent[0])
+            & (psi_from_centre.abs() <= self.half_extent[1])
+    }
+}
+
+/// An angle difference (degrees, within a turn and a half of zero) wrapped into
+/// (−180, 180], by selects rather than branches: the differences of
+/// scattered directions fall on either side at random, and a mispredicted
+/// branch costs more than both arms.
+#[inline(always)]
+fn wrap_half_turn(x: f32) -> f32 {
+    let turn = select(x > 180.0, -360.0, 0.0);
+    x + select(x <= -180.0, 360.0, turn)
+}
+
+/// Stage 1: the nominal (θ, ψ) at direction elevation `e` and plane
+/// `local` from the piece's centre.
+#[inline(always)]
+pub(super) fn nominal_of(
+    piece: &Piece,
+    fit: &Fit,
+    coefficients: &[Vec4],
+    e: f32,
+    local: f32,
+) -> [f32; 2] {
+    let (u, v) = affine(piece.centre, piece.matrix, e, local);
+    let n = (fit.nominal)(coefficients, u, v);
+    [piece.base[0] + n[0], piece.base[1] + n[1]]
+}
+
+/// Stage 2: SC, AC (not normalised) and the twist's half-angle vector (as the y and w
+/// of a quaternion, only when asked; identity otherwise) at nominal (θ, ψ);
+/// `coefficients` start with the piece's (stage 1's first).
+#[inline(always)]
+pub(super) fn girdle_of(
+    piece: &Piece,
+    fit: &Fit,
+    coefficients: &[Vec4],
+    nominal: [f32; 2],
+    twist: bool,
+) -> ([Quat; 3], Quat) {
+    let (s, t) = stage_two_input(piece, nominal);
+    let b = &piece.base;
+    let g = (fit.girdle)(&coefficients[fit.girdle_offset..], s, t);
+    // Four lanes at a time (written lane by lane, the compiler kept SC's
+    // four sums apart).
+    let quaternion = |k: usize| {
+        Quat::from_vec4(Vec4::from_slice(&b[2 + k..6 + k]) + Vec4::from_slice(&g[k..k + 4]))
+    };
+    let (sc, ac) = (quaternion(0), quaternion(4));
+    let chain = sc * ac;
+    let half = if twist {
+        let h = (fit.twist)(&coefficients[fit.twist_offset..], s, t);
+        Quat::from_xyzw(0.0, b[11] + h[1], 0.0, b[10] + h[0])
+    } else {
+        Quat::IDENTITY
+    };
+    ([sc, ac, half], chain)
+}
+
+/// Stage 2's input for nominal angles: less the piece's centre, scaled to
+/// [−1, 1] on the piece (the fits are fitted on exactly these values).
+#[inline(always)]
+pub(super) fn stage_two_input(piece: &Piece, [theta, psi]: [f32; 2]) -> (f32, f32) {
+    (
+        (theta - piece.nominal.centre[0]) * piece.nominal_scale[0],
+        (psi - piece.nominal.centre[1]) * piece.nominal_scale[1],
+    )
+}
+
+/// A direction's plane `p` from a piece's centre, wrapped into (−180, 180]:
+/// what the piece's reach and its stage 1 read (computed once for both).
+#[inline(always)]
+pub(super) fn plane_from_centre(piece: &Piece, p: f32) -> f32 {
+    wrap_half_turn(p - piece.centre[1])
+}
+
+/// Whether a piece's polynomials reach direction elevation `e` and plane
+/// `local` from the piece's centre ([`plane_from_centre`]).
+#[inline]
+pub(super) fn reaches(piece: &Piece, e: f32, local: f32) -> bool {
+    let r = piece.reach;
+    (e >= r[0]) & (e <= r[1]) & (local >= r[2]) & (local <= r[3])
+}
+
+/// The affine input map of a piece, at elevation `e` and plane `local`
+/// from its centre.
+#[inline(always)]
+pub(super) fn affine(centre: [f32; 2], m: [[f32; 2]; 2], e: f32, local: f32) -> (f32, f32) {
+    let de = e - centre[0];
+    (
+        m[0][0] * de + m[0][1] * local,
+        m[1][0] * de + m[1][1] * local,
+    )
+}

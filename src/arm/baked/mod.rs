@@ -24,8 +24,11 @@
 //! (or, rarely, one of up to two more that the cell names, or a walk to the
 //! piece that holds the answer), then its girdle from (θ, ψ).
 //!
-//! - [`fit`]: the build: each patch sampled, its two stages fitted, split
-//!   where they miss;
+//! - [`fit`]: the build: each patch fitted piece by piece, split where its
+//!   pieces miss;
+//! - [`samples`]: a piece's samples and check points, and the piece they
+//!   define before its fit;
+//! - [`stages`]: a piece's two stages fitted and checked;
 //! - [`least_squares`]: the normal equations every degree pair is solved
 //!   from;
 //! - [`piece`]: one piece: where its polynomials hold, and their evaluation;
@@ -37,6 +40,8 @@ mod grid;
 mod least_squares;
 mod lookup;
 mod piece;
+mod samples;
+mod stages;
 
 pub(crate) use lookup::{locate_four, Baked, Located};
 

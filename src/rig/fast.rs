@@ -1,0 +1,320 @@
+//! Rig mode's per-frame fast path in f32, in the rig's own axes: one
+//! constant matrix carries the arm into the data's frame and another brings
+//! the clavicle's aim back.
+
+use super::{Rig, RigInput, RigOutput, CLAVICLE_LENGTH, GH_IN_SCAPULA};
+use crate::arm::{blend_slerp_f32, scaled_rotation, scaled_z_axis, Baked};
+use crate::error::Error;
+use crate::solver::{at_working_scale, unit_f32, Side};
+use glam::{DMat3, DMat4, DQuat, DVec3, DVec4, Mat3, Mat4, Quat, Vec3, Vec4};
+
+/// A rig's per-frame constants in f32 (glam's SIMD types): what
+/// [`Rig::evaluate`] computes with; the f64 path stays for inputs f32 cannot
+/// normalise, directions the baked map has no fit for, and the reference.
+///
+/// The fast path stays in the rig's own axes: only the arm direction goes
+/// into the data's (anatomical, right-side) frame and only the clavicle's
+/// aim (and the data's scapula) comes back, each by one constant matrix that
+/// folds the axes change, the anatomical frame and the side's mirror
+/// together. So no input or output is converted between axes per frame.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct FastRig {
+    /// `S · G⁻¹ · P`, with `P` the rig's axes to ISB and `S` the side's
+    /// mirror (z → −z on the left): the arm direction in the data's frame
+    /// from the elbow's direction in the rig's thorax frame.
+    arm_from_thorax: Mat3,
+    /// The elbow's direction in the upper arm's frame, rig axes.
+    elbow_in_upper_arm: Vec3,
+    /// `G` in rig axes.
+    anatomy_in_thorax: Quat,
+    /// A data-frame rotation's vector part in rig axes after the side's
+    /// mirror: `det P · Pᵀ · S_q` (`S_q` = diag(−1, −1, 1) on the left);
+    /// its scalar part is unchanged.
+    data_to_rig: Mat3,
+    /// In rig axes: `C_b⁻¹ · S_b`, `A_b⁻¹ · S_b` (identity without a scapula bone).
+    scapula_local_bind: Quat,
+    scapula_in_anatomy_bind: Quat,
+    /// The data's scapula at bind, inverted (data frame).
+    scapula_data_bind_inverse: Quat,
+    /// The aim offset's elevation and protraction turns, (cos, sin).
+    aim_elevation: [f32; 2],
+    aim_protraction: [f32; 2],
+    /// The data's clavicle from the aim, `G · D(aim) · C` with `D` the
+    /// data's rotation in rig axes ([`FastRig::data_in_rig_axes`]) and `C`
+    /// [`Rig::clavicle_after_aim`]: linear in the aim's components, so one
+    /// 4 × 4 product (x, y, z, w order) instead of two quaternion products
+    /// and an axes change.
+    clavicle_from_aim: Mat4,
+}
+
+impl FastRig {
+    /// Placeholders until [`Rig::fast_constants`] derives the constants
+    /// from the f64 ones, which it needs the rest of the rig for.
+    pub(super) const UNSET: FastRig = FastRig {
+        arm_from_thorax: Mat3::IDENTITY,
+        elbow_in_upper_arm: Vec3::ZERO,
+        anatomy_in_thorax: Quat::IDENTITY,
+        data_to_rig: Mat3::IDENTITY,
+        scapula_local_bind: Quat::IDENTITY,
+        scapula_in_anatomy_bind: Quat::IDENTITY,
+        scapula_data_bind_inverse: Quat::IDENTITY,
+        aim_elevation: [1.0, 0.0],
+        aim_protraction: [1.0, 0.0],
+        clavicle_from_aim: Mat4::IDENTITY,
+    };
+
+    /// A data-frame (right-side) rotation as a rotation in the rig's axes,
+    /// mirrored for the side.
+    #[inline(always)]
+    fn data_in_rig_axes(&self, q: Quat) -> Quat {
+        let v = self.data_to_rig * Vec3::new(q.x, q.y, q.z);
+        Quat::from_xyzw(v.x, v.y, v.z, q.w)
+    }
+}
+
+impl Rig {
+    /// The f64 constants in the form the fast path reads (see [`FastRig`]).
+    pub(super) fn fast_constants(&self) -> FastRig {
+        let to_isb = self.axes_to_isb;
+        let mirror = match self.side {
+            Side::Right => DVec3::ONE,
+            Side::Left => DVec3::new(1.0, 1.0, -1.0),
+        };
+        let quat_mirror = match self.side {
+            Side::Right => DVec3::ONE,
+            Side::Left => DVec3::new(-1.0, -1.0, 1.0),
+        };
+        let to_rig = |q: DQuat| self.in_rig_axes(q).as_quat();
+        let data_to_rig = self.isb_to_axes * DMat3::from_diagonal(quat_mirror) * self.handedness;
+        // Column k: the product for the aim's k-th basis component (the
+        // vector part's through the axes change, the scalar's unchanged).
+        let (anatomy, after_aim) = (
+            self.in_rig_axes(self.anatomy_in_thorax),
+            self.in_rig_axes(self.clavicle_after_aim),
+        );
+        let column =
+            |aim_in_rig: DVec4| DVec4::from(anatomy * DQuat::from_vec4(aim_in_rig) * after_aim);
+        let clavicle_from_aim = DMat4::from_cols(
+            column(data_to_rig.x_axis.extend(0.0)),
+            column(data_to_rig.y_axis.extend(0.0)),
+            column(data_to_rig.z_axis.extend(0.0)),
+            column(DVec4::W),
+        );
+        FastRig {
+            arm_from_thorax: (DMat3::from_diagonal(mirror)
+                * DMat3::from_quat(self.anatomy_in_thorax.conjugate())
+                * to_isb)
+                .as_mat3(),
+            elbow_in_upper_arm: (to_isb.transpose() * self.elbow_in_upper_arm).as_vec3(),
+            anatomy_in_thorax: to_rig(self.anatomy_in_thorax),
+            data_to_rig: data_to_rig.as_mat3(),
+            scapula_local_bind: to_rig(self.scapula_local_bind),
+            scapula_in_anatomy_bind: to_rig(self.scapula_in_anatomy_bind),
+            scapula_data_bind_inverse: self.scapula_data_bind_inverse.as_quat(),
+            aim_elevation: [
+                self.aim_offset.elevation.cos as f32,
+                self.aim_offset.elevation.sin as f32,
+            ],
+            aim_protraction: [
+                self.aim_offset.protraction.cos as f32,
+                self.aim_offset.protraction.sin as f32,
+            ],
+            clavicle_from_aim: clavicle_from_aim.as_mat4(),
+        }
+    }
+
+    /// [`Rig::evaluate_checked`] in f32 for a checked input, in the rig's
+    /// own axes ([`FastRig`]); `None` where the f64 path must answer (an
+    /// upper arm relative to the thorax whose components f32 cannot
+    /// normalise, a direction without a baked fit).
+    #[inline(always)]
+    pub(super) fn evaluate_fast(&self, input: &RigInput) -> Result<Option<RigOutput>, Error> {
+        let Some((upper_arm, arm)) = self.fast_arm(input) else {
+            return Ok(None);
+        };
+        match self.solver.girdle_right_fast(arm)? {
+            Some(baked) => self.fast_output(input, upper_arm, &baked),
+            None => Ok(None),
+        }
+    }
+
+    /// [`Rig::evaluate_fast`] of four checked inputs, identical to four
+    /// calls, handing each output to `write(k, output)` in order: the baked
+    /// map for all four at once (their direction angles side by side), the
+    /// single call for any lane it does not answer.
+    #[inline]
+    pub(super) fn evaluate_four(
+        &self,
+        inputs: [RigInput; 4],
+        mut write: impl FnMut(usize, RigOutput),
+    ) -> Result<(), Error> {
+        let arms = inputs.each_ref().map(|input| self.fast_arm(input));
+        // Nearly always all four in f32's range (one test, as in arm mode).
+        if !arms.iter().all(Option::is_some) {
+            for (k, input) in inputs.iter().enumerate() {
+                write(k, self.evaluate_validated(input)?);
+            }
+            return Ok(());
+        }
+        let arms = arms.map(|arm| arm.unwrap_or((Quat::IDENTITY, Vec3::NEG_Y)));
+        let baked = self
+            .solver
+            .girdle_right_fast_four(arms.map(|(_, arm)| arm))?;
+        for (k, input) in inputs.iter().enumerate() {
+            let fast = match &baked[k] {
+                Some(baked) => self.fast_output_once(input, arms[k].0, baked)?,
+                None => None,
+            };
+            let output = match fast {
+                Some(output) => output,
+                None => self.evaluate_validated(input)?,
+            };
+            write(k, output);
+        }
+        Ok(())
+    }
+
+    /// The fast path's upper arm relative to the thorax (any scale within
+    /// f32's working range) and the arm direction in the data's frame, or
+    /// `None` where f32 cannot scale Th⁻¹ · U.
+    #[inline(always)]
+    fn fast_arm(&self, input: &RigInput) -> Option<(Quat, Vec3)> {
+        let f = &self.fast;
+        // Th⁻¹ · U need not be unit: the arm direction's scale does not
+        // matter and the upper arm's local rotation is normalised at the end.
+        let upper_arm = at_working_scale(input.thorax.conjugate() * input.upper_arm)?;
+        Some((
+            upper_arm,
+            f.arm_from_thorax * scaled_rotation(upper_arm, f.elbow_in_upper_arm),
+        ))
+    }
+
+    /// [`Rig::fast_output`] as one function that the four lanes of
+    /// [`Rig::evaluate_four`] share: inlined into each, the code was four
+    /// times as large and the batch slower.
+    #[inline(never)]
+    fn fast_output_once(
+        &self,
+        input: &RigInput,
+        upper_arm: Quat,
+        baked: &Baked,
+    ) -> Result<Option<RigOutput>, Error> {
+        self.fast_output(input, upper_arm, baked)
+    }
+
+    /// The fast path's outputs from the baked girdle of the input's arm
+    /// ([`Rig::fast_arm`]); `None` where the f64 path must answer.
+    #[inline(always)]
+    fn fast_output(
+        &self,
+        input: &RigInput,
+        upper_arm: Quat,
+        baked: &Baked,
+    ) -> Result<Option<RigOutput>, Error> {
+        let f = &self.fast;
+        // The data line (SC → GH, or SC → AC with a scapula bone) and the
+        // clavicle's aim from it, as clavicle_aim does in f64. Only the
+        // line's direction is read, so SC and AC need not be unit: SC → GH
+        // is SC·(AC → GH in the clavicle) = SC·ac_in_clavicle + (SC·AC)·GH,
+        // both rotations homogeneous (and side by side rather than nested),
+        // the first scaled by |AC|² to match the second's |SC|²·|AC|².
+        let [sc, ac] = baked.girdle;
+        // SC · (AC in the clavicle), AC in the clavicle being
+        // (0, 0, CLAVICLE_LENGTH): SC → AC, homogeneous.
+        let sc_to_ac = scaled_z_axis(sc) * CLAVICLE_LENGTH as f32;
+        let line = if self.has_scapula {
+            sc_to_ac
+        } else {
+            let gh_in_scapula = Vec3::new(
+                GH_IN_SCAPULA[0] as f32,
+                GH_IN_SCAPULA[1] as f32,
+                GH_IN_SCAPULA[2] as f32,
+            );
+            sc_to_ac * ac.length_squared() + scaled_rotation(baked.chain, gh_in_scapula)
+        };
+        let horizontal = (line.x * line.x + line.z * line.z).sqrt();
+        let length = line.length();
+        let turn = |[cos, sin]: [f32; 2], x: f32, y: f32| (cos * x - sin * y, sin * x + cos * y);
+        let (e_cos, e_sin) = turn(f.aim_elevation, horizontal, line.y);
+        let (p_cos, p_sin) = turn(f.aim_protraction, line.z, line.x);
+        let (ec, es) = (length + e_cos, e_sin);
+        let (pc, ps) = (horizontal + p_cos, p_sin);
+        let aim = Quat::from_xyzw(-pc * es, ps * ec, ps * es, pc * ec);
+        let aim_length_squared = aim.length_squared();
+        if aim_length_squared.is_nan() || aim_length_squared <= 0.0 {
+            return Ok(None);
+        }
+        let weight = input.weight;
+        let data_clavicle = Quat::from_vec4(f.clavicle_from_aim * Vec4::from(aim));
+        // Unit only where the clavicle's scale would reach an output (the
+        // scapula's, the blend); otherwise the outputs' own normalisation
+        // removes it. Scaled after the products (the same rotation), so
+        // that the square root runs beside them rather than before.
+        let data_clavicle = if self.has_scapula || weight < 1.0 {
+            data_clavicle * aim_length_squared.sqrt().recip()
+        } else {
+            data_clavicle
+        };
+        let data_scapula = if self.has_scapula {
+            let scapula_turn =
+                f.data_in_rig_axes(baked.chain.normalize() * f.scapula_data_bind_inverse);
+            data_clavicle.conjugate()
+                * f.anatomy_in_thorax
+                * scapula_turn
+                * f.scapula_in_anatomy_bind
+        } else {
+            Quat::IDENTITY
+        };
+        let (clavicle, scapula, clavicle_length_squared) = if weight >= 1.0 {
+            // G and the constant after the aim are unit: the data clavicle's
+            // squared length is the aim's, or 1 where it was normalised.
+            let length_squared = if self.has_scapula {
+                1.0
+            } else {
+                aim_length_squared
+            };
+            (data_clavicle, data_scapula, length_squared)
+        } else {
+            let Some(animated) = unit_f32(input.clavicle_local.to_array()).map(Quat::from_array)
+            else {
+                return Ok(None);
+            };
+            // Both blends unit (to the blend's precision).
+            let clavicle = blend_slerp_f32(animated, data_clavicle, weight);
+            let scapula = if self.has_scapula {
+                blend_slerp_f32(f.scapula_local_bind, data_scapula, weight)
+            } else {
+                data_scapula
+            };
+            (clavicle, scapula, 1.0)
+        };
+        // The upper arm's parent: the scapula bone, or the clavicle itself.
+        let parent = if self.has_scapula {
+            clavicle * scapula
+        } else {
+            clavicle
+        };
+        // The outputs' lengths are known before their products
+        // (|parent⁻¹ · U| = |clavicle| · |scapula| · |U|): their square
+        // roots run beside the products instead of after them.
+        let parent_length_squared = if self.has_scapula {
+            clavicle_length_squared * scapula.length_squared()
+        } else {
+            clavicle_length_squared
+        };
+        let clavicle_scale = clavicle_length_squared.sqrt().recip();
+        let upper_arm_scale = (parent_length_squared * upper_arm.length_squared())
+            .sqrt()
+            .recip();
+        Ok(Some(RigOutput {
+            clavicle_local: if weight == 0.0 {
+                // Exactly the animation's own rotation, not its round trip.
+                input.clavicle_local
+            } else {
+                clavicle * clavicle_scale
+            },
+            scapula_local: scapula,
+            upper_arm_local: (parent.conjugate() * upper_arm) * upper_arm_scale,
+        }))
+    }
+}

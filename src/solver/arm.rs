@@ -1,0 +1,392 @@
+//! Arm mode's calls: a pose from the humerus or its direction alone, one or
+//! many, in f32 on the baked map or in f64, the girdle rig mode reads, and
+//! the left side's mirror around them.
+
+use super::checks::{at_working_scale, check_lengths, in_batch, normalisable_f32, unit, unit_f32};
+use super::{ArmPosture, OutOfRange, ShoulderPose, ShoulderPoseF64, Side, Solver};
+use crate::arm::{
+    scaled_hanging_axis, swing_from_hanging, swing_from_hanging_f32, ArmSolution, Baked,
+    HUMERUS_AXIS,
+};
+use crate::error::Error;
+use crate::rotation::{mirror_sagittal, mirror_sagittal_f64};
+use glam::{DQuat, DVec3, Quat, Vec3};
+
+impl Solver {
+    /// Arm mode: the pose whose chain SC·AC·GH is exactly `humerus_in_thorax`
+    /// (the humerus frame in the thorax frame), with the girdle (SC, AC) that
+    /// the data gives for the direction of that humerus. Non-unit quaternions
+    /// are normalised; zero, NaN or infinite ones are an error.
+    pub fn evaluate_arm(&self, humerus_in_thorax: Quat) -> Result<ShoulderPose, Error> {
+        self.evaluate_arm_inline(humerus_in_thorax)
+    }
+
+    /// [`Solver::evaluate_arm`], always inlined: what the C boundary's
+    /// export calls, where a call and the copy of its result out of it cost
+    /// every single call about 10 ns (the batches' rare fallbacks call the
+    /// outlined one, which keeps their loops small).
+    #[inline(always)]
+    pub(crate) fn evaluate_arm_inline(
+        &self,
+        humerus_in_thorax: Quat,
+    ) -> Result<ShoulderPose, Error> {
+        // The fast path in f32 (the baked girdle is f32 already); inputs f32
+        // cannot normalise, and directions without a fit, take the f64 path,
+        // which also gives the errors.
+        // The direction's angles do not depend on the humerus's scale, and
+        // GH is normalised at the end.
+        let fast = at_working_scale(humerus_in_thorax).and_then(|humerus| {
+            let humerus = self.to_right_f32(humerus);
+            Some((humerus, self.arm.fast(scaled_hanging_axis(humerus), false)?))
+        });
+        let Some((humerus, baked)) = fast else {
+            return self
+                .evaluate_arm_f64(humerus_in_thorax.as_dquat())
+                .map(ShoulderPose::from);
+        };
+        self.pose_from_baked(&baked, humerus)
+    }
+
+    /// [`Solver::evaluate_arm`] in f64. The chain closes on the input in f64
+    /// arithmetic (GH = (SC·AC)⁻¹·H); the girdle is the fast path's (f32
+    /// polynomial values: within the fit tolerance of the exact inversion,
+    /// 4.5e-7 rad measured on the shipped table).
+    pub fn evaluate_arm_f64(&self, humerus_in_thorax: DQuat) -> Result<ShoulderPoseF64, Error> {
+        let components = humerus_in_thorax.to_array();
+        let humerus = DQuat::from_array(unit(&components, "humerus_in_thorax")?);
+        let humerus = self.to_right(humerus);
+        let solution = self.solve_right(humerus * HUMERUS_AXIS, false)?;
+        Ok(self.for_side(pose_from(solution.girdle, humerus)))
+    }
+
+    /// Arm mode for many humerus orientations: `out[i]` is
+    /// [`Solver::evaluate_arm`] of `humerus_in_thorax[i]`.
+    ///
+    /// All or nothing, like [`Solver::evaluate_batch`]: every input is checked
+    /// first (NaN, infinite, zero); a rejecting solver also solves every
+    /// element once before writing any, which doubles the cost of the call.
+    pub fn evaluate_arm_batch(
+        &self,
+        humerus_in_thorax: &[Quat],
+        out: &mut [ShoulderPose],
+    ) -> Result<(), Error> {
+        check_lengths(&[humerus_in_thorax.len()], out.len())?;
+        self.evaluate_arm_batch_with(
+            humerus_in_thorax.len(),
+            |index| humerus_in_thorax[index],
+            |index, pose| out[index] = pose,
+        )
+    }
+
+    /// [`Solver::evaluate_arm_batch`] over `count` inputs given by
+    /// `humerus(index)`, handing each result to `write(index, pose)` in order,
+    /// only after every input passed [`Solver::check_arm`].
+    pub fn evaluate_arm_batch_with(
+        &self,
+        count: usize,
+        humerus: impl Fn(usize) -> Quat,
+        mut write: impl FnMut(usize, ShoulderPose),
+    ) -> Result<(), Error> {
+        for index in 0..count {
+            self.check_arm(humerus(index)).map_err(in_batch(index))?;
+        }
+        // Four at a time: their direction angles side by side.
+        let mut index = 0;
+        while index + 4 <= count {
+            let humeri = std::array::from_fn(|k| humerus(index + k));
+            self.evaluate_arm_four(humeri, |k, pose| write(index + k, pose))?;
+            index += 4;
+        }
+        for index in index..count {
+            write(index, self.evaluate_arm(humerus(index))?);
+        }
+        Ok(())
+    }
+
+    /// [`Solver::evaluate_arm`] of four humeri, identical to four calls,
+    /// handing each pose to `write(k, pose)` in order: the fast path of all
+    /// four located at once ([`ArmModel::locate_four`](crate::arm::ArmModel::locate_four)), the single call for any that
+    /// it does not answer.
+    #[inline]
+    fn evaluate_arm_four(
+        &self,
+        humeri: [Quat; 4],
+        mut write: impl FnMut(usize, ShoulderPose),
+    ) -> Result<(), Error> {
+        let scaled = humeri.map(at_working_scale);
+        // Nearly always all four in f32's range (one test and no branch per
+        // lane: measured 7% faster than choosing lane by lane).
+        if !scaled.iter().all(Option::is_some) {
+            for (k, &humerus) in humeri.iter().enumerate() {
+                write(k, self.evaluate_arm(humerus)?);
+            }
+            return Ok(());
+        }
+        let right = scaled.map(|humerus| self.to_right_f32(humerus.unwrap_or(Quat::IDENTITY)));
+        // Located four at a time, then each lane answered and written in
+        // turn (not all four answers first: that kept four of them in memory
+        // between two loops).
+        let located = self.arm.locate_four(right.map(scaled_hanging_axis));
+        for k in 0..4 {
+            let pose = match self.arm.fast_located(located[k], false) {
+                Some(baked) => self.pose_from_baked(&baked, right[k])?,
+                None => self.evaluate_arm(humeri[k])?,
+            };
+            write(k, pose);
+        }
+        Ok(())
+    }
+
+    /// Whether [`Solver::evaluate_arm`] would succeed for this input.
+    pub fn check_arm(&self, humerus_in_thorax: Quat) -> Result<(), Error> {
+        // A squared length f32 can normalise by belongs to a finite, non-zero
+        // quaternion (nearly every input, without a test per component);
+        // otherwise the f64 check, which names the fault.
+        if !normalisable_f32(humerus_in_thorax.length_squared()) {
+            unit(
+                &humerus_in_thorax.as_dquat().to_array(),
+                "humerus_in_thorax",
+            )?;
+        }
+        if self.options.out_of_range == OutOfRange::Reject {
+            self.evaluate_arm(humerus_in_thorax)?;
+        }
+        Ok(())
+    }
+
+    /// Arm mode from the direction of the humerus alone (GH to elbow, thorax
+    /// axes): the humerus ends up exactly along it, with the axial rotation
+    /// and the girdle from the data. Non-unit vectors are normalised; zero,
+    /// NaN or infinite ones are an error.
+    pub fn evaluate_direction(&self, humerus_axis_in_thorax: Vec3) -> Result<ShoulderPose, Error> {
+        self.evaluate_direction_inline(humerus_axis_in_thorax)
+    }
+
+    /// [`Solver::evaluate_direction`], always inlined: what the C boundary's
+    /// export calls (see [`Solver::evaluate_arm_inline`]).
+    #[inline(always)]
+    pub(crate) fn evaluate_direction_inline(
+        &self,
+        humerus_axis_in_thorax: Vec3,
+    ) -> Result<ShoulderPose, Error> {
+        let fast = unit_f32(humerus_axis_in_thorax.to_array()).and_then(|components| {
+            let [x, y, z] = components;
+            let direction = match self.options.side {
+                Side::Right => Vec3::new(x, y, z),
+                Side::Left => Vec3::new(x, y, -z),
+            };
+            Some((direction, self.arm.fast(direction, true)?))
+        });
+        let Some((direction, baked)) = fast else {
+            return self
+                .evaluate_direction_f64(humerus_axis_in_thorax.as_dvec3())
+                .map(ShoulderPose::from);
+        };
+        // Neither the swing nor the twist is unit: GH's normalisation at the
+        // end takes their scale out.
+        let humerus = swing_from_hanging_f32(direction) * baked.twist;
+        self.pose_from_baked(&baked, humerus)
+    }
+
+    /// [`Solver::evaluate_direction`] in f64, with the girdle's precision as
+    /// in [`Solver::evaluate_arm_f64`].
+    pub fn evaluate_direction_f64(
+        &self,
+        humerus_axis_in_thorax: DVec3,
+    ) -> Result<ShoulderPoseF64, Error> {
+        let direction = self.right_side_direction(humerus_axis_in_thorax)?;
+        let solution = self.solve_right(direction, true)?;
+        let twist = solution.twist_rad.unwrap_or(0.0);
+        let humerus = swing_from_hanging(direction) * DQuat::from_rotation_y(twist);
+        Ok(self.for_side(pose_from(solution.girdle, humerus)))
+    }
+
+    /// Where arm mode places a humerus direction (thorax axes, this solver's
+    /// side) on the data: the nominal elevation and plane whose extended data
+    /// chain points along it, and whether that lies in the table.
+    pub fn arm_posture(&self, humerus_axis_in_thorax: DVec3) -> Result<ArmPosture, Error> {
+        let direction = self.right_side_direction(humerus_axis_in_thorax)?;
+        Ok(self.arm.posture(&self.paper, direction))
+    }
+
+    /// SC and AC with the arm hanging (elevation 0), right side: the rest
+    /// pose that arm mode's extension reaches below the table.
+    pub fn rest_girdle(&self) -> [DQuat; 2] {
+        self.arm.rest_girdle()
+    }
+
+    /// SC and AC with the arm straight up (elevation 180), right side.
+    pub fn overhead_girdle(&self) -> [DQuat; 2] {
+        self.arm.overhead_girdle()
+    }
+
+    /// Arm mode's reference: the inversion done exactly (the exact f64
+    /// surface of [`Solver::evaluate_f64`] and its extension, Newton's
+    /// method to 1e-10°), with the twist, for a humerus direction of this
+    /// solver's side. Slow (tens of microseconds): it is what the fast path
+    /// of [`Solver::evaluate_direction`] is built from and checked against.
+    pub fn evaluate_direction_exact(
+        &self,
+        humerus_axis_in_thorax: DVec3,
+    ) -> Result<ShoulderPoseF64, Error> {
+        let direction = self.right_side_direction(humerus_axis_in_thorax)?;
+        let solution = self.exact_inversion(direction)?;
+        let twist = solution.twist_rad.unwrap_or(0.0);
+        let humerus = swing_from_hanging(direction) * DQuat::from_rotation_y(twist);
+        Ok(self.for_side(pose_from(solution.girdle, humerus)))
+    }
+
+    /// [`Solver::evaluate_arm`] by the exact inversion of
+    /// [`Solver::evaluate_direction_exact`].
+    pub fn evaluate_arm_exact(&self, humerus_in_thorax: DQuat) -> Result<ShoulderPoseF64, Error> {
+        let components = humerus_in_thorax.to_array();
+        let humerus = DQuat::from_array(unit(&components, "humerus_in_thorax")?);
+        let humerus = self.to_right(humerus);
+        let solution = self.exact_inversion(humerus * HUMERUS_AXIS)?;
+        Ok(self.for_side(pose_from(solution.girdle, humerus)))
+    }
+
+    /// The reference inversion on the exact surface, with the range policy.
+    fn exact_inversion(&self, direction: DVec3) -> Result<ArmSolution, Error> {
+        let solution = self.arm.solve_exactly(&self.paper, direction);
+        self.reject_outside(&solution)?;
+        Ok(solution)
+    }
+
+    /// Arm mode's girdle (SC, AC of the right side) for a unit direction of
+    /// the right humerus, with this solver's range policy: what rig mode
+    /// builds on.
+    pub(crate) fn girdle_right(&self, direction: DVec3) -> Result<[DQuat; 2], Error> {
+        Ok(self.solve_right(direction, false)?.girdle)
+    }
+
+    /// [`Solver::girdle_right`] in f32 from the baked map alone (SC and AC
+    /// not normalised, and their product: see [`Baked`]), with the range
+    /// policy; `Ok(None)` where the baked map has no fit (the f64 path
+    /// answers). `direction` may have any positive scale.
+    #[inline]
+    pub(crate) fn girdle_right_fast(&self, direction: Vec3) -> Result<Option<Baked>, Error> {
+        let Some(baked) = self.arm.fast(direction, false) else {
+            return Ok(None);
+        };
+        self.reject_outside_f32(&baked)?;
+        Ok(Some(baked))
+    }
+
+    /// [`Solver::girdle_right_fast`] of four directions, identical to four
+    /// calls (the first error, if any, in lane order).
+    #[inline]
+    pub(crate) fn girdle_right_fast_four(
+        &self,
+        directions: [Vec3; 4],
+    ) -> Result<[Option<Baked>; 4], Error> {
+        let baked = self.arm.fast_four(directions, false);
+        for lane in baked.iter().flatten() {
+            self.reject_outside_f32(lane)?;
+        }
+        Ok(baked)
+    }
+
+    /// [`Solver::girdle_right`] by the reference inversion (no fast path).
+    pub(crate) fn girdle_right_exact(&self, direction: DVec3) -> Result<[DQuat; 2], Error> {
+        Ok(self.exact_inversion(direction)?.girdle)
+    }
+
+    /// Arm mode's inversion for a right-side direction, with the twist if asked.
+    fn solve_right(&self, direction: DVec3, twist: bool) -> Result<ArmSolution, Error> {
+        let solution = self.arm.solve(&self.paper, direction, twist);
+        self.reject_outside(&solution)?;
+        Ok(solution)
+    }
+
+    /// The fast path's pose from the baked girdle and the right humerus
+    /// (any positive scale): a rejecting solver's error outside the table, else GH closing
+    /// the chain (GH = (SC·AC)⁻¹·H) and the pose on this solver's side.
+    #[inline]
+    fn pose_from_baked(&self, baked: &Baked, humerus: Quat) -> Result<ShoulderPose, Error> {
+        self.reject_outside_f32(baked)?;
+        let [sc, ac] = baked.unit_girdle();
+        let gh = (baked.chain.conjugate() * humerus).normalize();
+        Ok(self.for_side_f32(ShoulderPose { sc, ac, gh }))
+    }
+
+    /// [`Solver::reject_outside`] for the f32 fast path's answer.
+    #[inline]
+    fn reject_outside_f32(&self, baked: &Baked) -> Result<(), Error> {
+        if self.options.out_of_range == OutOfRange::Reject && !baked.inside_table {
+            return Err(Error::OutsideData {
+                elevation_deg: f64::from(baked.nominal_deg[0]),
+                plane_deg: f64::from(baked.nominal_deg[1]),
+            });
+        }
+        Ok(())
+    }
+
+    /// The error of a rejecting solver for an answer outside the table.
+    fn reject_outside(&self, solution: &ArmSolution) -> Result<(), Error> {
+        if self.options.out_of_range == OutOfRange::Reject && !solution.inside_table {
+            return Err(Error::OutsideData {
+                elevation_deg: solution.elevation_deg,
+                plane_deg: solution.plane_deg,
+            });
+        }
+        Ok(())
+    }
+
+    /// A humerus direction of this solver's side, normalised, as the right
+    /// side's (mirrored across the sagittal plane for a left solver).
+    fn right_side_direction(&self, humerus_axis_in_thorax: DVec3) -> Result<DVec3, Error> {
+        let direction = DVec3::from_array(unit(
+            &humerus_axis_in_thorax.to_array(),
+            "humerus_axis_in_thorax",
+        )?);
+        Ok(match self.options.side {
+            Side::Right => direction,
+            Side::Left => DVec3::new(direction.x, direction.y, -direction.z),
+        })
+    }
+
+    fn to_right(&self, q: DQuat) -> DQuat {
+        match self.options.side {
+            Side::Right => q,
+            Side::Left => mirror_sagittal_f64(q),
+        }
+    }
+
+    #[inline]
+    fn to_right_f32(&self, q: Quat) -> Quat {
+        match self.options.side {
+            Side::Right => q,
+            Side::Left => mirror_sagittal(q),
+        }
+    }
+
+    #[inline]
+    fn for_side_f32(&self, pose: ShoulderPose) -> ShoulderPose {
+        match self.options.side {
+            Side::Right => pose,
+            Side::Left => ShoulderPose {
+                sc: mirror_sagittal(pose.sc),
+                ac: mirror_sagittal(pose.ac),
+                gh: mirror_sagittal(pose.gh),
+            },
+        }
+    }
+
+    pub(super) fn for_side(&self, pose: ShoulderPoseF64) -> ShoulderPoseF64 {
+        match self.options.side {
+            Side::Right => pose,
+            Side::Left => ShoulderPoseF64 {
+                sc: mirror_sagittal_f64(pose.sc),
+                ac: mirror_sagittal_f64(pose.ac),
+                gh: mirror_sagittal_f64(pose.gh),
+            },
+        }
+    }
+}
+
+/// The pose with the given girdle whose chain is exactly `humerus`: GH = (SC·AC)⁻¹·H.
+fn pose_from([sc, ac]: [DQuat; 2], humerus: DQuat) -> ShoulderPoseF64 {
+    let gh = ((sc * ac).conjugate() * humerus).normalize();
+    ShoulderPoseF64 { sc, ac, gh }
+}

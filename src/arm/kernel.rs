@@ -8,11 +8,43 @@
 //! pair instead, each evaluation is straight-line code, chosen when the
 //! piece is fitted and called through a function pointer.
 
-use glam::Vec4;
+use glam::{Vec4, Vec4Swizzles};
 
 /// Evaluates a tensor polynomial for K outputs at (u, v) from its packed
 /// coefficients ([`pack`]).
-pub(super) type Kernel<const K: usize> = fn(&[Vec4], f32, f32) -> [f32; K];
+pub(super) type Kernel<const K: usize> =
+    fn(&[Vec4], f32, f32) -> <Outputs<K> as KernelOutputs>::Values;
+
+/// The outputs of a kernel of K outputs ([`KernelOutputs`]).
+pub(super) struct Outputs<const K: usize>;
+
+/// How a kernel hands back its outputs, from the sums of its lane groups
+/// (outputs 0–3 and 4–7 for eight; for two, the lanes hold outputs 0, 1,
+/// 0, 1 in the first group).
+pub(super) trait KernelOutputs {
+    type Values: Copy;
+    fn from_groups(groups: [Vec4; 2]) -> Self::Values;
+}
+
+/// Two outputs in the first two lanes of one register (the last two hold
+/// their sum again): returned in a vector register, where an `[f32; 2]`
+/// went through a general one and back, on the run time's chain.
+impl KernelOutputs for Outputs<2> {
+    type Values = Vec4;
+    #[inline(always)]
+    fn from_groups([low, _]: [Vec4; 2]) -> Vec4 {
+        low + low.zwxy()
+    }
+}
+
+/// Eight outputs, SC's four then AC's.
+impl KernelOutputs for Outputs<8> {
+    type Values = [f32; 8];
+    #[inline(always)]
+    fn from_groups([low, high]: [Vec4; 2]) -> [f32; 8] {
+        std::array::from_fn(|k| [low, high][k / 4][k % 4])
+    }
+}
 
 /// The highest number of terms per row (a degree of [`MAX_DEGREE`] plus one).
 const MAX_COLUMNS: usize = MAX_DEGREE + 1;
@@ -66,7 +98,10 @@ fn tensor<const K: usize, const ROWS: usize, const COLUMNS: usize>(
     coefficients: &[Vec4],
     u: f32,
     v: f32,
-) -> [f32; K] {
+) -> <Outputs<K> as KernelOutputs>::Values
+where
+    Outputs<K>: KernelOutputs,
+{
     // Lane groups summed apart: two for eight outputs (outputs 0–3 and
     // 4–7), one for two (the lanes hold outputs 0, 1, 0, 1).
     let groups = K.div_ceil(4);
@@ -94,14 +129,7 @@ fn tensor<const K: usize, const ROWS: usize, const COLUMNS: usize>(
         let sum = pairwise_sum(&mut terms[..chunks.div_ceil(groups)]);
         *row = sum.map(|group| group * power_u[i]);
     }
-    let [low, high] = pairwise_sum(&mut rows[..ROWS]);
-    std::array::from_fn(|k| {
-        if K >= 4 {
-            [low, high][k / 4][k % 4]
-        } else {
-            (0..4).filter(|l| l % K == k).map(|l| low[l]).sum()
-        }
-    })
+    Outputs::<K>::from_groups(pairwise_sum(&mut rows[..ROWS]))
 }
 
 /// `[1, x, x², …]`, each power the product of two lower ones of about half
@@ -145,7 +173,10 @@ macro_rules! degree_pairs {
         pub(super) const DEGREES: [(usize, usize); [$($e),*].len()] = [$(($e, $p)),*];
 
         /// The compiled evaluation of a degree pair of [`DEGREES`].
-        pub(super) fn kernel<const K: usize>(degrees: (usize, usize)) -> Option<Kernel<K>> {
+        pub(super) fn kernel<const K: usize>(degrees: (usize, usize)) -> Option<Kernel<K>>
+        where
+            Outputs<K>: KernelOutputs,
+        {
             match degrees {
                 $(($e, $p) => Some(tensor::<K, { $e + 1 }, { $p + 1 }>),)*
                 _ => None,
@@ -184,11 +215,34 @@ pub(super) const MAX_DEGREE: usize = 7;
 mod tests {
     use super::*;
 
+    /// A kernel's values as an array (for two outputs, the register's first
+    /// two lanes, and the last two must repeat them).
+    trait AsOutputs {
+        fn outputs(&self) -> [f32; 8];
+    }
+
+    impl AsOutputs for Vec4 {
+        fn outputs(&self) -> [f32; 8] {
+            assert_eq!((self.z, self.w), (self.x, self.y));
+            [self.x, self.y, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+        }
+    }
+
+    impl AsOutputs for [f32; 8] {
+        fn outputs(&self) -> [f32; 8] {
+            *self
+        }
+    }
+
     /// Every pair has its kernel, within the highest degree, and each
     /// kernel evaluates its own degrees' monomials (and no others).
     #[test]
     fn every_pair_has_a_kernel_of_its_degrees() {
-        fn check<const K: usize>() {
+        fn check<const K: usize>()
+        where
+            Outputs<K>: KernelOutputs,
+            <Outputs<K> as KernelOutputs>::Values: AsOutputs,
+        {
             for &(de, dp) in &DEGREES {
                 assert!(de <= MAX_DEGREE && dp <= MAX_DEGREE);
                 let kernel = kernel::<K>((de, dp)).unwrap();
@@ -203,7 +257,7 @@ mod tests {
                             assert_eq!(packed.len(), packed_len::<K>((de, dp)));
                             let out = kernel(&packed, u, v);
                             let expected = u.powi(i as i32) * v.powi(j as i32);
-                            for (k, &value) in out.iter().enumerate() {
+                            for (k, &value) in out.outputs().iter().take(K).enumerate() {
                                 if k == output {
                                     let error = (value - expected).abs();
                                     assert!(error <= 1e-6 * expected.abs().max(1.0));

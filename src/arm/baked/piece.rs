@@ -90,9 +90,9 @@ impl Fit {
             offset: 0,
             girdle_offset,
             twist_offset: girdle_offset + packed_len::<GIRDLE>(girdle_degrees),
-            nominal: kernel(nominal_degrees)?,
-            girdle: kernel(girdle_degrees)?,
-            twist: kernel(twist_degrees)?,
+            nominal: kernel::<NOMINAL>(nominal_degrees)?,
+            girdle: kernel::<GIRDLE>(girdle_degrees)?,
+            twist: kernel::<TWIST>(twist_degrees)?,
         })
     }
 }

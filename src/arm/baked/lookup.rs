@@ -3,7 +3,9 @@
 
 use super::super::geometry::approximate_atan2_f32x4;
 use super::grid::{grid_cell, NO_PIECE};
-use super::piece::{girdle_of, nominal_of, plane_from_centre, reaches, Fit, Piece};
+use super::piece::{
+    girdle_of, holds, nominal_at, plane_from_centre, reaches, stage_one, Fit, Piece,
+};
 use super::BakedMap;
 use glam::{Quat, Vec3, Vec4};
 
@@ -12,15 +14,15 @@ use glam::{Quat, Vec3, Vec4};
 const DEGREES_PER_RADIAN: f32 = 1f32.to_degrees();
 
 /// The piece that holds a direction's answer, as the run time found it:
-/// its fit, its coefficients (from stage 1's first) and the (θ, ψ) its
-/// stage 1 gave, all kept from the test that settled it rather than looked
-/// up again by index (each look-up a bounds check).
+/// its fit, its coefficients (from stage 1's first) and stage 2's input
+/// its stage 1 gave, all kept from the test that settled it rather than
+/// looked up again by index (each look-up a bounds check).
 #[derive(Clone, Copy)]
 struct Settled<'a> {
     piece: &'a Piece,
     fit: Fit,
     coefficients: &'a [Vec4],
-    nominal: [f32; 2],
+    input: [f32; 2],
 }
 
 /// What the baked map gives for a direction, in the run time's f32.
@@ -100,8 +102,8 @@ pub(crate) fn locate_four(directions: [Vec3; 4]) -> [Located; 4] {
 }
 
 impl BakedMap {
-    /// A candidate piece's (θ, ψ) at (e, p) when the piece has a fit that
-    /// reaches (e, p) and holds the answer there.
+    /// A candidate piece's stage-2 input at (e, p) when the piece has a fit
+    /// that reaches (e, p) and holds the answer there.
     #[inline(always)]
     fn settles(&self, index: usize, e: f32, p: f32) -> Option<Settled<'_>> {
         let piece = &self.pieces[index];
@@ -110,22 +112,13 @@ impl BakedMap {
             return None;
         }
         let (fit, coefficients) = self.fitted(piece)?;
-        let nominal = nominal_of(piece, &fit, coefficients, e, local);
-        piece.nominal.holds_in_turn(nominal).then_some(Settled {
+        let input = stage_one(piece, &fit, coefficients, e, local);
+        holds(piece, input).then_some(Settled {
             piece,
             fit,
             coefficients,
-            nominal,
+            input,
         })
-    }
-
-    /// The nominal (θ, ψ) a piece's first polynomial gives at elevation `e`
-    /// and plane `local` from the piece's centre ([`plane_from_centre`]),
-    /// if it has one.
-    #[inline]
-    fn nominal(&self, piece: &Piece, e: f32, local: f32) -> Option<[f32; 2]> {
-        let (fit, coefficients) = self.fitted(piece)?;
-        Some(nominal_of(piece, &fit, coefficients, e, local))
     }
 
     /// A piece's fit and its coefficients (from stage 1's first), if it
@@ -136,9 +129,9 @@ impl BakedMap {
         Some((fit, &self.coefficients[fit.offset..]))
     }
 
-    /// From a candidate piece to the one whose (θ, ψ) it holds, with that
-    /// (θ, ψ); `None` when the walk does not settle or lands on a piece
-    /// without a fit.
+    /// From a candidate piece to the one whose (θ, ψ) it holds, with its
+    /// stage-2 input there; `None` when the walk does not settle or lands on
+    /// a piece without a fit.
     #[cold]
     #[inline(never)]
     pub(super) fn walk(&self, start: usize, e: f32, p: f32) -> Option<(usize, [f32; 2])> {
@@ -164,14 +157,15 @@ impl BakedMap {
             if !reaches(piece, e, local) {
                 return None;
             }
-            let nominal = self.nominal(piece, e, local)?;
-            let [theta, psi] = nominal;
-            if piece.nominal.holds_in_turn(nominal) {
-                return Some((current, nominal));
+            let (fit, coefficients) = self.fitted(piece)?;
+            let input = stage_one(piece, &fit, coefficients, e, local);
+            if holds(piece, input) {
+                return Some((current, input));
             }
+            let [theta, psi] = nominal_at(piece, input);
             let next = self.piece_at(f64::from(theta), f64::from(psi));
             if next == current {
-                return Some((current, nominal));
+                return Some((current, input));
             }
             current = next;
         }
@@ -188,14 +182,14 @@ impl BakedMap {
             .filter(|&&index| index != NO_PIECE)
             .find_map(|&index| self.settles(usize::from(index), e, p))
             .or_else(|| {
-                let (index, nominal) = self.walk(first, e, p)?;
+                let (index, input) = self.walk(first, e, p)?;
                 let piece = &self.pieces[index];
                 let (fit, coefficients) = self.fitted(piece)?;
                 Some(Settled {
                     piece,
                     fit,
                     coefficients,
-                    nominal,
+                    input,
                 })
             })
     }
@@ -239,12 +233,13 @@ impl BakedMap {
             piece,
             fit,
             coefficients,
-            nominal,
+            input,
         } = match settled {
             Some(settled) => settled,
             None => self.settle_rarely(cell, first, e, p)?,
         };
-        let ([sc, ac, half], chain) = girdle_of(piece, &fit, coefficients, nominal, twist);
+        let ([sc, ac, half], chain) = girdle_of(piece, &fit, coefficients, input, twist);
+        let nominal = nominal_at(piece, input);
         Some(Baked {
             nominal_deg: nominal,
             inside_table: piece.in_table

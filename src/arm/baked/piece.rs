@@ -42,11 +42,17 @@ pub(super) struct Piece {
     /// around `centre[1]`. Its polynomials are trusted only there.
     pub(super) reach: [f32; 4],
     /// Stage 2's inputs: the nominal angles less the rectangle's centre,
-    /// scaled to [−1, 1] on the piece.
+    /// scaled to [−1, 1] on the piece; stage 1 gives them directly, and the
+    /// nominal angles are `centre + input · half_size` (degrees).
     pub(super) nominal_scale: [f32; 2],
+    pub(super) half_size: [f32; 2],
+    /// The membership test in stage 2's inputs: the nominal rectangle's
+    /// half extents (its margin included) times `nominal_scale`.
+    pub(super) input_extent: [f32; 2],
     /// The outputs at the piece's centre (θ, ψ, SC, AC, the twist's
-    /// half-angle vector): the polynomials give differences from them, which
-    /// keeps f32's rounding small.
+    /// half-angle vector): stage 2's polynomials give differences from
+    /// them, which keeps f32's rounding small (stage 1's give the offsets
+    /// of its inputs from the centre instead).
     pub(super) base: [f32; OUTPUTS],
     /// The fits' degrees and where their coefficients start in
     /// [`BakedMap::coefficients`](super::BakedMap::coefficients); `None` when no fit met the tolerances
@@ -61,6 +67,9 @@ pub(super) struct Piece {
     pub(super) in_table: bool,
     pub(super) table_turn: Option<f32>,
 }
+
+// Four cache lines exactly (see above).
+const _: () = assert!(std::mem::size_of::<Piece>() == 256);
 
 /// Where a piece's polynomials are, of which degrees, and their compiled
 /// evaluations: stage 1's (θ, ψ), then stage 2's girdle and twist.
@@ -137,15 +146,7 @@ impl NominalRectangle {
         self.holds_from_centre(theta, (psi - self.centre[1]) + turn)
     }
 
-    /// [`NominalRectangle::holds`] for a ψ in the rectangle's own turn (the
-    /// planes its centre is given in), such as a piece's stage 1 gives
-    /// for its own rectangle: no wrap needed.
-    #[inline(always)]
-    pub(super) fn holds_in_turn(&self, [theta, psi]: [f32; 2]) -> bool {
-        self.holds_from_centre(theta, psi - self.centre[1])
-    }
-
-    /// The test the three above share, with ψ's difference from the centre
+    /// The test the two above share, with ψ's difference from the centre
     /// (in whichever turn each brings it to).
     #[inline(always)]
     fn holds_from_centre(&self, theta: f32, psi_from_centre: f32) -> bool {
@@ -164,10 +165,13 @@ fn wrap_half_turn(x: f32) -> f32 {
     x + select(x <= -180.0, 360.0, turn)
 }
 
-/// Stage 1: the nominal (θ, ψ) at direction elevation `e` and plane
-/// `local` from the piece's centre.
+/// Stage 1: stage 2's input for the direction at elevation `e` and plane
+/// `local` from the piece's centre: the nominal (θ, ψ)'s offsets from the
+/// rectangle's centre, scaled to [−1, 1] on the piece (as
+/// [`stage_two_input`] gives them from (θ, ψ)), which stage 2 reads as they
+/// come, without a step between the two polynomials.
 #[inline(always)]
-pub(super) fn nominal_of(
+pub(super) fn stage_one(
     piece: &Piece,
     fit: &Fit,
     coefficients: &[Vec4],
@@ -176,21 +180,39 @@ pub(super) fn nominal_of(
 ) -> [f32; 2] {
     let (u, v) = affine(piece.centre, piece.matrix, e, local);
     let n = (fit.nominal)(coefficients, u, v);
-    [piece.base[0] + n[0], piece.base[1] + n[1]]
+    [n.x, n.y]
+}
+
+/// Whether stage 2's input (from [`stage_one`]) lies in the piece's
+/// nominal rectangle, its margin included: the membership test.
+#[inline(always)]
+pub(super) fn holds(piece: &Piece, [s, t]: [f32; 2]) -> bool {
+    (s.abs() <= piece.input_extent[0]) & (t.abs() <= piece.input_extent[1])
+}
+
+/// The nominal (θ, ψ) (degrees, planes in the rectangle's turn) of stage
+/// 2's input.
+#[inline(always)]
+pub(super) fn nominal_at(piece: &Piece, [s, t]: [f32; 2]) -> [f32; 2] {
+    let centre = piece.nominal.centre;
+    [
+        centre[0] + s * piece.half_size[0],
+        centre[1] + t * piece.half_size[1],
+    ]
 }
 
 /// Stage 2: SC, AC (not normalised) and the twist's half-angle vector (as the y and w
-/// of a quaternion, only when asked; identity otherwise) at nominal (θ, ψ);
-/// `coefficients` start with the piece's (stage 1's first).
+/// of a quaternion, only when asked; identity otherwise) at stage 2's input
+/// `[s, t]` (from [`stage_one`] or [`stage_two_input`]); `coefficients`
+/// start with the piece's (stage 1's first).
 #[inline(always)]
 pub(super) fn girdle_of(
     piece: &Piece,
     fit: &Fit,
     coefficients: &[Vec4],
-    nominal: [f32; 2],
+    [s, t]: [f32; 2],
     twist: bool,
 ) -> ([Quat; 3], Quat) {
-    let (s, t) = stage_two_input(piece, nominal);
     let b = &piece.base;
     let g = (fit.girdle)(&coefficients[fit.girdle_offset..], s, t);
     // Four lanes at a time (written lane by lane, the compiler kept SC's
@@ -210,13 +232,14 @@ pub(super) fn girdle_of(
 }
 
 /// Stage 2's input for nominal angles: less the piece's centre, scaled to
-/// [−1, 1] on the piece (the fits are fitted on exactly these values).
+/// [−1, 1] on the piece (stage 2 is fitted on these values at the exact
+/// angles, and stage 1 to give them).
 #[inline(always)]
-pub(super) fn stage_two_input(piece: &Piece, [theta, psi]: [f32; 2]) -> (f32, f32) {
-    (
+pub(super) fn stage_two_input(piece: &Piece, [theta, psi]: [f32; 2]) -> [f32; 2] {
+    [
         (theta - piece.nominal.centre[0]) * piece.nominal_scale[0],
         (psi - piece.nominal.centre[1]) * piece.nominal_scale[1],
-    )
+    ]
 }
 
 /// A direction's plane `p` from a piece's centre, wrapped into (−180, 180]:

@@ -159,9 +159,14 @@ pub(super) fn unfitted_piece(
             reach[3].max(local),
         ];
     }
+    let nominal = NominalRectangle::new(elevation_deg, plane_deg, MEMBERSHIP_MARGIN_DEG);
+    let nominal_scale = [
+        (2.0 / (e1 - e0).max(1e-9)) as f32,
+        (2.0 / (p1 - p0).max(1e-9)) as f32,
+    ];
     Piece {
         patch,
-        nominal: NominalRectangle::new(elevation_deg, plane_deg, MEMBERSHIP_MARGIN_DEG),
+        nominal,
         centre,
         matrix: input_map(centre, elevation_deg, plane_deg, samples),
         reach: [
@@ -170,9 +175,11 @@ pub(super) fn unfitted_piece(
             reach[2] - REACH_SLACK_DEG,
             reach[3] + REACH_SLACK_DEG,
         ],
-        nominal_scale: [
-            (2.0 / (e1 - e0).max(1e-9)) as f32,
-            (2.0 / (p1 - p0).max(1e-9)) as f32,
+        nominal_scale,
+        half_size: [((e1 - e0) / 2.0) as f32, ((p1 - p0) / 2.0) as f32],
+        input_extent: [
+            nominal.half_extent[0] * nominal_scale[0],
+            nominal.half_extent[1] * nominal_scale[1],
         ],
         base: middle.outputs.map(|v| v as f32),
         fit: None,

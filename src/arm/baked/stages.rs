@@ -7,7 +7,7 @@
 use super::super::kernel::{kernel, pack, packed_len, Kernel, DEGREES};
 use super::fit::{FitNotes, Found};
 use super::least_squares::{terms, NormalEquations};
-use super::piece::{affine, girdle_of, plane_from_centre, stage_two_input, Fit, Piece};
+use super::piece::{affine, girdle_of, nominal_at, plane_from_centre, stage_two_input, Fit, Piece};
 use super::samples::Point;
 use super::{GIRDLE, NOMINAL, OUTPUTS, TWIST};
 use crate::rotation::wrap_angle;
@@ -60,8 +60,19 @@ impl<'a> PieceFit<'a> {
                 .collect()
         };
         let sample_inputs = stage_one_inputs(samples);
-        let stage_one_equations =
-            NormalEquations::new(&sample_inputs, &targets(samples, &piece.base, 0, NOMINAL));
+        // Stage 1's targets: stage 2's inputs at the exact (θ, ψ), in f64.
+        let stage_one_targets: Vec<Vec<f64>> = samples
+            .iter()
+            .map(|s| {
+                (0..NOMINAL)
+                    .map(|k| {
+                        (s.outputs[k] - f64::from(piece.nominal.centre[k]))
+                            * f64::from(piece.nominal_scale[k])
+                    })
+                    .collect()
+            })
+            .collect();
+        let stage_one_equations = NormalEquations::new(&sample_inputs, &stage_one_targets);
         let exact = checks
             .iter()
             .map(|s| {
@@ -92,16 +103,16 @@ impl<'a> PieceFit<'a> {
         }
         let coefficients = pack::<NOMINAL>(&self.stage_one_equations.solve(degrees)?, degrees);
         let kernel = kernel::<NOMINAL>(degrees)?;
-        let base = &self.piece.base;
         let worst = self
             .checks
             .iter()
             .zip(&self.check_inputs)
             .map(|(s, &(u, v))| {
                 let n = kernel(&coefficients, u, v);
-                (f64::from(base[0] + n[0]) - s.outputs[0])
+                let [theta, psi] = nominal_at(self.piece, [n.x, n.y]);
+                (f64::from(theta) - s.outputs[0])
                     .abs()
-                    .max((f64::from(base[1] + n[1]) - s.outputs[1]).abs())
+                    .max((f64::from(psi) - s.outputs[1]).abs())
             })
             .fold(0.0f64, f64::max);
         let stage = StageOne {
@@ -123,21 +134,20 @@ impl<'a> PieceFit<'a> {
             .fold(f64::INFINITY, f64::min)
     }
 
-    /// A stage 1's (θ, ψ) at the given inputs (u, v).
-    fn nominals(&self, stage: &StageOne, inputs: &[(f32, f32)]) -> Vec<[f32; 2]> {
-        let base = &self.piece.base;
+    /// A stage 1's answers (stage 2's inputs) at the given inputs (u, v).
+    fn stage_two_inputs(&self, stage: &StageOne, inputs: &[(f32, f32)]) -> Vec<[f32; 2]> {
         inputs
             .iter()
             .map(|&(u, v)| {
                 let n = (stage.kernel)(&stage.coefficients, u, v);
-                [base[0] + n[0], base[1] + n[1]]
+                [n.x, n.y]
             })
             .collect()
     }
 
     /// The worst girdle and twist errors (radians) of the run time's stage
-    /// 2 at the check points, from the given (θ, ψ) there.
-    fn errors(&self, fit: &Fit, coefficients: &[Vec4], nominals: &[[f32; 2]]) -> (f64, f64) {
+    /// 2 at the check points, from the given stage-2 inputs there.
+    fn errors(&self, fit: &Fit, coefficients: &[Vec4], inputs: &[[f32; 2]]) -> (f64, f64) {
         // The tangent of half the angle between two rotations (any scale),
         // which grows with the angle: one arctangent per call, not per point.
         let tan_half = |a: Quat, b: DQuat| {
@@ -145,8 +155,8 @@ impl<'a> PieceFit<'a> {
             relative.xyz().length() / relative.w.abs()
         };
         let mut worst = (0.0f64, 0.0f64);
-        for (exact, &n) in self.exact.iter().zip(nominals) {
-            let ([sc, ac, half], _) = girdle_of(self.piece, fit, coefficients, n, true);
+        for (exact, &input) in self.exact.iter().zip(inputs) {
+            let ([sc, ac, half], _) = girdle_of(self.piece, fit, coefficients, input, true);
             // Unit, as the run time's poses give them.
             let girdle = tan_half(sc.normalize(), exact[0]).max(tan_half(ac.normalize(), exact[1]));
             worst = (worst.0.max(girdle), worst.1.max(tan_half(half, exact[2])));
@@ -165,11 +175,15 @@ impl<'a> PieceFit<'a> {
         let exact_nominal = |s: &Point| [s.outputs[0] as f32, s.outputs[1] as f32];
         let inputs: Vec<(f32, f32)> = own
             .iter()
-            .map(|s| stage_two_input(piece, exact_nominal(s)))
+            .map(|s| stage_two_input(piece, exact_nominal(s)).into())
             .collect();
         let equations =
             NormalEquations::new(&inputs, &targets(own, &piece.base, NOMINAL, GIRDLE + TWIST));
-        let check_exact: Vec<[f32; 2]> = self.checks.iter().map(exact_nominal).collect();
+        let check_exact: Vec<[f32; 2]> = self
+            .checks
+            .iter()
+            .map(|s| stage_two_input(piece, exact_nominal(s)))
+            .collect();
         // Stage 2 alone, after a stage 1 of zeros (replaced below).
         let placeholder = DEGREES[0];
         let (mut girdle_part, mut twist_part) = (None, None);
@@ -212,11 +226,11 @@ impl<'a> PieceFit<'a> {
                 return None;
             }
             let fit = Fit::new(degrees, girdle_degrees, twist_degrees)?;
-            let nominals = self.nominals(&stage, &self.check_inputs);
+            let inputs = self.stage_two_inputs(&stage, &self.check_inputs);
             let mut coefficients = stage.coefficients;
             coefficients.extend(&girdle_packed);
             coefficients.extend(&twist_packed);
-            let errors = self.errors(&fit, &coefficients, &nominals);
+            let errors = self.errors(&fit, &coefficients, &inputs);
             within(errors).then(|| Found {
                 coefficients,
                 fit,
@@ -246,14 +260,14 @@ impl<'a> PieceFit<'a> {
             return Err(best_miss);
         };
         best_miss = f64::INFINITY;
-        let check_nominals = self.nominals(&stage, &self.check_inputs);
-        let sample_nominals: Vec<(f32, f32)> = self
-            .nominals(&stage, &self.sample_inputs)
+        let check_inputs = self.stage_two_inputs(&stage, &self.check_inputs);
+        let sample_inputs: Vec<(f32, f32)> = self
+            .stage_two_inputs(&stage, &self.sample_inputs)
             .into_iter()
-            .map(|n| stage_two_input(self.piece, n))
+            .map(<(f32, f32)>::from)
             .collect();
         let equations = NormalEquations::new(
-            &sample_nominals,
+            &sample_inputs,
             &targets(self.samples, &self.piece.base, NOMINAL, GIRDLE + TWIST),
         );
         for degrees in DEGREES {
@@ -270,7 +284,7 @@ impl<'a> PieceFit<'a> {
             coefficients.extend(stage_two_part(&girdle_and_twist, degrees, false));
             coefficients.extend(stage_two_part(&girdle_and_twist, degrees, true));
             // The check: the run time's own computation, in f32.
-            let errors = self.errors(&fit, &coefficients, &check_nominals);
+            let errors = self.errors(&fit, &coefficients, &check_inputs);
             if within(errors) {
                 return Ok(Found {
                     coefficients,

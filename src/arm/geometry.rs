@@ -161,6 +161,22 @@ pub(crate) fn approximate_atan2_f32(y: f32, x: f32) -> f32 {
 /// run time's two direction angles for the price of one.
 #[inline(always)]
 pub(crate) fn approximate_atan2_f32x4(y: Vec4, x: Vec4) -> Vec4 {
+    atan2_in_units_f32x4(y, x, 1.0)
+}
+
+/// [`approximate_atan2_f32x4`] in degrees: the ratio scaled to degrees
+/// beside its square, so that the angles come out in degrees without a
+/// product after the polynomial, on the chain of dependent steps that
+/// every arm evaluation starts with.
+#[inline(always)]
+pub(crate) fn approximate_atan2_deg_f32x4(y: Vec4, x: Vec4) -> Vec4 {
+    atan2_in_units_f32x4(y, x, 1f32.to_degrees())
+}
+
+/// The arctangent of [`approximate_atan2_f32x4`] in units of `unit`
+/// radians (1 for radians: then the same operations, bit for bit).
+#[inline(always)]
+fn atan2_in_units_f32x4(y: Vec4, x: Vec4, unit: f32) -> Vec4 {
     use std::f32::consts::{FRAC_PI_2, PI};
     let (ax, ay) = (x.abs(), y.abs());
     let steep = ay.cmpgt(ax);
@@ -174,9 +190,10 @@ pub(crate) fn approximate_atan2_f32x4(y: Vec4, x: Vec4) -> Vec4 {
     // most a fifth of it) carrying the rounding.
     let low = (a(1) + a(2) * t) + (a(3) + a(4) * t) * t2;
     let high = (a(5) + a(6) * t) + (a(7) + a(8) * t) * t2;
-    let angle = ratio + (ratio * t) * (low + high * t4);
-    let angle = Vec4::select(steep, Vec4::splat(FRAC_PI_2) - angle, angle);
-    let angle = Vec4::select(x.cmplt(Vec4::ZERO), Vec4::splat(PI) - angle, angle);
+    let scaled = ratio * unit;
+    let angle = scaled + (scaled * t) * (low + high * t4);
+    let angle = Vec4::select(steep, Vec4::splat(FRAC_PI_2 * unit) - angle, angle);
+    let angle = Vec4::select(x.cmplt(Vec4::ZERO), Vec4::splat(PI * unit) - angle, angle);
     // The sign by its bit, not a select: compilers made that one a branch,
     // which the sign of a scattered direction's coordinate mispredicts half
     // the time (atan2(−0, x) is then −angle, as IEEE's atan2 has it); 0 for

@@ -1,17 +1,13 @@
 //! The run time: from a direction to the piece that holds its answer (the
 //! grid's candidates, rarely a walk), then that piece's two stages.
 
-use super::super::geometry::approximate_atan2_f32x4;
+use super::super::geometry::approximate_atan2_deg_f32x4;
 use super::grid::{grid_cell, NO_PIECE};
 use super::piece::{
     girdle_of, holds, nominal_at, plane_from_centre, reaches, stage_one, Fit, Piece,
 };
 use super::BakedMap;
 use glam::{Quat, Vec3, Vec4};
-
-/// What `f32::to_degrees` multiplies by (the constant itself, not a
-/// rounded quotient), for four lanes at once.
-const DEGREES_PER_RADIAN: f32 = 1f32.to_degrees();
 
 /// The piece that holds a direction's answer, as the run time found it:
 /// its fit, its coefficients (from stage 1's first) and stage 2's input
@@ -65,10 +61,10 @@ impl Baked {
 #[inline(always)]
 pub(super) fn direction_angles_deg(direction: Vec3) -> [f32; 2] {
     let horizontal = (direction.x * direction.x + direction.z * direction.z).sqrt();
-    let angles = approximate_atan2_f32x4(
+    let angles = approximate_atan2_deg_f32x4(
         Vec4::new(horizontal, direction.x, 0.0, 0.0),
         Vec4::new(-direction.y, direction.z, 1.0, 1.0),
-    ) * DEGREES_PER_RADIAN;
+    );
     [angles.x, angles.y]
 }
 
@@ -93,8 +89,8 @@ pub(crate) fn locate_four(directions: [Vec3; 4]) -> [Located; 4] {
     let y = Vec4::new(a.y, b.y, c.y, d.y);
     let z = Vec4::new(a.z, b.z, c.z, d.z);
     let horizontal = (x * x + z * z).sqrt();
-    let elevation = approximate_atan2_f32x4(horizontal, -y) * DEGREES_PER_RADIAN;
-    let plane = approximate_atan2_f32x4(x, z) * DEGREES_PER_RADIAN;
+    let elevation = approximate_atan2_deg_f32x4(horizontal, -y);
+    let plane = approximate_atan2_deg_f32x4(x, z);
     std::array::from_fn(|k| Located {
         cell: grid_cell(directions[k]),
         angles_deg: [elevation[k], plane[k]],

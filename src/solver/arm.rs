@@ -169,14 +169,17 @@ impl Solver {
         &self,
         humerus_axis_in_thorax: Vec3,
     ) -> Result<ShoulderPose, Error> {
-        let fast = unit_f32(humerus_axis_in_thorax.to_array()).and_then(|components| {
-            let [x, y, z] = components;
-            let direction = match self.options.side {
-                Side::Right => Vec3::new(x, y, z),
-                Side::Left => Vec3::new(x, y, -z),
-            };
-            Some((direction, self.arm.fast(direction, true)?))
-        });
+        // The baked map reads the direction as given (its angles do not
+        // depend on the scale, which f32 normalises wherever this passes),
+        // so that the normalisation the swing needs runs beside it rather
+        // than before it, on the chain every evaluation starts with.
+        let side = |[x, y, z]: [f32; 3]| match self.options.side {
+            Side::Right => Vec3::new(x, y, z),
+            Side::Left => Vec3::new(x, y, -z),
+        };
+        let given = humerus_axis_in_thorax.to_array();
+        let fast = unit_f32(given)
+            .and_then(|components| Some((side(components), self.arm.fast(side(given), true)?)));
         let Some((direction, baked)) = fast else {
             return self
                 .evaluate_direction_f64(humerus_axis_in_thorax.as_dvec3())

@@ -103,18 +103,29 @@ impl BakedMap {
     #[inline(always)]
     fn settles(&self, index: usize, e: f32, p: f32) -> Option<Settled<'_>> {
         let piece = &self.pieces[index];
-        let local = plane_from_centre(piece, p);
-        if !reaches(piece, e, local) {
-            return None;
-        }
-        let (fit, coefficients) = self.fitted(piece)?;
-        let input = stage_one(piece, &fit, coefficients, e, local);
+        let (fit, coefficients, input) = self.stage_one_at(piece, e, p)?;
         holds(piece, input).then_some(Settled {
             piece,
             fit,
             coefficients,
             input,
         })
+    }
+
+    /// A piece's fit, its coefficients and its stage 1's answer (stage 2's
+    /// input) at (e, p), when the piece has a fit that reaches (e, p).
+    #[inline(always)]
+    fn stage_one_at(&self, piece: &Piece, e: f32, p: f32) -> Option<(Fit, &[Vec4], [f32; 2])> {
+        let local = plane_from_centre(piece, p);
+        if !reaches(piece, e, local) {
+            return None;
+        }
+        let (fit, coefficients) = self.fitted(piece)?;
+        Some((
+            fit,
+            coefficients,
+            stage_one(piece, &fit, coefficients, e, local),
+        ))
     }
 
     /// A piece's fit and its coefficients (from stage 1's first), if it
@@ -149,12 +160,7 @@ impl BakedMap {
         }
         for _ in 0..6 {
             let piece = &self.pieces[current];
-            let local = plane_from_centre(piece, p);
-            if !reaches(piece, e, local) {
-                return None;
-            }
-            let (fit, coefficients) = self.fitted(piece)?;
-            let input = stage_one(piece, &fit, coefficients, e, local);
+            let (_, _, input) = self.stage_one_at(piece, e, p)?;
             if holds(piece, input) {
                 return Some((current, input));
             }

@@ -3,7 +3,7 @@
 //! the clavicle's aim back.
 
 use super::{Rig, RigInput, RigOutput, CLAVICLE_LENGTH, GH_IN_SCAPULA};
-use crate::arm::{blend_slerp_f32, scaled_rotation, scaled_z_axis, Baked};
+use crate::arm::{blend_slerp_f32, scaled_hanging_axis, scaled_rotation, scaled_z_axis, Baked};
 use crate::error::Error;
 use crate::solver::{at_working_scale, unit_f32, Side};
 use glam::{DMat3, DMat4, DQuat, DVec3, DVec4, Mat3, Mat4, Quat, Vec3, Vec4};
@@ -19,12 +19,20 @@ use glam::{DMat3, DMat4, DQuat, DVec3, DVec4, Mat3, Mat4, Quat, Vec3, Vec4};
 /// together. So no input or output is converted between axes per frame.
 #[derive(Clone, Copy, Debug)]
 pub(super) struct FastRig {
-    /// `S · G⁻¹ · P`, with `P` the rig's axes to ISB and `S` the side's
-    /// mirror (z → −z on the left): the arm direction in the data's frame
-    /// from the elbow's direction in the rig's thorax frame.
-    arm_from_thorax: Mat3,
-    /// The elbow's direction in the upper arm's frame, rig axes.
-    elbow_in_upper_arm: Vec3,
+    /// The arm direction in the data's frame from the upper arm relative to
+    /// the thorax (`Th⁻¹ · U`, rig axes), as `arm_sign` times the hanging
+    /// axis of `a · (Th⁻¹ · U) · E`, this matrix being that product (linear
+    /// in the quaternion; x, y, z, w order): `E` turns the hanging axis to
+    /// the elbow's direction in the upper arm's frame, and `a` is the
+    /// rotation `arm_sign · S · G⁻¹ · P` (`P` the rig's axes to ISB, `S` the
+    /// side's mirror, z → −z on the left: an orthogonal matrix, so a
+    /// rotation or, in three dimensions, a rotation's negative). One 4 × 4
+    /// product and the hanging axis's dozen operations instead of a general
+    /// vector rotation and a 3 × 3 product: rig batches 6-7% faster, single
+    /// calls 1-2%.
+    arm_turn: Mat4,
+    /// `det(S · G⁻¹ · P)`: +1 or −1.
+    arm_sign: f32,
     /// `G` in rig axes.
     anatomy_in_thorax: Quat,
     /// A data-frame rotation's vector part in rig axes after the side's
@@ -51,8 +59,8 @@ impl FastRig {
     /// Placeholders until [`Rig::fast_constants`] derives the constants
     /// from the f64 ones, which it needs the rest of the rig for.
     pub(super) const UNSET: FastRig = FastRig {
-        arm_from_thorax: Mat3::IDENTITY,
-        elbow_in_upper_arm: Vec3::ZERO,
+        arm_turn: Mat4::IDENTITY,
+        arm_sign: 1.0,
         anatomy_in_thorax: Quat::IDENTITY,
         data_to_rig: Mat3::IDENTITY,
         scapula_local_bind: Quat::IDENTITY,
@@ -70,6 +78,20 @@ impl FastRig {
         let v = self.data_to_rig * Vec3::new(q.x, q.y, q.z);
         Quat::from_xyzw(v.x, v.y, v.z, q.w)
     }
+}
+
+/// The linear map `q ↦ left · q · right` on quaternions as a 4 × 4 matrix
+/// (x, y, z, w order) in f32: column k is the image of the k-th basis
+/// quaternion.
+fn product_matrix(left: DQuat, right: DQuat) -> Mat4 {
+    let image = |basis: DVec4| DVec4::from(left * DQuat::from_vec4(basis) * right);
+    DMat4::from_cols(
+        image(DVec4::X),
+        image(DVec4::Y),
+        image(DVec4::Z),
+        image(DVec4::W),
+    )
+    .as_mat4()
 }
 
 impl Rig {
@@ -100,12 +122,18 @@ impl Rig {
             column(data_to_rig.z_axis.extend(0.0)),
             column(DVec4::W),
         );
+        let arm_from_thorax = DMat3::from_diagonal(mirror)
+            * DMat3::from_quat(self.anatomy_in_thorax.conjugate())
+            * to_isb;
+        let arm_sign = arm_from_thorax.determinant().signum();
+        let arm_rotation = DQuat::from_mat3(&(arm_from_thorax * arm_sign));
+        let elbow = to_isb.transpose() * self.elbow_in_upper_arm;
         FastRig {
-            arm_from_thorax: (DMat3::from_diagonal(mirror)
-                * DMat3::from_quat(self.anatomy_in_thorax.conjugate())
-                * to_isb)
-                .as_mat3(),
-            elbow_in_upper_arm: (to_isb.transpose() * self.elbow_in_upper_arm).as_vec3(),
+            arm_turn: product_matrix(
+                arm_rotation,
+                DQuat::from_rotation_arc(DVec3::NEG_Y, elbow.normalize()),
+            ),
+            arm_sign: arm_sign as f32,
             anatomy_in_thorax: to_rig(self.anatomy_in_thorax),
             data_to_rig: data_to_rig.as_mat3(),
             scapula_local_bind: to_rig(self.scapula_local_bind),
@@ -183,10 +211,8 @@ impl Rig {
         // Th⁻¹ · U need not be unit: the arm direction's scale does not
         // matter and the upper arm's local rotation is normalised at the end.
         let upper_arm = at_working_scale(input.thorax.conjugate() * input.upper_arm)?;
-        Some((
-            upper_arm,
-            f.arm_from_thorax * scaled_rotation(upper_arm, f.elbow_in_upper_arm),
-        ))
+        let turned = Quat::from_vec4(f.arm_turn * Vec4::from(upper_arm));
+        Some((upper_arm, scaled_hanging_axis(turned) * f.arm_sign))
     }
 
     /// [`Rig::fast_output`] as one function that the four lanes of
@@ -230,6 +256,9 @@ impl Rig {
                 GH_IN_SCAPULA[1] as f32,
                 GH_IN_SCAPULA[2] as f32,
             );
+            // The general rotation, not a constant product's hanging axis
+            // as for the arm: that was slower here (it lengthens the chain
+            // of steps after the girdle).
             sc_to_ac * ac.length_squared() + scaled_rotation(baked.chain, gh_in_scapula)
         };
         let horizontal = (line.x * line.x + line.z * line.z).sqrt();

@@ -831,10 +831,11 @@ fn the_fast_path_gives_the_reference_outputs() {
 }
 
 /// A batch gives exactly the single calls, element by element: every rig,
-/// a clip's frames at weights 1, 0.6 and 0 (a count that leaves three over
-/// the batch's groups of four), one frame with a thorax so small that f32
-/// cannot scale the arm (its group of four takes the single calls' f64
-/// path).
+/// a clip's frames at weights 1, 0.6 and 0 in turn and then all at weight 1
+/// (whose groups of four a rig without a scapula bone answers component by
+/// component), a count that leaves three over the batch's groups of four,
+/// one frame with a thorax so small that f32 cannot scale the arm (its
+/// group of four takes the single calls' f64 path).
 #[test]
 fn a_batch_is_its_single_calls() {
     let solvers = [solver(Side::Right), solver(Side::Left)];
@@ -844,24 +845,28 @@ fn a_batch_is_its_single_calls() {
         let rig = Rig::new(&solvers[side as usize], &synthetic.description).unwrap();
         let animated = animated_clavicle(&synthetic);
         let (_, clip) = &all_clips()[0];
-        let mut inputs: Vec<RigInput> = clip
-            .iter()
-            .step_by(3)
-            .enumerate()
-            .map(|(k, pose)| input(&synthetic, bind, pose, [1.0, 0.6, 0.0][k % 3], animated))
-            .collect();
-        inputs.truncate(4 * (inputs.len() / 4 - 1) + 3);
-        inputs[5].thorax *= 1e-21;
-        let mut out = vec![rig.bind_locals(); inputs.len()];
-        rig.evaluate_batch(&inputs, &mut out).unwrap();
-        for (input, output) in inputs.iter().zip(&out) {
-            assert_eq!(
-                *output,
-                rig.evaluate(input).unwrap(),
-                "{engine:?} {bind:?} {side:?}"
-            );
-            compared += 1;
+        // Weights mixed within each group of four, and all at 1 (the
+        // groups that a rig without a scapula bone answers four at once).
+        for weights in [[1.0, 0.6, 0.0], [1.0; 3]] {
+            let mut inputs: Vec<RigInput> = clip
+                .iter()
+                .step_by(3)
+                .enumerate()
+                .map(|(k, pose)| input(&synthetic, bind, pose, weights[k % 3], animated))
+                .collect();
+            inputs.truncate(4 * (inputs.len() / 4 - 1) + 3);
+            inputs[5].thorax *= 1e-21;
+            let mut out = vec![rig.bind_locals(); inputs.len()];
+            rig.evaluate_batch(&inputs, &mut out).unwrap();
+            for (input, output) in inputs.iter().zip(&out) {
+                assert_eq!(
+                    *output,
+                    rig.evaluate(input).unwrap(),
+                    "{engine:?} {bind:?} {side:?} {weights:?}"
+                );
+                compared += 1;
+            }
         }
     }
-    assert!(compared > 50 * every_rig().len(), "{compared}");
+    assert!(compared > 100 * every_rig().len(), "{compared}");
 }

@@ -45,14 +45,14 @@ pub(super) struct FastRig {
     /// The data's scapula at bind, inverted (data frame).
     scapula_data_bind_inverse: Quat,
     /// The aim offset's elevation and protraction turns, (cos, sin).
-    aim_elevation: [f32; 2],
-    aim_protraction: [f32; 2],
+    pub(super) aim_elevation: [f32; 2],
+    pub(super) aim_protraction: [f32; 2],
     /// The data's clavicle from the aim, `G · D(aim) · C` with `D` the
     /// data's rotation in rig axes ([`FastRig::data_in_rig_axes`]) and `C`
     /// [`Rig::clavicle_after_aim`]: linear in the aim's components, so one
     /// 4 × 4 product (x, y, z, w order) instead of two quaternion products
     /// and an axes change.
-    clavicle_from_aim: Mat4,
+    pub(super) clavicle_from_aim: Mat4,
 }
 
 impl FastRig {
@@ -188,6 +188,21 @@ impl Rig {
         let baked = self
             .solver
             .girdle_right_fast_four(arms.map(|(_, arm)| arm))?;
+        // The common case four at once, component by component.
+        if let [Some(a), Some(b), Some(c), Some(d)] = &baked {
+            if self.four_at_once(inputs.map(|input| input.weight)) {
+                let outputs =
+                    self.fast_outputs_four(arms.map(|(upper_arm, _)| upper_arm), [a, b, c, d]);
+                for (k, input) in inputs.iter().enumerate() {
+                    let output = match outputs[k] {
+                        Some(output) => output,
+                        None => self.evaluate_validated(input)?,
+                    };
+                    write(k, output);
+                }
+                return Ok(());
+            }
+        }
         for (k, input) in inputs.iter().enumerate() {
             let fast = match &baked[k] {
                 Some(baked) => self.fast_output_once(input, arms[k].0, baked)?,

@@ -42,6 +42,7 @@
 mod aim;
 mod exact;
 mod fast;
+mod four;
 mod validate;
 
 use crate::axes::{quat_to_isb, vec3_to_isb, Axes};

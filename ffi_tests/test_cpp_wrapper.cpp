@@ -130,6 +130,12 @@ int main() {
         const std::vector<SikShoulderPose> arms = solver.evaluate_arm_batch(humeri);
         const SikShoulderPose single = solver.evaluate_arm(humeri[1]);
         CHECK(arms.size() == 2 && std::memcmp(&single, &arms[1], sizeof single) == 0);
+        const std::vector<SikVec3> directions{SikVec3{0.0f, 0.0f, 2.0f}, SikVec3{0.3f, -0.9f, 0.2f}};
+        const std::vector<SikShoulderPose> pointed = solver.evaluate_direction_batch(directions);
+        const SikShoulderPose one = solver.evaluate_direction(directions[0]);
+        CHECK(pointed.size() == 2 && std::memcmp(&one, &pointed[0], sizeof one) == 0);
+        check_throws([&] { solver.evaluate_direction_batch({SikVec3{0.0f, 0.0f, 0.0f}}); }, SIK_ERROR_ZERO_LENGTH,
+                     "element 0");
     }
 
     // Axes: Unity's x is ISB's z (right), Unreal's z is ISB's y (up).

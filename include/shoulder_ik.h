@@ -45,7 +45,7 @@
 /**
  * Patch version of the library. Equal to the patch version in Cargo.toml.
  */
-#define SIK_VERSION_PATCH 0
+#define SIK_VERSION_PATCH 1
 
 /**
  * `SikOptions.interpolation`: Shoemake's squad with the seed paper's controls (the default).
@@ -599,6 +599,29 @@ SikStatus sik_solver_evaluate_arm_batch(const struct SikSolver *solver,
                                         const struct SikQuat *humerus_in_thorax,
                                         size_t count,
                                         struct SikShoulderPose *out_poses);
+
+/**
+ * Arm mode for `count` humerus directions: `out_poses[i]` is what
+ * `sik_solver_evaluate_direction` gives for `humerus_axis_in_thorax[i]`,
+ * bit for bit.
+ *
+ * All or nothing, like `sik_solver_evaluate_arm_batch`: every direction is
+ * checked first (`SIK_ERROR_NOT_FINITE`, `SIK_ERROR_ZERO_LENGTH`); a solver
+ * built with `SIK_OUT_OF_RANGE_REJECT` also solves every element once before
+ * writing any (`SIK_ERROR_OUT_OF_RANGE`). On failure the message names the
+ * first bad index and nothing is written. `count`, NULL, alignment and
+ * overlap as in `sik_solver_evaluate_batch`. Allocates nothing on success.
+ * Thread-safe. Since 0.2.1.
+ *
+ * # Safety
+ * `solver` is NULL or a live solver; unless `count` is 0,
+ * `humerus_axis_in_thorax` is NULL or readable for `count` vectors and
+ * `out_poses` is NULL or writable for `count` poses.
+ */
+SikStatus sik_solver_evaluate_direction_batch(const struct SikSolver *solver,
+                                              const struct SikVec3 *humerus_axis_in_thorax,
+                                              size_t count,
+                                              struct SikShoulderPose *out_poses);
 
 /**
  * The joint angles of a pose, in degrees, in the intrinsic Euler sequences

@@ -210,6 +210,20 @@ public:
         return out;
     }
 
+    /// Arm mode for many humerus directions, all or nothing
+    /// (sik_solver_evaluate_direction_batch).
+    void evaluate_direction_batch(const SikVec3 *humerus_axis_in_thorax, std::size_t count,
+                                  SikShoulderPose *out) const {
+        check(sik_solver_evaluate_direction_batch(handle_, humerus_axis_in_thorax, count, out));
+    }
+
+    /// Arm mode for many humerus directions into a new vector.
+    std::vector<SikShoulderPose> evaluate_direction_batch(const std::vector<SikVec3> &humerus_axis_in_thorax) const {
+        std::vector<SikShoulderPose> out(humerus_axis_in_thorax.size());
+        evaluate_direction_batch(humerus_axis_in_thorax.data(), out.size(), out.data());
+        return out;
+    }
+
     /// The joint angles of a pose (degrees) in the table's Euler sequences.
     SikJointAngles joint_angles(const SikShoulderPose &pose) const {
         SikJointAngles angles;

@@ -2,7 +2,7 @@
 //! The fast path (per-cell polynomials) against the exact f64 method, the
 //! batch calls against the single ones, and the solver's memory.
 
-use glam::{DQuat, DVec3, Quat};
+use glam::{DQuat, DVec3, Quat, Vec3};
 use shoulder_ik::{
     angle_between, Error, Interpolation, Joint, Options, OutOfRange, ShoulderPose, Side, Solver,
     HUMERUS_AXIS,
@@ -119,6 +119,16 @@ fn batch_equals_single_calls() {
             for (h, pose) in humeri.iter().zip(&arm_out) {
                 assert_eq!(*pose, solver.evaluate_arm(*h).unwrap());
             }
+            // Their directions, the scales as they are (the 1e-21 one
+            // squares to zero in f32: the f64 path within a group of four).
+            let directions: Vec<Vec3> = humeri.iter().map(|h| *h * Vec3::NEG_Y).collect();
+            let mut direction_out = out[..301].to_vec();
+            solver
+                .evaluate_direction_batch(&directions, &mut direction_out)
+                .unwrap();
+            for (d, pose) in directions.iter().zip(&direction_out) {
+                assert_eq!(*pose, solver.evaluate_direction(*d).unwrap());
+            }
         }
     }
 }
@@ -179,6 +189,30 @@ fn a_bad_element_fails_the_whole_batch_and_writes_nothing() {
         Err(Error::Batch { index: 0, .. })
     ));
     assert!(out.iter().all(|pose| *pose == sentinel));
+
+    // The same for directions: a zero one, a NaN one, and hanging arms for
+    // a rejecting solver; and mismatched lengths.
+    let mut directions = vec![Vec3::new(0.3, -0.9, 0.2); 10];
+    for (bad, expected_index) in [(Vec3::ZERO, 6), (Vec3::new(0.1, f32::NAN, 0.0), 6)] {
+        directions[6] = bad;
+        let mut out = vec![sentinel; 10];
+        match solver.evaluate_direction_batch(&directions, &mut out) {
+            Err(Error::Batch { index, .. }) => assert_eq!(index, expected_index),
+            other => panic!("{other:?}"),
+        }
+        assert!(out.iter().all(|pose| *pose == sentinel));
+    }
+    directions[6] = Vec3::NEG_Y;
+    let mut out = vec![sentinel; 10];
+    assert!(matches!(
+        reject.evaluate_direction_batch(&directions, &mut out),
+        Err(Error::Batch { index: 0, .. })
+    ));
+    assert!(out.iter().all(|pose| *pose == sentinel));
+    assert!(matches!(
+        solver.evaluate_direction_batch(&directions[..3], &mut out),
+        Err(Error::BatchLengths { .. })
+    ));
 }
 
 /// check_arm (what a batch checks first) accepts exactly the humeri that
@@ -206,7 +240,7 @@ fn the_batch_check_agrees_with_the_single_call() {
         }
     }
     let mut failures = 0;
-    for q in cases {
+    for &q in &cases {
         let (checked, evaluated) = (solver.check_arm(q), solver.evaluate_arm(q));
         assert_eq!(checked.is_ok(), evaluated.is_ok(), "{q:?}");
         if let (Err(a), Err(b)) = (checked, evaluated) {
@@ -215,6 +249,20 @@ fn the_batch_check_agrees_with_the_single_call() {
         }
     }
     assert_eq!(failures, 14);
+    // check_direction and evaluate_direction alike, on the quaternions'
+    // first three components as directions (zero, tiny, huge, subnormal,
+    // NaN and infinities; the w-only faults give valid directions).
+    let mut failures = 0;
+    for q in cases {
+        let d = Vec3::new(q.x, q.y, q.z);
+        let (checked, evaluated) = (solver.check_direction(d), solver.evaluate_direction(d));
+        assert_eq!(checked.is_ok(), evaluated.is_ok(), "{d:?}");
+        if let (Err(a), Err(b)) = (checked, evaluated) {
+            assert_eq!(a, b, "{d:?}");
+            failures += 1;
+        }
+    }
+    assert_eq!(failures, 11);
 }
 
 /// A table with huge rotations inside each cell: the polynomials cannot fit

@@ -72,6 +72,7 @@ fn evaluate_never_allocates() {
                     };
                     64
                 ];
+                let directions: Vec<Vec3> = humeri.iter().map(|h| *h * Vec3::NEG_Y).collect();
                 let before = allocations();
                 for i in 0..64 {
                     let e = elevations[i] as f64;
@@ -87,7 +88,10 @@ fn evaluate_never_allocates() {
                     .evaluate_batch(&elevations, &planes, &mut out)
                     .unwrap();
                 solver.evaluate_arm_batch(&humeri, &mut out).unwrap();
-                calls += 2;
+                solver
+                    .evaluate_direction_batch(&directions, &mut out)
+                    .unwrap();
+                calls += 3;
                 let during = allocations() - before;
                 assert_eq!(
                     during, 0,

@@ -465,6 +465,56 @@ pub unsafe extern "C" fn sik_solver_evaluate_arm_batch(
     })
 }
 
+/// Arm mode for `count` humerus directions: `out_poses[i]` is what
+/// `sik_solver_evaluate_direction` gives for `humerus_axis_in_thorax[i]`,
+/// bit for bit.
+///
+/// All or nothing, like `sik_solver_evaluate_arm_batch`: every direction is
+/// checked first (`SIK_ERROR_NOT_FINITE`, `SIK_ERROR_ZERO_LENGTH`); a solver
+/// built with `SIK_OUT_OF_RANGE_REJECT` also solves every element once before
+/// writing any (`SIK_ERROR_OUT_OF_RANGE`). On failure the message names the
+/// first bad index and nothing is written. `count`, NULL, alignment and
+/// overlap as in `sik_solver_evaluate_batch`. Allocates nothing on success.
+/// Thread-safe. Since 0.2.1.
+///
+/// # Safety
+/// `solver` is NULL or a live solver; unless `count` is 0,
+/// `humerus_axis_in_thorax` is NULL or readable for `count` vectors and
+/// `out_poses` is NULL or writable for `count` poses.
+#[no_mangle]
+pub unsafe extern "C" fn sik_solver_evaluate_direction_batch(
+    solver: *const SikSolver,
+    humerus_axis_in_thorax: *const SikVec3,
+    count: usize,
+    out_poses: *mut SikShoulderPose,
+) -> SikStatus {
+    guard(|| {
+        // SAFETY: forwarded caller guarantee on `solver`.
+        let solver = unsafe { solver_ref(solver) }?;
+        if count == 0 {
+            return Ok(());
+        }
+        let input = check_array(humerus_axis_in_thorax, count, "humerus_axis_in_thorax")?;
+        check_disjoint(
+            &[check_array(out_poses.cast_const(), count, "out_poses")?],
+            &[input],
+        )?;
+        // SAFETY: non-NULL, aligned, and `count` vectors fit an isize
+        // (checked); readable by the caller's guarantee.
+        let inputs = unsafe { std::slice::from_raw_parts(humerus_axis_in_thorax, count) };
+        solver.evaluate_direction_batch_with(
+            count,
+            |index| inputs[index].into(),
+            |index, pose| {
+                // SAFETY: `index < count`; `out_poses` is aligned, writable
+                // for `count` poses (caller) and disjoint from the inputs (checked).
+                unsafe { write(out_poses.add(index), pose.into()) }
+            },
+        )?;
+        Ok(())
+    })
+}
+
 /// The joint angles of a pose, in degrees, in the intrinsic Euler sequences
 /// of the solver's table: what a biomechanics report would print.
 ///

@@ -15,7 +15,7 @@ pub const SIK_VERSION_MAJOR: u32 = 0;
 /// Minor version of the library. Equal to the minor version in Cargo.toml.
 pub const SIK_VERSION_MINOR: u32 = 2;
 /// Patch version of the library. Equal to the patch version in Cargo.toml.
-pub const SIK_VERSION_PATCH: u32 = 0;
+pub const SIK_VERSION_PATCH: u32 = 1;
 
 /// `SikOptions.interpolation`: Shoemake's squad with the seed paper's controls (the default).
 pub const SIK_INTERPOLATION_SEED_SQUAD: u32 = 0;

@@ -173,22 +173,96 @@ impl Solver {
         // depend on the scale, which f32 normalises wherever this passes),
         // so that the normalisation the swing needs runs beside it rather
         // than before it, on the chain every evaluation starts with.
-        let side = |[x, y, z]: [f32; 3]| match self.options.side {
-            Side::Right => Vec3::new(x, y, z),
-            Side::Left => Vec3::new(x, y, -z),
-        };
         let given = humerus_axis_in_thorax.to_array();
-        let fast = unit_f32(given)
-            .and_then(|components| Some((side(components), self.arm.fast(side(given), true)?)));
+        let fast = unit_f32(given).and_then(|components| {
+            Some((
+                self.to_right_direction_f32(components),
+                self.arm.fast(self.to_right_direction_f32(given), true)?,
+            ))
+        });
         let Some((direction, baked)) = fast else {
             return self
                 .evaluate_direction_f64(humerus_axis_in_thorax.as_dvec3())
                 .map(ShoulderPose::from);
         };
+        self.pose_from_direction(&baked, direction)
+    }
+
+    /// The fast path's pose for a unit right-side direction from its baked
+    /// answer (the twist asked for): the swing from hanging, then the twist.
+    #[inline(always)]
+    fn pose_from_direction(&self, baked: &Baked, direction: Vec3) -> Result<ShoulderPose, Error> {
         // Neither the swing nor the twist is unit: GH's normalisation at the
         // end takes their scale out.
         let humerus = swing_from_hanging_f32(direction) * baked.twist;
-        self.pose_from_baked(&baked, humerus)
+        self.pose_from_baked(baked, humerus)
+    }
+
+    /// A direction's components on the right side (z mirrored for a left
+    /// solver), in f32.
+    #[inline(always)]
+    fn to_right_direction_f32(&self, [x, y, z]: [f32; 3]) -> Vec3 {
+        match self.options.side {
+            Side::Right => Vec3::new(x, y, z),
+            Side::Left => Vec3::new(x, y, -z),
+        }
+    }
+
+    /// Arm mode for many humerus directions: `out[i]` is
+    /// [`Solver::evaluate_direction`] of `humerus_axis_in_thorax[i]`, bit for
+    /// bit.
+    ///
+    /// All or nothing, like [`Solver::evaluate_arm_batch`]: every input is
+    /// checked first ([`Solver::check_direction`]: NaN, infinite, zero); a
+    /// rejecting solver also solves every element once before writing any.
+    pub fn evaluate_direction_batch(
+        &self,
+        humerus_axis_in_thorax: &[Vec3],
+        out: &mut [ShoulderPose],
+    ) -> Result<(), Error> {
+        check_lengths(&[humerus_axis_in_thorax.len()], out.len())?;
+        self.evaluate_direction_batch_with(
+            humerus_axis_in_thorax.len(),
+            |index| humerus_axis_in_thorax[index],
+            |index, pose| out[index] = pose,
+        )
+    }
+
+    /// [`Solver::evaluate_direction_batch`] over `count` inputs given by
+    /// `direction(index)`, handing each result to `write(index, pose)` in
+    /// order, only after every input passed [`Solver::check_direction`].
+    pub fn evaluate_direction_batch_with(
+        &self,
+        count: usize,
+        direction: impl Fn(usize) -> Vec3,
+        mut write: impl FnMut(usize, ShoulderPose),
+    ) -> Result<(), Error> {
+        for index in 0..count {
+            self.check_direction(direction(index))
+                .map_err(in_batch(index))?;
+        }
+        // One by one: located four at a time (their angles side by side, as
+        // humeri are) the batch was no faster than its single calls.
+        for index in 0..count {
+            write(index, self.evaluate_direction(direction(index))?);
+        }
+        Ok(())
+    }
+
+    /// Whether [`Solver::evaluate_direction`] would succeed for this input.
+    pub fn check_direction(&self, humerus_axis_in_thorax: Vec3) -> Result<(), Error> {
+        // Every direction f32 can normalise is finite and not zero;
+        // otherwise the f64 check, which names the fault.
+        if !normalisable_f32(humerus_axis_in_thorax.length_squared()) {
+            unit(
+                &humerus_axis_in_thorax.as_dvec3().to_array(),
+                "humerus_axis_in_thorax",
+            )?;
+        }
+        if self.options.out_of_range == OutOfRange::Reject {
+            self.evaluate_direction(humerus_axis_in_thorax)?;
+        }
+        Ok(())
     }
 
     /// [`Solver::evaluate_direction`] in f64, with the girdle's precision as

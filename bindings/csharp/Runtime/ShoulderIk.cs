@@ -190,11 +190,15 @@ namespace ShoulderIk
         internal static extern Status sik_solver_evaluate_batch(SolverHandle solver, float[] elevationDeg, float[] planeDeg, UIntPtr count, [Out] ShoulderPose[] poses);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
         internal static extern Status sik_solver_evaluate_arm_batch(SolverHandle solver, Quat[] humeri, UIntPtr count, [Out] ShoulderPose[] poses);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern Status sik_solver_evaluate_direction_batch(SolverHandle solver, Vec3[] directions, UIntPtr count, [Out] ShoulderPose[] poses);
         // Span forms: the first element by reference (pinned for the call).
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl, EntryPoint = "sik_solver_evaluate_batch")]
         internal static extern Status sik_solver_evaluate_batch_ref(SolverHandle solver, ref float elevationDeg, ref float planeDeg, UIntPtr count, ref ShoulderPose poses);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl, EntryPoint = "sik_solver_evaluate_arm_batch")]
         internal static extern Status sik_solver_evaluate_arm_batch_ref(SolverHandle solver, ref Quat humeri, UIntPtr count, ref ShoulderPose poses);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, EntryPoint = "sik_solver_evaluate_direction_batch")]
+        internal static extern Status sik_solver_evaluate_direction_batch_ref(SolverHandle solver, ref Vec3 directions, UIntPtr count, ref ShoulderPose poses);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
         internal static extern Status sik_solver_joint_angles(SolverHandle solver, ref ShoulderPose pose, out JointAngles angles);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
@@ -335,6 +339,14 @@ namespace ShoulderIk
             Native.Check(Native.sik_solver_evaluate_arm_batch(handle, humeri, (UIntPtr)poses.Length, poses));
         }
 
+        /// <summary>Arm mode for an array of humerus directions (GH to elbow, thorax axes); all or nothing.</summary>
+        public void EvaluateDirectionBatch(Vec3[] directions, ShoulderPose[] poses)
+        {
+            if (directions == null || poses == null) throw new ArgumentNullException();
+            if (directions.Length != poses.Length) throw new ArgumentException("the arrays differ in length");
+            Native.Check(Native.sik_solver_evaluate_direction_batch(handle, directions, (UIntPtr)poses.Length, poses));
+        }
+
         /// <summary>Paper mode over spans of equal length (no copies); all or nothing.</summary>
         public void EvaluateBatch(ReadOnlySpan<float> elevationDeg, ReadOnlySpan<float> planeDeg, Span<ShoulderPose> poses)
         {
@@ -353,6 +365,15 @@ namespace ShoulderIk
             if (poses.Length == 0) return;
             Native.Check(Native.sik_solver_evaluate_arm_batch_ref(handle,
                 ref MemoryMarshal.GetReference(humeri), (UIntPtr)poses.Length, ref MemoryMarshal.GetReference(poses)));
+        }
+
+        /// <summary>Arm mode over spans of humerus directions (no copies); all or nothing.</summary>
+        public void EvaluateDirectionBatch(ReadOnlySpan<Vec3> directions, Span<ShoulderPose> poses)
+        {
+            if (directions.Length != poses.Length) throw new ArgumentException("the spans differ in length");
+            if (poses.Length == 0) return;
+            Native.Check(Native.sik_solver_evaluate_direction_batch_ref(handle,
+                ref MemoryMarshal.GetReference(directions), (UIntPtr)poses.Length, ref MemoryMarshal.GetReference(poses)));
         }
 
         /// <summary>The pose's joint angles in degrees, in the table's Euler sequences.</summary>

@@ -48,6 +48,13 @@ static class ShoulderIkTests
 
     static double[] D(Quat q) { return new double[] { q.X, q.Y, q.Z, q.W }; }
 
+    // v rotated by the unit quaternion q: q · (v, 0) · q⁻¹.
+    static double[] Rotate(double[] q, double[] v)
+    {
+        double[] r = Mul(Mul(q, new double[] { v[0], v[1], v[2], 0 }), new double[] { -q[0], -q[1], -q[2], q[3] });
+        return new double[] { r[0], r[1], r[2] };
+    }
+
     static double Angle(double[] a, double[] b)
     {
         double[] d = Mul(new double[] { -a[0], -a[1], -a[2], a[3] }, b);
@@ -164,6 +171,28 @@ static class ShoulderIkTests
             for (int i = 0; i < n; i++)
                 worstArm = Math.Max(worstArm, Angle(Mul(Mul(D(armPoses[i].Sc), D(armPoses[i].Ac)), D(armPoses[i].Gh)), D(humeri[i])));
             Check(worstArm <= 2e-5, "arm chain equals input, worst " + worstArm);
+
+            // Directions: the batch is the single calls, arrays and spans alike.
+            var directions = new Vec3[n];
+            for (int i = 0; i < n; i++)
+            {
+                double[] d = Rotate(D(humeri[i]), new double[] { 0, -1, 0 });
+                directions[i] = new Vec3((float)d[0], (float)d[1], (float)d[2]);
+            }
+            var pointed = new ShoulderPose[n];
+            solver.EvaluateDirectionBatch(directions, pointed);
+            var spanPointed = new ShoulderPose[n];
+            solver.EvaluateDirectionBatch(new ReadOnlySpan<Vec3>(directions), new Span<ShoulderPose>(spanPointed));
+            bool sameAsSingles = true;
+            for (int i = 0; i < n; i++)
+            {
+                ShoulderPose one = solver.EvaluateDirection(directions[i]);
+                sameAsSingles &= one.Sc.Equals(pointed[i].Sc) && one.Ac.Equals(pointed[i].Ac) && one.Gh.Equals(pointed[i].Gh)
+                    && spanPointed[i].Gh.Equals(pointed[i].Gh);
+            }
+            Check(sameAsSingles, "direction batch equals single calls");
+            directions[9] = new Vec3(0, 0, 0);
+            Throws(() => solver.EvaluateDirectionBatch(directions, pointed), Status.ZeroLength, "element 9");
 
             // Engine axes: ISB forward is Unity +z; ISB right is Unity +x.
             Vec3 forward = Axes.Convert(new Vec3(1, 0, 0), AxesKind.Isb, AxesKind.Unity);

@@ -3,8 +3,8 @@
 // mode straight from the seed paper with GLM's own glm::squad,
 // glm::intermediate and glm::mix on the same table — measured in the same run
 // as the library's single and batch calls through the C ABI, on the same
-// random inputs; then arm mode and rig mode on four sets of humeri. Prints ns
-// per evaluation and the ratios, and fails when the peer and the library
+// random inputs; then arm mode, rig mode and direction calls on four sets of
+// humeri. Prints ns per evaluation and the ratios, and fails when the peer and the library
 // disagree by more than 1e-4 rad (same method, same data) or an arm does not
 // land where it was asked.
 //
@@ -269,24 +269,31 @@ int main(int argc, char **argv) {
         const char *name;
         std::vector<SikQuat> humeri;
         std::vector<SikRigInput> rig_inputs[2];
+        std::vector<SikVec3> directions;
         size_t single_run = 0, batch_run = 0, rig_run[2] = {0, 0}, rig_batch_run = 0;
+        size_t direction_run = 0, direction_batch_run = 0;
         float worst_chain = 0.0f, worst_rig_arm = 0.0f;
         bool batch_identical = true;
     };
     std::vector<ArmSet> sets;
-    sets.push_back({"data chain", std::vector<SikQuat>(humeri.begin(), humeri.begin() + arm_count), {}});
+    sets.push_back({"data chain", std::vector<SikQuat>(humeri.begin(), humeri.begin() + arm_count), {}, {}});
     {
         std::vector<SikQuat> random_humeri(arm_count);
         for (auto &q : random_humeri) {
             q = sik::from_glm(glm::normalize(glm::quat(gaussian(random), gaussian(random), gaussian(random), gaussian(random))));
         }
-        sets.push_back({"uniformly random", random_humeri, {}});
+        sets.push_back({"uniformly random", random_humeri, {}, {}});
     }
-    sets.push_back({"hanging (5-25 deg)", band(5.0f, 25.0f), {}});
-    sets.push_back({"overhead (125-175 deg)", band(125.0f, 175.0f), {}});
+    sets.push_back({"hanging (5-25 deg)", band(5.0f, 25.0f), {}, {}});
+    sets.push_back({"overhead (125-175 deg)", band(125.0f, 175.0f), {}, {}});
     std::vector<SikShoulderPose> arm(arm_count), arm_batch(arm_count);
     std::vector<SikRigOutput> rig_out(arm_count), rig_batch(arm_count);
     for (ArmSet &set : sets) {
+        // The humeri's directions (GH to elbow) for direction calls.
+        for (const SikQuat &h : set.humeri) {
+            const glm::vec3 d = sik::to_glm(h) * glm::vec3(0.0f, -1.0f, 0.0f);
+            set.directions.push_back(SikVec3{d.x, d.y, d.z});
+        }
         for (int w = 0; w < 2; ++w) {
             for (const SikQuat &h : set.humeri) set.rig_inputs[w].push_back(SikRigInput{identity, h, identity, weights[w]});
         }
@@ -307,6 +314,18 @@ int main(int argc, char **argv) {
         }
         set.rig_batch_run = race.add(
             [&] { rig.evaluate_batch(set.rig_inputs[0].data(), arm_count, rig_batch.data()); }, arm_count);
+        set.direction_run = race.add(
+            [&] {
+                for (size_t i = 0; i < arm_count; ++i)
+                    sik_solver_evaluate_direction(solver.get(), set.directions[i], &arm[i]);
+            },
+            arm_count);
+        set.direction_batch_run = race.add(
+            [&] {
+                sik::check(sik_solver_evaluate_direction_batch(solver.get(), set.directions.data(), arm_count,
+                                                               arm_batch.data()));
+            },
+            arm_count);
     }
     race.run(repeats);
     for (ArmSet &set : sets) {
@@ -324,6 +343,11 @@ int main(int argc, char **argv) {
                 set.worst_rig_arm, angle_between(sik::to_glm(o.clavicle_local) * sik::to_glm(o.upper_arm_local),
                                                  sik::to_glm(set.humeri[i])));
             set.batch_identical = set.batch_identical && std::memcmp(&o, &rig_batch[i], sizeof o) == 0;
+        }
+        sik::check(sik_solver_evaluate_direction_batch(solver.get(), set.directions.data(), arm_count, arm_batch.data()));
+        for (size_t i = 0; i < arm_count; ++i) {
+            sik::check(sik_solver_evaluate_direction(solver.get(), set.directions[i], &arm[i]));
+            set.batch_identical = set.batch_identical && std::memcmp(&arm[i], &arm_batch[i], sizeof arm[i]) == 0;
         }
     }
     const double peer_ns = race.best_ns(peer_run), single_ns = race.best_ns(single_run),
@@ -367,6 +391,13 @@ int main(int argc, char **argv) {
                      batch1 = race.best_ns(set.rig_batch_run);
         std::printf("  %-24s weight 1 %7.1f ns (%4.2fx arm)   weight 0.5 %7.1f ns (%4.2fx arm)   batch %7.1f ns (%4.2fx arm)\n",
                     set.name, w1, w1 / arm_single, half, half / arm_single, batch1, batch1 / race.best_ns(set.batch_run));
+    }
+    std::printf("direction calls, the same humeri's directions, best of %d rounds (ratios as for arm mode):\n",
+                repeats);
+    for (const ArmSet &set : sets) {
+        const double single = race.best_ns(set.direction_run), batch1 = race.best_ns(set.direction_batch_run);
+        std::printf("  %-24s single %7.1f ns (%4.2fx paper)   batch %7.1f ns (%4.2fx paper batch)\n", set.name, single,
+                    single / single_ns, batch1, batch1 / batch_ns);
     }
     std::printf("agreement: library vs GLM peer <= %.2e rad (limit 1e-4); batches identical to single calls: %s; "
                 "arm chain vs input <= %.2e rad; rig upper arm vs input <= %.2e rad\n",

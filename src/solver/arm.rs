@@ -173,19 +173,22 @@ impl Solver {
         // depend on the scale, which f32 normalises wherever this passes),
         // so that the normalisation the swing needs runs beside it rather
         // than before it, on the chain every evaluation starts with.
+        let side = |[x, y, z]: [f32; 3]| match self.options.side {
+            Side::Right => Vec3::new(x, y, z),
+            Side::Left => Vec3::new(x, y, -z),
+        };
         let given = humerus_axis_in_thorax.to_array();
-        let fast = unit_f32(given).and_then(|components| {
-            Some((
-                self.to_right_direction_f32(components),
-                self.arm.fast(self.to_right_direction_f32(given), true)?,
-            ))
-        });
+        let fast = unit_f32(given)
+            .and_then(|components| Some((side(components), self.arm.fast(side(given), true)?)));
         let Some((direction, baked)) = fast else {
             return self
                 .evaluate_direction_f64(humerus_axis_in_thorax.as_dvec3())
                 .map(ShoulderPose::from);
         };
-        self.pose_from_direction(&baked, direction)
+        // Neither the swing nor the twist is unit: GH's normalisation at the
+        // end takes their scale out.
+        let humerus = swing_from_hanging_f32(direction) * baked.twist;
+        self.pose_from_baked(&baked, humerus)
     }
 
     /// The fast path's pose for a unit right-side direction from its baked
@@ -241,10 +244,45 @@ impl Solver {
             self.check_direction(direction(index))
                 .map_err(in_batch(index))?;
         }
-        // One by one: located four at a time (their angles side by side, as
-        // humeri are) the batch was no faster than its single calls.
-        for index in 0..count {
+        // Four at a time: their angles side by side, as for humeri.
+        let mut index = 0;
+        while index + 4 <= count {
+            let directions = std::array::from_fn(|k| direction(index + k));
+            self.evaluate_direction_four(directions, |k, pose| write(index + k, pose))?;
+            index += 4;
+        }
+        for index in index..count {
             write(index, self.evaluate_direction(direction(index))?);
+        }
+        Ok(())
+    }
+
+    /// [`Solver::evaluate_direction`] of four directions, identical to four
+    /// calls: located at once, each lane then answered as the single call
+    /// answers it.
+    #[inline]
+    fn evaluate_direction_four(
+        &self,
+        directions: [Vec3; 4],
+        mut write: impl FnMut(usize, ShoulderPose),
+    ) -> Result<(), Error> {
+        let units = directions.map(|direction| unit_f32(direction.to_array()));
+        if !units.iter().all(Option::is_some) {
+            for (k, &direction) in directions.iter().enumerate() {
+                write(k, self.evaluate_direction(direction)?);
+            }
+            return Ok(());
+        }
+        let given = directions.map(|direction| self.to_right_direction_f32(direction.to_array()));
+        let located = self.arm.locate_four(given);
+        for k in 0..4 {
+            let pose = match (units[k], self.arm.fast_located(located[k], true)) {
+                (Some(unit), Some(baked)) => {
+                    self.pose_from_direction(&baked, self.to_right_direction_f32(unit))?
+                }
+                _ => self.evaluate_direction(directions[k])?,
+            };
+            write(k, pose);
         }
         Ok(())
     }

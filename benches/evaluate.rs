@@ -176,6 +176,13 @@ fn arm(c: &mut Criterion) {
             }
         })
     });
+    group.bench_function("evaluate_direction_batch_sphere", |b| {
+        b.iter(|| {
+            solver
+                .evaluate_direction_batch(black_box(&directions), &mut out)
+                .unwrap()
+        })
+    });
     // Rig mode: an ISB-axes rig whose upper arm bone is the humerus frame,
     // so the same humeri drive it; weight 1 and a blend.
     let bone = |position: Vec3| Bone {

@@ -5,8 +5,8 @@
 use super::checks::{at_working_scale, check_lengths, in_batch, normalisable_f32, unit, unit_f32};
 use super::{ArmPosture, OutOfRange, ShoulderPose, ShoulderPoseF64, Side, Solver};
 use crate::arm::{
-    scaled_hanging_axis, swing_from_hanging, swing_from_hanging_f32, ArmSolution, Baked,
-    HUMERUS_AXIS,
+    scaled_hanging_axis, swing_from_hanging, swing_from_hanging_f32, swing_then_twist_f32,
+    ArmSolution, Baked, HUMERUS_AXIS,
 };
 use crate::error::Error;
 use crate::rotation::{mirror_sagittal, mirror_sagittal_f64};
@@ -187,7 +187,7 @@ impl Solver {
         };
         // Neither the swing nor the twist is unit: GH's normalisation at the
         // end takes their scale out.
-        let humerus = swing_from_hanging_f32(direction) * baked.twist;
+        let humerus = swing_then_twist_f32(swing_from_hanging_f32(direction), baked.twist);
         self.pose_from_baked(&baked, humerus)
     }
 
@@ -197,7 +197,7 @@ impl Solver {
     fn pose_from_direction(&self, baked: &Baked, direction: Vec3) -> Result<ShoulderPose, Error> {
         // Neither the swing nor the twist is unit: GH's normalisation at the
         // end takes their scale out.
-        let humerus = swing_from_hanging_f32(direction) * baked.twist;
+        let humerus = swing_then_twist_f32(swing_from_hanging_f32(direction), baked.twist);
         self.pose_from_baked(baked, humerus)
     }
 

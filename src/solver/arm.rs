@@ -252,7 +252,7 @@ impl Solver {
             index += 4;
         }
         for index in index..count {
-            write(index, self.evaluate_direction(direction(index))?);
+            write(index, self.evaluate_direction_outlined(direction(index))?);
         }
         Ok(())
     }
@@ -269,7 +269,7 @@ impl Solver {
         let units = directions.map(|direction| unit_f32(direction.to_array()));
         if !units.iter().all(Option::is_some) {
             for (k, &direction) in directions.iter().enumerate() {
-                write(k, self.evaluate_direction(direction)?);
+                write(k, self.evaluate_direction_outlined(direction)?);
             }
             return Ok(());
         }
@@ -280,11 +280,25 @@ impl Solver {
                 (Some(unit), Some(baked)) => {
                     self.pose_from_direction(&baked, self.to_right_direction_f32(unit))?
                 }
-                _ => self.evaluate_direction(directions[k])?,
+                _ => self.evaluate_direction_outlined(directions[k])?,
             };
             write(k, pose);
         }
         Ok(())
+    }
+
+    /// [`Solver::evaluate_direction`] for the batch's checks, its rare
+    /// fallbacks and its last few elements: a function of its own, so that
+    /// the public one keeps no caller inside the library and a caller's
+    /// build with link-time optimisation can inline it into its loop (with
+    /// these three calling it, it stayed a call, and criterion's loop over it
+    /// took 110 ns where it had taken 88).
+    #[inline(never)]
+    fn evaluate_direction_outlined(
+        &self,
+        humerus_axis_in_thorax: Vec3,
+    ) -> Result<ShoulderPose, Error> {
+        self.evaluate_direction_inline(humerus_axis_in_thorax)
     }
 
     /// Whether [`Solver::evaluate_direction`] would succeed for this input.
@@ -298,7 +312,7 @@ impl Solver {
             )?;
         }
         if self.options.out_of_range == OutOfRange::Reject {
-            self.evaluate_direction(humerus_axis_in_thorax)?;
+            self.evaluate_direction_outlined(humerus_axis_in_thorax)?;
         }
         Ok(())
     }

@@ -215,6 +215,15 @@ pub(super) fn girdle_of(
 ) -> ([Quat; 3], Quat) {
     let b = &piece.base;
     let g = (fit.girdle)(&coefficients[fit.girdle_offset..], s, t);
+    // The twist's polynomial straight after the girdle's, before the
+    // girdle's sums and product: direction calls 1-2.5% faster than with it
+    // after them (and 2% slower with it before the girdle's polynomial).
+    let half = if twist {
+        let h = (fit.twist)(&coefficients[fit.twist_offset..], s, t);
+        Quat::from_xyzw(0.0, b[11] + h[1], 0.0, b[10] + h[0])
+    } else {
+        Quat::IDENTITY
+    };
     // Four lanes at a time (written lane by lane, the compiler kept SC's
     // four sums apart).
     let quaternion = |k: usize| {
@@ -222,12 +231,6 @@ pub(super) fn girdle_of(
     };
     let (sc, ac) = (quaternion(0), quaternion(4));
     let chain = sc * ac;
-    let half = if twist {
-        let h = (fit.twist)(&coefficients[fit.twist_offset..], s, t);
-        Quat::from_xyzw(0.0, b[11] + h[1], 0.0, b[10] + h[0])
-    } else {
-        Quat::IDENTITY
-    };
     ([sc, ac, half], chain)
 }
 

@@ -28,8 +28,8 @@ pub(super) struct FastRig {
     /// side's mirror, z → −z on the left: an orthogonal matrix, so a
     /// rotation or, in three dimensions, a rotation's negative). One 4 × 4
     /// product and the hanging axis's dozen operations instead of a general
-    /// vector rotation and a 3 × 3 product: rig batches 6-7% faster, single
-    /// calls 1-2%.
+    /// vector rotation and a 3 × 3 product (40 instructions fewer; through
+    /// the C ABI rig singles 3-4% faster, batches 2-4%).
     arm_turn: Mat4,
     /// `det(S · G⁻¹ · P)`: +1 or −1.
     arm_sign: f32,

@@ -100,6 +100,7 @@ impl Lanes {
 impl Rig {
     /// Whether [`Rig::fast_outputs_four`] answers frames of these weights:
     /// all at weight 1, on a rig without a scapula bone.
+    ///
     /// Only where glam computes with SSE2 (x86 and x86-64): the lanes
     /// replicate that arithmetic, and its NEON (ARM64) code groups a
     /// quaternion's squared length as (x² + y²) + (z² + w²) instead, so

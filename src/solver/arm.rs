@@ -173,10 +173,7 @@ impl Solver {
         // depend on the scale, which f32 normalises wherever this passes),
         // so that the normalisation the swing needs runs beside it rather
         // than before it, on the chain every evaluation starts with.
-        let side = |[x, y, z]: [f32; 3]| match self.options.side {
-            Side::Right => Vec3::new(x, y, z),
-            Side::Left => Vec3::new(x, y, -z),
-        };
+        let side = |components| self.to_right_direction_f32(components);
         let given = humerus_axis_in_thorax.to_array();
         let fast = unit_f32(given)
             .and_then(|components| Some((side(components), self.arm.fast(side(given), true)?)));
@@ -185,10 +182,7 @@ impl Solver {
                 .evaluate_direction_f64(humerus_axis_in_thorax.as_dvec3())
                 .map(ShoulderPose::from);
         };
-        // Neither the swing nor the twist is unit: GH's normalisation at the
-        // end takes their scale out.
-        let humerus = swing_then_twist_f32(swing_from_hanging_f32(direction), baked.twist);
-        self.pose_from_baked(&baked, humerus)
+        self.pose_from_direction(&baked, direction)
     }
 
     /// The fast path's pose for a unit right-side direction from its baked

@@ -469,6 +469,12 @@ pub unsafe extern "C" fn sik_solver_evaluate_arm_batch(
 /// `sik_solver_evaluate_direction` gives for `humerus_axis_in_thorax[i]`,
 /// bit for bit.
 ///
+/// - `humerus_axis_in_thorax`: `count` directions from GH to the elbow in
+///   thorax axes (x anterior, y superior, z to the right), any non-zero
+///   length.
+/// - `out_poses`: room for `count` poses (SC, AC, GH as (x, y, z, w)); it
+///   must not overlap the inputs (`SIK_ERROR_INVALID_ARGUMENT` if it does).
+///
 /// All or nothing, like `sik_solver_evaluate_arm_batch`: every direction is
 /// checked first (`SIK_ERROR_NOT_FINITE`, `SIK_ERROR_ZERO_LENGTH`); a solver
 /// built with `SIK_OUT_OF_RANGE_REJECT` also solves every element once before

@@ -37,6 +37,15 @@ impl KernelOutputs for Outputs<2> {
     }
 }
 
+/// Four outputs, a quaternion's (x, y, z, w): one lane group.
+impl KernelOutputs for Outputs<4> {
+    type Values = Vec4;
+    #[inline(always)]
+    fn from_groups([low, _]: [Vec4; 2]) -> Vec4 {
+        low
+    }
+}
+
 /// Eight outputs, SC's four then AC's.
 impl KernelOutputs for Outputs<8> {
     type Values = [f32; 8];
@@ -215,21 +224,25 @@ pub(super) const MAX_DEGREE: usize = 7;
 mod tests {
     use super::*;
 
-    /// A kernel's values as an array (for two outputs, the register's first
-    /// two lanes, and the last two must repeat them).
+    /// A kernel's `count` values as an array (for two outputs, the
+    /// register's first two lanes, and the last two must repeat them).
     trait AsOutputs {
-        fn outputs(&self) -> [f32; 8];
+        fn outputs(&self, count: usize) -> [f32; 8];
     }
 
     impl AsOutputs for Vec4 {
-        fn outputs(&self) -> [f32; 8] {
-            assert_eq!((self.z, self.w), (self.x, self.y));
-            [self.x, self.y, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+        fn outputs(&self, count: usize) -> [f32; 8] {
+            if count == 2 {
+                assert_eq!((self.z, self.w), (self.x, self.y));
+                [self.x, self.y, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+            } else {
+                [self.x, self.y, self.z, self.w, 0.0, 0.0, 0.0, 0.0]
+            }
         }
     }
 
     impl AsOutputs for [f32; 8] {
-        fn outputs(&self) -> [f32; 8] {
+        fn outputs(&self, _: usize) -> [f32; 8] {
             *self
         }
     }
@@ -257,7 +270,7 @@ mod tests {
                             assert_eq!(packed.len(), packed_len::<K>((de, dp)));
                             let out = kernel(&packed, u, v);
                             let expected = u.powi(i as i32) * v.powi(j as i32);
-                            for (k, &value) in out.outputs().iter().take(K).enumerate() {
+                            for (k, &value) in out.outputs(K).iter().take(K).enumerate() {
                                 if k == output {
                                     let error = (value - expected).abs();
                                     assert!(error <= 1e-6 * expected.abs().max(1.0));
@@ -271,6 +284,7 @@ mod tests {
             }
         }
         check::<2>();
+        check::<4>();
         check::<8>();
         assert!(kernel::<8>((1, 1)).is_none());
     }

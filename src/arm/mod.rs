@@ -17,6 +17,8 @@
 //!   the direction's angles when the solver is built; a lookup and a small
 //!   evaluation at run time.
 //! - [`geometry`]: arm directions, the hanging arm's swing and the twist.
+//! - [`line`](mod@line): the data's clavicle line (SC → GH) and its aim, which rig
+//!   mode's clavicle follows and the baked map gives beside the girdle.
 //!
 //! The humerus's own axial rotation, for callers that give only a direction,
 //! is the data's twist about the humerus axis relative to the minimal swing
@@ -28,6 +30,7 @@ mod baked;
 mod extension;
 mod geometry;
 mod kernel;
+mod line;
 mod reference;
 
 pub(crate) use extension::CellSource;
@@ -41,7 +44,9 @@ pub(crate) use geometry::{
 };
 
 use baked::BakedMap;
-pub(crate) use baked::{Baked, Located};
+pub(crate) use baked::{Baked, BakedAim, Located};
+pub(crate) use line::{gh_line, line_aim, AC_IN_CLAVICLE};
+pub use line::{CLAVICLE_LENGTH, GH_IN_SCAPULA};
 
 /// How far (degrees of nominal angle) beyond the table an answer still counts
 /// as inside it: above the baked map's precision of the nominal angles
@@ -149,6 +154,21 @@ impl ArmModel {
     #[inline]
     pub(crate) fn fast_located(&self, located: Located, twist: bool) -> Option<Baked> {
         self.baked.evaluate_located(located, twist)
+    }
+
+    /// The aim of the clavicle line SC → GH from its polynomial, for a
+    /// direction of the right humerus (any positive scale); `None` where
+    /// the baked map has none there.
+    #[inline]
+    pub(crate) fn fast_line_aim(&self, direction: Vec3) -> Option<BakedAim> {
+        self.baked.line_aim(direction)
+    }
+
+    /// [`ArmModel::fast_line_aim`] of a direction located by
+    /// [`ArmModel::locate_four`].
+    #[inline]
+    pub(crate) fn fast_line_aim_located(&self, located: Located) -> Option<BakedAim> {
+        self.baked.line_aim_located(located)
     }
 
     /// [`ArmModel::fast`] of four directions, identical to four calls.

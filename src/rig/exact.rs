@@ -4,7 +4,7 @@
 use super::{side_mirror, side_mirror_quat, Rig, RigInput, RigOutput};
 use crate::arm::blend_slerp;
 use crate::error::Error;
-use glam::{DQuat, DVec3};
+use glam::DQuat;
 
 impl Rig {
     /// A validated input's rotations in f64 and ISB axes: `Th⁻¹ · U` from the
@@ -30,27 +30,6 @@ impl Rig {
         DQuat::from_xyzw(v.x, v.y, v.z, q.w)
     }
 
-    /// The clavicle's turn from its bind aim for a data line (right-side
-    /// axes, not unit): its aim is the bind aim plus the line's change, and
-    /// `R = q_y(protraction) · q_x(−elevation)` is built from the half
-    /// angles of the unnormalised angle vectors, with one normalisation.
-    fn clavicle_aim(&self, line: DVec3) -> DQuat {
-        let horizontal = (line.x * line.x + line.z * line.z).sqrt();
-        let length = (horizontal * horizontal + line.y * line.y).sqrt();
-        let (e_cos, e_sin) = self.aim_offset.elevation.times(horizontal, line.y);
-        let (p_cos, p_sin) = self.aim_offset.protraction.times(line.z, line.x);
-        // Half angles: (r + cos, sin) for an angle vector of length r.
-        let (ec, es) = (length + e_cos, e_sin);
-        let (pc, ps) = (horizontal + p_cos, p_sin);
-        let q = DQuat::from_xyzw(-pc * es, ps * ec, ps * es, pc * ec);
-        let norm = q.length();
-        if norm > 0.0 {
-            q / norm
-        } else {
-            DQuat::IDENTITY
-        }
-    }
-
     pub(super) fn evaluate_checked(
         &self,
         input: &RigInput,
@@ -68,7 +47,10 @@ impl Rig {
             Girdle::Exact => self.solver.girdle_right_exact(arm)?,
         };
         // The clavicle bone's aim: its bind aim plus the data line's change.
-        let aim = side_mirror_quat(self.side, self.clavicle_aim(self.data_line(sc, ac)));
+        let aim = side_mirror_quat(
+            self.side,
+            self.aim_offset.aim_of_line(self.data_line(sc, ac)),
+        );
         let data_clavicle = g * aim * self.clavicle_after_aim;
         let data_scapula = if self.has_scapula {
             let scapula_turn =

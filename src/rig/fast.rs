@@ -53,6 +53,17 @@ pub(super) struct FastRig {
     /// 4 × 4 product (x, y, z, w order) instead of two quaternion products
     /// and an axes change.
     pub(super) clavicle_from_aim: Mat4,
+    /// The data's clavicle from the baked aim of the line SC → GH
+    /// ([`line_aim`](crate::arm::line_aim)), `A₀ = q_y(β) · q_x(−α)`: the
+    /// rig's aim adds its bind offsets to the line's angles, and turns about
+    /// one axis add, so the aim is `q_y(Δβ) · A₀ · q_x(−Δα)`, linear in
+    /// `A₀`; this matrix is that product followed by
+    /// [`FastRig::clavicle_from_aim`], one 4 × 4 product in all.
+    pub(super) clavicle_from_line_aim: Mat4,
+    /// The aim's w from `A₀` (the last row of the offsets' product): the f64
+    /// path builds the aim from half angles it keeps within a half turn,
+    /// which is the product above times the sign of its w.
+    pub(super) aim_w_from_line_aim: Vec4,
 }
 
 impl FastRig {
@@ -69,6 +80,8 @@ impl FastRig {
         aim_elevation: [1.0, 0.0],
         aim_protraction: [1.0, 0.0],
         clavicle_from_aim: Mat4::IDENTITY,
+        clavicle_from_line_aim: Mat4::IDENTITY,
+        aim_w_from_line_aim: Vec4::W,
     };
 
     /// A data-frame (right-side) rotation as a rotation in the rig's axes,
@@ -81,9 +94,8 @@ impl FastRig {
 }
 
 /// The linear map `q ↦ left · q · right` on quaternions as a 4 × 4 matrix
-/// (x, y, z, w order) in f32: column k is the image of the k-th basis
-/// quaternion.
-fn product_matrix(left: DQuat, right: DQuat) -> Mat4 {
+/// (x, y, z, w order): column k is the image of the k-th basis quaternion.
+fn product_matrix(left: DQuat, right: DQuat) -> DMat4 {
     let image = |basis: DVec4| DVec4::from(left * DQuat::from_vec4(basis) * right);
     DMat4::from_cols(
         image(DVec4::X),
@@ -91,7 +103,6 @@ fn product_matrix(left: DQuat, right: DQuat) -> Mat4 {
         image(DVec4::Z),
         image(DVec4::W),
     )
-    .as_mat4()
 }
 
 impl Rig {
@@ -122,6 +133,16 @@ impl Rig {
             column(data_to_rig.z_axis.extend(0.0)),
             column(DVec4::W),
         );
+        // The aim's bind offsets, q_y(Δβ) on the left and q_x(−Δα) on the
+        // right of the line's own aim (see clavicle_from_line_aim).
+        let (protraction, elevation) = (
+            self.aim_offset.protraction.half(),
+            self.aim_offset.elevation.half(),
+        );
+        let offsets = product_matrix(
+            DQuat::from_xyzw(0.0, protraction.sin, 0.0, protraction.cos),
+            DQuat::from_xyzw(-elevation.sin, 0.0, 0.0, elevation.cos),
+        );
         let arm_from_thorax = DMat3::from_diagonal(mirror)
             * DMat3::from_quat(self.anatomy_in_thorax.conjugate())
             * to_isb;
@@ -132,7 +153,8 @@ impl Rig {
             arm_turn: product_matrix(
                 arm_rotation,
                 DQuat::from_rotation_arc(DVec3::NEG_Y, elbow.normalize()),
-            ),
+            )
+            .as_mat4(),
             arm_sign: arm_sign as f32,
             anatomy_in_thorax: to_rig(self.anatomy_in_thorax),
             data_to_rig: data_to_rig.as_mat3(),
@@ -148,6 +170,8 @@ impl Rig {
                 self.aim_offset.protraction.sin as f32,
             ],
             clavicle_from_aim: clavicle_from_aim.as_mat4(),
+            clavicle_from_line_aim: (clavicle_from_aim * offsets).as_mat4(),
+            aim_w_from_line_aim: offsets.row(3).as_vec4(),
         }
     }
 
@@ -160,6 +184,11 @@ impl Rig {
         let Some((upper_arm, arm)) = self.fast_arm(input) else {
             return Ok(None);
         };
+        if !self.has_scapula {
+            if let Some(baked) = self.solver.line_aim_right_fast(arm)? {
+                return Ok(self.aim_output(input, upper_arm, baked.aim));
+            }
+        }
         match self.solver.girdle_right_fast(arm)? {
             Some(baked) => self.fast_output(input, upper_arm, &baked),
             None => Ok(None),
@@ -185,30 +214,38 @@ impl Rig {
             return Ok(());
         }
         let arms = arms.map(|arm| arm.unwrap_or((Quat::IDENTITY, Vec3::NEG_Y)));
-        let baked = self
-            .solver
-            .girdle_right_fast_four(arms.map(|(_, arm)| arm))?;
-        // The common case four at once, component by component.
-        if let [Some(a), Some(b), Some(c), Some(d)] = &baked {
-            if self.four_at_once(inputs.map(|input| input.weight)) {
-                let outputs =
-                    self.fast_outputs_four(arms.map(|(upper_arm, _)| upper_arm), [a, b, c, d]);
-                for (k, input) in inputs.iter().enumerate() {
-                    let output = match outputs[k] {
-                        Some(output) => output,
-                        None => self.evaluate_validated(input)?,
-                    };
-                    write(k, output);
-                }
-                return Ok(());
+        let upper_arms = arms.map(|(upper_arm, _)| upper_arm);
+        let directions = arms.map(|(_, arm)| arm);
+        if self.has_scapula {
+            let baked = self.solver.girdle_right_fast_four(directions)?;
+            for (k, input) in inputs.iter().enumerate() {
+                let fast = match &baked[k] {
+                    Some(baked) => self.fast_output_once(input, upper_arms[k], baked)?,
+                    None => None,
+                };
+                let output = match fast {
+                    Some(output) => output,
+                    None => self.evaluate_validated(input)?,
+                };
+                write(k, output);
             }
+            return Ok(());
         }
+        let aims = self.solver.line_aim_right_fast_four(directions)?;
+        // The common case four at once, component by component.
+        let outputs = match aims {
+            [Some(a), Some(b), Some(c), Some(d)]
+                if self.four_at_once(inputs.map(|input| input.weight)) =>
+            {
+                self.aim_outputs_four(upper_arms, [a.aim, b.aim, c.aim, d.aim])
+            }
+            _ => std::array::from_fn(|k| {
+                let aim = aims[k]?;
+                self.aim_output_once(&inputs[k], upper_arms[k], aim.aim)
+            }),
+        };
         for (k, input) in inputs.iter().enumerate() {
-            let fast = match &baked[k] {
-                Some(baked) => self.fast_output_once(input, arms[k].0, baked)?,
-                None => None,
-            };
-            let output = match fast {
+            let output = match outputs[k] {
                 Some(output) => output,
                 None => self.evaluate_validated(input)?,
             };
@@ -228,6 +265,66 @@ impl Rig {
         let upper_arm = at_working_scale(input.thorax.conjugate() * input.upper_arm)?;
         let turned = Quat::from_vec4(f.arm_turn * Vec4::from(upper_arm));
         Some((upper_arm, scaled_hanging_axis(turned) * f.arm_sign))
+    }
+
+    /// [`Rig::aim_output`] as one function that the four lanes of
+    /// [`Rig::evaluate_four`] share, where they are not answered at once.
+    #[inline(never)]
+    fn aim_output_once(
+        &self,
+        input: &RigInput,
+        upper_arm: Quat,
+        line_aim: Quat,
+    ) -> Option<RigOutput> {
+        self.aim_output(input, upper_arm, line_aim)
+    }
+
+    /// The fast path's outputs on a rig without a scapula bone from the
+    /// baked aim of the data's clavicle line SC → GH (`A₀`, within its fit
+    /// of unit length) and the upper arm relative to the thorax
+    /// ([`Rig::fast_arm`]): the data clavicle is one 4 × 4 product of `A₀`
+    /// ([`FastRig::clavicle_from_line_aim`]), where building the aim from
+    /// SC and AC took the line, two square roots and the half angles.
+    /// `None` where the f64 path must answer (an aim whose w is zero or NaN,
+    /// where the f64 path's half angles turn over).
+    #[inline(always)]
+    fn aim_output(&self, input: &RigInput, upper_arm: Quat, line_aim: Quat) -> Option<RigOutput> {
+        let f = &self.fast;
+        let line_aim = Vec4::from(line_aim);
+        // The f64 path's aim is this one times the sign of its w.
+        let aim_w = f.aim_w_from_line_aim.dot(line_aim);
+        if aim_w.is_nan() || aim_w == 0.0 {
+            return None;
+        }
+        let data_clavicle = Quat::from_vec4(f.clavicle_from_line_aim * line_aim);
+        // |data_clavicle| = |A₀|: the product is a rotation's.
+        let aim_length_squared = line_aim.length_squared();
+        let weight = input.weight;
+        let (clavicle, clavicle_length_squared, sign) = if weight >= 1.0 {
+            (data_clavicle, aim_length_squared, 1.0f32.copysign(aim_w))
+        } else {
+            let animated = unit_f32(input.clavicle_local.to_array()).map(Quat::from_array)?;
+            // The blend takes the shorter way to either sign; unit.
+            let data_clavicle = data_clavicle * aim_length_squared.sqrt().recip();
+            (blend_slerp_f32(animated, data_clavicle, weight), 1.0, 1.0)
+        };
+        // The outputs' lengths are known before their products: their
+        // square roots run beside the products instead of after them.
+        let clavicle_scale = clavicle_length_squared.sqrt().recip() * sign;
+        let upper_arm_scale = (clavicle_length_squared * upper_arm.length_squared())
+            .sqrt()
+            .recip()
+            * sign;
+        Some(RigOutput {
+            clavicle_local: if weight == 0.0 {
+                // Exactly the animation's own rotation, not its round trip.
+                input.clavicle_local
+            } else {
+                clavicle * clavicle_scale
+            },
+            scapula_local: Quat::IDENTITY,
+            upper_arm_local: (clavicle.conjugate() * upper_arm) * upper_arm_scale,
+        })
     }
 
     /// [`Rig::fast_output`] as one function that the four lanes of
@@ -360,5 +457,61 @@ impl Rig {
             scapula_local: scapula,
             upper_arm_local: (parent.conjugate() * upper_arm) * upper_arm_scale,
         }))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::aim::{Aim, Turn};
+    use super::*;
+    use crate::arm::line_aim;
+
+    /// The f64 path's aim for a line and a bind offset (the offset's turns
+    /// added to the line's angles, half angles kept within a quarter turn)
+    /// is the line's own aim between the offset's two turns, times the sign
+    /// of that product's w: what the fast path's constant matrix and sign
+    /// compute. Lines all around (not vertical) and offsets of every size,
+    /// so that both signs occur.
+    #[test]
+    fn the_offset_aim_is_the_line_aim_between_the_offsets_turns() {
+        let turn = |deg: f64| Turn {
+            cos: deg.to_radians().cos(),
+            sin: deg.to_radians().sin(),
+        };
+        let (mut flipped, mut kept) = (0, 0);
+        for i in 0..24 {
+            for j in 0..24 {
+                let offset = Aim {
+                    elevation: turn(-170.0 + 340.0 * i as f64 / 23.0),
+                    protraction: turn(-175.0 + 350.0 * j as f64 / 23.0),
+                };
+                let (protraction, elevation) = (offset.protraction.half(), offset.elevation.half());
+                let offsets = product_matrix(
+                    DQuat::from_xyzw(0.0, protraction.sin, 0.0, protraction.cos),
+                    DQuat::from_xyzw(-elevation.sin, 0.0, 0.0, elevation.cos),
+                );
+                for k in 0..30 {
+                    let (e, p) = (
+                        (-80.0 + 5.3 * k as f64).to_radians(),
+                        (37.0 * k as f64).to_radians(),
+                    );
+                    let line = DVec3::new(e.cos() * p.sin(), e.sin(), e.cos() * p.cos()) * 0.17;
+                    let expected = offset.aim_of_line(line);
+                    let aim = offsets * DVec4::from(line_aim(line).unwrap());
+                    let sign = aim.w.signum();
+                    if sign < 0.0 {
+                        flipped += 1;
+                    } else {
+                        kept += 1;
+                    }
+                    let got = DQuat::from_vec4(aim * sign);
+                    assert!(
+                        (got - expected).length() < 1e-12,
+                        "{i} {j} {k}: {got:?} {expected:?}"
+                    );
+                }
+            }
+        }
+        assert!(flipped > 1000 && kept > 1000, "{flipped} {kept}");
     }
 }

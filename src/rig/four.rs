@@ -1,8 +1,8 @@
 //! Rig mode's batch step for four frames at once, component by component:
-//! the fast path's outputs ([`Rig::fast_output`](super::Rig)) for four
-//! baked girdles with each scalar operation done for the four in one
-//! register, where the single call does the same operations one frame at a
-//! time, several of them in one lane of a register.
+//! the fast path's outputs ([`Rig::aim_output`](super::Rig)) for four
+//! baked aims of the clavicle line with each scalar operation done for the
+//! four in one register, where the single call does the same operations one
+//! frame at a time, several of them in one lane of a register.
 //!
 //! Only the common case: weight 1 and no scapula bone (the other cases take
 //! the single call's path lane by lane), and only on x86 and x86-64, whose
@@ -12,8 +12,7 @@
 //! glam's grouping), so each output is the single call's bit for bit: the
 //! batch tests compare them exactly.
 
-use super::{Rig, RigOutput, CLAVICLE_LENGTH, GH_IN_SCAPULA};
-use crate::arm::Baked;
+use super::{Rig, RigOutput};
 use glam::{Mat4, Quat, Vec4};
 
 /// Four quaternions by component: lane k of `x` is quaternion k's x.
@@ -98,7 +97,7 @@ impl Lanes {
 }
 
 impl Rig {
-    /// Whether [`Rig::fast_outputs_four`] answers frames of these weights:
+    /// Whether [`Rig::aim_outputs_four`] answers frames of these weights:
     /// all at weight 1, on a rig without a scapula bone.
     ///
     /// Only where glam computes with SSE2 (x86 and x86-64): the lanes
@@ -114,72 +113,30 @@ impl Rig {
 
     /// The fast path's outputs for four frames at weight 1 on a rig without
     /// a scapula bone ([`Rig::four_at_once`]), from each frame's upper arm
-    /// relative to the thorax and its baked girdle: what
-    /// [`Rig::fast_output`](super::Rig) gives each, bit for bit; `None` in a
-    /// lane where it gives `None` (an aim f32 cannot normalise).
+    /// relative to the thorax and the baked aim of its clavicle line: what
+    /// [`Rig::aim_output`](super::Rig) gives each, bit for bit; `None` in a
+    /// lane where it gives `None` (an aim whose w is zero or NaN).
     #[inline(never)]
-    pub(super) fn fast_outputs_four(
+    pub(super) fn aim_outputs_four(
         &self,
         upper_arms: [Quat; 4],
-        baked: [&Baked; 4],
+        line_aims: [Quat; 4],
     ) -> [Option<RigOutput>; 4] {
         let f = &self.fast;
-        let sc = Lanes::of(baked.map(|b| b.girdle[0]));
-        let ac = Lanes::of(baked.map(|b| b.girdle[1]));
-        let chain = Lanes::of(baked.map(|b| b.chain));
+        let line_aim = Lanes::of(line_aims);
         let upper_arm = Lanes::of(upper_arms);
-        // SC → AC: the written-out z axis of SC (see scaled_z_axis), times
-        // the clavicle's length.
-        let two = Vec4::splat(2.0);
-        let length = Vec4::splat(CLAVICLE_LENGTH as f32);
-        let sc_to_ac = [
-            two * (sc.x * sc.z + sc.w * sc.y) * length,
-            two * (sc.y * sc.z - sc.w * sc.x) * length,
-            ((sc.w * sc.w + sc.z * sc.z) - (sc.x * sc.x + sc.y * sc.y)) * length,
-        ];
-        // AC → GH: GH_IN_SCAPULA rotated by the chain, homogeneous, as
-        // scaled_rotation computes it with glam's three-vector operations.
-        let gh = GH_IN_SCAPULA.map(|c| Vec4::splat(c as f32));
-        let axis = [chain.x, chain.y, chain.z];
-        let axis_squared = (axis[0] * axis[0] + axis[1] * axis[1]) + axis[2] * axis[2];
-        let along = chain.w * chain.w - axis_squared;
-        let projection = two * ((axis[0] * gh[0] + axis[1] * gh[1]) + axis[2] * gh[2]);
-        let cross = [
-            axis[1] * gh[2] - gh[1] * axis[2],
-            axis[2] * gh[0] - gh[2] * axis[0],
-            axis[0] * gh[1] - gh[0] * axis[1],
-        ];
-        let twice_w = two * chain.w;
-        let ac_squared = ac.length_squared();
-        let line: [Vec4; 3] = std::array::from_fn(|i| {
-            let ac_to_gh = (gh[i] * along + axis[i] * projection) + cross[i] * twice_w;
-            sc_to_ac[i] * ac_squared + ac_to_gh
-        });
-        let [x, y, z] = line;
-        let horizontal = (x * x + z * z).sqrt();
-        let length = ((x * x + y * y) + z * z).sqrt();
-        let turn = |[cos, sin]: [f32; 2], a: Vec4, b: Vec4| {
-            let (cos, sin) = (Vec4::splat(cos), Vec4::splat(sin));
-            (cos * a - sin * b, sin * a + cos * b)
-        };
-        let (e_cos, e_sin) = turn(f.aim_elevation, horizontal, y);
-        let (p_cos, p_sin) = turn(f.aim_protraction, z, x);
-        let (ec, es) = (length + e_cos, e_sin);
-        let (pc, ps) = (horizontal + p_cos, p_sin);
-        let aim = Lanes {
-            x: -pc * es,
-            y: ps * ec,
-            z: ps * es,
-            w: pc * ec,
-        };
-        let aim_squared = aim.length_squared();
-        // The single call's test, lane by lane: NaN or not positive.
-        let usable = aim_squared.cmpgt(Vec4::ZERO);
-        let clavicle = aim.transformed(&f.clavicle_from_aim);
-        // At weight 1 without a scapula the clavicle's squared length is
-        // the aim's, and so is the upper arm's parent's.
-        let scales_clavicle = aim_squared.sqrt().recip();
-        let scales_upper_arm = (aim_squared * upper_arm.length_squared()).sqrt().recip();
+        // The aim's w, as glam's SSE2 dot product groups it:
+        // (x·x' + z·z') + (y·y' + w·w').
+        let row = f.aim_w_from_line_aim;
+        let aim_w = (Vec4::splat(row.x) * line_aim.x + Vec4::splat(row.z) * line_aim.z)
+            + (Vec4::splat(row.y) * line_aim.y + Vec4::splat(row.w) * line_aim.w);
+        // The single call's test, lane by lane: neither NaN nor zero.
+        let usable = aim_w.cmpne(Vec4::ZERO) & aim_w.cmpeq(aim_w);
+        let clavicle = line_aim.transformed(&f.clavicle_from_line_aim);
+        let aim_squared = line_aim.length_squared();
+        let sign = Vec4::ONE.copysign(aim_w);
+        let scales_clavicle = aim_squared.sqrt().recip() * sign;
+        let scales_upper_arm = (aim_squared * upper_arm.length_squared()).sqrt().recip() * sign;
         let clavicles = clavicle.scaled_quats(scales_clavicle);
         let upper_arms = clavicle
             .conjugate_times(upper_arm)

@@ -45,6 +45,7 @@ mod fast;
 mod four;
 mod validate;
 
+use crate::arm::{gh_line, AC_IN_CLAVICLE};
 use crate::axes::{quat_to_isb, vec3_to_isb, Axes};
 use crate::error::Error;
 use crate::rotation::mirror_sagittal_f64;
@@ -55,14 +56,7 @@ use fast::FastRig;
 use glam::{DMat3, DQuat, DVec3, Quat, Vec3};
 use validate::{finite_vec, invalid, unit_quat, validate};
 
-/// The length of the clavicle from SC to AC (metres) in the landmark model
-/// that places GH for the data's clavicle line: a rounded adult value, the
-/// viewer's. Only the direction of SC → GH is used, so only proportions matter.
-pub const CLAVICLE_LENGTH: f64 = 0.15;
-
-/// The glenohumeral joint centre in the scapula frame (metres from AC; x
-/// anterior, y superior, z lateral): below the acromion, as in the viewer.
-pub const GH_IN_SCAPULA: [f64; 3] = [-0.005, -0.04, 0.005];
+pub use crate::arm::{CLAVICLE_LENGTH, GH_IN_SCAPULA};
 
 /// The cosine above which up and forward count as too far from perpendicular (15°).
 const PERPENDICULAR_COSINE: f64 = 0.26;
@@ -349,11 +343,10 @@ impl Rig {
     /// The data's clavicle line for a girdle (right-side anatomical axes):
     /// SC → GH, or SC → AC for a rig with a scapula bone (not unit).
     fn data_line(&self, sc: DQuat, ac: DQuat) -> DVec3 {
-        let ac_in_clavicle = DVec3::new(0.0, 0.0, CLAVICLE_LENGTH);
         if self.has_scapula {
-            sc * ac_in_clavicle
+            sc * AC_IN_CLAVICLE
         } else {
-            sc * (ac_in_clavicle + ac * DVec3::from_array(GH_IN_SCAPULA))
+            gh_line(sc, ac)
         }
     }
 

@@ -6,7 +6,7 @@ use super::checks::{at_working_scale, check_lengths, in_batch, normalisable_f32,
 use super::{ArmPosture, OutOfRange, ShoulderPose, ShoulderPoseF64, Side, Solver};
 use crate::arm::{
     scaled_hanging_axis, swing_from_hanging, swing_from_hanging_f32, swing_then_twist_f32,
-    ArmSolution, Baked, HUMERUS_AXIS,
+    ArmSolution, Baked, BakedAim, HUMERUS_AXIS,
 };
 use crate::error::Error;
 use crate::rotation::{mirror_sagittal, mirror_sagittal_f64};
@@ -396,6 +396,38 @@ impl Solver {
         Ok(Some(baked))
     }
 
+    /// The aim of the data's clavicle line SC → GH for a direction of the
+    /// right humerus (any positive scale), from the baked map's polynomial,
+    /// with the range policy: what rig mode without a scapula bone builds
+    /// on. `Ok(None)` where the baked map has no such polynomial (the
+    /// girdle's path answers).
+    #[inline]
+    pub(crate) fn line_aim_right_fast(&self, direction: Vec3) -> Result<Option<BakedAim>, Error> {
+        let Some(aim) = self.arm.fast_line_aim(direction) else {
+            return Ok(None);
+        };
+        self.reject_outside_nominal(aim.inside_table, aim.nominal_deg)?;
+        Ok(Some(aim))
+    }
+
+    /// [`Solver::line_aim_right_fast`] of four directions, identical to
+    /// four calls (the first error, if any, in lane order), located four at
+    /// a time.
+    #[inline]
+    pub(crate) fn line_aim_right_fast_four(
+        &self,
+        directions: [Vec3; 4],
+    ) -> Result<[Option<BakedAim>; 4], Error> {
+        let aims = self
+            .arm
+            .locate_four(directions)
+            .map(|located| self.arm.fast_line_aim_located(located));
+        for aim in aims.iter().flatten() {
+            self.reject_outside_nominal(aim.inside_table, aim.nominal_deg)?;
+        }
+        Ok(aims)
+    }
+
     /// [`Solver::girdle_right_fast`] of four directions, identical to four
     /// calls (the first error, if any, in lane order).
     #[inline]
@@ -436,10 +468,21 @@ impl Solver {
     /// [`Solver::reject_outside`] for the f32 fast path's answer.
     #[inline]
     fn reject_outside_f32(&self, baked: &Baked) -> Result<(), Error> {
-        if self.options.out_of_range == OutOfRange::Reject && !baked.inside_table {
+        self.reject_outside_nominal(baked.inside_table, baked.nominal_deg)
+    }
+
+    /// [`Solver::reject_outside_f32`] for an answer at nominal (elevation,
+    /// plane) (degrees) and whether it lies in the table.
+    #[inline(always)]
+    fn reject_outside_nominal(
+        &self,
+        inside_table: bool,
+        nominal_deg: [f32; 2],
+    ) -> Result<(), Error> {
+        if self.options.out_of_range == OutOfRange::Reject && !inside_table {
             return Err(Error::OutsideData {
-                elevation_deg: f64::from(baked.nominal_deg[0]),
-                plane_deg: f64::from(baked.nominal_deg[1]),
+                elevation_deg: f64::from(nominal_deg[0]),
+                plane_deg: f64::from(nominal_deg[1]),
             });
         }
         Ok(())

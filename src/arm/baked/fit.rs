@@ -4,9 +4,11 @@
 //! do not.
 
 use super::super::extension::{CellSource, Extension, Patch};
+use super::super::kernel::packed_len;
 use super::piece::{Fit, Piece};
 use super::samples::{unfitted_piece, Sampler};
 use super::stages::PieceFit;
+use super::AIM;
 use crate::parallel::map_indices;
 use glam::Vec4;
 use std::sync::Arc;
@@ -49,6 +51,9 @@ pub(super) fn patches_of(extension: &Extension) -> Vec<Patch> {
 #[derive(Clone, Debug)]
 pub(super) struct Found {
     pub(super) coefficients: Vec<Vec4>,
+    /// The clavicle line's aim's, where it has a fit (kept apart: see
+    /// [`line_aim_of`](super::piece::line_aim_of)).
+    pub(super) aim_coefficients: Vec<Vec4>,
     pub(super) fit: Fit,
     pub(super) notes: FitNotes,
 }
@@ -56,12 +61,14 @@ pub(super) struct Found {
 /// What the fit report tells of a fitted piece besides where it lies,
 /// kept small (the report is built from it on demand): the degree pairs
 /// (elevation, plane) of stage 1, the girdle and the twist, and the worst
-/// errors on the check points (radians).
+/// errors on the check points (radians); the clavicle line's aim's
+/// degrees and error where it has a fit.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(super) struct FitNotes {
     pub(super) degrees: [[u8; 2]; 3],
     pub(super) girdle_error_rad: f64,
     pub(super) twist_error_rad: f64,
+    pub(super) aim: Option<([u8; 2], f64)>,
 }
 
 impl FitNotes {
@@ -73,7 +80,15 @@ impl FitNotes {
             degrees: degrees.map(|(e, p)| [e as u8, p as u8]),
             girdle_error_rad,
             twist_error_rad,
+            aim: None,
         }
+    }
+
+    /// The coefficient groups of the aim's polynomial (none without one).
+    pub(super) fn aim_groups(&self) -> usize {
+        self.aim.map_or(0, |([e, p], _)| {
+            packed_len::<AIM>((usize::from(e), usize::from(p)))
+        })
     }
 }
 
@@ -230,7 +245,10 @@ fn fit_piece(
         None => fitting.with_stage_two_on_stage_one(),
     };
     match found {
-        Ok(found) => (piece, Some(found), 0.0),
+        Ok(found) => {
+            let found = fitting.with_line_aim(found);
+            (piece, Some(found), 0.0)
+        }
         Err(miss) => (piece, None, miss),
     }
 }

@@ -4,7 +4,7 @@
 use super::super::geometry::approximate_atan2_deg_f32x4;
 use super::grid::{grid_cell, NO_PIECE};
 use super::piece::{
-    girdle_of, holds, nominal_at, plane_from_centre, reaches, stage_one, Fit, Piece,
+    girdle_of, holds, line_aim_of, nominal_at, plane_from_centre, reaches, stage_one, Fit, Piece,
 };
 use super::BakedMap;
 use glam::{Quat, Vec3, Vec4};
@@ -179,7 +179,7 @@ impl BakedMap {
     #[cold]
     #[inline(never)]
     fn settle_rarely(&self, cell: usize, first: usize, e: f32, p: f32) -> Option<Settled<'_>> {
-        self.extra[cell]
+        self.extra_candidates(cell)
             .iter()
             .filter(|&&index| index != NO_PIECE)
             .find_map(|&index| self.settles(usize::from(index), e, p))
@@ -225,35 +225,99 @@ impl BakedMap {
     /// [`grid_cell`].
     #[inline]
     fn evaluate_at(&self, cell: usize, e: f32, p: f32, twist: bool) -> Option<Baked> {
-        let [first, second] = self.grid[cell].map(usize::from);
-        // Nearly always one of the grid's two candidates holds the answer;
-        // otherwise the walk finds the piece that does.
-        let settled = self
-            .settles(first, e, p)
-            .or_else(|| self.settles(second, e, p));
         let Settled {
             piece,
             fit,
             coefficients,
             input,
-        } = match settled {
-            Some(settled) => settled,
-            None => self.settle_rarely(cell, first, e, p)?,
-        };
+        } = self.settle(cell, e, p)?;
         let ([sc, ac, half], chain) = girdle_of(piece, &fit, coefficients, input, twist);
-        let nominal = nominal_at(piece, input);
+        let (nominal_deg, inside_table) = self.nominal(piece, input);
         Some(Baked {
-            nominal_deg: nominal,
-            inside_table: piece.in_table
-                | match piece.table_turn {
-                    Some(turn) => self.table.holds_turned(nominal, turn),
-                    None => self.table.holds(nominal),
-                },
+            nominal_deg,
+            inside_table,
             girdle: [sc, ac],
             chain,
             twist: half,
         })
     }
+
+    /// The piece that holds the answer at the direction angles (e, p) of
+    /// a direction in grid cell `cell`, with its stage 1's answer there.
+    #[inline(always)]
+    fn settle(&self, cell: usize, e: f32, p: f32) -> Option<Settled<'_>> {
+        let [first, second] = self.grid[cell].map(usize::from);
+        // Nearly always one of the grid's two candidates holds the answer;
+        // otherwise the walk finds the piece that does.
+        // Matched rather than chained by `or_else`, which the compiler
+        // stopped inlining once two callers shared this (arm calls 8% more
+        // instructions).
+        if let Some(settled) = self.settles(first, e, p) {
+            return Some(settled);
+        }
+        match self.settles(second, e, p) {
+            Some(settled) => Some(settled),
+            None => self.settle_rarely(cell, first, e, p),
+        }
+    }
+
+    /// The nominal (θ, ψ) of stage 2's input on a piece, and whether it
+    /// lies in the table.
+    #[inline(always)]
+    fn nominal(&self, piece: &Piece, input: [f32; 2]) -> ([f32; 2], bool) {
+        let nominal = nominal_at(piece, input);
+        let inside_table = piece.in_table
+            | match piece.table_turn {
+                Some(turn) => self.table.holds_turned(nominal, turn),
+                None => self.table.holds(nominal),
+            };
+        (nominal, inside_table)
+    }
+
+    /// The aim of the clavicle line SC → GH for a direction of the right
+    /// humerus (any positive scale), from its polynomial: `None` where the
+    /// reference must answer or the piece has no aim polynomial (rig mode
+    /// then builds the aim from the girdle).
+    #[inline]
+    pub(crate) fn line_aim(&self, direction: Vec3) -> Option<BakedAim> {
+        let [e, p] = direction_angles_deg(direction);
+        self.line_aim_at(grid_cell(direction), e, p)
+    }
+
+    /// [`BakedMap::line_aim`] of a direction located by [`locate_four`].
+    #[inline]
+    pub(crate) fn line_aim_located(&self, located: Located) -> Option<BakedAim> {
+        let Located { cell, angles_deg } = located;
+        self.line_aim_at(cell, angles_deg[0], angles_deg[1])
+    }
+
+    /// [`BakedMap::line_aim`] at the direction angles (e, p) of a direction
+    /// in grid cell `cell`.
+    #[inline]
+    fn line_aim_at(&self, cell: usize, e: f32, p: f32) -> Option<BakedAim> {
+        let Settled {
+            piece, fit, input, ..
+        } = self.settle(cell, e, p)?;
+        let aim = line_aim_of(&fit, &self.aim_coefficients, input)?;
+        let (nominal_deg, inside_table) = self.nominal(piece, input);
+        Some(BakedAim {
+            nominal_deg,
+            inside_table,
+            aim,
+        })
+    }
+}
+
+/// What the baked map gives rig mode for a direction: the aim of the
+/// clavicle line SC → GH ([`line_aim`](crate::arm::line_aim), right side),
+/// within its fit of unit length, and where the answer lies.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct BakedAim {
+    /// The nominal elevation and plane (degrees).
+    pub(crate) nominal_deg: [f32; 2],
+    /// Whether the answer lies in the table (as [`Baked::inside_table`]).
+    pub(crate) inside_table: bool,
+    pub(crate) aim: Quat,
 }
 
 #[cfg(test)]
@@ -299,7 +363,8 @@ mod tests {
                 let cell = grid_cell(direction);
                 let [first, second] = map.grid[cell].map(usize::from);
                 let holds = |index: usize| map.settles(index, e, p).is_some();
-                let extra = map.extra[cell].iter().filter(|&&index| index != NO_PIECE);
+                let extra = map.extra_candidates(cell);
+                let extra = extra.iter().filter(|&&index| index != NO_PIECE);
                 let which = if holds(first) {
                     0
                 } else if holds(second) {

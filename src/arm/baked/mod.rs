@@ -43,7 +43,7 @@ mod piece;
 mod samples;
 mod stages;
 
-pub(crate) use lookup::{locate_four, Baked, Located};
+pub(crate) use lookup::{locate_four, Baked, BakedAim, Located};
 
 use super::extension::{CellSource, Extension};
 use super::kernel::packed_len;
@@ -55,11 +55,19 @@ use piece::{Fit, NominalRectangle, Piece};
 use std::sync::Arc;
 
 /// Outputs of a fit: θ, ψ; SC and AC (x, y, z, w); the twist's half-angle
-/// vector (cos, sin).
+/// vector (cos, sin); the aim of the clavicle line SC → GH (x, y, z, w),
+/// which rig mode reads ([`line_aim`](super::line_aim)).
 const NOMINAL: usize = 2;
 const GIRDLE: usize = 8;
 const TWIST: usize = 2;
+const AIM: usize = 4;
+/// The outputs fitted as differences from their value at the piece's
+/// centre ([`Piece::base`](piece::Piece)): all but the aim, which is fitted
+/// as it is (its base would not fit in the piece's four cache lines, and
+/// its f32 rounding stays a tenth of its tolerance without one).
 const OUTPUTS: usize = NOMINAL + GIRDLE + TWIST;
+/// Every output a sample holds.
+const SAMPLED: usize = OUTPUTS + AIM;
 
 /// A patch's pieces: a uniform split into `splits` parts.
 #[derive(Clone, Debug)]
@@ -79,13 +87,18 @@ pub(crate) struct BakedMap {
     pieces: Vec<Piece>,
     /// Every piece's coefficients, packed ([`pack`](super::kernel::pack)) stage by stage.
     coefficients: Vec<Vec4>,
+    /// Every piece's aim of the clavicle line, packed, apart from the rest
+    /// (see [`line_aim_of`](piece::line_aim_of)).
+    aim_coefficients: Vec<Vec4>,
     /// Two candidate pieces per direction-grid node.
     grid: Vec<[u16; 2]>,
-    /// Up to two more per node ([`NO_PIECE`](grid::NO_PIECE) where there are none), where
-    /// three or four pieces meet in a cell (around the table's knots): read
-    /// only when neither of the first two holds the answer, so kept apart,
-    /// out of the way of the cache lines the first two share.
-    extra: Vec<[u16; 2]>,
+    /// Up to two more ([`NO_PIECE`](grid::NO_PIECE) after the last) for
+    /// the nodes where three or four pieces meet in a cell (around the
+    /// table's knots), by node index, in order: read only when neither of
+    /// the first two holds the answer, so kept apart, out of the way of the
+    /// cache lines the first two share, and only for the nodes that have
+    /// them (a tenth of the grid's memory where every node kept its pair).
+    extra: Vec<(u32, [u16; 2])>,
     /// Per piece, what the fit report tells of its fit (`None` where the
     /// reference answers), its worst errors included; never read at run
     /// time.
@@ -111,6 +124,7 @@ impl BakedMap {
             patches: Vec::new(),
             pieces: Vec::new(),
             coefficients: Vec::new(),
+            aim_coefficients: Vec::new(),
             grid: Vec::new(),
             extra: Vec::new(),
             notes: Vec::new(),
@@ -130,8 +144,13 @@ impl BakedMap {
         let grid = BakedMap::grid(&shared);
         let mut map = unshared(shared);
         map.grid = grid.iter().map(|&[a, b, _, _]| [a, b]).collect();
-        map.extra = grid.iter().map(|&[_, _, c, d]| [c, d]).collect();
+        map.extra = (0u32..)
+            .zip(grid.iter())
+            .filter(|(_, &[_, _, c, _])| c != grid::NO_PIECE)
+            .map(|(node, &[_, _, c, d])| (node, [c, d]))
+            .collect();
         map.coefficients.shrink_to_fit();
+        map.aim_coefficients.shrink_to_fit();
         map.pieces.shrink_to_fit();
         map.patches.shrink_to_fit();
         map.notes.shrink_to_fit();
@@ -152,15 +171,37 @@ impl BakedMap {
             let (table, own) = (self.table.centre[1], piece.nominal.centre[1]);
             let widths = piece.nominal.half_extent[1] + self.table.half_extent[1];
             piece.table_turn = (widths < 179.0).then(|| 360.0 * ((table - own) / 360.0).round());
+            let mut notes = fit.as_ref().map(|found| found.notes);
             if let Some(found) = &fit {
+                // An aim beyond the offsets' range is dropped (rig mode
+                // then builds it from the girdle).
+                let aim_offset = u32::try_from(self.aim_coefficients.len()).ok();
+                let aim = found.fit.aim.filter(|_| aim_offset.is_some());
                 piece.fit = Some(Fit {
                     offset: self.coefficients.len(),
+                    aim_offset: aim_offset.unwrap_or(0),
+                    aim,
                     ..found.fit
                 });
                 self.coefficients.extend(&found.coefficients);
+                if aim.is_some() {
+                    self.aim_coefficients.extend(&found.aim_coefficients);
+                } else if let Some(notes) = &mut notes {
+                    notes.aim = None;
+                }
             }
-            self.notes.push(fit.map(|found| found.notes));
+            self.notes.push(notes);
             self.pieces.push(piece);
+        }
+    }
+
+    /// A grid node's extra candidates ([`NO_PIECE`](grid::NO_PIECE) where
+    /// there are none).
+    fn extra_candidates(&self, node: usize) -> [u16; 2] {
+        let node = u32::try_from(node).unwrap_or(u32::MAX);
+        match self.extra.binary_search_by_key(&node, |&(at, _)| at) {
+            Ok(found) => self.extra[found].1,
+            Err(_) => [grid::NO_PIECE; 2],
         }
     }
 
@@ -211,8 +252,10 @@ impl BakedMap {
 
     /// Heap bytes held.
     pub(crate) fn heap_bytes(&self) -> usize {
-        self.coefficients.capacity() * std::mem::size_of::<Vec4>()
-            + (self.grid.capacity() + self.extra.capacity()) * std::mem::size_of::<[u16; 2]>()
+        (self.coefficients.capacity() + self.aim_coefficients.capacity())
+            * std::mem::size_of::<Vec4>()
+            + self.grid.capacity() * std::mem::size_of::<[u16; 2]>()
+            + self.extra.capacity() * std::mem::size_of::<(u32, [u16; 2])>()
             + self.pieces.capacity() * std::mem::size_of::<Piece>()
             + self.patches.capacity() * std::mem::size_of::<PatchPieces>()
             + self.notes.capacity() * std::mem::size_of::<Option<FitNotes>>()
@@ -255,8 +298,10 @@ impl BakedMap {
                             twist_degrees: twist,
                             girdle_error_rad: notes.girdle_error_rad,
                             twist_error_rad: notes.twist_error_rad,
-                            // Stage 1's, the girdle's, then the twist's.
-                            coefficient_groups: fit.twist_offset + packed_len::<TWIST>(twist),
+                            // Stage 1's, the girdle's, the twist's, then the aim's.
+                            coefficient_groups: usize::from(fit.twist_offset)
+                                + packed_len::<TWIST>(twist)
+                                + notes.aim_groups(),
                         }
                     });
                     reports.push(ArmPieceReport {
@@ -281,6 +326,39 @@ mod tests {
     use crate::paper::PaperModel;
     use crate::table::MotionTable;
     use piece::NominalRectangle;
+
+    /// Every fitted piece has its clavicle line's aim within the tolerance,
+    /// on the shipped table for every interpolation and on synthetic tables
+    /// of other shapes, and the aim's coefficients are kept apart from the
+    /// rest (one group per term of its degrees, all of them counted).
+    #[test]
+    fn every_piece_has_its_line_aim() {
+        let tables = [
+            MotionTable::embedded().unwrap(),
+            MotionTable::parse(&crate::synthetic_table::table(3, 4, false)).unwrap(),
+            MotionTable::parse(&crate::synthetic_table::table(8, 8, false)).unwrap(),
+        ];
+        for table in tables {
+            for method in Interpolation::ALL {
+                let paper = PaperModel::new(table.clone(), method);
+                let extension = Arc::new(Extension::new(&paper));
+                let map = BakedMap::new(&extension, Arc::new(paper), 1e-3);
+                let mut groups = 0;
+                for (piece, notes) in map.pieces.iter().zip(&map.notes) {
+                    let (Some(fit), Some(notes)) = (piece.fit, notes) else {
+                        continue;
+                    };
+                    let (_, error) = notes.aim.expect("an aim");
+                    assert!(fit.aim.is_some());
+                    assert!(error <= 1e-6, "{method:?} {:?}: {error}", piece.patch);
+                    assert_eq!(fit.aim_offset as usize, groups);
+                    groups += notes.aim_groups();
+                }
+                assert!(groups > 0);
+                assert_eq!(groups, map.aim_coefficients.len());
+            }
+        }
+    }
 
     /// The table test in each piece's own turn agrees with the wrapped one
     /// on a grid over the piece's rectangle (membership margin and edges

@@ -5,7 +5,8 @@
 use super::super::extension::{CellSource, Extension, Patch};
 use super::least_squares::lobatto;
 use super::piece::{NominalRectangle, Piece, MEMBERSHIP_MARGIN_DEG, REACH_SLACK_DEG};
-use super::OUTPUTS;
+use super::{OUTPUTS, SAMPLED};
+use crate::arm::{gh_line, line_aim};
 use crate::interpolation::align_hemisphere;
 use crate::rotation::wrap_angle;
 use glam::DQuat;
@@ -14,7 +15,7 @@ use glam::DQuat;
 pub(super) struct Point {
     pub(super) e: f64,
     pub(super) p: f64,
-    pub(super) outputs: [f64; OUTPUTS],
+    pub(super) outputs: [f64; SAMPLED],
 }
 
 /// Samples of a piece of a patch from the patch's own formula (also beyond
@@ -100,14 +101,15 @@ pub(super) const FIT_SAMPLES: [usize; 2] = [10, 12];
 
 /// The patch's outputs at nominal (θ, ψ): the angles, SC and AC, the twist's
 /// half-angle vector, with the rotations in `reference`'s hemispheres if
-/// given; and where the chain points.
+/// given, and the aim of the clavicle line (w positive; NaN where the line
+/// has none, which no fit can then meet); and where the chain points.
 fn sample(
     extension: &Extension,
     source: &impl CellSource,
     patch: &Patch,
     theta: f64,
     psi: f64,
-    reference: Option<&[f64; OUTPUTS]>,
+    reference: Option<&[f64; SAMPLED]>,
 ) -> Point {
     let sample = extension.sample(source, patch, theta, psi);
     let twist_half = sample.twist / 2.0;
@@ -120,7 +122,8 @@ fn sample(
         }
         half = align_hemisphere(DQuat::from_xyzw(0.0, r[11], 0.0, r[10]), half);
     }
-    let mut outputs = [0.0; OUTPUTS];
+    let aim = line_aim(gh_line(girdle[0], girdle[1])).map_or([f64::NAN; 4], |q| q.to_array());
+    let mut outputs = [0.0; SAMPLED];
     outputs[0] = theta;
     outputs[1] = psi;
     for (k, q) in girdle.iter().enumerate() {
@@ -128,6 +131,7 @@ fn sample(
     }
     outputs[10] = half.w;
     outputs[11] = half.y;
+    outputs[OUTPUTS..].copy_from_slice(&aim);
     Point {
         e: theta + sample.elevation_offset,
         p: psi + sample.plane_offset,
@@ -181,7 +185,7 @@ pub(super) fn unfitted_piece(
             nominal.half_extent[0] * nominal_scale[0],
             nominal.half_extent[1] * nominal_scale[1],
         ],
-        base: middle.outputs.map(|v| v as f32),
+        base: std::array::from_fn(|k| middle.outputs[k] as f32),
         fit: None,
         in_table: patch.inside_table(),
         // Set when the piece joins the map, which knows the table.

@@ -7,9 +7,11 @@
 use super::super::kernel::{kernel, pack, packed_len, Kernel, DEGREES};
 use super::fit::{FitNotes, Found};
 use super::least_squares::{terms, NormalEquations};
-use super::piece::{affine, girdle_of, nominal_at, plane_from_centre, stage_two_input, Fit, Piece};
+use super::piece::{
+    affine, girdle_of, line_aim_of, nominal_at, plane_from_centre, stage_two_input, Fit, Piece,
+};
 use super::samples::Point;
-use super::{GIRDLE, NOMINAL, OUTPUTS, TWIST};
+use super::{AIM, GIRDLE, NOMINAL, OUTPUTS, TWIST};
 use crate::rotation::wrap_angle;
 use glam::{DQuat, Quat, Vec4};
 
@@ -17,6 +19,9 @@ use glam::{DQuat, Quat, Vec4};
 /// angles (degrees), on the check points.
 const GIRDLE_TOLERANCE_RAD: f64 = 1e-6;
 const TWIST_TOLERANCE_RAD: f64 = 2e-6;
+/// The clavicle line's aim, whose error rig mode's clavicle takes on as
+/// it is: the girdle's.
+const AIM_TOLERANCE_RAD: f64 = GIRDLE_TOLERANCE_RAD;
 pub(super) const NOMINAL_TOLERANCE_DEG: f64 = 3e-4;
 /// The share of the tolerances a stage 2 fitted at exact (θ, ψ) may take:
 /// the rest is left to stage 1's error, which its answers carry into it.
@@ -148,12 +153,8 @@ impl<'a> PieceFit<'a> {
     /// The worst girdle and twist errors (radians) of the run time's stage
     /// 2 at the check points, from the given stage-2 inputs there.
     fn errors(&self, fit: &Fit, coefficients: &[Vec4], inputs: &[[f32; 2]]) -> (f64, f64) {
-        // The tangent of half the angle between two rotations (any scale),
-        // which grows with the angle: one arctangent per call, not per point.
-        let tan_half = |a: Quat, b: DQuat| {
-            let relative = a.as_dquat().conjugate() * b;
-            relative.xyz().length() / relative.w.abs()
-        };
+        // The tangent of half the angle ([`tan_half`]): one arctangent per
+        // call, not per point.
         let mut worst = (0.0f64, 0.0f64);
         for (exact, &input) in self.exact.iter().zip(inputs) {
             let ([sc, ac, half], _) = girdle_of(self.piece, fit, coefficients, input, true);
@@ -233,6 +234,7 @@ impl<'a> PieceFit<'a> {
             let errors = self.errors(&fit, &coefficients, &inputs);
             within(errors).then(|| Found {
                 coefficients,
+                aim_coefficients: Vec::new(),
                 fit,
                 notes: FitNotes::new([degrees, girdle_degrees, twist_degrees], errors),
             })
@@ -288,6 +290,7 @@ impl<'a> PieceFit<'a> {
             if within(errors) {
                 return Ok(Found {
                     coefficients,
+                    aim_coefficients: Vec::new(),
                     fit,
                     notes: FitNotes::new([stage.degrees, degrees, degrees], errors),
                 });
@@ -296,6 +299,87 @@ impl<'a> PieceFit<'a> {
                 .min((errors.0 / GIRDLE_TOLERANCE_RAD).max(errors.1 / TWIST_TOLERANCE_RAD));
         }
         Err(best_miss)
+    }
+}
+
+impl PieceFit<'_> {
+    /// `found` with the clavicle line's aim fitted where a polynomial of
+    /// [`DEGREES`] meets its tolerance (the cheapest that does): on the
+    /// samples at the found stage 1's answers, which absorbs stage 1's
+    /// error, and checked on the check points through the run time's whole
+    /// path in f32. Unchanged where none does, or where the line has no
+    /// aim (vertical), and rig mode builds the aim from the girdle there.
+    pub(super) fn with_line_aim(&self, mut found: Found) -> Found {
+        let exact_aim =
+            |s: &Point| -> [f64; AIM] { std::array::from_fn(|k| s.outputs[OUTPUTS + k]) };
+        let defined = |s: &Point| exact_aim(s).iter().all(|c| c.is_finite());
+        if !self.samples.iter().chain(self.checks).all(defined) {
+            return found;
+        }
+        let stage_one = &found.coefficients[..usize::from(found.fit.girdle_offset)];
+        let answers = |inputs: &[(f32, f32)]| -> Vec<[f32; 2]> {
+            inputs
+                .iter()
+                .map(|&(u, v)| {
+                    let n = (found.fit.nominal)(stage_one, u, v);
+                    [n.x, n.y]
+                })
+                .collect()
+        };
+        let sample_inputs: Vec<(f32, f32)> = answers(&self.sample_inputs)
+            .into_iter()
+            .map(<(f32, f32)>::from)
+            .collect();
+        let check_inputs = answers(&self.check_inputs);
+        let targets: Vec<Vec<f64>> = self.samples.iter().map(|s| exact_aim(s).to_vec()).collect();
+        let equations = NormalEquations::new(&sample_inputs, &targets);
+        let exact: Vec<DQuat> = self
+            .checks
+            .iter()
+            .map(|s| DQuat::from_array(exact_aim(s)))
+            .collect();
+        for degrees in DEGREES {
+            if self.samples.len() < 2 * terms(degrees) {
+                continue;
+            }
+            let Some(solution) = equations.solve(degrees) else {
+                continue;
+            };
+            let Some(fit) = found.fit.with_aim(degrees) else {
+                continue;
+            };
+            let coefficients = pack::<AIM>(&solution, degrees);
+            let worst = exact
+                .iter()
+                .zip(&check_inputs)
+                .map(
+                    |(exact, &input)| match line_aim_of(&fit, &coefficients, input) {
+                        Some(aim) => tan_half(aim, *exact),
+                        None => f64::INFINITY,
+                    },
+                )
+                .fold(0.0f64, f64::max);
+            let error = 2.0 * worst.atan();
+            if error <= AIM_TOLERANCE_RAD {
+                found.aim_coefficients = coefficients;
+                found.fit = fit;
+                found.notes.aim = Some(([degrees.0 as u8, degrees.1 as u8], error));
+                return found;
+            }
+        }
+        found
+    }
+}
+
+/// The tangent of half the angle between two rotations (any scale, either
+/// sign; NaN compares as a miss), which grows with the angle.
+fn tan_half(a: Quat, b: DQuat) -> f64 {
+    let relative = a.as_dquat().conjugate() * b;
+    let tan = relative.xyz().length() / relative.w.abs();
+    if tan.is_nan() {
+        f64::INFINITY
+    } else {
+        tan
     }
 }
 

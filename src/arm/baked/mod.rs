@@ -151,6 +151,7 @@ impl BakedMap {
             .collect();
         map.coefficients.shrink_to_fit();
         map.aim_coefficients.shrink_to_fit();
+        map.extra.shrink_to_fit();
         map.pieces.shrink_to_fit();
         map.patches.shrink_to_fit();
         map.notes.shrink_to_fit();

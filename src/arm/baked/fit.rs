@@ -5,7 +5,7 @@
 
 use super::super::extension::{CellSource, Extension, Patch};
 use super::super::kernel::packed_len;
-use super::piece::{Fit, Piece};
+use super::piece::{AimFit, Fit, Piece};
 use super::samples::{unfitted_piece, Sampler};
 use super::stages::PieceFit;
 use super::AIM;
@@ -51,8 +51,9 @@ pub(super) fn patches_of(extension: &Extension) -> Vec<Patch> {
 #[derive(Clone, Debug)]
 pub(super) struct Found {
     pub(super) coefficients: Vec<Vec4>,
-    /// The clavicle line's aim's, where it has a fit (kept apart: see
-    /// [`line_aim_of`](super::piece::line_aim_of)).
+    /// The clavicle line's aim's polynomial (its coefficients from the
+    /// start of `aim_coefficients`), where one met its tolerance.
+    pub(super) aim: Option<AimFit>,
     pub(super) aim_coefficients: Vec<Vec4>,
     pub(super) fit: Fit,
     pub(super) notes: FitNotes,

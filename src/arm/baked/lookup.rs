@@ -15,6 +15,9 @@ use glam::{Quat, Vec3, Vec4};
 /// looked up again by index (each look-up a bounds check).
 #[derive(Clone, Copy)]
 struct Settled<'a> {
+    /// The piece's index in the map (for what is kept per piece apart
+    /// from it).
+    index: usize,
     piece: &'a Piece,
     fit: Fit,
     coefficients: &'a [Vec4],
@@ -105,6 +108,7 @@ impl BakedMap {
         let piece = &self.pieces[index];
         let (fit, coefficients, input) = self.stage_one_at(piece, e, p)?;
         holds(piece, input).then_some(Settled {
+            index,
             piece,
             fit,
             coefficients,
@@ -188,6 +192,7 @@ impl BakedMap {
                 let piece = &self.pieces[index];
                 let (fit, coefficients) = self.fitted(piece)?;
                 Some(Settled {
+                    index,
                     piece,
                     fit,
                     coefficients,
@@ -230,6 +235,7 @@ impl BakedMap {
             fit,
             coefficients,
             input,
+            ..
         } = self.settle(cell, e, p)?;
         let ([sc, ac, half], chain) = girdle_of(piece, &fit, coefficients, input, twist);
         let (nominal_deg, inside_table) = self.nominal(piece, input);
@@ -296,9 +302,16 @@ impl BakedMap {
     #[inline]
     fn line_aim_at(&self, cell: usize, e: f32, p: f32) -> Option<BakedAim> {
         let Settled {
-            piece, fit, input, ..
+            index,
+            piece,
+            input,
+            ..
         } = self.settle(cell, e, p)?;
-        let aim = line_aim_of(&fit, &self.aim_coefficients, input)?;
+        let aim = line_aim_of(
+            self.aim_fits[index].as_ref()?,
+            &self.aim_coefficients,
+            input,
+        );
         let (nominal_deg, inside_table) = self.nominal(piece, input);
         Some(BakedAim {
             nominal_deg,

@@ -51,7 +51,7 @@ use crate::parallel::{build_threads, unshared};
 use crate::report::{ArmPieceFit, ArmPieceReport};
 use fit::{fit_patches, patches_of, piece_bounds, FitNotes, FittedPatch, PIECES_PER_PATCH};
 use glam::Vec4;
-use piece::{Fit, NominalRectangle, Piece};
+use piece::{AimFit, Fit, NominalRectangle, Piece};
 use std::sync::Arc;
 
 /// Outputs of a fit: θ, ψ; SC and AC (x, y, z, w); the twist's half-angle
@@ -87,8 +87,11 @@ pub(crate) struct BakedMap {
     pieces: Vec<Piece>,
     /// Every piece's coefficients, packed ([`pack`](super::kernel::pack)) stage by stage.
     coefficients: Vec<Vec4>,
-    /// Every piece's aim of the clavicle line, packed, apart from the rest
-    /// (see [`line_aim_of`](piece::line_aim_of)).
+    /// Per piece, its polynomial for the aim of the clavicle line (`None`
+    /// where none met its tolerance, or the piece has no fit), and every
+    /// piece's aim coefficients, packed: apart from the pieces and the rest
+    /// of the coefficients (see [`AimFit`]).
+    aim_fits: Vec<Option<AimFit>>,
     aim_coefficients: Vec<Vec4>,
     /// Two candidate pieces per direction-grid node.
     grid: Vec<[u16; 2]>,
@@ -124,6 +127,7 @@ impl BakedMap {
             patches: Vec::new(),
             pieces: Vec::new(),
             coefficients: Vec::new(),
+            aim_fits: Vec::new(),
             aim_coefficients: Vec::new(),
             grid: Vec::new(),
             extra: Vec::new(),
@@ -151,6 +155,7 @@ impl BakedMap {
             .collect();
         map.coefficients.shrink_to_fit();
         map.aim_coefficients.shrink_to_fit();
+        map.aim_fits.shrink_to_fit();
         map.extra.shrink_to_fit();
         map.pieces.shrink_to_fit();
         map.patches.shrink_to_fit();
@@ -172,25 +177,21 @@ impl BakedMap {
             let (table, own) = (self.table.centre[1], piece.nominal.centre[1]);
             let widths = piece.nominal.half_extent[1] + self.table.half_extent[1];
             piece.table_turn = (widths < 179.0).then(|| 360.0 * ((table - own) / 360.0).round());
-            let mut notes = fit.as_ref().map(|found| found.notes);
+            let notes = fit.as_ref().map(|found| found.notes);
+            let mut aim = None;
             if let Some(found) = &fit {
-                // An aim beyond the offsets' range is dropped (rig mode
-                // then builds it from the girdle).
-                let aim_offset = u32::try_from(self.aim_coefficients.len()).ok();
-                let aim = found.fit.aim.filter(|_| aim_offset.is_some());
                 piece.fit = Some(Fit {
                     offset: self.coefficients.len(),
-                    aim_offset: aim_offset.unwrap_or(0),
-                    aim,
                     ..found.fit
                 });
                 self.coefficients.extend(&found.coefficients);
-                if aim.is_some() {
-                    self.aim_coefficients.extend(&found.aim_coefficients);
-                } else if let Some(notes) = &mut notes {
-                    notes.aim = None;
-                }
+                aim = found.aim.map(|aim| AimFit {
+                    offset: self.aim_coefficients.len(),
+                    ..aim
+                });
+                self.aim_coefficients.extend(&found.aim_coefficients);
             }
+            self.aim_fits.push(aim);
             self.notes.push(notes);
             self.pieces.push(piece);
         }
@@ -258,6 +259,7 @@ impl BakedMap {
             + self.grid.capacity() * std::mem::size_of::<[u16; 2]>()
             + self.extra.capacity() * std::mem::size_of::<(u32, [u16; 2])>()
             + self.pieces.capacity() * std::mem::size_of::<Piece>()
+            + self.aim_fits.capacity() * std::mem::size_of::<Option<AimFit>>()
             + self.patches.capacity() * std::mem::size_of::<PatchPieces>()
             + self.notes.capacity() * std::mem::size_of::<Option<FitNotes>>()
             + (self.band_tops.capacity() + self.sector_ends.capacity()) * 8
@@ -300,7 +302,7 @@ impl BakedMap {
                             girdle_error_rad: notes.girdle_error_rad,
                             twist_error_rad: notes.twist_error_rad,
                             // Stage 1's, the girdle's, the twist's, then the aim's.
-                            coefficient_groups: usize::from(fit.twist_offset)
+                            coefficient_groups: fit.twist_offset
                                 + packed_len::<TWIST>(twist)
                                 + notes.aim_groups(),
                         }
@@ -345,14 +347,15 @@ mod tests {
                 let extension = Arc::new(Extension::new(&paper));
                 let map = BakedMap::new(&extension, Arc::new(paper), 1e-3);
                 let mut groups = 0;
-                for (piece, notes) in map.pieces.iter().zip(&map.notes) {
-                    let (Some(fit), Some(notes)) = (piece.fit, notes) else {
+                assert_eq!(map.aim_fits.len(), map.pieces.len());
+                for ((piece, notes), aim) in map.pieces.iter().zip(&map.notes).zip(&map.aim_fits) {
+                    let (Some(_), Some(notes)) = (piece.fit, notes) else {
+                        assert!(aim.is_none());
                         continue;
                     };
                     let (_, error) = notes.aim.expect("an aim");
-                    assert!(fit.aim.is_some());
                     assert!(error <= 1e-6, "{method:?} {:?}: {error}", piece.patch);
-                    assert_eq!(fit.aim_offset as usize, groups);
+                    assert_eq!(aim.expect("an aim").offset, groups);
                     groups += notes.aim_groups();
                 }
                 assert!(groups > 0);

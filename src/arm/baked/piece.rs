@@ -72,58 +72,58 @@ pub(super) struct Piece {
 const _: () = assert!(std::mem::size_of::<Piece>() == 256);
 
 /// Where a piece's polynomials are, of which degrees, and their compiled
-/// evaluations: stage 1's (θ, ψ), then stage 2's girdle, twist and
-/// clavicle line's aim.
+/// evaluations: stage 1's (θ, ψ), then stage 2's girdle and twist.
 #[derive(Clone, Copy, Debug)]
 pub(super) struct Fit {
     pub(super) offset: usize,
     /// Where stage 2's girdle and twist coefficients start, after stage
-    /// 1's (from the piece's first): kept, not recomputed per call (16 bits
-    /// each, so that the fit, and the piece, keep their size).
-    pub(super) girdle_offset: u16,
-    pub(super) twist_offset: u16,
-    /// Where the aim's coefficients start in
-    /// [`BakedMap::aim_coefficients`](super::BakedMap::aim_coefficients).
-    pub(super) aim_offset: u32,
+    /// 1's (from the piece's first): kept, not recomputed per call.
+    pub(super) girdle_offset: usize,
+    pub(super) twist_offset: usize,
     pub(super) nominal: Kernel<NOMINAL>,
     pub(super) girdle: Kernel<GIRDLE>,
     pub(super) twist: Kernel<TWIST>,
-    /// `None` where no polynomial met the aim's tolerance: rig mode then
-    /// builds the aim from the girdle.
-    pub(super) aim: Option<Kernel<AIM>>,
 }
 
 impl Fit {
     /// The kernels of a degree pair per polynomial (`None` for a pair
     /// without one): stage 1's, the girdle's and the twist's (the twist,
-    /// read by direction calls only, may need other degrees than the
-    /// girdle); no aim yet ([`Fit::with_aim`]).
+    /// read by direction calls only, may need other degrees than the girdle).
     pub(super) fn new(
         nominal_degrees: (usize, usize),
         girdle_degrees: (usize, usize),
         twist_degrees: (usize, usize),
     ) -> Option<Fit> {
         let girdle_offset = packed_len::<NOMINAL>(nominal_degrees);
-        let twist_offset = girdle_offset + packed_len::<GIRDLE>(girdle_degrees);
         Some(Fit {
             offset: 0,
-            girdle_offset: u16::try_from(girdle_offset).ok()?,
-            twist_offset: u16::try_from(twist_offset).ok()?,
-            aim_offset: 0,
+            girdle_offset,
+            twist_offset: girdle_offset + packed_len::<GIRDLE>(girdle_degrees),
             nominal: kernel::<NOMINAL>(nominal_degrees)?,
             girdle: kernel::<GIRDLE>(girdle_degrees)?,
             twist: kernel::<TWIST>(twist_degrees)?,
-            aim: None,
         })
     }
+}
 
-    /// This fit with an aim of `degrees` (its coefficients at the start of
-    /// their own array until the piece joins the map).
-    pub(super) fn with_aim(self, degrees: (usize, usize)) -> Option<Fit> {
-        Some(Fit {
-            aim_offset: 0,
-            aim: Some(kernel::<AIM>(degrees)?),
-            ..self
+/// A piece's polynomial for the aim of the clavicle line SC → GH (rig
+/// mode's): where its coefficients start in
+/// [`BakedMap::aim_coefficients`](super::BakedMap::aim_coefficients) and
+/// its compiled evaluation. Kept apart from the piece and its [`Fit`], with
+/// its coefficients apart from theirs, so that arm calls, which never read
+/// it, read the same memory as without it.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct AimFit {
+    pub(super) offset: usize,
+    pub(super) kernel: Kernel<AIM>,
+}
+
+impl AimFit {
+    /// The aim of `degrees` (its coefficients at `offset`), if it has a kernel.
+    pub(super) fn new(degrees: (usize, usize), offset: usize) -> Option<AimFit> {
+        Some(AimFit {
+            offset,
+            kernel: kernel::<AIM>(degrees)?,
         })
     }
 }
@@ -236,12 +236,12 @@ pub(super) fn girdle_of(
     twist: bool,
 ) -> ([Quat; 3], Quat) {
     let b = &piece.base;
-    let g = (fit.girdle)(&coefficients[usize::from(fit.girdle_offset)..], s, t);
+    let g = (fit.girdle)(&coefficients[fit.girdle_offset..], s, t);
     // The twist's polynomial straight after the girdle's, before the
     // girdle's sums and product: direction calls 1-2.5% faster than with it
     // after them (and 2% slower with it before the girdle's polynomial).
     let half = if twist {
-        let h = (fit.twist)(&coefficients[usize::from(fit.twist_offset)..], s, t);
+        let h = (fit.twist)(&coefficients[fit.twist_offset..], s, t);
         Quat::from_xyzw(0.0, b[11] + h[1], 0.0, b[10] + h[0])
     } else {
         Quat::IDENTITY
@@ -257,15 +257,11 @@ pub(super) fn girdle_of(
 }
 
 /// Stage 2's aim of the clavicle line SC → GH (within its fit of unit
-/// length, w positive) at stage 2's input `[s, t]`, where the piece has
-/// one; `aim_coefficients` are every piece's aim coefficients (apart from
-/// the rest, so that arm mode's calls, which never read them, keep their
-/// coefficients in as few cache lines as before them).
+/// length, w positive) at stage 2's input `[s, t]`; `aim_coefficients`
+/// are every piece's aim coefficients.
 #[inline(always)]
-pub(super) fn line_aim_of(fit: &Fit, aim_coefficients: &[Vec4], [s, t]: [f32; 2]) -> Option<Quat> {
-    let aim = fit.aim?;
-    let offset = usize::try_from(fit.aim_offset).ok()?;
-    Some(Quat::from_vec4(aim(&aim_coefficients[offset..], s, t)))
+pub(super) fn line_aim_of(aim: &AimFit, aim_coefficients: &[Vec4], [s, t]: [f32; 2]) -> Quat {
+    Quat::from_vec4((aim.kernel)(&aim_coefficients[aim.offset..], s, t))
 }
 
 /// Stage 2's input for nominal angles: less the piece's centre, scaled to

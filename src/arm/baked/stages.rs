@@ -8,7 +8,8 @@ use super::super::kernel::{kernel, pack, packed_len, Kernel, DEGREES};
 use super::fit::{FitNotes, Found};
 use super::least_squares::{terms, NormalEquations};
 use super::piece::{
-    affine, girdle_of, line_aim_of, nominal_at, plane_from_centre, stage_two_input, Fit, Piece,
+    affine, girdle_of, line_aim_of, nominal_at, plane_from_centre, stage_two_input, AimFit, Fit,
+    Piece,
 };
 use super::samples::Point;
 use super::{AIM, GIRDLE, NOMINAL, OUTPUTS, TWIST};
@@ -234,6 +235,7 @@ impl<'a> PieceFit<'a> {
             let errors = self.errors(&fit, &coefficients, &inputs);
             within(errors).then(|| Found {
                 coefficients,
+                aim: None,
                 aim_coefficients: Vec::new(),
                 fit,
                 notes: FitNotes::new([degrees, girdle_degrees, twist_degrees], errors),
@@ -290,6 +292,7 @@ impl<'a> PieceFit<'a> {
             if within(errors) {
                 return Ok(Found {
                     coefficients,
+                    aim: None,
                     aim_coefficients: Vec::new(),
                     fit,
                     notes: FitNotes::new([stage.degrees, degrees, degrees], errors),
@@ -316,7 +319,7 @@ impl PieceFit<'_> {
         if !self.samples.iter().chain(self.checks).all(defined) {
             return found;
         }
-        let stage_one = &found.coefficients[..usize::from(found.fit.girdle_offset)];
+        let stage_one = &found.coefficients[..found.fit.girdle_offset];
         let answers = |inputs: &[(f32, f32)]| -> Vec<[f32; 2]> {
             inputs
                 .iter()
@@ -345,24 +348,19 @@ impl PieceFit<'_> {
             let Some(solution) = equations.solve(degrees) else {
                 continue;
             };
-            let Some(fit) = found.fit.with_aim(degrees) else {
+            let Some(aim) = AimFit::new(degrees, 0) else {
                 continue;
             };
             let coefficients = pack::<AIM>(&solution, degrees);
             let worst = exact
                 .iter()
                 .zip(&check_inputs)
-                .map(
-                    |(exact, &input)| match line_aim_of(&fit, &coefficients, input) {
-                        Some(aim) => tan_half(aim, *exact),
-                        None => f64::INFINITY,
-                    },
-                )
+                .map(|(exact, &input)| tan_half(line_aim_of(&aim, &coefficients, input), *exact))
                 .fold(0.0f64, f64::max);
             let error = 2.0 * worst.atan();
             if error <= AIM_TOLERANCE_RAD {
                 found.aim_coefficients = coefficients;
-                found.fit = fit;
+                found.aim = Some(aim);
                 found.notes.aim = Some(([degrees.0 as u8, degrees.1 as u8], error));
                 return found;
             }

@@ -230,41 +230,38 @@ impl BakedMap {
     /// [`grid_cell`].
     #[inline]
     fn evaluate_at(&self, cell: usize, e: f32, p: f32, twist: bool) -> Option<Baked> {
+        let [first, second] = self.grid[cell].map(usize::from);
+        // Nearly always one of the grid's two candidates holds the answer;
+        // otherwise the walk finds the piece that does. Written out here
+        // and in `line_aim_at` alike, not shared: through one helper (by
+        // `or_else` or by a match) arm calls took 3% longer through the C
+        // ABI (for 3 instructions more per call).
+        let settled = self
+            .settles(first, e, p)
+            .or_else(|| self.settles(second, e, p));
         let Settled {
             piece,
             fit,
             coefficients,
             input,
             ..
-        } = self.settle(cell, e, p)?;
+        } = match settled {
+            Some(settled) => settled,
+            None => self.settle_rarely(cell, first, e, p)?,
+        };
         let ([sc, ac, half], chain) = girdle_of(piece, &fit, coefficients, input, twist);
-        let (nominal_deg, inside_table) = self.nominal(piece, input);
+        let nominal = nominal_at(piece, input);
         Some(Baked {
-            nominal_deg,
-            inside_table,
+            nominal_deg: nominal,
+            inside_table: piece.in_table
+                | match piece.table_turn {
+                    Some(turn) => self.table.holds_turned(nominal, turn),
+                    None => self.table.holds(nominal),
+                },
             girdle: [sc, ac],
             chain,
             twist: half,
         })
-    }
-
-    /// The piece that holds the answer at the direction angles (e, p) of
-    /// a direction in grid cell `cell`, with its stage 1's answer there.
-    #[inline(always)]
-    fn settle(&self, cell: usize, e: f32, p: f32) -> Option<Settled<'_>> {
-        let [first, second] = self.grid[cell].map(usize::from);
-        // Nearly always one of the grid's two candidates holds the answer;
-        // otherwise the walk finds the piece that does.
-        // Matched rather than chained by `or_else`, which the compiler
-        // stopped inlining once two callers shared this (arm calls 8% more
-        // instructions).
-        if let Some(settled) = self.settles(first, e, p) {
-            return Some(settled);
-        }
-        match self.settles(second, e, p) {
-            Some(settled) => Some(settled),
-            None => self.settle_rarely(cell, first, e, p),
-        }
     }
 
     /// The nominal (θ, ψ) of stage 2's input on a piece, and whether it
@@ -301,12 +298,20 @@ impl BakedMap {
     /// in grid cell `cell`.
     #[inline]
     fn line_aim_at(&self, cell: usize, e: f32, p: f32) -> Option<BakedAim> {
+        let [first, second] = self.grid[cell].map(usize::from);
+        // As in `evaluate_at`.
+        let settled = self
+            .settles(first, e, p)
+            .or_else(|| self.settles(second, e, p));
         let Settled {
             index,
             piece,
             input,
             ..
-        } = self.settle(cell, e, p)?;
+        } = match settled {
+            Some(settled) => settled,
+            None => self.settle_rarely(cell, first, e, p)?,
+        };
         let aim = line_aim_of(
             self.aim_fits[index].as_ref()?,
             &self.aim_coefficients,

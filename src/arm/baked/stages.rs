@@ -352,11 +352,20 @@ impl PieceFit<'_> {
                 continue;
             };
             let coefficients = pack::<AIM>(&solution, degrees);
+            // The worst error, or a miss at the first point over the
+            // tolerance (most degree pairs tried miss, and early: the
+            // solver's build 0.5 ms faster than checking them to the end).
+            let limit = (AIM_TOLERANCE_RAD / 2.0).tan();
             let worst = exact
                 .iter()
                 .zip(&check_inputs)
                 .map(|(exact, &input)| tan_half(line_aim_of(&aim, &coefficients, input), *exact))
-                .fold(0.0f64, f64::max);
+                .try_fold(0.0f64, |worst, tan| {
+                    (tan <= limit).then_some(worst.max(tan))
+                });
+            let Some(worst) = worst else {
+                continue;
+            };
             let error = 2.0 * worst.atan();
             if error <= AIM_TOLERANCE_RAD {
                 found.aim_coefficients = coefficients;

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT OR Apache-2.0
 //! Arm mode: exact arm, data-driven girdle, whole-sphere continuity, inputs, left side.
 
+mod common;
+
+use common::variant_table;
 use glam::{DQuat, DVec3, Quat, Vec3};
 use shoulder_ik::{
     angle_between, direction_angles_deg, direction_from_angles_deg, mirror_sagittal, EulerSequence,
@@ -467,34 +470,6 @@ fn arm_mode_is_within_1e5_rad_of_the_exact_inversion() {
         );
         assert!(worst[1] <= 1e-5, "{method:?}: {}", worst[1]);
     }
-}
-
-/// A variant of the shipped table: rows kept where `keep(plane, elevation)`,
-/// their knots relabelled by `relabel`.
-fn variant_table(
-    keep: impl Fn(f64, f64) -> bool,
-    relabel: impl Fn(f64, f64) -> (f64, f64),
-) -> String {
-    let mut text = String::new();
-    for line in shoulder_ik::EMBEDDED_TABLE.lines() {
-        let fields: Vec<&str> = line.split(',').collect();
-        match (
-            fields.first().and_then(|f| f.parse::<f64>().ok()),
-            fields.get(1).and_then(|f| f.parse::<f64>().ok()),
-        ) {
-            (Some(plane), Some(elevation)) => {
-                if keep(plane, elevation) {
-                    let (plane, elevation) = relabel(plane, elevation);
-                    text.push_str(&format!("{plane},{elevation},{}\n", fields[2..].join(",")));
-                }
-            }
-            _ => {
-                text.push_str(line);
-                text.push('\n');
-            }
-        }
-    }
-    text
 }
 
 /// Arm mode on tables of other shapes than the shipped one (uneven knots,

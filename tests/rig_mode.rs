@@ -4,6 +4,8 @@
 //! and glTF model axes; with and without a scapula bone; right and left;
 //! driven by clips of arm motion with a swaying thorax.
 
+mod common;
+
 use glam::{DMat3, DQuat, DVec3, Quat, Vec3};
 use shoulder_ik::axes::Axes;
 use shoulder_ik::rig::{Bone, Rig, RigDescription, RigInput, RigOutput};
@@ -828,6 +830,105 @@ fn the_fast_path_gives_the_reference_outputs() {
     }
     assert!(worst_length < 1e-6, "{worst_length}");
     println!("{cases} frames: fast within {worst:.1e} rad of the reference, unit within {worst_length:.1e}");
+}
+
+/// The fast path gives the reference's outputs on tables of other shapes
+/// too (two planes 90° apart; planes beyond the frontal and sagittal ones;
+/// uneven elevations), whose baked maps have their own pieces and clavicle
+/// line aims: every engine and bind without a scapula bone (the rigs that
+/// read the baked aim) and one with, both sides, every clip every 16th
+/// frame at weights 1 and 0.6; each output within 1e-5 rad of the
+/// reference's and of its sign, and batches the single calls exactly.
+#[test]
+fn the_fast_path_gives_the_reference_outputs_on_other_tables() {
+    let tables = [
+        common::variant_table(|p, _| p != 40.0, |p, e| (p, e)),
+        common::variant_table(
+            |_, _| true,
+            |p, e| {
+                (
+                    if p == 0.0 {
+                        -20.0
+                    } else if p == 90.0 {
+                        110.0
+                    } else {
+                        p
+                    },
+                    e,
+                )
+            },
+        ),
+        common::variant_table(
+            |_, e| [30.0, 50.0, 70.0, 90.0, 120.0].contains(&e),
+            |p, e| {
+                (
+                    p,
+                    if e == 50.0 {
+                        47.0
+                    } else if e == 90.0 {
+                        88.0
+                    } else {
+                        e
+                    },
+                )
+            },
+        ),
+    ];
+    let (mut worst, mut cases) = (0.0f64, 0usize);
+    for text in &tables {
+        let solvers = Side::ALL.map(|side| {
+            Solver::from_table_text(
+                text,
+                Options {
+                    side,
+                    ..Options::default()
+                },
+            )
+            .unwrap()
+        });
+        for (engine, bind, side, scapula) in every_rig() {
+            if scapula && !(engine == Engine::Unity && bind == Bind::ALL[0]) {
+                continue;
+            }
+            let synthetic = synthetic(engine, bind, side, scapula);
+            let rig = Rig::new(&solvers[side as usize], &synthetic.description).unwrap();
+            let animated = animated_clavicle(&synthetic);
+            let mut inputs = Vec::new();
+            for (_, clip) in all_clips() {
+                for pose in clip.iter().step_by(16) {
+                    for weight in [1.0, 0.6] {
+                        inputs.push(input(&synthetic, bind, pose, weight, animated));
+                    }
+                }
+            }
+            let mut batch = vec![rig.bind_locals(); inputs.len()];
+            rig.evaluate_batch(&inputs, &mut batch).unwrap();
+            for (input, batched) in inputs.iter().zip(&batch) {
+                let fast = rig.evaluate(input).unwrap();
+                assert_eq!(*batched, fast, "{engine:?} {bind:?} {side:?} {scapula}");
+                let exact = rig.evaluate_exact(input).unwrap();
+                for (got, want) in [
+                    (fast.clavicle_local, exact.clavicle_local),
+                    (fast.scapula_local, exact.scapula_local),
+                    (fast.upper_arm_local, exact.upper_arm_local),
+                ] {
+                    let error = angle_between(got.as_dquat(), q64(want));
+                    worst = worst.max(error);
+                    assert!(
+                        error < 1e-5,
+                        "{engine:?} {bind:?} {side:?} scapula {scapula}: {error}"
+                    );
+                    // The same quaternion, not only the same rotation: an
+                    // engine blending the outputs of the two paths must not
+                    // meet a sign flip.
+                    assert!(got.as_dquat().dot(q64(want)) > 0.0, "{got:?} {want:?}");
+                }
+                cases += 1;
+            }
+        }
+    }
+    assert!(cases > 3 * 20 * 100, "{cases}");
+    println!("{cases} frames on 3 other tables: fast within {worst:.1e} rad of the reference");
 }
 
 /// A batch gives exactly the single calls, element by element: every rig,

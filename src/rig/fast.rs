@@ -463,8 +463,96 @@ impl Rig {
 #[cfg(test)]
 mod tests {
     use super::super::aim::{Aim, Turn};
+    use super::super::exact::Girdle;
+    use super::super::{Bone, RigDescription};
     use super::*;
     use crate::arm::line_aim;
+    use crate::axes::Axes;
+    use crate::solver::{Options, Solver};
+
+    /// The fast path on the baked aim gives the f64 path's quaternions, sign
+    /// included, whatever the bind's offsets (no real bind needs the larger
+    /// ones, so they are set on a rig directly): where the f64 path's half
+    /// angles turn over, the fast path's sign follows, and a batch's four
+    /// frames at once give its single calls. Frames over the sphere; both
+    /// signs occur.
+    #[test]
+    fn the_fast_path_keeps_the_f64_paths_sign_for_every_offset() {
+        let solver = Solver::new(Options::default()).unwrap();
+        let bone = |position: Vec3| Bone {
+            rotation: Quat::IDENTITY,
+            position,
+        };
+        let description = RigDescription {
+            axes: Axes::Isb,
+            up: None,
+            forward: None,
+            thorax: bone(Vec3::ZERO),
+            clavicle: bone(Vec3::new(0.02, 0.0, 0.025)),
+            scapula: None,
+            upper_arm: bone(Vec3::new(-0.02, 0.01, 0.19)),
+            elbow: Vec3::new(-0.02, -0.28, 0.19),
+        };
+        let base = Rig::new(&solver, &description).unwrap();
+        let turn = |deg: f64| Turn {
+            cos: deg.to_radians().cos(),
+            sin: deg.to_radians().sin(),
+        };
+        let (mut flipped, mut kept) = (0, 0);
+        for protraction in [-175.0, -120.0, -40.0, 0.0, 40.0, 120.0, 175.0] {
+            for elevation in [-160.0, -90.0, 0.0, 90.0, 160.0] {
+                let mut rig = base.clone();
+                rig.aim_offset = Aim {
+                    elevation: turn(elevation),
+                    protraction: turn(protraction),
+                };
+                rig.fast = rig.fast_constants();
+                let mut inputs = Vec::new();
+                for k in 0..60 {
+                    let height = 1.0 - 2.0 * (k as f32 + 0.5) / 60.0;
+                    let around = 2.4 * k as f32;
+                    let radius = (1.0 - height * height).sqrt();
+                    let elbow = Vec3::new(radius * around.sin(), height, radius * around.cos());
+                    let input = RigInput {
+                        thorax: Quat::IDENTITY,
+                        upper_arm: Quat::from_rotation_arc(Vec3::NEG_Y, elbow),
+                        clavicle_local: Quat::IDENTITY,
+                        weight: 1.0,
+                    };
+                    inputs.push(input);
+                    let Some(fast) = rig.evaluate_fast(&input).unwrap() else {
+                        continue;
+                    };
+                    let reference = rig
+                        .evaluate_checked(&input, &rig.frame(&input), Girdle::Fast)
+                        .unwrap();
+                    for (got, want) in [
+                        (fast.clavicle_local, reference.clavicle_local),
+                        (fast.upper_arm_local, reference.upper_arm_local),
+                    ] {
+                        assert!(
+                            (got - want).length() < 1e-5,
+                            "{protraction} {elevation} {k}: {got:?} {want:?}"
+                        );
+                    }
+                    let (_, arm) = rig.fast_arm(&input).unwrap();
+                    let aim = solver.line_aim_right_fast(arm).unwrap().unwrap().aim;
+                    if rig.fast.aim_w_from_line_aim.dot(Vec4::from(aim)) < 0.0 {
+                        flipped += 1;
+                    } else {
+                        kept += 1;
+                    }
+                }
+                // Four at a time (x86), the same bit for bit.
+                let mut batch = vec![rig.bind_locals(); inputs.len()];
+                rig.evaluate_batch(&inputs, &mut batch).unwrap();
+                for (input, batched) in inputs.iter().zip(&batch) {
+                    assert_eq!(*batched, rig.evaluate(input).unwrap());
+                }
+            }
+        }
+        assert!(flipped > 100 && kept > 100, "{flipped} {kept}");
+    }
 
     /// The f64 path's aim for a line and a bind offset (the offset's turns
     /// added to the line's angles, half angles kept within a quarter turn)

@@ -61,7 +61,7 @@ pub(super) struct FastRig {
     /// [`FastRig::clavicle_from_aim`], one 4 × 4 product in all.
     pub(super) clavicle_from_line_aim: Mat4,
     /// The aim's w from `A₀` (the last row of the offsets' product): the f64
-    /// path builds the aim from half angles it keeps within a half turn,
+    /// path builds the aim from half angles it keeps within a quarter turn,
     /// which is the product above times the sign of its w.
     pub(super) aim_w_from_line_aim: Vec4,
 }

@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::variant_table;
+use common::{other_tables, variant_table};
 use glam::{DQuat, DVec3, Quat, Vec3};
 use shoulder_ik::{
     angle_between, direction_angles_deg, direction_from_angles_deg, mirror_sagittal, EulerSequence,
@@ -477,44 +477,7 @@ fn arm_mode_is_within_1e5_rad_of_the_exact_inversion() {
 /// chain is the input and the girdle is the exact inversion's.
 #[test]
 fn arm_mode_works_on_other_tables() {
-    let uneven = |e: f64| match e as i64 {
-        35 => 34.0,
-        50 => 47.0,
-        90 => 88.0,
-        100 => 101.0,
-        other => other as f64,
-    };
-    let tables = [
-        (
-            "uneven elevations",
-            variant_table(
-                |_, e| [30.0, 35.0, 50.0, 70.0, 90.0, 100.0, 120.0].contains(&e),
-                |p, e| (p, uneven(e)),
-            ),
-        ),
-        (
-            "planes 0 and 90",
-            variant_table(|p, _| p != 40.0, |p, e| (p, e)),
-        ),
-        (
-            "planes -20, 40, 110",
-            variant_table(
-                |_, _| true,
-                |p, e| {
-                    (
-                        if p == 0.0 {
-                            -20.0
-                        } else if p == 90.0 {
-                            110.0
-                        } else {
-                            p
-                        },
-                        e,
-                    )
-                },
-            ),
-        ),
-    ];
+    let tables = other_tables();
     for (name, text) in &tables {
         let table = MotionTable::parse(text).unwrap();
         for method in Interpolation::ALL {

@@ -791,11 +791,34 @@ fn bad_descriptions_and_inputs_are_errors() {
     assert!(out.iter().all(|o| *o == rig.evaluate(&ok).unwrap()));
 }
 
+/// The fast path's outputs against the reference's: each within 1e-5 rad
+/// and of the same sign (the same quaternion, not only the same rotation:
+/// an engine blending outputs of the two paths must not meet a sign flip);
+/// the largest angle and the largest departure from unit length.
+fn against_reference(fast: &RigOutput, exact: &RigOutput, case: &str) -> (f64, f64) {
+    let (mut worst, mut worst_length) = (0.0f64, 0.0f64);
+    for (got, want) in [
+        (fast.clavicle_local, exact.clavicle_local),
+        (fast.scapula_local, exact.scapula_local),
+        (fast.upper_arm_local, exact.upper_arm_local),
+    ] {
+        let error = angle_between(got.as_dquat(), q64(want));
+        assert!(error < 1e-5, "{case}: {error}");
+        assert!(
+            got.as_dquat().dot(q64(want)) > 0.0,
+            "{case}: {got:?} {want:?}"
+        );
+        worst = worst.max(error);
+        worst_length = worst_length.max((got.as_dquat().length() - 1.0).abs());
+    }
+    (worst, worst_length)
+}
+
 /// The per-frame fast path (f32, in the rig's own axes, the baked girdle)
 /// gives the reference's outputs (f64 in ISB axes, the exact inversion):
 /// every rig, every clip every 8th frame, weights 1, 0.6 and 0 with an
 /// animated clavicle away from its bind; each output unit and within
-/// 1e-5 rad of the reference's.
+/// 1e-5 rad of the reference's, of the same sign.
 #[test]
 fn the_fast_path_gives_the_reference_outputs() {
     let solvers = [solver(Side::Right), solver(Side::Left)];
@@ -810,19 +833,11 @@ fn the_fast_path_gives_the_reference_outputs() {
                     let input = input(&synthetic, bind, pose, weight, animated);
                     let fast = rig.evaluate(&input).unwrap();
                     let exact = rig.evaluate_exact(&input).unwrap();
-                    for (got, want) in [
-                        (fast.clavicle_local, exact.clavicle_local),
-                        (fast.scapula_local, exact.scapula_local),
-                        (fast.upper_arm_local, exact.upper_arm_local),
-                    ] {
-                        let error = angle_between(got.as_dquat(), q64(want));
-                        worst = worst.max(error);
-                        worst_length = worst_length.max((got.as_dquat().length() - 1.0).abs());
-                        assert!(
-                            error < 1e-5,
-                            "{engine:?} {bind:?} {side:?} scapula {scapula} {name} w {weight}: {error}"
-                        );
-                    }
+                    let case =
+                        format!("{engine:?} {bind:?} {side:?} scapula {scapula} {name} w {weight}");
+                    let (error, length) = against_reference(&fast, &exact, &case);
+                    worst = worst.max(error);
+                    worst_length = worst_length.max(length);
                     cases += 1;
                 }
             }
@@ -841,41 +856,9 @@ fn the_fast_path_gives_the_reference_outputs() {
 /// reference's and of its sign, and batches the single calls exactly.
 #[test]
 fn the_fast_path_gives_the_reference_outputs_on_other_tables() {
-    let tables = [
-        common::variant_table(|p, _| p != 40.0, |p, e| (p, e)),
-        common::variant_table(
-            |_, _| true,
-            |p, e| {
-                (
-                    if p == 0.0 {
-                        -20.0
-                    } else if p == 90.0 {
-                        110.0
-                    } else {
-                        p
-                    },
-                    e,
-                )
-            },
-        ),
-        common::variant_table(
-            |_, e| [30.0, 50.0, 70.0, 90.0, 120.0].contains(&e),
-            |p, e| {
-                (
-                    p,
-                    if e == 50.0 {
-                        47.0
-                    } else if e == 90.0 {
-                        88.0
-                    } else {
-                        e
-                    },
-                )
-            },
-        ),
-    ];
+    let tables = common::other_tables();
     let (mut worst, mut cases) = (0.0f64, 0usize);
-    for text in &tables {
+    for (_, text) in &tables {
         let solvers = Side::ALL.map(|side| {
             Solver::from_table_text(
                 text,
@@ -907,22 +890,8 @@ fn the_fast_path_gives_the_reference_outputs_on_other_tables() {
                 let fast = rig.evaluate(input).unwrap();
                 assert_eq!(*batched, fast, "{engine:?} {bind:?} {side:?} {scapula}");
                 let exact = rig.evaluate_exact(input).unwrap();
-                for (got, want) in [
-                    (fast.clavicle_local, exact.clavicle_local),
-                    (fast.scapula_local, exact.scapula_local),
-                    (fast.upper_arm_local, exact.upper_arm_local),
-                ] {
-                    let error = angle_between(got.as_dquat(), q64(want));
-                    worst = worst.max(error);
-                    assert!(
-                        error < 1e-5,
-                        "{engine:?} {bind:?} {side:?} scapula {scapula}: {error}"
-                    );
-                    // The same quaternion, not only the same rotation: an
-                    // engine blending the outputs of the two paths must not
-                    // meet a sign flip.
-                    assert!(got.as_dquat().dot(q64(want)) > 0.0, "{got:?} {want:?}");
-                }
+                let case = format!("{engine:?} {bind:?} {side:?} scapula {scapula}");
+                worst = worst.max(against_reference(&fast, &exact, &case).0);
                 cases += 1;
             }
         }

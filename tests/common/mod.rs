@@ -28,3 +28,47 @@ pub fn variant_table(
     }
     text
 }
+
+/// Tables of other shapes than the shipped one, by name: uneven
+/// elevations, two planes 90° apart, planes beyond the frontal and
+/// sagittal ones.
+pub fn other_tables() -> Vec<(&'static str, String)> {
+    let uneven = |e: f64| match e as i64 {
+        35 => 34.0,
+        50 => 47.0,
+        90 => 88.0,
+        100 => 101.0,
+        other => other as f64,
+    };
+    vec![
+        (
+            "uneven elevations",
+            variant_table(
+                |_, e| [30.0, 35.0, 50.0, 70.0, 90.0, 100.0, 120.0].contains(&e),
+                |p, e| (p, uneven(e)),
+            ),
+        ),
+        (
+            "planes 0 and 90",
+            variant_table(|p, _| p != 40.0, |p, e| (p, e)),
+        ),
+        (
+            "planes -20, 40, 110",
+            variant_table(
+                |_, _| true,
+                |p, e| {
+                    (
+                        if p == 0.0 {
+                            -20.0
+                        } else if p == 90.0 {
+                            110.0
+                        } else {
+                            p
+                        },
+                        e,
+                    )
+                },
+            ),
+        ),
+    ]
+}

@@ -250,14 +250,10 @@ impl BakedMap {
             None => self.settle_rarely(cell, first, e, p)?,
         };
         let ([sc, ac, half], chain) = girdle_of(piece, &fit, coefficients, input, twist);
-        let nominal = nominal_at(piece, input);
+        let (nominal_deg, inside_table) = self.nominal(piece, input);
         Some(Baked {
-            nominal_deg: nominal,
-            inside_table: piece.in_table
-                | match piece.table_turn {
-                    Some(turn) => self.table.holds_turned(nominal, turn),
-                    None => self.table.holds(nominal),
-                },
+            nominal_deg,
+            inside_table,
             girdle: [sc, ac],
             chain,
             twist: half,

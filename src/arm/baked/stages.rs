@@ -140,17 +140,6 @@ impl<'a> PieceFit<'a> {
             .fold(f64::INFINITY, f64::min)
     }
 
-    /// A stage 1's answers (stage 2's inputs) at the given inputs (u, v).
-    fn stage_two_inputs(&self, stage: &StageOne, inputs: &[(f32, f32)]) -> Vec<[f32; 2]> {
-        inputs
-            .iter()
-            .map(|&(u, v)| {
-                let n = (stage.kernel)(&stage.coefficients, u, v);
-                [n.x, n.y]
-            })
-            .collect()
-    }
-
     /// The worst girdle and twist errors (radians) of the run time's stage
     /// 2 at the check points, from the given stage-2 inputs there.
     fn errors(&self, fit: &Fit, coefficients: &[Vec4], inputs: &[[f32; 2]]) -> (f64, f64) {
@@ -228,7 +217,7 @@ impl<'a> PieceFit<'a> {
                 return None;
             }
             let fit = Fit::new(degrees, girdle_degrees, twist_degrees)?;
-            let inputs = self.stage_two_inputs(&stage, &self.check_inputs);
+            let inputs = stage_two_inputs(stage.kernel, &stage.coefficients, &self.check_inputs);
             let mut coefficients = stage.coefficients;
             coefficients.extend(&girdle_packed);
             coefficients.extend(&twist_packed);
@@ -264,12 +253,12 @@ impl<'a> PieceFit<'a> {
             return Err(best_miss);
         };
         best_miss = f64::INFINITY;
-        let check_inputs = self.stage_two_inputs(&stage, &self.check_inputs);
-        let sample_inputs: Vec<(f32, f32)> = self
-            .stage_two_inputs(&stage, &self.sample_inputs)
-            .into_iter()
-            .map(<(f32, f32)>::from)
-            .collect();
+        let check_inputs = stage_two_inputs(stage.kernel, &stage.coefficients, &self.check_inputs);
+        let sample_inputs: Vec<(f32, f32)> =
+            stage_two_inputs(stage.kernel, &stage.coefficients, &self.sample_inputs)
+                .into_iter()
+                .map(<(f32, f32)>::from)
+                .collect();
         let equations = NormalEquations::new(
             &sample_inputs,
             &targets(self.samples, &self.piece.base, NOMINAL, GIRDLE + TWIST),
@@ -320,15 +309,7 @@ impl PieceFit<'_> {
             return found;
         }
         let stage_one = &found.coefficients[..found.fit.girdle_offset];
-        let answers = |inputs: &[(f32, f32)]| -> Vec<[f32; 2]> {
-            inputs
-                .iter()
-                .map(|&(u, v)| {
-                    let n = (found.fit.nominal)(stage_one, u, v);
-                    [n.x, n.y]
-                })
-                .collect()
-        };
+        let answers = |inputs| stage_two_inputs(found.fit.nominal, stage_one, inputs);
         let sample_inputs: Vec<(f32, f32)> = answers(&self.sample_inputs)
             .into_iter()
             .map(<(f32, f32)>::from)
@@ -388,6 +369,21 @@ fn tan_half(a: Quat, b: DQuat) -> f64 {
     } else {
         tan
     }
+}
+
+/// A stage 1's answers (stage 2's inputs) at the given inputs (u, v).
+fn stage_two_inputs(
+    kernel: Kernel<NOMINAL>,
+    coefficients: &[Vec4],
+    inputs: &[(f32, f32)],
+) -> Vec<[f32; 2]> {
+    inputs
+        .iter()
+        .map(|&(u, v)| {
+            let n = kernel(coefficients, u, v);
+            [n.x, n.y]
+        })
+        .collect()
 }
 
 /// Whether girdle and twist errors (radians) are within the tolerances.

@@ -49,7 +49,7 @@ use crate::arm::{gh_line, AC_IN_CLAVICLE};
 use crate::axes::{quat_to_isb, vec3_to_isb, Axes};
 use crate::error::Error;
 use crate::rotation::mirror_sagittal_f64;
-use crate::solver::{unit, Side, Solver};
+use crate::solver::{in_batch, unit, Side, Solver};
 use aim::Aim;
 use exact::Girdle;
 use fast::FastRig;
@@ -443,12 +443,6 @@ impl Rig {
         input: impl Fn(usize) -> RigInput,
         mut write: impl FnMut(usize, RigOutput),
     ) -> Result<(), Error> {
-        let in_batch = |index| {
-            move |error| Error::Batch {
-                index,
-                error: Box::new(error),
-            }
-        };
         let reject = self.solver.options().out_of_range == crate::solver::OutOfRange::Reject;
         for index in 0..count {
             let input = input(index);

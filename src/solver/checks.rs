@@ -18,7 +18,7 @@ pub(super) fn check_lengths(inputs: &[usize], outputs: usize) -> Result<(), Erro
 }
 
 /// Wraps an element's error with its index in the batch.
-pub(super) fn in_batch(index: usize) -> impl Fn(Error) -> Error {
+pub(crate) fn in_batch(index: usize) -> impl Fn(Error) -> Error {
     move |error| Error::Batch {
         index,
         error: Box::new(error),

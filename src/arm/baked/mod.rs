@@ -63,8 +63,8 @@ const TWIST: usize = 2;
 const AIM: usize = 4;
 /// The outputs fitted as differences from their value at the piece's
 /// centre ([`Piece::base`](piece::Piece)): all but the aim, which is fitted
-/// as it is (its base would not fit in the piece's four cache lines, and
-/// its f32 rounding stays a tenth of its tolerance without one).
+/// as it is (its base would not fit in the piece's four cache lines; its
+/// check, in the run time's f32, includes the rounding that leaves).
 const OUTPUTS: usize = NOMINAL + GIRDLE + TWIST;
 /// Every output a sample holds.
 const SAMPLED: usize = OUTPUTS + AIM;
@@ -100,7 +100,8 @@ pub(crate) struct BakedMap {
     /// table's knots), by node index, in order: read only when neither of
     /// the first two holds the answer, so kept apart, out of the way of the
     /// cache lines the first two share, and only for the nodes that have
-    /// them (a tenth of the grid's memory where every node kept its pair).
+    /// them (1,160 bytes on the shipped table, where a pair for every node
+    /// took 28,800).
     extra: Vec<(u32, [u16; 2])>,
     /// Per piece, what the fit report tells of its fit (`None` where the
     /// reference answers), its worst errors included; never read at run

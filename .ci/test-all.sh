@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Runs every test of shoulder-ik: rustfmt, clippy -D warnings, cargo test, then
+# Runs every test of shoulder-ik: rustfmt, clippy -D warnings, cargo test (again
+# built for x86-64-v3 where the processor runs it), then
 # the C conformance suites under ctest three times: against the install prefix
 # (with pkg-config), against the build tree with AddressSanitizer + UBSan, and
 # under valgrind memcheck; then the C++ viewer's ctest (headless, xvfb-run).
@@ -30,6 +31,18 @@ echo "== cargo test"
 cargo test --locked
 echo "== cargo doc: the public API documented, no broken links"
 RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --locked
+echo "== cargo test, built for x86-64-v3 (AVX2, FMA): the faster build the README offers"
+# Only on a processor that runs it (the flags /proc/cpuinfo names for the
+# x86-64-v3 features rustc enables); elsewhere the build would not run.
+missing=""
+for flag in avx avx2 bmi1 bmi2 f16c fma abm movbe xsave popcnt sse4_2 ssse3 cx16; do
+    grep -qw "$flag" /proc/cpuinfo 2>/dev/null || missing="$missing $flag"
+done
+if [ "$(uname -m)" = x86_64 ] && [ -z "$missing" ]; then
+    RUSTFLAGS="-C target-cpu=x86-64-v3" cargo test --release --locked --target-dir target/x86-64-v3
+else
+    echo "skipped: not an x86-64 processor with every x86-64-v3 feature (missing:${missing:- the architecture})"
+fi
 echo "== examples: natural shoulders on a generated BVH clip (rig mode, both arms)"
 mkdir -p "$build"
 cargo run --release --locked --example bvh_shoulders -- --generate "$build/arm_raises.bvh"

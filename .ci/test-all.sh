@@ -109,7 +109,7 @@ if ! command -v cargo-fuzz >/dev/null 2>&1; then
     cargo install cargo-fuzz --locked --quiet || echo "fuzz smoke skipped: cargo-fuzz could not be installed"
 fi
 if command -v cargo-fuzz >/dev/null 2>&1 && (cd fuzz && cargo $fuzz_toolchain fuzz build -O >/dev/null 2>&1); then
-    for target in table_parser paper_mode arm_mode table_modes; do
+    for target in table_parser paper_mode arm_mode table_modes rig_mode; do
         work="$build/fuzz/$target"
         mkdir -p "$work"
         (cd fuzz && cargo $fuzz_toolchain fuzz run -O "$target" "$work" "corpus/$target" -- \

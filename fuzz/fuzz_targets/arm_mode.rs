@@ -1,25 +1,13 @@
 // SPDX-License-Identifier: MIT OR Apache-2.0
 //! Arbitrary quaternions and directions in arm mode (non-unit, zero, NaN,
-//! subnormal, huge): errors or finite unit results whose chain is the input.
+//! subnormal, huge), on every interpolation, side and out-of-range rule:
+//! errors or finite unit results whose chain is the input.
 #![no_main]
+
+mod common;
 
 use glam::{Quat, Vec3};
 use libfuzzer_sys::fuzz_target;
-use shoulder_ik::{OutOfRange, Options, Side, Solver};
-use std::sync::OnceLock;
-
-fn solvers() -> &'static Vec<Solver> {
-    static SOLVERS: OnceLock<Vec<Solver>> = OnceLock::new();
-    SOLVERS.get_or_init(|| {
-        [Side::Right, Side::Left]
-            .into_iter()
-            .flat_map(|side| {
-                [OutOfRange::Clamp, OutOfRange::Reject]
-                    .map(|out_of_range| Solver::new(Options { side, out_of_range, ..Options::default() }).unwrap())
-            })
-            .collect()
-    })
-}
 
 fn float(bytes: &[u8]) -> f32 {
     f32::from_le_bytes([bytes[0], bytes[1], bytes[2], bytes[3]])
@@ -29,7 +17,7 @@ fuzz_target!(|data: &[u8]| {
     if data.len() < 17 {
         return;
     }
-    let solver = &solvers()[data[0] as usize % 4];
+    let solver = common::solver(data[0]);
     let q = Quat::from_xyzw(float(&data[1..]), float(&data[5..]), float(&data[9..]), float(&data[13..]));
     if let Ok(pose) = solver.evaluate_arm(q) {
         for p in [pose.sc, pose.ac, pose.gh] {

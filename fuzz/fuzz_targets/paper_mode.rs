@@ -3,30 +3,15 @@
 //! finite unit quaternions, and never panics.
 #![no_main]
 
-use libfuzzer_sys::fuzz_target;
-use shoulder_ik::{Interpolation, OutOfRange, Options, Side, Solver};
-use std::sync::OnceLock;
+mod common;
 
-fn solvers() -> &'static Vec<Solver> {
-    static SOLVERS: OnceLock<Vec<Solver>> = OnceLock::new();
-    SOLVERS.get_or_init(|| {
-        let mut all = Vec::new();
-        for interpolation in Interpolation::ALL {
-            for side in [Side::Right, Side::Left] {
-                for out_of_range in [OutOfRange::Clamp, OutOfRange::Reject] {
-                    all.push(Solver::new(Options { interpolation, side, out_of_range }).unwrap());
-                }
-            }
-        }
-        all
-    })
-}
+use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
     if data.len() < 9 {
         return;
     }
-    let solver = &solvers()[data[0] as usize % 12];
+    let solver = common::solver(data[0]);
     let elevation = f32::from_le_bytes([data[1], data[2], data[3], data[4]]);
     let plane = f32::from_le_bytes([data[5], data[6], data[7], data[8]]);
     for result in [

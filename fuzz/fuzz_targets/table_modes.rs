@@ -78,16 +78,16 @@ fuzz_target!(|data: &[u8]| {
             .into_iter()
             .flatten()
         {
-            [pose.sc, pose.ac, pose.gh].map(assert_unit);
+            [pose.sc, pose.ac, pose.gh].into_iter().for_each(assert_unit);
         }
         let q = Quat::from_xyzw(input.unit(), input.unit(), input.unit(), input.unit());
         if let Ok(pose) = solver.evaluate_arm(q) {
-            [pose.sc, pose.ac, pose.gh].map(assert_unit);
+            [pose.sc, pose.ac, pose.gh].into_iter().for_each(assert_unit);
             let chain = (pose.sc * pose.ac * pose.gh).as_dquat();
             assert!(shoulder_ik::angle_between(chain, q.as_dquat().normalize()) < 1e-4);
         }
         if let Ok(pose) = solver.evaluate_direction(Vec3::new(q.x, q.y, q.z)) {
-            [pose.sc, pose.ac, pose.gh].map(assert_unit);
+            [pose.sc, pose.ac, pose.gh].into_iter().for_each(assert_unit);
         }
     }
 });

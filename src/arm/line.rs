@@ -28,15 +28,28 @@ pub(crate) fn gh_line(sc: DQuat, ac: DQuat) -> DVec3 {
 /// The aim of a line (any length): `q_y(β) · q_x(−α)`, with α the line's
 /// elevation above the horizontal plane and β its protraction about the
 /// vertical from lateral (+z) towards anterior (+x); it takes +z to the
-/// line. Built from the half angles of the unnormalised angle vectors
-/// ((r + cos, sin) for an angle vector of length r), with one
-/// normalisation: so its w is positive wherever it is defined. `None` for a
-/// vertical or zero line, whose protraction is undefined.
+/// line. `None` for a vertical or zero line, whose protraction is undefined.
 pub(crate) fn line_aim(line: DVec3) -> Option<DQuat> {
+    turned_line_aim(line, |x, y| (x, y), |x, y| (x, y))
+}
+
+/// [`line_aim`] with the line's elevation and protraction turned further:
+/// `turn_elevation` and `turn_protraction` rotate an angle vector (x, y) =
+/// r · (cos, sin) by the added angle (rig mode's bind offsets). Built from
+/// the half angles of the unnormalised angle vectors ((r + cos, sin) for an
+/// angle vector of length r, so each half angle within a quarter turn),
+/// with one normalisation: so its w is positive wherever it is defined.
+pub(crate) fn turned_line_aim(
+    line: DVec3,
+    turn_elevation: impl FnOnce(f64, f64) -> (f64, f64),
+    turn_protraction: impl FnOnce(f64, f64) -> (f64, f64),
+) -> Option<DQuat> {
     let horizontal = (line.x * line.x + line.z * line.z).sqrt();
     let length = (horizontal * horizontal + line.y * line.y).sqrt();
-    let (ec, es) = (length + horizontal, line.y);
-    let (pc, ps) = (horizontal + line.z, line.x);
+    let (e_cos, e_sin) = turn_elevation(horizontal, line.y);
+    let (p_cos, p_sin) = turn_protraction(line.z, line.x);
+    let (ec, es) = (length + e_cos, e_sin);
+    let (pc, ps) = (horizontal + p_cos, p_sin);
     let q = DQuat::from_xyzw(-pc * es, ps * ec, ps * es, pc * ec);
     let norm = q.length();
     (norm > 0.0 && norm.is_finite()).then(|| q / norm)

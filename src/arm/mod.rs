@@ -45,7 +45,7 @@ pub(crate) use geometry::{
 
 use baked::BakedMap;
 pub(crate) use baked::{Baked, BakedAim, Located};
-pub(crate) use line::{gh_line, line_aim, AC_IN_CLAVICLE};
+pub(crate) use line::{gh_line, line_aim, turned_line_aim, AC_IN_CLAVICLE};
 pub use line::{CLAVICLE_LENGTH, GH_IN_SCAPULA};
 
 /// How far (degrees of nominal angle) beyond the table an answer still counts

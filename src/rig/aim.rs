@@ -2,6 +2,7 @@
 //! (unit complex numbers), so that the hot path adds and halves angles
 //! without trigonometry.
 
+use crate::arm::turned_line_aim;
 use glam::{DQuat, DVec3};
 
 /// An angle as a unit complex number (cos, sin): sums are products, and the
@@ -68,25 +69,15 @@ impl Aim {
 
     /// The clavicle's turn for a data line (right-side axes, not unit) when
     /// this aim is the offset between the clavicle's bind aim and the data
-    /// line's at bind: its aim is the line's plus this offset, and `R =
-    /// q_y(protraction) · q_x(−elevation)` is built from the half angles of
-    /// the unnormalised angle vectors ((r + cos, sin) for an angle vector of
-    /// length r, so each half angle within a quarter turn), with one
-    /// normalisation; the identity where the line has no aim.
+    /// line's at bind: its aim is the line's plus this offset
+    /// ([`turned_line_aim`]); the identity where the line has no aim.
     pub(super) fn aim_of_line(self, line: DVec3) -> DQuat {
-        let horizontal = (line.x * line.x + line.z * line.z).sqrt();
-        let length = (horizontal * horizontal + line.y * line.y).sqrt();
-        let (e_cos, e_sin) = self.elevation.times(horizontal, line.y);
-        let (p_cos, p_sin) = self.protraction.times(line.z, line.x);
-        let (ec, es) = (length + e_cos, e_sin);
-        let (pc, ps) = (horizontal + p_cos, p_sin);
-        let q = DQuat::from_xyzw(-pc * es, ps * ec, ps * es, pc * ec);
-        let norm = q.length();
-        if norm > 0.0 {
-            q / norm
-        } else {
-            DQuat::IDENTITY
-        }
+        turned_line_aim(
+            line,
+            |x, y| self.elevation.times(x, y),
+            |x, y| self.protraction.times(x, y),
+        )
+        .unwrap_or(DQuat::IDENTITY)
     }
 
     /// The rotation that takes the lateral axis (+z) to this aim:

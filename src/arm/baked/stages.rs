@@ -322,6 +322,10 @@ impl PieceFit<'_> {
             .iter()
             .map(|s| DQuat::from_array(exact_aim(s)))
             .collect();
+        // A check stops at its first point over the tolerance (most degree
+        // pairs tried miss, and early: the solver's build 0.5 ms faster than
+        // checking them to the end).
+        let limit = (AIM_TOLERANCE_RAD / 2.0).tan();
         for degrees in DEGREES {
             if self.samples.len() < 2 * terms(degrees) {
                 continue;
@@ -333,10 +337,7 @@ impl PieceFit<'_> {
                 continue;
             };
             let coefficients = pack::<AIM>(&solution, degrees);
-            // The worst error, or a miss at the first point over the
-            // tolerance (most degree pairs tried miss, and early: the
-            // solver's build 0.5 ms faster than checking them to the end).
-            let limit = (AIM_TOLERANCE_RAD / 2.0).tan();
+            // The worst error, or `None` at the first miss.
             let worst = exact
                 .iter()
                 .zip(&check_inputs)

@@ -357,8 +357,11 @@ typedef struct SikRigInput {
      */
     struct SikQuat clavicle_local;
     /**
-     * 0: the animation's clavicle, 1: the data's girdle, between: a blend;
-     * outside 0..1 is `SIK_ERROR_OUT_OF_RANGE`, NaN `SIK_ERROR_NOT_FINITE`.
+     * 0: the animation's clavicle, 1: the data's girdle, between: a blend
+     * (the shorter way between the two rotations; where they are half a
+     * turn apart there is none, and the way round may change with
+     * rounding); outside 0..1 is `SIK_ERROR_OUT_OF_RANGE`, NaN
+     * `SIK_ERROR_NOT_FINITE`.
      */
     float weight;
 } SikRigInput;

@@ -69,8 +69,11 @@ pub struct SikRigInput {
     pub upper_arm: SikQuat,
     /// The animation's own clavicle local rotation, used when weight < 1.
     pub clavicle_local: SikQuat,
-    /// 0: the animation's clavicle, 1: the data's girdle, between: a blend;
-    /// outside 0..1 is `SIK_ERROR_OUT_OF_RANGE`, NaN `SIK_ERROR_NOT_FINITE`.
+    /// 0: the animation's clavicle, 1: the data's girdle, between: a blend
+    /// (the shorter way between the two rotations; where they are half a
+    /// turn apart there is none, and the way round may change with
+    /// rounding); outside 0..1 is `SIK_ERROR_OUT_OF_RANGE`, NaN
+    /// `SIK_ERROR_NOT_FINITE`.
     pub weight: f32,
 }
 

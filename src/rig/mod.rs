@@ -107,7 +107,10 @@ pub struct RigInput {
     pub upper_arm: Quat,
     /// The animation's own clavicle local rotation, used where `weight` < 1.
     pub clavicle_local: Quat,
-    /// 0: the animation's clavicle; 1: the data's girdle; between: a blend.
+    /// 0: the animation's clavicle; 1: the data's girdle; between: a blend,
+    /// the shorter way between the two rotations. Where they are half a
+    /// turn apart there is no shorter way, and the blend's way round may
+    /// change with rounding (the f32 and f64 paths may differ there).
     pub weight: f32,
 }
 

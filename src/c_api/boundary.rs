@@ -191,7 +191,7 @@ pub(crate) struct ArraySpan {
 
 /// Checks an array argument of `count` elements (`count` > 0): not NULL,
 /// aligned, and small enough to be an array at all.
-pub(crate) fn check_array<T>(
+fn check_array<T>(
     pointer: *const T,
     count: usize,
     name: &'static str,
@@ -213,9 +213,64 @@ pub(crate) fn check_array<T>(
     }
 }
 
+/// A checked input array of `count` elements (`count` > 0) as a slice, with
+/// its span for the overlap check ([`check_array`]).
+///
+/// # Safety
+/// `pointer` is NULL, misaligned or too long (all refused), or readable for
+/// `count` elements while the slice is in use.
+pub(crate) unsafe fn input_array<'a, T>(
+    pointer: *const T,
+    count: usize,
+    name: &'static str,
+) -> Result<(&'a [T], ArraySpan), Failure> {
+    let span = check_array(pointer, count, name)?;
+    // SAFETY: non-NULL, aligned, and `count` elements fit an isize (checked);
+    // readable by the caller's guarantee.
+    Ok((unsafe { std::slice::from_raw_parts(pointer, count) }, span))
+}
+
+/// A batch's output array, checked before anything is computed (not NULL,
+/// aligned, `count` elements fit, no byte shared with the inputs): written
+/// element by element, by index.
+pub(crate) struct OutputArray<T> {
+    pointer: *mut T,
+    count: usize,
+}
+
+impl<T> OutputArray<T> {
+    /// Writes element `index` (an index past the array, which the batches
+    /// never give, writes nothing).
+    #[inline(always)]
+    pub(crate) fn write(&mut self, index: usize, value: T) {
+        if index < self.count {
+            // SAFETY: `index < count`; the array is aligned and writable for
+            // `count` elements ([`output_array`]'s caller) and disjoint from
+            // the inputs (checked).
+            unsafe { self.pointer.add(index).write(value) }
+        }
+    }
+}
+
+/// Checks a batch's output array of `count` elements (`count` > 0) as
+/// [`check_array`] does, and that it shares no byte with `inputs`.
+///
+/// # Safety
+/// `pointer` is NULL, misaligned or too long (all refused), or writable for
+/// `count` elements while the result is in use.
+pub(crate) unsafe fn output_array<T>(
+    pointer: *mut T,
+    count: usize,
+    name: &'static str,
+    inputs: &[ArraySpan],
+) -> Result<OutputArray<T>, Failure> {
+    check_disjoint(&[check_array(pointer.cast_const(), count, name)?], inputs)?;
+    Ok(OutputArray { pointer, count })
+}
+
 /// Output arrays must not share a byte with any input array: the calls
 /// check every input before they write, and that promise needs it.
-pub(crate) fn check_disjoint(outputs: &[ArraySpan], inputs: &[ArraySpan]) -> Result<(), Failure> {
+fn check_disjoint(outputs: &[ArraySpan], inputs: &[ArraySpan]) -> Result<(), Failure> {
     for output in outputs {
         for input in inputs.iter().chain(outputs.iter()) {
             if std::ptr::eq(output, input) {

@@ -3,7 +3,7 @@
 
 use super::axes::axes_from_c;
 use super::boundary::{
-    check_array, check_disjoint, check_output, check_pointer, guard, read, read_extensible, write,
+    check_output, check_pointer, guard, input_array, output_array, read, read_extensible, write,
     Failure,
 };
 use super::solver::{solver_ref, SikSolver};
@@ -320,22 +320,14 @@ pub unsafe extern "C" fn sik_rig_evaluate_batch(
         if count == 0 {
             return Ok(());
         }
-        let input_span = check_array(inputs, count, "inputs")?;
-        check_disjoint(
-            &[check_array(outputs.cast_const(), count, "outputs")?],
-            &[input_span],
-        )?;
-        // SAFETY: non-NULL, aligned, and `count` inputs fit an isize
-        // (checked); readable by the caller's guarantee.
-        let inputs = unsafe { std::slice::from_raw_parts(inputs, count) };
+        // SAFETY: the caller's guarantee on the array, forwarded.
+        let (inputs, span) = unsafe { input_array(inputs, count, "inputs") }?;
+        // SAFETY: the caller's guarantee on the array, forwarded.
+        let mut out = unsafe { output_array(outputs, count, "outputs", &[span]) }?;
         rig.evaluate_batch_with(
             count,
             |index| inputs[index].into(),
-            |index, output| {
-                // SAFETY: `index < count`; `outputs` is aligned, writable for
-                // `count` outputs (caller) and disjoint from the inputs (checked).
-                unsafe { write(outputs.add(index), output.into()) }
-            },
+            |index, output| out.write(index, output.into()),
         )?;
         Ok(())
     })

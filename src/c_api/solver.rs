@@ -3,7 +3,7 @@
 //! mode, their batches, and joint angles.
 
 use super::boundary::{
-    check_array, check_disjoint, check_output, check_pointer, guard, read, read_extensible, write,
+    check_output, check_pointer, guard, input_array, output_array, read, read_extensible, write,
     Failure,
 };
 use super::status::SikStatus;
@@ -391,26 +391,16 @@ pub unsafe extern "C" fn sik_solver_evaluate_batch(
         if count == 0 {
             return Ok(());
         }
-        let inputs = [
-            check_array(elevation_deg, count, "elevation_deg")?,
-            check_array(plane_deg, count, "plane_deg")?,
-        ];
-        check_disjoint(
-            &[check_array(out_poses.cast_const(), count, "out_poses")?],
-            &inputs,
-        )?;
-        // SAFETY: non-NULL, aligned, and `count` floats fit an isize (all
-        // checked); readable for `count` floats by the caller's guarantee.
-        let (elevations, planes) = unsafe {
-            (
-                std::slice::from_raw_parts(elevation_deg, count),
-                std::slice::from_raw_parts(plane_deg, count),
-            )
-        };
+        // SAFETY: the caller's guarantee on the array, forwarded.
+        let (elevations, elevation_span) =
+            unsafe { input_array(elevation_deg, count, "elevation_deg") }?;
+        // SAFETY: the caller's guarantee on the array, forwarded.
+        let (planes, plane_span) = unsafe { input_array(plane_deg, count, "plane_deg") }?;
+        // SAFETY: the caller's guarantee on the array, forwarded.
+        let mut out =
+            unsafe { output_array(out_poses, count, "out_poses", &[elevation_span, plane_span]) }?;
         solver.evaluate_batch_with(elevations, planes, |index, pose| {
-            // SAFETY: `index < count`; `out_poses` is aligned, writable for
-            // `count` poses (caller) and disjoint from the inputs (checked).
-            unsafe { write(out_poses.add(index), pose.into()) }
+            out.write(index, pose.into())
         })?;
         Ok(())
     })
@@ -444,22 +434,14 @@ pub unsafe extern "C" fn sik_solver_evaluate_arm_batch(
         if count == 0 {
             return Ok(());
         }
-        let input = check_array(humerus_in_thorax, count, "humerus_in_thorax")?;
-        check_disjoint(
-            &[check_array(out_poses.cast_const(), count, "out_poses")?],
-            &[input],
-        )?;
-        // SAFETY: non-NULL, aligned, and `count` quaternions fit an isize
-        // (checked); readable by the caller's guarantee.
-        let inputs = unsafe { std::slice::from_raw_parts(humerus_in_thorax, count) };
+        // SAFETY: the caller's guarantee on the array, forwarded.
+        let (inputs, span) = unsafe { input_array(humerus_in_thorax, count, "humerus_in_thorax") }?;
+        // SAFETY: the caller's guarantee on the array, forwarded.
+        let mut out = unsafe { output_array(out_poses, count, "out_poses", &[span]) }?;
         solver.evaluate_arm_batch_with(
             count,
             |index| inputs[index].into(),
-            |index, pose| {
-                // SAFETY: `index < count`; `out_poses` is aligned, writable
-                // for `count` poses (caller) and disjoint from the inputs (checked).
-                unsafe { write(out_poses.add(index), pose.into()) }
-            },
+            |index, pose| out.write(index, pose.into()),
         )?;
         Ok(())
     })
@@ -500,22 +482,15 @@ pub unsafe extern "C" fn sik_solver_evaluate_direction_batch(
         if count == 0 {
             return Ok(());
         }
-        let input = check_array(humerus_axis_in_thorax, count, "humerus_axis_in_thorax")?;
-        check_disjoint(
-            &[check_array(out_poses.cast_const(), count, "out_poses")?],
-            &[input],
-        )?;
-        // SAFETY: non-NULL, aligned, and `count` vectors fit an isize
-        // (checked); readable by the caller's guarantee.
-        let inputs = unsafe { std::slice::from_raw_parts(humerus_axis_in_thorax, count) };
+        // SAFETY: the caller's guarantee on the array, forwarded.
+        let (inputs, span) =
+            unsafe { input_array(humerus_axis_in_thorax, count, "humerus_axis_in_thorax") }?;
+        // SAFETY: the caller's guarantee on the array, forwarded.
+        let mut out = unsafe { output_array(out_poses, count, "out_poses", &[span]) }?;
         solver.evaluate_direction_batch_with(
             count,
             |index| inputs[index].into(),
-            |index, pose| {
-                // SAFETY: `index < count`; `out_poses` is aligned, writable
-                // for `count` poses (caller) and disjoint from the inputs (checked).
-                unsafe { write(out_poses.add(index), pose.into()) }
-            },
+            |index, pose| out.write(index, pose.into()),
         )?;
         Ok(())
     })

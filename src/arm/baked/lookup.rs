@@ -100,6 +100,44 @@ pub(crate) fn locate_four(directions: [Vec3; 4]) -> [Located; 4] {
     })
 }
 
+/// The baked lookup's one body, compiled as two functions that differ only
+/// in their inlining (see [`BakedMap::evaluate_at_inlined`]).
+macro_rules! evaluate_at {
+    ($(#[$attribute:meta])* fn $name:ident) => {
+        $(#[$attribute])*
+        fn $name(&self, cell: usize, e: f32, p: f32, twist: bool) -> Option<Baked> {
+            let [first, second] = self.grid[cell].map(usize::from);
+            // Nearly always one of the grid's two candidates holds the answer;
+            // otherwise the walk finds the piece that does. Written out here
+            // and in `line_aim_at` alike, not shared: through one helper (by
+            // `or_else` or by a match) arm calls took 3% longer through the C
+            // ABI (for 3 instructions more per call).
+            let settled = self
+                .settles(first, e, p)
+                .or_else(|| self.settles(second, e, p));
+            let Settled {
+                piece,
+                fit,
+                coefficients,
+                input,
+                ..
+            } = match settled {
+                Some(settled) => settled,
+                None => self.settle_rarely(cell, first, e, p)?,
+            };
+            let ([sc, ac, half], chain) = girdle_of(piece, &fit, coefficients, input, twist);
+            let (nominal_deg, inside_table) = self.nominal(piece, input);
+            Some(Baked {
+                nominal_deg,
+                inside_table,
+                girdle: [sc, ac],
+                chain,
+                twist: half,
+            })
+        }
+    };
+}
+
 impl BakedMap {
     /// A candidate piece's stage-2 input at (e, p) when the piece has a fit
     /// that reaches (e, p) and holds the answer there.
@@ -222,42 +260,26 @@ impl BakedMap {
     #[inline]
     pub(crate) fn evaluate_located(&self, located: Located, twist: bool) -> Option<Baked> {
         let Located { cell, angles_deg } = located;
-        self.evaluate_at(cell, angles_deg[0], angles_deg[1], twist)
+        self.evaluate_at_inlined(cell, angles_deg[0], angles_deg[1], twist)
     }
 
-    /// The baked answer at the direction angles (e, p) (degrees): elevation
-    /// from hanging, plane from the front; `cell` is the direction's
-    /// [`grid_cell`].
-    #[inline]
-    fn evaluate_at(&self, cell: usize, e: f32, p: f32, twist: bool) -> Option<Baked> {
-        let [first, second] = self.grid[cell].map(usize::from);
-        // Nearly always one of the grid's two candidates holds the answer;
-        // otherwise the walk finds the piece that does. Written out here
-        // and in `line_aim_at` alike, not shared: through one helper (by
-        // `or_else` or by a match) arm calls took 3% longer through the C
-        // ABI (for 3 instructions more per call).
-        let settled = self
-            .settles(first, e, p)
-            .or_else(|| self.settles(second, e, p));
-        let Settled {
-            piece,
-            fit,
-            coefficients,
-            input,
-            ..
-        } = match settled {
-            Some(settled) => settled,
-            None => self.settle_rarely(cell, first, e, p)?,
-        };
-        let ([sc, ac, half], chain) = girdle_of(piece, &fit, coefficients, input, twist);
-        let (nominal_deg, inside_table) = self.nominal(piece, input);
-        Some(Baked {
-            nominal_deg,
-            inside_table,
-            girdle: [sc, ac],
-            chain,
-            twist: half,
-        })
+    evaluate_at! {
+        /// The baked answer at the direction angles (e, p) (degrees):
+        /// elevation from hanging, plane from the front; `cell` is the
+        /// direction's [`grid_cell`]. A call of its own in single calls.
+        #[inline]
+        fn evaluate_at
+    }
+
+    evaluate_at! {
+        /// [`BakedMap::evaluate_at`] written into its caller: the batches'
+        /// lanes ([`BakedMap::evaluate_located`]), where the lookup inside
+        /// the loop over four made arm and direction batches 2-6% faster
+        /// (`glm_peer`, three runs alternating with the call). Single calls
+        /// keep the call: inlined there, or compiled from this one body
+        /// through a wrapper, they took 13-15% longer.
+        #[inline(always)]
+        fn evaluate_at_inlined
     }
 
     /// The nominal (θ, ψ) of stage 2's input on a piece, and whether it

@@ -54,6 +54,11 @@ impl Floats<'_> {
     }
 }
 
+/// A rotation in f64, normalised: what the checks compare.
+fn unit(q: Quat) -> DQuat {
+    q.as_dquat().normalize()
+}
+
 /// Unit within f32's rounding of the outputs' products.
 fn is_unit(q: Quat) -> bool {
     q.is_finite() && (q.length() - 1.0).abs() < 1e-5
@@ -78,7 +83,6 @@ fn check_output(rig: &Rig, input: &RigInput, output: &RigOutput) {
         assert_eq!(output.scapula_local, Quat::IDENTITY);
     }
     // The upper arm's model rotation is the frame's, twist included.
-    let unit = |q: Quat| q.as_dquat().normalize();
     let chain: DQuat = unit(input.thorax)
         * unit(output.clavicle_local)
         * unit(output.scapula_local)
@@ -140,7 +144,6 @@ fuzz_target!(|data: &[u8]| {
     // is within 1e-5 rad of it), except in blends between an animated and a
     // data clavicle half a turn apart (quaternions perpendicular), where
     // the shorter way round is either way and f32 and f64 may choose apart.
-    let unit = |q: Quat| q.as_dquat().normalize();
     let blend_is_defined = |input: &RigInput| {
         input.weight == 0.0
             || input.weight == 1.0

@@ -240,9 +240,10 @@ pub(crate) struct OutputArray<T> {
 
 impl<T> OutputArray<T> {
     /// Writes element `index` (an index past the array, which the batches
-    /// never give, writes nothing).
+    /// never give, writes nothing; debug builds and the tests stop there).
     #[inline(always)]
     pub(crate) fn write(&mut self, index: usize, value: T) {
+        debug_assert!(index < self.count, "batch index {index} of {}", self.count);
         if index < self.count {
             // SAFETY: `index < count`; the array is aligned and writable for
             // `count` elements ([`output_array`]'s caller) and disjoint from

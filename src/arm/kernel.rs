@@ -12,8 +12,17 @@ use glam::{Vec4, Vec4Swizzles};
 
 /// Evaluates a tensor polynomial for K outputs at (u, v) from its packed
 /// coefficients ([`pack`]).
+///
+/// Called through the C calling convention, never from C: Rust's own
+/// returns a SIMD vector through memory (a store in the kernel and a load
+/// after it, on the run time's chain from stage 1 to stage 2), the C one in
+/// a vector register (xmm0 on x86-64, v0 on ARM64). Through the C ABI
+/// direction singles 2-4% faster, rig mode 2-3% (`glm_peer`, runs
+/// alternating). The slice is not a C type, which this convention between
+/// two Rust functions does not need.
+#[allow(improper_ctypes_definitions)]
 pub(super) type Kernel<const K: usize> =
-    fn(&[Vec4], f32, f32) -> <Outputs<K> as KernelOutputs>::Values;
+    extern "C" fn(&[Vec4], f32, f32) -> <Outputs<K> as KernelOutputs>::Values;
 
 /// The outputs of a kernel of K outputs ([`KernelOutputs`]).
 pub(super) struct Outputs<const K: usize>;
@@ -103,7 +112,8 @@ pub(super) fn pack<const K: usize>(coefficients: &[f32], (de, dp): (usize, usize
 /// so that the longest chain of dependent operations grows with the
 /// logarithm of the degrees rather than with the degrees.
 #[inline(always)]
-fn tensor<const K: usize, const ROWS: usize, const COLUMNS: usize>(
+#[allow(improper_ctypes_definitions)]
+extern "C" fn tensor<const K: usize, const ROWS: usize, const COLUMNS: usize>(
     coefficients: &[Vec4],
     u: f32,
     v: f32,

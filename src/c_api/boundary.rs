@@ -265,26 +265,21 @@ pub(crate) unsafe fn output_array<T>(
     name: &'static str,
     inputs: &[ArraySpan],
 ) -> Result<OutputArray<T>, Failure> {
-    check_disjoint(&[check_array(pointer.cast_const(), count, name)?], inputs)?;
+    check_disjoint(&check_array(pointer.cast_const(), count, name)?, inputs)?;
     Ok(OutputArray { pointer, count })
 }
 
-/// Output arrays must not share a byte with any input array: the calls
+/// An output array must not share a byte with any input array: the calls
 /// check every input before they write, and that promise needs it.
-fn check_disjoint(outputs: &[ArraySpan], inputs: &[ArraySpan]) -> Result<(), Failure> {
-    for output in outputs {
-        for input in inputs.iter().chain(outputs.iter()) {
-            if std::ptr::eq(output, input) {
-                continue;
-            }
-            let overlap = output.start < input.start + input.bytes
-                && input.start < output.start + output.bytes;
-            if overlap {
-                return Err(Failure::invalid_argument(format!(
-                    "`{}` overlaps `{}`; outputs must not share memory with other arrays",
-                    output.name, input.name
-                )));
-            }
+fn check_disjoint(output: &ArraySpan, inputs: &[ArraySpan]) -> Result<(), Failure> {
+    for input in inputs {
+        let overlap =
+            output.start < input.start + input.bytes && input.start < output.start + output.bytes;
+        if overlap {
+            return Err(Failure::invalid_argument(format!(
+                "`{}` overlaps `{}`; outputs must not share memory with other arrays",
+                output.name, input.name
+            )));
         }
     }
     Ok(())
@@ -371,7 +366,7 @@ mod tests {
         let whole = check_array(values.as_ptr(), 4, "whole").ok().unwrap();
         let tail = check_array(values[2..].as_ptr(), 2, "tail").ok().unwrap();
         let head = check_array(values.as_ptr(), 2, "head").ok().unwrap();
-        assert!(check_disjoint(&[tail], &[head]).is_ok());
-        assert!(check_disjoint(&[whole], &[tail]).is_err());
+        assert!(check_disjoint(&tail, &[head]).is_ok());
+        assert!(check_disjoint(&whole, &[tail]).is_err());
     }
 }

@@ -3,8 +3,7 @@
 
 use super::axes::axes_from_c;
 use super::boundary::{
-    check_output, check_pointer, guard, input_array, output_array, read, read_extensible, write,
-    Failure,
+    check_output, check_pointer, guard, input_array, output_array, read_extensible, write, Failure,
 };
 use super::solver::{solver_ref, SikSolver};
 use super::status::SikStatus;
@@ -109,12 +108,14 @@ impl From<SikBone> for Bone {
     }
 }
 
-impl From<SikRigInput> for RigInput {
-    fn from(input: SikRigInput) -> RigInput {
+impl From<&SikRigInput> for RigInput {
+    /// Read where the input lies, each quaternion in one load ([`SikQuat::load`]).
+    #[inline(always)]
+    fn from(input: &SikRigInput) -> RigInput {
         RigInput {
-            thorax: input.thorax.into(),
-            upper_arm: input.upper_arm.into(),
-            clavicle_local: input.clavicle_local.into(),
+            thorax: input.thorax.load(),
+            upper_arm: input.upper_arm.load(),
+            clavicle_local: input.clavicle_local.load(),
             weight: input.weight,
         }
     }
@@ -284,10 +285,15 @@ pub unsafe extern "C" fn sik_rig_evaluate(
     guard(|| {
         // SAFETY: forwarded caller guarantee on `rig`.
         let rig = unsafe { rig_ref(rig) }?;
-        // SAFETY: the caller guarantees `input` is NULL or readable.
-        let input = unsafe { read(input, "input") }?;
+        // Both pointers checked before the input is read (in the order of
+        // the arguments, as everywhere), so that no value read waits in
+        // memory across the checks' error paths.
+        check_pointer(input, "input")?;
         check_output(out, "out")?;
-        let output = rig.evaluate_inline(&input.into())?;
+        // SAFETY: non-NULL and aligned (checked); readable by the caller's
+        // guarantee, and not written during the call.
+        let input = RigInput::from(unsafe { &*input });
+        let output = rig.evaluate_inline(&input)?;
         // SAFETY: checked above; writable by the caller's guarantee.
         unsafe { write(out, output.into()) };
         Ok(())
@@ -326,7 +332,7 @@ pub unsafe extern "C" fn sik_rig_evaluate_batch(
         let mut out = unsafe { output_array(outputs, count, "outputs", &[span]) }?;
         rig.evaluate_batch_with(
             count,
-            |index| inputs[index].into(),
+            |index| (&inputs[index]).into(),
             |index, output| out.write(index, output.into()),
         )?;
         Ok(())

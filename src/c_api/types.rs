@@ -83,6 +83,22 @@ impl From<SikQuat> for Quat {
     }
 }
 
+impl SikQuat {
+    /// The quaternion in glam's form, by one unaligned 16-byte load from
+    /// where it lies. From a copy of a struct that holds it, the compiler
+    /// split each quaternion into three loads and put them back together by
+    /// shuffles (spilling them across the checks' error paths), on the chain
+    /// that rig mode's single call starts with: loaded this way, those calls
+    /// took 4% less time (`glm_peer`, three runs alternating).
+    #[inline(always)]
+    pub(crate) fn load(&self) -> Quat {
+        // SAFETY: a SikQuat is four initialised f32 in order (repr(C)), the
+        // layout of [f32; 4], whose alignment (4) it shares.
+        let components = unsafe { &*(self as *const SikQuat).cast::<[f32; 4]>() };
+        Quat::from_slice(components)
+    }
+}
+
 impl From<Quat> for SikQuat {
     fn from(q: Quat) -> SikQuat {
         SikQuat {

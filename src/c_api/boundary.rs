@@ -141,17 +141,27 @@ pub extern "C" fn sik_last_error_message() -> *const c_char {
 }
 
 /// NULL or misaligned: the failure for a pointer argument, if any.
+#[inline(always)]
 pub(crate) fn check_pointer<T>(pointer: *const T, name: &str) -> Result<(), Failure> {
-    if pointer.is_null() {
-        return Err(Failure::null(name));
-    }
-    if (pointer as usize) % align_of::<T>() != 0 {
-        return Err(Failure::invalid_argument(format!(
-            "`{name}` ({pointer:p}) is not aligned to {} bytes, as its type requires",
-            align_of::<T>()
-        )));
+    if pointer.is_null() || (pointer as usize) % align_of::<T>() != 0 {
+        return Err(pointer_failure(pointer.cast(), align_of::<T>(), name));
     }
     Ok(())
+}
+
+/// [`check_pointer`]'s failure, built apart: written in line, its message's
+/// arguments (the name, its length, the pointer) were stored on every call
+/// for the case that needed them, three stores per pointer on the path that
+/// every single call takes.
+#[cold]
+#[inline(never)]
+fn pointer_failure(pointer: *const u8, alignment: usize, name: &str) -> Failure {
+    if pointer.is_null() {
+        return Failure::null(name);
+    }
+    Failure::invalid_argument(format!(
+        "`{name}` ({pointer:p}) is not aligned to {alignment} bytes, as its type requires"
+    ))
 }
 
 /// Reads one value through a checked pointer.

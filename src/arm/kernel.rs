@@ -20,9 +20,14 @@ use glam::{Vec4, Vec4Swizzles};
 /// direction singles 2-4% faster, rig mode 2-3% (`glm_peer`, runs
 /// alternating). The slice is not a C type, which this convention between
 /// two Rust functions does not need.
+///
+/// The point (u, v) comes in the first two lanes of one register (the
+/// others are not read): stage 1 gives stage 2's input that way, which as
+/// two `f32` arguments went from its register through a general one and
+/// back, on the same chain.
 #[allow(improper_ctypes_definitions)]
 pub(super) type Kernel<const K: usize> =
-    extern "C" fn(&[Vec4], f32, f32) -> <Outputs<K> as KernelOutputs>::Values;
+    extern "C" fn(&[Vec4], Vec4) -> <Outputs<K> as KernelOutputs>::Values;
 
 /// The outputs of a kernel of K outputs ([`KernelOutputs`]).
 pub(super) struct Outputs<const K: usize>;
@@ -115,12 +120,12 @@ pub(super) fn pack<const K: usize>(coefficients: &[f32], (de, dp): (usize, usize
 #[allow(improper_ctypes_definitions)]
 extern "C" fn tensor<const K: usize, const ROWS: usize, const COLUMNS: usize>(
     coefficients: &[Vec4],
-    u: f32,
-    v: f32,
+    point: Vec4,
 ) -> <Outputs<K> as KernelOutputs>::Values
 where
     Outputs<K>: KernelOutputs,
 {
+    let (u, v) = (point.x, point.y);
     // Lane groups summed apart: two for eight outputs (outputs 0–3 and
     // 4–7), one for two (the lanes hold outputs 0, 1, 0, 1).
     let groups = K.div_ceil(4);
@@ -278,7 +283,7 @@ mod tests {
                             c[(i * (dp + 1) + j) * K + output] = 1.0;
                             let packed = pack::<K>(&c, (de, dp));
                             assert_eq!(packed.len(), packed_len::<K>((de, dp)));
-                            let out = kernel(&packed, u, v);
+                            let out = kernel(&packed, Vec4::new(u, v, 0.0, 0.0));
                             let expected = u.powi(i as i32) * v.powi(j as i32);
                             for (k, &value) in out.outputs(K).iter().take(K).enumerate() {
                                 if k == output {

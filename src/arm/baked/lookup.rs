@@ -21,7 +21,7 @@ struct Settled<'a> {
     piece: &'a Piece,
     fit: Fit,
     coefficients: &'a [Vec4],
-    input: [f32; 2],
+    input: Vec4,
 }
 
 /// What the baked map gives for a direction, in the run time's f32.
@@ -157,7 +157,7 @@ impl BakedMap {
     /// A piece's fit, its coefficients and its stage 1's answer (stage 2's
     /// input) at (e, p), when the piece has a fit that reaches (e, p).
     #[inline(always)]
-    fn stage_one_at(&self, piece: &Piece, e: f32, p: f32) -> Option<(Fit, &[Vec4], [f32; 2])> {
+    fn stage_one_at(&self, piece: &Piece, e: f32, p: f32) -> Option<(Fit, &[Vec4], Vec4)> {
         let local = plane_from_centre(piece, p);
         if !reaches(piece, e, local) {
             return None;
@@ -183,7 +183,7 @@ impl BakedMap {
     /// a piece without a fit.
     #[cold]
     #[inline(never)]
-    pub(super) fn walk(&self, start: usize, e: f32, p: f32) -> Option<(usize, [f32; 2])> {
+    pub(super) fn walk(&self, start: usize, e: f32, p: f32) -> Option<(usize, Vec4)> {
         let reached = |piece: &Piece| reaches(piece, e, plane_from_centre(piece, p));
         let mut current = start;
         if !reached(&self.pieces[current]) {
@@ -285,7 +285,7 @@ impl BakedMap {
     /// The nominal (θ, ψ) of stage 2's input on a piece, and whether it
     /// lies in the table.
     #[inline(always)]
-    fn nominal(&self, piece: &Piece, input: [f32; 2]) -> ([f32; 2], bool) {
+    fn nominal(&self, piece: &Piece, input: Vec4) -> ([f32; 2], bool) {
         let nominal = nominal_at(piece, input);
         let inside_table = piece.in_table
             | match piece.table_turn {

@@ -191,7 +191,11 @@ fn wrap_half_turn(x: f32) -> f32 {
 /// `local` from the piece's centre: the nominal (θ, ψ)'s offsets from the
 /// rectangle's centre, scaled to [−1, 1] on the piece (as
 /// [`stage_two_input`] gives them from (θ, ψ)), which stage 2 reads as they
-/// come, without a step between the two polynomials.
+/// come, without a step between the two polynomials: (s, t) in the first
+/// two lanes of the register the kernel returns, which stage 2's kernels
+/// take as it is (as an `[f32; 2]` the compiler carried it in a general
+/// register, and put it back in one for stage 2, on the chain between the
+/// two polynomials).
 #[inline(always)]
 pub(super) fn stage_one(
     piece: &Piece,
@@ -199,49 +203,56 @@ pub(super) fn stage_one(
     coefficients: &[Vec4],
     e: f32,
     local: f32,
-) -> [f32; 2] {
+) -> Vec4 {
     let (u, v) = affine(piece.centre, piece.matrix, e, local);
-    let n = (fit.nominal)(coefficients, u, v);
-    [n.x, n.y]
+    (fit.nominal)(coefficients, Vec4::new(u, v, u, v))
 }
 
 /// Whether stage 2's input (from [`stage_one`]) lies in the piece's
 /// nominal rectangle, its margin included: the membership test.
 #[inline(always)]
-pub(super) fn holds(piece: &Piece, [s, t]: [f32; 2]) -> bool {
-    (s.abs() <= piece.input_extent[0]) & (t.abs() <= piece.input_extent[1])
+pub(super) fn holds(piece: &Piece, input: Vec4) -> bool {
+    (input.x.abs() <= piece.input_extent[0]) & (input.y.abs() <= piece.input_extent[1])
 }
 
 /// The nominal (θ, ψ) (degrees, planes in the rectangle's turn) of stage
-/// 2's input.
+/// 2's input (s, t) in the first two lanes of `input`.
 #[inline(always)]
-pub(super) fn nominal_at(piece: &Piece, [s, t]: [f32; 2]) -> [f32; 2] {
+pub(super) fn nominal_at(piece: &Piece, input: Vec4) -> [f32; 2] {
     let centre = piece.nominal.centre;
     [
-        centre[0] + s * piece.half_size[0],
-        centre[1] + t * piece.half_size[1],
+        centre[0] + input.x * piece.half_size[0],
+        centre[1] + input.y * piece.half_size[1],
     ]
+}
+
+/// Stage 2's input (s, t) as the kernels take it (and as stage 1's kernel
+/// returns it: in the first two lanes, again in the last two).
+#[inline(always)]
+pub(super) fn stage_two_point([s, t]: [f32; 2]) -> Vec4 {
+    Vec4::new(s, t, s, t)
 }
 
 /// Stage 2: SC, AC (not normalised) and the twist's half-angle vector (as the y and w
 /// of a quaternion, only when asked; identity otherwise) at stage 2's input
-/// `[s, t]` (from [`stage_one`] or [`stage_two_input`]); `coefficients`
+/// (s, t) in `point`'s first two lanes (from [`stage_one`], or
+/// [`stage_two_input`]'s); `coefficients`
 /// start with the piece's (stage 1's first).
 #[inline(always)]
 pub(super) fn girdle_of(
     piece: &Piece,
     fit: &Fit,
     coefficients: &[Vec4],
-    [s, t]: [f32; 2],
+    point: Vec4,
     twist: bool,
 ) -> ([Quat; 3], Quat) {
     let b = &piece.base;
-    let g = (fit.girdle)(&coefficients[fit.girdle_offset..], s, t);
+    let g = (fit.girdle)(&coefficients[fit.girdle_offset..], point);
     // The twist's polynomial straight after the girdle's, before the
     // girdle's sums and product: direction calls 1-2.5% faster than with it
     // after them (and 2% slower with it before the girdle's polynomial).
     let half = if twist {
-        let h = (fit.twist)(&coefficients[fit.twist_offset..], s, t);
+        let h = (fit.twist)(&coefficients[fit.twist_offset..], point);
         Quat::from_xyzw(0.0, b[11] + h[1], 0.0, b[10] + h[0])
     } else {
         Quat::IDENTITY
@@ -257,11 +268,12 @@ pub(super) fn girdle_of(
 }
 
 /// Stage 2's aim of the clavicle line SC → GH (within its fit of unit
-/// length, w positive) at stage 2's input `[s, t]`; `aim_coefficients`
+/// length, w positive) at stage 2's input (s, t) in `point`'s first two
+/// lanes; `aim_coefficients`
 /// are every piece's aim coefficients.
 #[inline(always)]
-pub(super) fn line_aim_of(aim: &AimFit, aim_coefficients: &[Vec4], [s, t]: [f32; 2]) -> Quat {
-    Quat::from_vec4((aim.kernel)(&aim_coefficients[aim.offset..], s, t))
+pub(super) fn line_aim_of(aim: &AimFit, aim_coefficients: &[Vec4], point: Vec4) -> Quat {
+    Quat::from_vec4((aim.kernel)(&aim_coefficients[aim.offset..], point))
 }
 
 /// Stage 2's input for nominal angles: less the piece's centre, scaled to

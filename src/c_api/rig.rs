@@ -109,7 +109,7 @@ impl From<SikBone> for Bone {
 }
 
 impl From<&SikRigInput> for RigInput {
-    /// Read where the input lies, each quaternion in one load ([`SikQuat::load`]).
+    /// Read where the input lies, each quaternion in one load (`SikQuat::load`).
     #[inline(always)]
     fn from(input: &SikRigInput) -> RigInput {
         RigInput {

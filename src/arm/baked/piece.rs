@@ -205,7 +205,7 @@ pub(super) fn stage_one(
     local: f32,
 ) -> Vec4 {
     let (u, v) = affine(piece.centre, piece.matrix, e, local);
-    (fit.nominal)(coefficients, Vec4::new(u, v, u, v))
+    (fit.nominal)(coefficients, kernel_point(u, v))
 }
 
 /// Whether stage 2's input (from [`stage_one`]) lies in the piece's
@@ -226,11 +226,12 @@ pub(super) fn nominal_at(piece: &Piece, input: Vec4) -> [f32; 2] {
     ]
 }
 
-/// Stage 2's input (s, t) as the kernels take it (and as stage 1's kernel
-/// returns it: in the first two lanes, again in the last two).
+/// A point (u, v) as the kernels take it, stage 1's or stage 2's: in the
+/// first two lanes, again in the last two (as stage 1's kernel returns its
+/// answer, stage 2's input).
 #[inline(always)]
-pub(super) fn stage_two_point([s, t]: [f32; 2]) -> Vec4 {
-    Vec4::new(s, t, s, t)
+pub(super) fn kernel_point(u: f32, v: f32) -> Vec4 {
+    Vec4::new(u, v, u, v)
 }
 
 /// Stage 2: SC, AC (not normalised) and the twist's half-angle vector (as the y and w

@@ -8,8 +8,8 @@ use super::super::kernel::{kernel, pack, packed_len, Kernel, DEGREES};
 use super::fit::{FitNotes, Found};
 use super::least_squares::{terms, NormalEquations};
 use super::piece::{
-    affine, girdle_of, line_aim_of, nominal_at, plane_from_centre, stage_two_input,
-    stage_two_point, AimFit, Fit, Piece,
+    affine, girdle_of, kernel_point, line_aim_of, nominal_at, plane_from_centre, stage_two_input,
+    AimFit, Fit, Piece,
 };
 use super::samples::Point;
 use super::{AIM, GIRDLE, NOMINAL, OUTPUTS, TWIST};
@@ -114,7 +114,7 @@ impl<'a> PieceFit<'a> {
             .iter()
             .zip(&self.check_inputs)
             .map(|(s, &(u, v))| {
-                let n = kernel(&coefficients, Vec4::new(u, v, u, v));
+                let n = kernel(&coefficients, kernel_point(u, v));
                 let [theta, psi] = nominal_at(self.piece, n);
                 (f64::from(theta) - s.outputs[0])
                     .abs()
@@ -147,7 +147,7 @@ impl<'a> PieceFit<'a> {
         // call, not per point.
         let mut worst = (0.0f64, 0.0f64);
         for (exact, &input) in self.exact.iter().zip(inputs) {
-            let point = stage_two_point(input);
+            let point = kernel_point(input[0], input[1]);
             let ([sc, ac, half], _) = girdle_of(self.piece, fit, coefficients, point, true);
             // Unit, as the run time's poses give them.
             let girdle = tan_half(sc.normalize(), exact[0]).max(tan_half(ac.normalize(), exact[1]));
@@ -344,7 +344,7 @@ impl PieceFit<'_> {
                 .zip(&check_inputs)
                 .map(|(exact, &input)| {
                     tan_half(
-                        line_aim_of(&aim, &coefficients, stage_two_point(input)),
+                        line_aim_of(&aim, &coefficients, kernel_point(input[0], input[1])),
                         *exact,
                     )
                 })
@@ -387,7 +387,7 @@ fn stage_two_inputs(
     inputs
         .iter()
         .map(|&(u, v)| {
-            let n = kernel(coefficients, Vec4::new(u, v, u, v));
+            let n = kernel(coefficients, kernel_point(u, v));
             [n.x, n.y]
         })
         .collect()

@@ -138,6 +138,42 @@ macro_rules! evaluate_at {
     };
 }
 
+/// The rig's lookup of the clavicle line's aim, one body compiled as two
+/// functions that differ only in their inlining (see
+/// [`BakedMap::line_aim_at_inlined`]), as [`evaluate_at!`] is.
+macro_rules! line_aim_at {
+    ($(#[$attribute:meta])* fn $name:ident) => {
+        $(#[$attribute])*
+        fn $name(&self, cell: usize, e: f32, p: f32) -> Option<BakedAim> {
+            let [first, second] = self.grid[cell].map(usize::from);
+            // As in `evaluate_at`.
+            let settled = self
+                .settles(first, e, p)
+                .or_else(|| self.settles(second, e, p));
+            let Settled {
+                index,
+                piece,
+                input,
+                ..
+            } = match settled {
+                Some(settled) => settled,
+                None => self.settle_rarely(cell, first, e, p)?,
+            };
+            let aim = line_aim_of(
+                self.aim_fits[index].as_ref()?,
+                &self.aim_coefficients,
+                input,
+            );
+            let (nominal_deg, inside_table) = self.nominal(piece, input);
+            Some(BakedAim {
+                nominal_deg,
+                inside_table,
+                aim,
+            })
+        }
+    };
+}
+
 impl BakedMap {
     /// A candidate piece's stage-2 input at (e, p) when the piece has a fit
     /// that reaches (e, p) and holds the answer there.
@@ -309,38 +345,27 @@ impl BakedMap {
     #[inline]
     pub(crate) fn line_aim_located(&self, located: Located) -> Option<BakedAim> {
         let Located { cell, angles_deg } = located;
-        self.line_aim_at(cell, angles_deg[0], angles_deg[1])
+        self.line_aim_at_inlined(cell, angles_deg[0], angles_deg[1])
     }
 
-    /// [`BakedMap::line_aim`] at the direction angles (e, p) of a direction
-    /// in grid cell `cell`.
-    #[inline]
-    fn line_aim_at(&self, cell: usize, e: f32, p: f32) -> Option<BakedAim> {
-        let [first, second] = self.grid[cell].map(usize::from);
-        // As in `evaluate_at`.
-        let settled = self
-            .settles(first, e, p)
-            .or_else(|| self.settles(second, e, p));
-        let Settled {
-            index,
-            piece,
-            input,
-            ..
-        } = match settled {
-            Some(settled) => settled,
-            None => self.settle_rarely(cell, first, e, p)?,
-        };
-        let aim = line_aim_of(
-            self.aim_fits[index].as_ref()?,
-            &self.aim_coefficients,
-            input,
-        );
-        let (nominal_deg, inside_table) = self.nominal(piece, input);
-        Some(BakedAim {
-            nominal_deg,
-            inside_table,
-            aim,
-        })
+    line_aim_at! {
+        /// [`BakedMap::line_aim`] at the direction angles (e, p) of a
+        /// direction in grid cell `cell`. A call of its own in single calls:
+        /// written into the rig's export, its kernel calls spilled more
+        /// registers (25% slower); kept out of line on purpose, since with
+        /// a single caller the compiler would inline it there.
+        #[inline(never)]
+        fn line_aim_at
+    }
+
+    line_aim_at! {
+        /// [`BakedMap::line_aim_at`] written into its caller: the rig
+        /// batches' four lanes ([`BakedMap::line_aim_located`]), as
+        /// [`BakedMap::evaluate_at_inlined`] is for arm batches (rig batches
+        /// 1-5% faster, `glm_peer`, three runs alternating with the call;
+        /// single calls unchanged).
+        #[inline(always)]
+        fn line_aim_at_inlined
     }
 }
 

@@ -100,31 +100,39 @@ pub(crate) fn locate_four(directions: [Vec3; 4]) -> [Located; 4] {
     })
 }
 
+/// The piece that holds the answer at (e, p) in grid cell `cell`, as a
+/// [`Settled`], or a `return None` from the function it is written in where
+/// none does. Nearly always one of the cell's two candidates holds the
+/// answer; otherwise its extra candidates or the walk find the piece that
+/// does. A macro, written out in `evaluate_at` and `line_aim_at` alike:
+/// through one helper function (by `or_else` or by a match) arm calls took
+/// 3% longer through the C ABI (for 3 instructions more per call).
+macro_rules! settled_at {
+    ($map:ident, $cell:ident, $e:ident, $p:ident) => {{
+        let [first, second] = $map.grid[$cell].map(usize::from);
+        let settled = $map
+            .settles(first, $e, $p)
+            .or_else(|| $map.settles(second, $e, $p));
+        match settled {
+            Some(settled) => settled,
+            None => $map.settle_rarely($cell, first, $e, $p)?,
+        }
+    }};
+}
+
 /// The baked lookup's one body, compiled as two functions that differ only
 /// in their inlining (see [`BakedMap::evaluate_at_inlined`]).
 macro_rules! evaluate_at {
     ($(#[$attribute:meta])* fn $name:ident) => {
         $(#[$attribute])*
         fn $name(&self, cell: usize, e: f32, p: f32, twist: bool) -> Option<Baked> {
-            let [first, second] = self.grid[cell].map(usize::from);
-            // Nearly always one of the grid's two candidates holds the answer;
-            // otherwise the walk finds the piece that does. Written out here
-            // and in `line_aim_at` alike, not shared: through one helper (by
-            // `or_else` or by a match) arm calls took 3% longer through the C
-            // ABI (for 3 instructions more per call).
-            let settled = self
-                .settles(first, e, p)
-                .or_else(|| self.settles(second, e, p));
             let Settled {
                 piece,
                 fit,
                 coefficients,
                 input,
                 ..
-            } = match settled {
-                Some(settled) => settled,
-                None => self.settle_rarely(cell, first, e, p)?,
-            };
+            } = settled_at!(self, cell, e, p);
             let ([sc, ac, half], chain) = girdle_of(piece, &fit, coefficients, input, twist);
             let (nominal_deg, inside_table) = self.nominal(piece, input);
             Some(Baked {
@@ -145,20 +153,12 @@ macro_rules! line_aim_at {
     ($(#[$attribute:meta])* fn $name:ident) => {
         $(#[$attribute])*
         fn $name(&self, cell: usize, e: f32, p: f32) -> Option<BakedAim> {
-            let [first, second] = self.grid[cell].map(usize::from);
-            // As in `evaluate_at`.
-            let settled = self
-                .settles(first, e, p)
-                .or_else(|| self.settles(second, e, p));
             let Settled {
                 index,
                 piece,
                 input,
                 ..
-            } = match settled {
-                Some(settled) => settled,
-                None => self.settle_rarely(cell, first, e, p)?,
-            };
+            } = settled_at!(self, cell, e, p);
             let aim = line_aim_of(
                 self.aim_fits[index].as_ref()?,
                 &self.aim_coefficients,

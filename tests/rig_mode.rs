@@ -791,6 +791,91 @@ fn bad_descriptions_and_inputs_are_errors() {
     assert!(out.iter().all(|o| *o == rig.evaluate(&ok).unwrap()));
 }
 
+/// Several faults at once: the error names the first in field order
+/// (thorax, upper arm, the animation's clavicle, weight), whichever path
+/// would have answered, single calls and batches alike, on rigs with and
+/// without a scapula bone and for both sides; and a faulty input never
+/// gives an output.
+#[test]
+fn the_first_fault_in_field_order_is_the_error() {
+    let zero = Quat::from_xyzw(0.0, 0.0, 0.0, 0.0);
+    let inf = Quat::from_xyzw(0.0, f32::INFINITY, 0.0, 1.0);
+    let nan = Quat::from_xyzw(0.3, f32::NAN, 0.0, 1.0);
+    // Huge and tiny but finite: valid, and far from f32's working range.
+    let huge = Quat::from_xyzw(0.0, 0.0, 3e18, 4e18);
+    let tiny = Quat::from_xyzw(3e-19, 0.0, 0.0, 4e-19);
+    let fault = |q: Quat, field: &'static str| -> Option<Error> {
+        if !q.is_finite() {
+            Some(Error::NotFiniteInput { input: field })
+        } else if q == zero {
+            Some(Error::ZeroLength { input: field })
+        } else {
+            None
+        }
+    };
+    let mut cases = [0usize; 2];
+    for (engine, bind, side, scapula) in [
+        (Engine::Unity, Bind::TPose, Side::Right, false),
+        (Engine::Unreal, Bind::APose, Side::Left, true),
+    ] {
+        let rig = synthetic(engine, bind, side, scapula);
+        let solver = solver(side);
+        let built = Rig::new(&solver, &rig.description).unwrap();
+        let ok = input(&rig, bind, &clips()[0].1[3], 1.0, animated_clavicle(&rig));
+        for thorax in [ok.thorax, huge, inf, nan, zero] {
+            for upper_arm in [ok.upper_arm, tiny, nan, zero, inf] {
+                for clavicle_local in [ok.clavicle_local, nan, zero] {
+                    for weight in [1.0, 0.5, 0.0, f32::NAN, 1.5] {
+                        let case = RigInput {
+                            thorax,
+                            upper_arm,
+                            clavicle_local,
+                            weight,
+                        };
+                        let expected = fault(thorax, "input.thorax")
+                            .or_else(|| fault(upper_arm, "input.upper_arm"))
+                            .or_else(|| fault(clavicle_local, "input.clavicle_local"))
+                            .or_else(|| {
+                                weight.is_nan().then_some(Error::NotFiniteInput {
+                                    input: "input.weight",
+                                })
+                            })
+                            .or_else(|| {
+                                (!(0.0..=1.0).contains(&weight)).then_some(Error::InvalidWeight {
+                                    weight: f64::from(weight),
+                                })
+                            });
+                        let got = built.evaluate(&case);
+                        let batch =
+                            built.evaluate_batch(&[ok, case], &mut [built.bind_locals(); 2]);
+                        match expected {
+                            Some(error) => {
+                                assert_eq!(got.unwrap_err(), error, "{case:?}");
+                                let Err(Error::Batch {
+                                    index: 1,
+                                    error: source,
+                                }) = batch
+                                else {
+                                    panic!("{case:?}: {batch:?}");
+                                };
+                                assert_eq!(*source, error, "{case:?}");
+                                cases[0] += 1;
+                            }
+                            None => {
+                                let output = got.unwrap_or_else(|e| panic!("{case:?}: {e}"));
+                                assert!(output.upper_arm_local.is_finite(), "{case:?}");
+                                assert!(batch.is_ok(), "{case:?}");
+                                cases[1] += 1;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert_eq!(cases, [726, 24], "faulty and valid cases");
+}
+
 /// The fast path's outputs against the reference's: each within 1e-5 rad
 /// and of the same sign (the same quaternion, not only the same rotation:
 /// an engine blending outputs of the two paths must not meet a sign flip);

@@ -63,14 +63,16 @@ pub(crate) fn swing_from_hanging_f32(direction: Vec3) -> Quat {
 }
 
 /// `swing · twist` for a swing of [`swing_from_hanging_f32`] (no y
-/// component) and a twist about y (no x or z component), with the products
-/// of those zeros left out: 7 products and 2 sums instead of a general
-/// quaternion product's 16 and 12, the same values (the terms left out are
-/// exact zeros).
+/// component) and the twist about y whose half angle has the tangent
+/// `tan_half`, as the rotation (0, tan_half, 0, 1) (not unit: its scale,
+/// 1/cos of the half angle, is the caller's to take out), with the products
+/// of those zeros and ones left out: 4 products and 2 sums instead of a
+/// general quaternion product's 16 and 12, the same values (the terms left
+/// out are exact zeros, the factors exact ones).
 #[inline(always)]
-pub(crate) fn swing_then_twist_f32(swing: Quat, twist: Quat) -> Quat {
-    let ([sx, _, sz, sw], [_, ty, _, tw]) = (swing.to_array(), twist.to_array());
-    Quat::from_xyzw(sx * tw - sz * ty, sw * ty, sx * ty + sz * tw, sw * tw)
+pub(crate) fn swing_then_twist_f32(swing: Quat, tan_half: f32) -> Quat {
+    let [sx, _, sz, sw] = swing.to_array();
+    Quat::from_xyzw(sx - sz * tan_half, sw * tan_half, sx * tan_half + sz, sw)
 }
 
 /// `v` rotated by `q`, times `q`'s squared length: the homogeneous form of
@@ -491,20 +493,19 @@ mod tests {
         }
     }
 
-    /// The swing-then-twist product written out is glam's general product,
-    /// bit for bit, over 10,000 directions and twists of all signs and
-    /// scales.
+    /// The swing-then-twist product written out is glam's general product
+    /// with the twist (0, tan, 0, 1), bit for bit, over 10,000 directions
+    /// and twists up to 97° either way.
     #[test]
     fn swing_then_twist_is_the_general_product() {
         for k in 0..10_000 {
             let a = k as f32 * 0.618;
             let direction = Vec3::new((1.3 * a).sin(), (0.7 * a).cos(), (2.1 * a).sin());
             let swing = swing_from_hanging_f32(direction);
-            let half = 0.5 * (3.7 * a).sin() * 3.0;
-            let scale = 10f32.powf((k % 5) as f32 - 2.0);
-            let twist = Quat::from_xyzw(0.0, half.sin() * scale, 0.0, half.cos() * scale);
+            let tan_half = (0.5 * (3.7 * a).sin() * 1.7).tan();
+            let twist = Quat::from_xyzw(0.0, tan_half, 0.0, 1.0);
             let general = swing * twist;
-            let written_out = swing_then_twist_f32(swing, twist);
+            let written_out = swing_then_twist_f32(swing, tan_half);
             assert_eq!(
                 general.to_array().map(f32::to_bits),
                 written_out.to_array().map(f32::to_bits),

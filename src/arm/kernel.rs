@@ -34,10 +34,22 @@ pub(super) struct Outputs<const K: usize>;
 
 /// How a kernel hands back its outputs, from the sums of its lane groups
 /// (outputs 0–3 and 4–7 for eight; for two, the lanes hold outputs 0, 1,
-/// 0, 1 in the first group).
+/// 0, 1 in the first group; for one, four terms' shares of it).
 pub(super) trait KernelOutputs {
     type Values: Copy;
     fn from_groups(groups: [Vec4; 2]) -> Self::Values;
+}
+
+/// One output, the sum of the first group's four lanes (each a share of
+/// the one output from terms of its own), as an `f32`: returned in a
+/// vector register all the same.
+impl KernelOutputs for Outputs<1> {
+    type Values = f32;
+    #[inline(always)]
+    fn from_groups([low, _]: [Vec4; 2]) -> f32 {
+        let pairs = low + low.zwxy();
+        pairs.x + pairs.y
+    }
 }
 
 /// Two outputs in the first two lanes of one register (the last two hold
@@ -245,6 +257,12 @@ mod tests {
         fn outputs(&self, count: usize) -> [f32; 8];
     }
 
+    impl AsOutputs for f32 {
+        fn outputs(&self, _: usize) -> [f32; 8] {
+            [*self, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+        }
+    }
+
     impl AsOutputs for Vec4 {
         fn outputs(&self, count: usize) -> [f32; 8] {
             if count == 2 {
@@ -298,6 +316,7 @@ mod tests {
                 }
             }
         }
+        check::<1>();
         check::<2>();
         check::<4>();
         check::<8>();

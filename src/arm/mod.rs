@@ -126,8 +126,7 @@ impl ArmModel {
                 plane_deg: f64::from(baked.nominal_deg[1]),
                 inside_table: baked.inside_table,
                 girdle: baked.unit_girdle().map(|q| q.as_dquat()),
-                twist_rad: twist
-                    .then(|| 2.0 * f64::from(baked.twist.y).atan2(f64::from(baked.twist.w))),
+                twist_rad: twist.then(|| 2.0 * f64::from(baked.twist_tan).atan()),
                 residual_deg: 0.0,
             },
             None => self.solve_exactly(exact, direction),

@@ -191,7 +191,7 @@ impl Solver {
     fn pose_from_direction(&self, baked: &Baked, direction: Vec3) -> Result<ShoulderPose, Error> {
         // Neither the swing nor the twist is unit: GH's normalisation at the
         // end takes their scale out.
-        let humerus = swing_then_twist_f32(swing_from_hanging_f32(direction), baked.twist);
+        let humerus = swing_then_twist_f32(swing_from_hanging_f32(direction), baked.twist_tan);
         self.pose_from_baked(baked, humerus)
     }
 

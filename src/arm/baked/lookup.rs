@@ -41,14 +41,14 @@ pub(crate) struct Baked {
     /// multiple of the unit product, so that the chain's GH = (SC·AC)⁻¹·H,
     /// normalised, need not wait for SC and AC to be normalised first.
     pub(crate) chain: Quat,
-    /// The data's twist about the humerus axis as a rotation about y, times
-    /// a positive factor (the polynomial's half-angle vector, within its fit
-    /// of unit length), when asked for; the identity otherwise. Not an
-    /// `Option`: whoever asks knows, and an `Option` here made the answer's
-    /// own `None` a 16-byte pattern, which callers tested by one wide load
-    /// over two narrower stores (a load the processor cannot forward from
-    /// them, so it waits until they are written out, on every call).
-    pub(crate) twist: Quat,
+    /// The tangent of half the data's twist about the humerus axis (the
+    /// rotation (0, tan, 0, 1) about y, not unit), when asked for; 0
+    /// otherwise. Not an `Option`: whoever asks knows, and an `Option` of
+    /// the twist's rotation made the answer's own `None` a 16-byte pattern,
+    /// which callers tested by one wide load over two narrower stores (a
+    /// load the processor cannot forward from them, so it waits until they
+    /// are written out, on every call).
+    pub(crate) twist_tan: f32,
 }
 
 impl Baked {
@@ -133,14 +133,14 @@ macro_rules! evaluate_at {
                 input,
                 ..
             } = settled_at!(self, cell, e, p);
-            let ([sc, ac, half], chain) = girdle_of(piece, &fit, coefficients, input, twist);
+            let ([sc, ac], twist_tan, chain) = girdle_of(piece, &fit, coefficients, input, twist);
             let (nominal_deg, inside_table) = self.nominal(piece, input);
             Some(Baked {
                 nominal_deg,
                 inside_table,
                 girdle: [sc, ac],
                 chain,
-                twist: half,
+                twist_tan,
             })
         }
     };

@@ -9,8 +9,8 @@
 //!    angles (elevation e, plane p), a tensor polynomial gives the patch's
 //!    nominal (θ, ψ): the inversion itself;
 //! 2. in those nominal coordinates, where the girdle is as smooth as the
-//!    table's interpolation, a second polynomial gives SC, AC and the twist's
-//!    half-angle vector.
+//!    table's interpolation, a second polynomial gives SC, AC and the tangent
+//!    of half the twist.
 //!
 //! The samples come from the forward map, which is cheap: no inversion runs
 //! while building. Each fit is checked on points between its samples, in the
@@ -54,12 +54,14 @@ use glam::Vec4;
 use piece::{AimFit, Fit, NominalRectangle, Piece};
 use std::sync::Arc;
 
-/// Outputs of a fit: θ, ψ; SC and AC (x, y, z, w); the twist's half-angle
-/// vector (cos, sin); the aim of the clavicle line SC → GH (x, y, z, w),
-/// which rig mode reads ([`line_aim`](super::line_aim)).
+/// Outputs of a fit: θ, ψ; SC and AC (x, y, z, w); the tangent of half the
+/// twist (one output where its half-angle vector took two: the twist's
+/// polynomial in half the products, and its rotation (0, tan, 0, 1) needs
+/// no normalisation of its own); the aim of the clavicle line SC → GH (x, y,
+/// z, w), which rig mode reads ([`line_aim`](super::line_aim)).
 const NOMINAL: usize = 2;
 const GIRDLE: usize = 8;
-const TWIST: usize = 2;
+const TWIST: usize = 1;
 const AIM: usize = 4;
 /// The outputs fitted as differences from their value at the piece's
 /// centre ([`Piece::base`](piece::Piece)): all but the aim, which is fitted

@@ -49,8 +49,8 @@ pub(super) struct Piece {
     /// The membership test in stage 2's inputs: the nominal rectangle's
     /// half extents (its margin included) times `nominal_scale`.
     pub(super) input_extent: [f32; 2],
-    /// The outputs at the piece's centre (θ, ψ, SC, AC, the twist's
-    /// half-angle vector): stage 2's polynomials give differences from
+    /// The outputs at the piece's centre (θ, ψ, SC, AC, the tangent of half
+    /// the twist): stage 2's polynomials give differences from
     /// them, which keeps f32's rounding small (stage 1's give the offsets
     /// of its inputs from the centre instead).
     pub(super) base: [f32; OUTPUTS],
@@ -234,11 +234,10 @@ pub(super) fn kernel_point(u: f32, v: f32) -> Vec4 {
     Vec4::new(u, v, u, v)
 }
 
-/// Stage 2: SC, AC (not normalised) and the twist's half-angle vector (as the y and w
-/// of a quaternion, only when asked; identity otherwise) at stage 2's input
-/// (s, t) in `point`'s first two lanes (from [`stage_one`], or
-/// [`stage_two_input`]'s); `coefficients`
-/// start with the piece's (stage 1's first).
+/// Stage 2: SC and AC (not normalised), the tangent of half the twist (only
+/// when asked; 0 otherwise) and SC · AC at stage 2's input (s, t) in
+/// `point`'s first two lanes (from [`stage_one`], or [`stage_two_input`]'s);
+/// `coefficients` start with the piece's (stage 1's first).
 #[inline(always)]
 pub(super) fn girdle_of(
     piece: &Piece,
@@ -246,17 +245,16 @@ pub(super) fn girdle_of(
     coefficients: &[Vec4],
     point: Vec4,
     twist: bool,
-) -> ([Quat; 3], Quat) {
+) -> ([Quat; 2], f32, Quat) {
     let b = &piece.base;
     let g = (fit.girdle)(&coefficients[fit.girdle_offset..], point);
     // The twist's polynomial straight after the girdle's, before the
     // girdle's sums and product: direction calls 1-2.5% faster than with it
     // after them (and 2% slower with it before the girdle's polynomial).
-    let half = if twist {
-        let h = (fit.twist)(&coefficients[fit.twist_offset..], point);
-        Quat::from_xyzw(0.0, b[11] + h[1], 0.0, b[10] + h[0])
+    let tan = if twist {
+        b[10] + (fit.twist)(&coefficients[fit.twist_offset..], point)
     } else {
-        Quat::IDENTITY
+        0.0
     };
     // Four lanes at a time (written lane by lane, the compiler kept SC's
     // four sums apart).
@@ -265,7 +263,7 @@ pub(super) fn girdle_of(
     };
     let (sc, ac) = (quaternion(0), quaternion(4));
     let chain = sc * ac;
-    ([sc, ac, half], chain)
+    ([sc, ac], tan, chain)
 }
 
 /// Stage 2's aim of the clavicle line SC → GH (within its fit of unit

@@ -99,9 +99,9 @@ impl<'a, S: CellSource> Sampler<'a, S> {
 /// Samples per direction of a piece's grid ([`Sampler::grid`]).
 pub(super) const FIT_SAMPLES: [usize; 2] = [10, 12];
 
-/// The patch's outputs at nominal (θ, ψ): the angles, SC and AC, the twist's
-/// half-angle vector, with the rotations in `reference`'s hemispheres if
-/// given, and the aim of the clavicle line (w positive; NaN where the line
+/// The patch's outputs at nominal (θ, ψ): the angles, SC and AC (in
+/// `reference`'s hemispheres if given), the tangent of half the twist (the
+/// same for either sign of its rotation), and the aim of the clavicle line (w positive; NaN where the line
 /// has none, which no fit can then meet); and where the chain points.
 fn sample(
     extension: &Extension,
@@ -112,15 +112,12 @@ fn sample(
     reference: Option<&[f64; SAMPLED]>,
 ) -> Point {
     let sample = extension.sample(source, patch, theta, psi);
-    let twist_half = sample.twist / 2.0;
     let mut girdle = sample.girdle;
-    let mut half = DQuat::from_xyzw(0.0, twist_half.sin(), 0.0, twist_half.cos());
     if let Some(r) = reference {
         for (k, q) in girdle.iter_mut().enumerate() {
             let base = DQuat::from_xyzw(r[2 + 4 * k], r[3 + 4 * k], r[4 + 4 * k], r[5 + 4 * k]);
             *q = align_hemisphere(base, *q);
         }
-        half = align_hemisphere(DQuat::from_xyzw(0.0, r[11], 0.0, r[10]), half);
     }
     let aim = line_aim(gh_line(girdle[0], girdle[1])).map_or([f64::NAN; 4], |q| q.to_array());
     let mut outputs = [0.0; SAMPLED];
@@ -129,8 +126,7 @@ fn sample(
     for (k, q) in girdle.iter().enumerate() {
         outputs[2 + 4 * k..6 + 4 * k].copy_from_slice(&q.to_array());
     }
-    outputs[10] = half.w;
-    outputs[11] = half.y;
+    outputs[10] = (sample.twist / 2.0).tan();
     outputs[OUTPUTS..].copy_from_slice(&aim);
     Point {
         e: theta + sample.elevation_offset,

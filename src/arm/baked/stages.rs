@@ -86,7 +86,7 @@ impl<'a> PieceFit<'a> {
                 [
                     DQuat::from_xyzw(o[2], o[3], o[4], o[5]),
                     DQuat::from_xyzw(o[6], o[7], o[8], o[9]),
-                    DQuat::from_xyzw(0.0, o[11], 0.0, o[10]),
+                    DQuat::from_xyzw(0.0, o[10], 0.0, 1.0),
                 ]
             })
             .collect();
@@ -148,10 +148,11 @@ impl<'a> PieceFit<'a> {
         let mut worst = (0.0f64, 0.0f64);
         for (exact, &input) in self.exact.iter().zip(inputs) {
             let point = kernel_point(input[0], input[1]);
-            let ([sc, ac, half], _) = girdle_of(self.piece, fit, coefficients, point, true);
+            let ([sc, ac], tan, _) = girdle_of(self.piece, fit, coefficients, point, true);
             // Unit, as the run time's poses give them.
             let girdle = tan_half(sc.normalize(), exact[0]).max(tan_half(ac.normalize(), exact[1]));
-            worst = (worst.0.max(girdle), worst.1.max(tan_half(half, exact[2])));
+            let twist = Quat::from_xyzw(0.0, tan, 0.0, 1.0);
+            worst = (worst.0.max(girdle), worst.1.max(tan_half(twist, exact[2])));
         }
         (2.0 * worst.0.atan(), 2.0 * worst.1.atan())
     }

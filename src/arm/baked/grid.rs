@@ -47,17 +47,30 @@ fn grid_chart(direction: Vec3) -> [f32; 2] {
     [ratios.x, turn]
 }
 
-/// The grid cell of a direction (any positive scale) by [`grid_chart`].
+/// Nodes per row of the stored grid: the columns, then a copy of the last
+/// (where the turn is exactly 4, the plane exactly 180°); and rows stored:
+/// the rows, then a copy of the last (the arm exactly straight up). With
+/// them, a cell's coordinates need no clamp to the grid.
+pub(super) const NODE_COLUMNS: usize = GRID_COLUMNS + 1;
+pub(super) const NODE_ROWS: usize = GRID_ROWS + 1;
+
+/// The grid node of a direction (any positive scale) by [`grid_chart`],
+/// in the stored grid ([`NODE_COLUMNS`] per row).
+///
+/// The chart's height lies in −1..=1 and its turn in 0..=4 for every
+/// finite direction (each a ratio to a sum that holds its numerator, which
+/// f32 rounds no further out), so the row lies in 0..=60 and the column in
+/// 0..=120: the stored grid's last row and column take the top edges, and
+/// the clamp the row and column took (on the chain of loads every
+/// evaluation waits on) is not needed. Through i32, whose conversion is one
+/// instruction (and its saturation's tests beside it; NaN gives 0); to
+/// usize it takes a dozen.
 #[inline(always)]
 pub(super) fn grid_cell(direction: Vec3) -> usize {
     let [height, turn] = grid_chart(direction);
-    // Through i32, whose conversion is one instruction and a clamp (to
-    // usize it takes a dozen).
-    let index =
-        |coordinate: f32, count: usize| (coordinate as i32).clamp(0, count as i32 - 1) as usize;
-    let row = index((height + 1.0) * (GRID_ROWS as f32 / 2.0), GRID_ROWS);
-    let column = index(turn * (GRID_COLUMNS as f32 / 4.0), GRID_COLUMNS);
-    row * GRID_COLUMNS + column
+    let row = ((height + 1.0) * (GRID_ROWS as f32 / 2.0)) as i32 as usize;
+    let column = (turn * (GRID_COLUMNS as f32 / 4.0)) as i32 as usize;
+    row * NODE_COLUMNS + column
 }
 
 /// The direction (f32, unit in the chart's L1 sense) at chart coordinates
@@ -164,7 +177,14 @@ impl BakedMap {
                 *node = [0, 0, NO_PIECE, NO_PIECE];
             }
         }
-        grid
+        // Stored with a copy of the last column after each row, and of the
+        // last row after the rows (see [`NODE_COLUMNS`]).
+        (0..NODE_ROWS)
+            .flat_map(|row| (0..NODE_COLUMNS).map(move |column| (row, column)))
+            .map(|(row, column)| {
+                grid[row.min(GRID_ROWS - 1) * GRID_COLUMNS + column.min(GRID_COLUMNS - 1)]
+            })
+            .collect()
     }
 }
 
@@ -188,9 +208,42 @@ mod tests {
                     assert!((f64::from(h) - height).abs() < 1e-6, "{row} {column}");
                     assert!((f64::from(t) - turn).abs() < 1e-6, "{row} {column}");
                 }
-                assert_eq!(grid_cell(direction), row * GRID_COLUMNS + column);
+                assert_eq!(grid_cell(direction), row * NODE_COLUMNS + column);
             }
         }
+        // Away from the cells' edges, the node is the floor of the chart's
+        // coordinates in cells (the top edges in the stored copies), for
+        // directions of every scale; on an edge, one of the two beside it.
+        let mut state = 0x2545_F491_4F6C_DD1Du64;
+        let mut unit = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut inside, mut edges) = (0, 0);
+        for k in 0..200_000 {
+            let scale = 10f32.powi(k % 9 - 4);
+            let mut axis = || (2.0 * unit() - 1.0) as f32;
+            let direction = Vec3::new(axis(), axis(), axis()) * scale;
+            let [h, t] = grid_chart(direction);
+            let coordinates = [
+                (f64::from(h) + 1.0) * GRID_ROWS as f64 / 2.0,
+                f64::from(t) * GRID_COLUMNS as f64 / 4.0,
+            ];
+            let node = grid_cell(direction);
+            let found = [node / NODE_COLUMNS, node % NODE_COLUMNS];
+            for (x, got) in coordinates.into_iter().zip(found) {
+                if (x - x.round()).abs() < 1e-4 {
+                    edges += 1;
+                    assert!(got.abs_diff(x.round() as usize) <= 1, "{direction:?}");
+                } else {
+                    inside += 1;
+                    assert_eq!(got, x.floor() as usize, "{direction:?} {x}");
+                }
+            }
+        }
+        assert!(inside > 399_000 && edges > 0, "{inside} {edges}");
         let mut last = f32::NEG_INFINITY;
         for k in 0..3600 {
             let plane = (-180.0 + 0.1 * k as f32 + 0.05).to_radians();
@@ -198,12 +251,28 @@ mod tests {
             assert!(turn > last, "{k}");
             last = turn;
         }
+        // The top edges: in the stored copies of the last row and column.
         for scale in [1e-3, 1.0, 1e3] {
             assert_eq!(grid_cell(Vec3::new(0.0, -scale, 0.0)), GRID_COLUMNS / 2);
             assert_eq!(
                 grid_cell(Vec3::new(0.0, scale, -0.0)),
-                (GRID_ROWS - 1) * GRID_COLUMNS + GRID_COLUMNS / 2
+                GRID_ROWS * NODE_COLUMNS + GRID_COLUMNS / 2
             );
+            assert_eq!(
+                grid_cell(Vec3::new(-0.0, 0.0, -scale)),
+                GRID_ROWS / 2 * NODE_COLUMNS + GRID_COLUMNS
+            );
+            // Anywhere, a node of the stored grid.
+            for direction in [
+                Vec3::new(scale, scale, scale),
+                Vec3::new(-scale, f32::MAX, -scale),
+                Vec3::new(f32::MIN_POSITIVE, -scale, -f32::MIN_POSITIVE),
+            ] {
+                assert!(
+                    grid_cell(direction) < NODE_ROWS * NODE_COLUMNS,
+                    "{direction:?}"
+                );
+            }
             assert_eq!(direction_angles_deg(Vec3::new(0.0, -scale, 0.0))[1], 0.0);
         }
     }

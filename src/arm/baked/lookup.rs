@@ -302,8 +302,11 @@ impl BakedMap {
     evaluate_at! {
         /// The baked answer at the direction angles (e, p) (degrees):
         /// elevation from hanging, plane from the front; `cell` is the
-        /// direction's [`grid_cell`]. A call of its own in single calls.
-        #[inline]
+        /// direction's [`grid_cell`]. A call of its own in single calls:
+        /// marked, since the compiler inlines it into the exports once its
+        /// grid's cell is a few instructions shorter (singles 13-15% slower,
+        /// see [`BakedMap::evaluate_at_inlined`]).
+        #[inline(never)]
         fn evaluate_at
     }
 

@@ -102,7 +102,7 @@ pub(crate) struct BakedMap {
     /// table's knots), by node index, in order: read only when neither of
     /// the first two holds the answer, so kept apart, out of the way of the
     /// cache lines the first two share, and only for the nodes that have
-    /// them (1,160 bytes on the shipped table, where a pair for every node
+    /// them (1,184 bytes on the shipped table, where a pair for every node
     /// took 28,800).
     extra: Vec<(u32, [u16; 2])>,
     /// Per piece, what the fit report tells of its fit (`None` where the

@@ -214,13 +214,7 @@ mod tests {
         // Away from the cells' edges, the node is the floor of the chart's
         // coordinates in cells (the top edges in the stored copies), for
         // directions of every scale; on an edge, one of the two beside it.
-        let mut state = 0x2545_F491_4F6C_DD1Du64;
-        let mut unit = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut unit = super::super::unit_stream(0x2545_F491_4F6C_DD1D);
         let (mut inside, mut edges) = (0, 0);
         for k in 0..200_000 {
             let scale = 10f32.powi(k % 9 - 4);

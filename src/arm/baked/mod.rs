@@ -325,6 +325,19 @@ impl BakedMap {
     }
 }
 
+/// Uniform numbers in [0, 1) from a seed (xorshift64), for the tests'
+/// sample directions: the same stream on every run.
+#[cfg(test)]
+fn unit_stream(seed: u64) -> impl FnMut() -> f64 {
+    let mut state = seed;
+    move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -47,8 +47,8 @@ pub(super) struct PieceFit<'a> {
     check_inputs: Vec<(f32, f32)>,
     /// Stage 1's normal equations over the samples.
     stage_one_equations: NormalEquations,
-    /// The exact rotations at the check points: SC, AC and the twist's half
-    /// angle (about y).
+    /// The exact rotations at the check points: SC, AC and the twist (about
+    /// y, as (0, tan, 0, 1) of its half angle).
     exact: Vec<[DQuat; 3]>,
 }
 

@@ -56,8 +56,8 @@ use std::sync::Arc;
 
 /// Outputs of a fit: θ, ψ; SC and AC (x, y, z, w); the tangent of half the
 /// twist (one output where its half-angle vector took two: the twist's
-/// polynomial in half the products, and its rotation (0, tan, 0, 1) needs
-/// no normalisation of its own); the aim of the clavicle line SC → GH (x, y,
+/// polynomial in fewer products, four terms to each, and its rotation
+/// (0, tan, 0, 1) needs no normalisation of its own); the aim of the clavicle line SC → GH (x, y,
 /// z, w), which rig mode reads ([`line_aim`](super::line_aim)).
 const NOMINAL: usize = 2;
 const GIRDLE: usize = 8;

@@ -98,8 +98,9 @@ pub(super) fn packed_len<const K: usize>((de, dp): (usize, usize)) -> usize {
 
 /// Coefficients laid out `[(i · (dp + 1) + j) · K + k]` for `u^i v^j` and
 /// output k, as the run time reads them: each row's in four-lane groups,
-/// aligned, so that one packed product covers four coefficients (two terms
-/// of a two-output polynomial, half a term of an eight-output one).
+/// aligned, so that one packed product covers four coefficients (four
+/// terms of a one-output polynomial, two of a two-output one, half a term
+/// of an eight-output one).
 pub(super) fn pack<const K: usize>(coefficients: &[f32], (de, dp): (usize, usize)) -> Vec<Vec4> {
     let row = (dp + 1) * K;
     let chunks = chunks_per_row(dp + 1, K);
@@ -139,7 +140,8 @@ where
 {
     let (u, v) = (point.x, point.y);
     // Lane groups summed apart: two for eight outputs (outputs 0–3 and
-    // 4–7), one for two (the lanes hold outputs 0, 1, 0, 1).
+    // 4–7), one for two (the lanes hold outputs 0, 1, 0, 1) and for one
+    // (four terms' shares of it).
     let groups = K.div_ceil(4);
     let chunks = chunks_per_row(COLUMNS, K);
     let coefficients = &coefficients[..ROWS * chunks];

@@ -103,7 +103,7 @@ pub(crate) struct BakedMap {
     /// the first two holds the answer, so kept apart, out of the way of the
     /// cache lines the first two share, and only for the nodes that have
     /// them (1,184 bytes on the shipped table, where a pair for every node
-    /// took 28,800).
+    /// took 29,524).
     extra: Vec<(u32, [u16; 2])>,
     /// Per piece, what the fit report tells of its fit (`None` where the
     /// reference answers), its worst errors included; never read at run

@@ -101,8 +101,9 @@ pub(super) const FIT_SAMPLES: [usize; 2] = [10, 12];
 
 /// The patch's outputs at nominal (θ, ψ): the angles, SC and AC (in
 /// `reference`'s hemispheres if given), the tangent of half the twist (the
-/// same for either sign of its rotation), and the aim of the clavicle line (w positive; NaN where the line
-/// has none, which no fit can then meet); and where the chain points.
+/// same for either sign of its rotation), and the aim of the clavicle line
+/// (w positive; NaN where the line has none, which no fit can then meet);
+/// and where the chain points.
 fn sample(
     extension: &Extension,
     source: &impl CellSource,

@@ -30,9 +30,9 @@ pub(super) struct FastRig {
     /// product and the hanging axis's dozen operations instead of a general
     /// vector rotation and a 3 × 3 product (40 instructions fewer; through
     /// the C ABI rig singles 3-4% faster, batches 2-4%).
-    arm_turn: Mat4,
+    pub(super) arm_turn: Mat4,
     /// `det(S · G⁻¹ · P)`: +1 or −1.
-    arm_sign: f32,
+    pub(super) arm_sign: f32,
     /// `G` in rig axes.
     anatomy_in_thorax: Quat,
     /// A data-frame rotation's vector part in rig axes after the side's
@@ -196,16 +196,17 @@ impl Rig {
     }
 
     /// [`Rig::evaluate_fast`] of four checked inputs, identical to four
-    /// calls, handing each output to `write(k, output)` in order: the baked
-    /// map for all four at once (their direction angles side by side), the
-    /// single call for any lane it does not answer.
+    /// calls, handing each output to `write(k, output)` in order: the arm
+    /// directions and the baked map for all four at once (the directions
+    /// component by component, their angles side by side), the single call
+    /// for any lane they do not answer.
     #[inline]
     pub(super) fn evaluate_four(
         &self,
         inputs: [RigInput; 4],
         mut write: impl FnMut(usize, RigOutput),
     ) -> Result<(), Error> {
-        let arms = inputs.each_ref().map(|input| self.fast_arm(input));
+        let arms = self.fast_arms_four(&inputs);
         // Nearly always all four in f32's range (one test, as in arm mode).
         if !arms.iter().all(Option::is_some) {
             for (k, input) in inputs.iter().enumerate() {
@@ -258,7 +259,7 @@ impl Rig {
     /// f32's working range) and the arm direction in the data's frame, or
     /// `None` where f32 cannot scale Th⁻¹ · U.
     #[inline(always)]
-    fn fast_arm(&self, input: &RigInput) -> Option<(Quat, Vec3)> {
+    pub(super) fn fast_arm(&self, input: &RigInput) -> Option<(Quat, Vec3)> {
         let f = &self.fast;
         // Th⁻¹ · U need not be unit: the arm direction's scale does not
         // matter and the upper arm's local rotation is normalised at the end.
@@ -552,6 +553,72 @@ mod tests {
             }
         }
         assert!(flipped > 100 && kept > 100, "{flipped} {kept}");
+    }
+
+    /// Four inputs' arm directions at once are each input's own, bit for
+    /// bit, on a rig with general axes (its 4 × 4 product full), for
+    /// thoraxes and upper arms of every scale: groups all within f32's
+    /// working scale (answered component by component) and groups with a
+    /// lane outside it, or one f32 cannot normalise (lane by lane).
+    #[test]
+    fn four_arms_at_once_are_the_single_calls_arms() {
+        let solver = Solver::new(Options::default()).unwrap();
+        let bone = |rotation: Quat, position: Vec3| Bone { rotation, position };
+        let tilt = Quat::from_euler(glam::EulerRot::YXZ, 0.3, -0.2, 0.1);
+        let description = RigDescription {
+            axes: Axes::Unity,
+            up: None,
+            forward: None,
+            thorax: bone(tilt, Vec3::ZERO),
+            clavicle: bone(tilt, Vec3::new(0.02, 0.0, 0.025)),
+            scapula: None,
+            upper_arm: bone(tilt.inverse(), Vec3::new(0.17, 0.01, 0.02)),
+            elbow: Vec3::new(0.19, -0.27, 0.03),
+        };
+        let rig = Rig::new(&solver, &description).unwrap();
+        let mut state = 0x2545_F491_4F6C_DD1Du64;
+        let mut unit = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f32 / (1u64 << 53) as f32
+        };
+        let (mut at_once, mut lane_by_lane) = (0, 0);
+        for group in 0..4000 {
+            let inputs: [RigInput; 4] = std::array::from_fn(|_| {
+                let mut quat = || {
+                    let q = Quat::from_xyzw(unit() - 0.5, unit() - 0.5, unit() - 0.5, unit() - 0.5);
+                    // Mostly near unit; every 16th group scaled widely.
+                    let exponent = if group % 16 == 0 {
+                        24.0 * unit() - 12.0
+                    } else {
+                        0.0
+                    };
+                    q * 10f32.powf(exponent)
+                };
+                RigInput {
+                    thorax: quat(),
+                    upper_arm: quat(),
+                    clavicle_local: Quat::IDENTITY,
+                    weight: 1.0,
+                }
+            });
+            let singles = inputs.each_ref().map(|input| rig.fast_arm(input));
+            assert_eq!(rig.fast_arms_four(&inputs), singles, "group {group}");
+            let in_range = inputs.iter().all(|input| {
+                let q = input.thorax.conjugate() * input.upper_arm;
+                (1e-8..1e8).contains(&q.length_squared())
+            });
+            if in_range {
+                at_once += 1;
+            } else {
+                lane_by_lane += 1;
+            }
+        }
+        assert!(
+            at_once > 3000 && lane_by_lane > 50,
+            "{at_once} {lane_by_lane}"
+        );
     }
 
     /// The f64 path's aim for a line and a bind offset (the offset's turns

@@ -1,19 +1,22 @@
-//! Rig mode's batch step for four frames at once, component by component:
-//! the fast path's outputs ([`Rig::aim_output`](super::Rig)) for four
-//! baked aims of the clavicle line with each scalar operation done for the
-//! four in one register, where the single call does the same operations one
-//! frame at a time, several of them in one lane of a register.
+//! Rig mode's batch steps for four frames at once, component by component,
+//! with each scalar operation done for the four in one register where the
+//! single call does the same operations one frame at a time, several of
+//! them in one lane of a register: the arm directions from the inputs
+//! ([`Rig::fast_arms_four`], every rig and weight: rig batches 8–12%
+//! faster on every set, `glm_peer`), and the fast path's outputs
+//! ([`Rig::aim_output`](super::Rig)) from four baked aims of the clavicle
+//! line (only the common case, weight 1 and no scapula bone; the other
+//! cases take the single call's path lane by lane).
 //!
-//! Only the common case: weight 1 and no scapula bone (the other cases take
-//! the single call's path lane by lane), and only on x86 and x86-64, whose
-//! glam arithmetic (SSE2) the lanes replicate. Every operation is the single
-//! call's, in its order (glam's quaternion product and 4 × 4 product
-//! written out as glam's SSE2 code computes them, its dot products with
-//! glam's grouping), so each output is the single call's bit for bit: the
-//! batch tests compare them exactly.
+//! Only on x86 and x86-64, whose glam arithmetic (SSE2) the lanes
+//! replicate. Every operation is the single call's, in its order (glam's
+//! quaternion product and 4 × 4 product written out as glam's SSE2 code
+//! computes them, its dot products with glam's grouping), so each output
+//! is the single call's bit for bit: the batch tests compare them exactly.
 
-use super::{Rig, RigOutput};
-use glam::{Mat4, Quat, Vec4};
+use super::{Rig, RigInput, RigOutput};
+use crate::solver::WORKING_SCALE;
+use glam::{Mat4, Quat, Vec3, Vec4};
 
 /// Four quaternions by component: lane k of `x` is quaternion k's x.
 #[derive(Clone, Copy, Debug)]
@@ -78,6 +81,31 @@ impl Lanes {
         (self.x * self.x + self.z * self.z) + (self.y * self.y + self.w * self.w)
     }
 
+    /// The four quaternions back.
+    #[inline(always)]
+    fn quats(self) -> [Quat; 4] {
+        let by_quat = Mat4::from_cols(self.x, self.y, self.z, self.w).transpose();
+        [
+            by_quat.x_axis,
+            by_quat.y_axis,
+            by_quat.z_axis,
+            by_quat.w_axis,
+        ]
+        .map(Quat::from_vec4)
+    }
+
+    /// Each lane's [`scaled_hanging_axis`](crate::arm::scaled_hanging_axis) times `sign`, component by
+    /// component in the single call's order.
+    #[inline(always)]
+    fn scaled_hanging_axes(self, sign: f32) -> [Vec3; 4] {
+        let Lanes { x, y, z, w } = self;
+        let sign = Vec4::splat(sign);
+        let axis_x = (w * z - x * y) * 2.0 * sign;
+        let axis_y = ((x * x + z * z) - (w * w + y * y)) * sign;
+        let axis_z = (y * z + w * x) * -2.0 * sign;
+        std::array::from_fn(|k| Vec3::new(axis_x[k], axis_y[k], axis_z[k]))
+    }
+
     /// `matrix · q` for each lane, glam's column order:
     /// ((c₀·x + c₁·y) + c₂·z) + c₃·w.
     #[inline(always)]
@@ -97,6 +125,33 @@ impl Lanes {
 }
 
 impl Rig {
+    /// [`Rig::fast_arm`] of four inputs, component by component where glam
+    /// computes with SSE2 (as [`Rig::four_at_once`] explains) and every
+    /// lane's Th⁻¹ · U lies in f32's working scale, as nearly always: the
+    /// single call's values bit for bit (its quaternion product, its
+    /// squared length's test, the constant 4 × 4 product and the hanging
+    /// axis, each in its order); otherwise lane by lane through it.
+    #[inline(always)]
+    pub(super) fn fast_arms_four(&self, inputs: &[RigInput; 4]) -> [Option<(Quat, Vec3)>; 4] {
+        if cfg!(target_feature = "sse2") {
+            let thorax = Lanes::of(inputs.each_ref().map(|input| input.thorax));
+            let upper_arm = Lanes::of(inputs.each_ref().map(|input| input.upper_arm));
+            let relative = thorax.conjugate_times(upper_arm);
+            let length_squared = relative.length_squared();
+            // at_working_scale's range, in every lane.
+            let in_range = length_squared.cmpge(Vec4::splat(WORKING_SCALE[0]))
+                & length_squared.cmplt(Vec4::splat(WORKING_SCALE[1]));
+            if in_range.all() {
+                let directions = relative
+                    .transformed(&self.fast.arm_turn)
+                    .scaled_hanging_axes(self.fast.arm_sign);
+                let upper_arms = relative.quats();
+                return std::array::from_fn(|k| Some((upper_arms[k], directions[k])));
+            }
+        }
+        inputs.each_ref().map(|input| self.fast_arm(input))
+    }
+
     /// Whether [`Rig::aim_outputs_four`] answers frames of these weights:
     /// all at weight 1, on a rig without a scapula bone.
     ///

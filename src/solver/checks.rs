@@ -25,6 +25,10 @@ pub(crate) fn in_batch(index: usize) -> impl Fn(Error) -> Error {
     }
 }
 
+/// The squared lengths [`at_working_scale`] takes as they are: from 1e-8
+/// (included) to 1e8.
+pub(crate) const WORKING_SCALE: [f32; 2] = [1e-8, 1e8];
+
 /// `q` at a scale whose squares f32 holds comfortably, for callers that
 /// read only its direction or normalise what they build from it: `q`
 /// itself when its squared length is within 1e-8..1e8 (a square root and a
@@ -33,7 +37,7 @@ pub(crate) fn in_batch(index: usize) -> impl Fn(Error) -> Error {
 /// cannot (the f64 path normalises or refuses).
 #[inline]
 pub(crate) fn at_working_scale(q: Quat) -> Option<Quat> {
-    if (1e-8..1e8).contains(&q.length_squared()) {
+    if (WORKING_SCALE[0]..WORKING_SCALE[1]).contains(&q.length_squared()) {
         Some(q)
     } else {
         unit_f32(q.to_array()).map(Quat::from_array)

@@ -10,7 +10,7 @@ mod arm;
 mod checks;
 mod paper;
 
-pub(crate) use checks::{at_working_scale, in_batch, unit, unit_f32};
+pub(crate) use checks::{at_working_scale, in_batch, unit, unit_f32, WORKING_SCALE};
 
 use crate::arm::{ArmModel, ArmSolution, CellSource};
 use crate::cell::Cell;

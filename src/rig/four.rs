@@ -44,20 +44,13 @@ impl Lanes {
     /// The four quaternions back, each scaled by its lane of `scale`.
     #[inline(always)]
     fn scaled_quats(self, scale: Vec4) -> [Quat; 4] {
-        let by_quat = Mat4::from_cols(
-            self.x * scale,
-            self.y * scale,
-            self.z * scale,
-            self.w * scale,
-        )
-        .transpose();
-        [
-            by_quat.x_axis,
-            by_quat.y_axis,
-            by_quat.z_axis,
-            by_quat.w_axis,
-        ]
-        .map(Quat::from_vec4)
+        Lanes {
+            x: self.x * scale,
+            y: self.y * scale,
+            z: self.z * scale,
+            w: self.w * scale,
+        }
+        .quats()
     }
 
     /// `self⁻¹ · right` for each lane as glam's SSE2 quaternion product
@@ -94,8 +87,8 @@ impl Lanes {
         .map(Quat::from_vec4)
     }
 
-    /// Each lane's [`scaled_hanging_axis`](crate::arm::scaled_hanging_axis) times `sign`, component by
-    /// component in the single call's order.
+    /// Each lane's [`scaled_hanging_axis`](crate::arm::scaled_hanging_axis)
+    /// times `sign`, component by component in the single call's order.
     #[inline(always)]
     fn scaled_hanging_axes(self, sign: f32) -> [Vec3; 4] {
         let Lanes { x, y, z, w } = self;

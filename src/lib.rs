@@ -70,6 +70,8 @@ mod solver;
 #[path = "../benches/synthetic_table.rs"]
 mod synthetic_table;
 mod table;
+#[cfg(test)]
+mod test_stream;
 
 pub use arm::{direction_angles_deg, direction_from_angles_deg, swing_from_hanging, HUMERUS_AXIS};
 pub use cell::Cell;

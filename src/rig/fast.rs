@@ -576,13 +576,8 @@ mod tests {
             elbow: Vec3::new(0.19, -0.27, 0.03),
         };
         let rig = Rig::new(&solver, &description).unwrap();
-        let mut state = 0x2545_F491_4F6C_DD1Du64;
-        let mut unit = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f32 / (1u64 << 53) as f32
-        };
+        let mut stream = crate::test_stream::unit_stream(0x2545_F491_4F6C_DD1D);
+        let mut unit = move || stream() as f32;
         let (mut at_once, mut lane_by_lane) = (0, 0);
         for group in 0..4000 {
             let inputs: [RigInput; 4] = std::array::from_fn(|_| {

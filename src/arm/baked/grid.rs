@@ -214,7 +214,7 @@ mod tests {
         // Away from the cells' edges, the node is the floor of the chart's
         // coordinates in cells (the top edges in the stored copies), for
         // directions of every scale; on an edge, one of the two beside it.
-        let mut unit = super::super::unit_stream(0x2545_F491_4F6C_DD1D);
+        let mut unit = crate::test_stream::unit_stream(0x2545_F491_4F6C_DD1D);
         let (mut inside, mut edges) = (0, 0);
         for k in 0..200_000 {
             let scale = 10f32.powi(k % 9 - 4);

@@ -404,7 +404,7 @@ mod tests {
         let paper = PaperModel::new(table, Interpolation::SeedSquad);
         let extension = Arc::new(Extension::new(&paper));
         let map = BakedMap::new(&extension, Arc::new(paper.clone()), 1e-3);
-        let mut unit = super::super::unit_stream(0x9E37_79B9_7F4A_7C15);
+        let mut unit = crate::test_stream::unit_stream(0x9E37_79B9_7F4A_7C15);
         for chain in [true, false] {
             // [first, second, an extra one, the walk or none].
             let mut counts = [0usize; 4];

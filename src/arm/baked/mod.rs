@@ -57,8 +57,9 @@ use std::sync::Arc;
 /// Outputs of a fit: θ, ψ; SC and AC (x, y, z, w); the tangent of half the
 /// twist (one output where its half-angle vector took two: the twist's
 /// polynomial in fewer products, four terms to each, and its rotation
-/// (0, tan, 0, 1) needs no normalisation of its own); the aim of the clavicle line SC → GH (x, y,
-/// z, w), which rig mode reads ([`line_aim`](super::line_aim)).
+/// (0, tan, 0, 1) needs no normalisation of its own); the aim of the
+/// clavicle line SC → GH (x, y, z, w), which rig mode reads
+/// ([`line_aim`](super::line_aim)).
 const NOMINAL: usize = 2;
 const GIRDLE: usize = 8;
 const TWIST: usize = 1;
@@ -322,19 +323,6 @@ impl BakedMap {
             }
         }
         reports
-    }
-}
-
-/// Uniform numbers in [0, 1) from a seed (xorshift64), for the tests'
-/// sample directions: the same stream on every run.
-#[cfg(test)]
-fn unit_stream(seed: u64) -> impl FnMut() -> f64 {
-    let mut state = seed;
-    move || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
     }
 }
 

@@ -600,9 +600,10 @@ mod tests {
             });
             let singles = inputs.each_ref().map(|input| rig.fast_arm(input));
             assert_eq!(rig.fast_arms_four(&inputs), singles, "group {group}");
+            let [low, high] = crate::solver::WORKING_SCALE;
             let in_range = inputs.iter().all(|input| {
                 let q = input.thorax.conjugate() * input.upper_arm;
-                (1e-8..1e8).contains(&q.length_squared())
+                (low..high).contains(&q.length_squared())
             });
             if in_range {
                 at_once += 1;

@@ -93,6 +93,17 @@ impl FastRig {
     }
 }
 
+/// `1/√a` and `1/√b` in the lanes of one square root and one division:
+/// the values of `a.sqrt().recip()` and `b.sqrt().recip()` (each lane
+/// rounds as the scalar operation does), with a square root and a division
+/// fewer per call (rig singles 0.4-1% faster through the C ABI on the Zen 5
+/// machine, `glm_peer`, five runs alternating).
+#[inline(always)]
+fn inverse_square_roots(a: f32, b: f32) -> [f32; 2] {
+    let inverse = Vec4::ONE / Vec4::new(a, b, 1.0, 1.0).sqrt();
+    [inverse.x, inverse.y]
+}
+
 /// The linear map `q ↦ left · q · right` on quaternions as a 4 × 4 matrix
 /// (x, y, z, w order): column k is the image of the k-th basis quaternion.
 fn product_matrix(left: DQuat, right: DQuat) -> DMat4 {
@@ -311,11 +322,11 @@ impl Rig {
         };
         // The outputs' lengths are known before their products: their
         // square roots run beside the products instead of after them.
-        let clavicle_scale = clavicle_length_squared.sqrt().recip() * sign;
-        let upper_arm_scale = (clavicle_length_squared * upper_arm.length_squared())
-            .sqrt()
-            .recip()
-            * sign;
+        let [clavicle_scale, upper_arm_scale] = inverse_square_roots(
+            clavicle_length_squared,
+            clavicle_length_squared * upper_arm.length_squared(),
+        )
+        .map(|scale| scale * sign);
         Some(RigOutput {
             clavicle_local: if weight == 0.0 {
                 // Exactly the animation's own rotation, not its round trip.
@@ -444,10 +455,10 @@ impl Rig {
         } else {
             clavicle_length_squared
         };
-        let clavicle_scale = clavicle_length_squared.sqrt().recip();
-        let upper_arm_scale = (parent_length_squared * upper_arm.length_squared())
-            .sqrt()
-            .recip();
+        let [clavicle_scale, upper_arm_scale] = inverse_square_roots(
+            clavicle_length_squared,
+            parent_length_squared * upper_arm.length_squared(),
+        );
         Ok(Some(RigOutput {
             clavicle_local: if weight == 0.0 {
                 // Exactly the animation's own rotation, not its round trip.

@@ -10,7 +10,7 @@ use crate::arm::{
 };
 use crate::error::Error;
 use crate::rotation::{mirror_sagittal, mirror_sagittal_f64};
-use glam::{DQuat, DVec3, Quat, Vec3};
+use glam::{DQuat, DVec3, Quat, Vec3, Vec4};
 
 impl Solver {
     /// Arm mode: the pose whose chain SC·AC·GH is exactly `humerus_in_thorax`
@@ -460,7 +460,6 @@ impl Solver {
     #[inline]
     fn pose_from_baked(&self, baked: &Baked, humerus: Quat) -> Result<ShoulderPose, Error> {
         self.reject_outside_f32(baked)?;
-        let [sc, ac] = baked.unit_girdle();
         // GH's length is known before its product, |SC|·|AC|·|H| (the
         // chain is SC·AC of the same values): its square root runs beside
         // the product rather than after it. Unit within a few f32 ulps
@@ -469,10 +468,19 @@ impl Solver {
         // gave 1.2e-7 and 1.8e-7).
         // Arm batches through the C ABI 2-4% faster (glm_peer, runs
         // alternating); single calls within their noise.
+        // The three lengths in the lanes of one square root and one
+        // division (SC and AC scaled by their reciprocal lengths, within an
+        // ulp of glam's division by the length: unit within 1.7e-7 over
+        // 10^6 random humeri, from 1.6e-7): two of each fewer per call;
+        // through the C ABI on the Zen 5 machine arm singles 1-1.5% faster,
+        // direction batches 5-9% (hanging arms unchanged), every other row
+        // within 1% (glm_peer, six runs alternating).
         let [sc_squared, ac_squared] = baked.girdle.map(Quat::length_squared);
-        let gh_scale = (sc_squared * ac_squared * humerus.length_squared())
-            .sqrt()
-            .recip();
+        let gh_squared = sc_squared * ac_squared * humerus.length_squared();
+        let inverse_lengths = Vec4::ONE / Vec4::new(sc_squared, ac_squared, gh_squared, 1.0).sqrt();
+        let sc = baked.girdle[0] * inverse_lengths.x;
+        let ac = baked.girdle[1] * inverse_lengths.y;
+        let gh_scale = inverse_lengths.z;
         let gh = (baked.chain.conjugate() * humerus) * gh_scale;
         Ok(self.for_side_f32(ShoulderPose { sc, ac, gh }))
     }

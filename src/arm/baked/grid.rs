@@ -68,9 +68,36 @@ pub(super) const NODE_ROWS: usize = GRID_ROWS + 1;
 #[inline(always)]
 pub(super) fn grid_cell(direction: Vec3) -> usize {
     let [height, turn] = grid_chart(direction);
+    node_at(height, turn)
+}
+
+/// The stored grid's node at chart coordinates (height, turn) of
+/// [`grid_chart`].
+#[inline(always)]
+fn node_at(height: f32, turn: f32) -> usize {
     let row = ((height + 1.0) * (GRID_ROWS as f32 / 2.0)) as i32 as usize;
     let column = (turn * (GRID_COLUMNS as f32 / 4.0)) as i32 as usize;
     row * NODE_COLUMNS + column
+}
+
+/// [`grid_cell`] of four directions given component by component (any
+/// positive scales), lane by lane the same nodes: the chart's two divisions
+/// for all four lanes in two, where four single charts take four (one per
+/// direction, its two ratios in the lanes of one), and its selects four at
+/// a time. Batches through the C ABI on the Zen 5 machine (`glm_peer`, five
+/// runs alternating): arm, rig and direction batches 4-7% faster on random,
+/// hanging and overhead arms, on the data chain within 1%.
+#[inline(always)]
+pub(super) fn grid_cells_four(x: Vec4, y: Vec4, z: Vec4) -> [usize; 4] {
+    let around = x.abs() + z.abs();
+    let height = y / (around + y.abs());
+    let across = Vec4::select(around.cmpgt(Vec4::ZERO), x / around, Vec4::ZERO);
+    let turn = Vec4::select(
+        z.cmpge(Vec4::ZERO),
+        2.0 + across,
+        Vec4::select(x.cmpge(Vec4::ZERO), 4.0 - across, -across),
+    );
+    std::array::from_fn(|k| node_at(height[k], turn[k]))
 }
 
 /// The direction (f32, unit in the chart's L1 sense) at chart coordinates
@@ -191,6 +218,37 @@ impl BakedMap {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Four directions at once name the nodes each names alone, for
+    /// directions of every scale, on the axes and the chart's edges (signed
+    /// zeros included) as well as scattered.
+    #[test]
+    fn four_cells_at_once_are_the_single_cells() {
+        let mut unit = crate::test_stream::unit_stream(0x94D0_49BB_1331_11EB);
+        let mut directions: Vec<Vec3> = Vec::new();
+        for a in [-1.0f32, -0.0, 0.0, 0.5, 1.0] {
+            for b in [-1.0f32, -0.0, 0.0, 0.5, 1.0] {
+                for c in [-1.0f32, -0.0, 0.0, 0.5, 1.0] {
+                    if a != 0.0 || b != 0.0 || c != 0.0 {
+                        directions.push(Vec3::new(a, b, c));
+                    }
+                }
+            }
+        }
+        for k in 0..100_000 {
+            let scale = 10f32.powi(k % 9 - 4);
+            let mut axis = || (2.0 * unit() - 1.0) as f32;
+            directions.push(Vec3::new(axis(), axis(), axis()) * scale);
+        }
+        for four in directions.chunks_exact(4) {
+            let component =
+                |f: fn(&Vec3) -> f32| Vec4::from_array(std::array::from_fn(|k| f(&four[k])));
+            let cells = grid_cells_four(component(|d| d.x), component(|d| d.y), component(|d| d.z));
+            for (k, direction) in four.iter().enumerate() {
+                assert_eq!(cells[k], grid_cell(*direction), "{direction:?}");
+            }
+        }
+    }
 
     /// The grid's chart and its inverse agree at every cell's centre (for
     /// directions of any scale), each centre lies in its own cell, the turn

@@ -2,7 +2,7 @@
 //! grid's candidates, rarely a walk), then that piece's two stages.
 
 use super::super::geometry::approximate_atan2_deg_f32x4;
-use super::grid::{grid_cell, NO_PIECE};
+use super::grid::{grid_cell, grid_cells_four, NO_PIECE};
 use super::piece::{
     girdle_of, holds, line_aim_of, nominal_at, plane_from_centre, reaches, stage_one, Fit, Piece,
 };
@@ -94,8 +94,9 @@ pub(crate) fn locate_four(directions: [Vec3; 4]) -> [Located; 4] {
     let horizontal = (x * x + z * z).sqrt();
     let elevation = approximate_atan2_deg_f32x4(horizontal, -y);
     let plane = approximate_atan2_deg_f32x4(x, z);
+    let cells = grid_cells_four(x, y, z);
     std::array::from_fn(|k| Located {
-        cell: grid_cell(directions[k]),
+        cell: cells[k],
         angles_deg: [elevation[k], plane[k]],
     })
 }

@@ -43,22 +43,29 @@ pub fn swing_from_hanging(direction: DVec3) -> DQuat {
     }
 }
 
-/// [`swing_from_hanging`] in f32 for a unit direction, times a positive
-/// factor (callers normalise what they build from it), with `1 − y` taken
-/// as `(x² + z²) / (1 + y)` above the horizon, where the subtraction would
-/// lose the digits that place an arm near straight up: both computed and
-/// one selected, since the sign of y over scattered directions is a coin
-/// flip that a branch would mispredict half the time.
+/// [`swing_from_hanging`] in f32 for a direction of any positive scale
+/// whose length is `length`, times a positive factor (callers normalise
+/// what they build from it): the unit direction's `(−z, 0, x, 1 − y)` times
+/// the length, `(−z, 0, x, length − y)`, which needs the direction's length
+/// but not the direction normalised (a division and three products fewer
+/// per direction call: direction singles through the C ABI 1-1.6% faster
+/// on the Zen 5 machine, `glm_peer`, six runs alternating). `length − y` is taken as `(x² + z²) / (length + y)`
+/// above the horizon, where the subtraction would lose the digits that
+/// place an arm near straight up: both computed and one selected, since the
+/// sign of y over scattered directions is a coin flip that a branch would
+/// mispredict half the time.
 #[inline]
-pub(crate) fn swing_from_hanging_f32(direction: Vec3) -> Quat {
+pub(crate) fn swing_from_hanging_f32(direction: Vec3, length: f32) -> Quat {
     let Vec3 { x, y, z } = direction;
     let horizontal_squared = x * x + z * z;
-    // Straight up as the f64 swing sees it (its quaternion shorter than
-    // 1e-12): the same limit, 180° about z.
-    if (y > 0.0) & (horizontal_squared < 1e-24) {
+    // Straight up as the f64 swing sees it (its unit quaternion shorter
+    // than 1e-12): the same limit, 180° about z. The bound scaled on the
+    // left: on the right it would underflow for short directions (and a
+    // product that overflows is not straight up).
+    if (y > 0.0) & (horizontal_squared * 1e24 < length * length) {
         return Quat::from_xyzw(0.0, 0.0, 1.0, 0.0);
     }
-    let w = select(y > 0.0, horizontal_squared / (1.0 + y), 1.0 - y);
+    let w = select(y > 0.0, horizontal_squared / (length + y), length - y);
     Quat::from_xyzw(-z, 0.0, x, w)
 }
 
@@ -457,9 +464,15 @@ mod tests {
             DVec3::Y,
             DVec3::NEG_Y,
         ] {
-            let f32_swing = swing_from_hanging_f32(d.as_vec3()).normalize().as_dquat();
-            let error = crate::rotation::angle_between(f32_swing, swing_from_hanging(d));
-            assert!(error < 1e-5, "{d:?}: {error}");
+            // At any scale: the length given with it.
+            for scale in [1e-15f32, 1e-6, 1.0, 3.7e5, 1e15] {
+                let scaled = d.as_vec3() * scale;
+                let f32_swing = swing_from_hanging_f32(scaled, scaled.length())
+                    .normalize()
+                    .as_dquat();
+                let error = crate::rotation::angle_between(f32_swing, swing_from_hanging(d));
+                assert!(error < 1e-5, "{d:?} {scale}: {error}");
+            }
         }
         assert!((swing_from_hanging(DVec3::Y) * HUMERUS_AXIS - DVec3::Y).length() < 1e-12);
     }
@@ -501,7 +514,7 @@ mod tests {
         for k in 0..10_000 {
             let a = k as f32 * 0.618;
             let direction = Vec3::new((1.3 * a).sin(), (0.7 * a).cos(), (2.1 * a).sin());
-            let swing = swing_from_hanging_f32(direction);
+            let swing = swing_from_hanging_f32(direction, direction.length());
             let tan_half = (0.5 * (3.7 * a).sin() * 1.7).tan();
             let twist = Quat::from_xyzw(0.0, tan_half, 0.0, 1.0);
             let general = swing * twist;

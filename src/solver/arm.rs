@@ -2,7 +2,7 @@
 //! many, in f32 on the baked map or in f64, the girdle rig mode reads, and
 //! the left side's mirror around them.
 
-use super::checks::{at_working_scale, check_lengths, in_batch, normalisable_f32, unit, unit_f32};
+use super::checks::{at_working_scale, check_lengths, in_batch, normalisable_f32, unit};
 use super::{ArmPosture, OutOfRange, ShoulderPose, ShoulderPoseF64, Side, Solver};
 use crate::arm::{
     scaled_hanging_axis, swing_from_hanging, swing_from_hanging_f32, swing_then_twist_f32,
@@ -170,28 +170,36 @@ impl Solver {
         humerus_axis_in_thorax: Vec3,
     ) -> Result<ShoulderPose, Error> {
         // The baked map reads the direction as given (its angles do not
-        // depend on the scale, which f32 normalises wherever this passes),
-        // so that the normalisation the swing needs runs beside it rather
-        // than before it, on the chain every evaluation starts with.
-        let side = |components| self.to_right_direction_f32(components);
-        let given = humerus_axis_in_thorax.to_array();
-        let fast = unit_f32(given)
-            .and_then(|components| Some((side(components), self.arm.fast(side(given), true)?)));
-        let Some((direction, baked)) = fast else {
+        // depend on the scale) and the swing takes its length (wherever f32
+        // normalises it), so that the length's square root runs beside the
+        // map rather than before it, on the chain every evaluation starts
+        // with.
+        let length_squared = humerus_axis_in_thorax.length_squared();
+        let direction = self.to_right_direction_f32(humerus_axis_in_thorax.to_array());
+        let fast = normalisable_f32(length_squared)
+            .then(|| self.arm.fast(direction, true))
+            .flatten();
+        let Some(baked) = fast else {
             return self
                 .evaluate_direction_f64(humerus_axis_in_thorax.as_dvec3())
                 .map(ShoulderPose::from);
         };
-        self.pose_from_direction(&baked, direction)
+        self.pose_from_direction(&baked, direction, length_squared.sqrt())
     }
 
     /// The fast path's pose for a unit right-side direction from its baked
     /// answer (the twist asked for): the swing from hanging, then the twist.
     #[inline(always)]
-    fn pose_from_direction(&self, baked: &Baked, direction: Vec3) -> Result<ShoulderPose, Error> {
+    fn pose_from_direction(
+        &self,
+        baked: &Baked,
+        direction: Vec3,
+        length: f32,
+    ) -> Result<ShoulderPose, Error> {
         // Neither the swing nor the twist is unit: GH's normalisation at the
         // end takes their scale out.
-        let humerus = swing_then_twist_f32(swing_from_hanging_f32(direction), baked.twist_tan);
+        let swing = swing_from_hanging_f32(direction, length);
+        let humerus = swing_then_twist_f32(swing, baked.twist_tan);
         self.pose_from_baked(baked, humerus)
     }
 
@@ -260,8 +268,11 @@ impl Solver {
         directions: [Vec3; 4],
         mut write: impl FnMut(usize, ShoulderPose),
     ) -> Result<(), Error> {
-        let units = directions.map(|direction| unit_f32(direction.to_array()));
-        if !units.iter().all(Option::is_some) {
+        let lengths_squared = directions.map(Vec3::length_squared);
+        if !lengths_squared
+            .iter()
+            .all(|&length_squared| normalisable_f32(length_squared))
+        {
             for (k, &direction) in directions.iter().enumerate() {
                 write(k, self.evaluate_direction_outlined(direction)?);
             }
@@ -270,11 +281,11 @@ impl Solver {
         let given = directions.map(|direction| self.to_right_direction_f32(direction.to_array()));
         let located = self.arm.locate_four(given);
         for k in 0..4 {
-            let pose = match (units[k], self.arm.fast_located(located[k], true)) {
-                (Some(unit), Some(baked)) => {
-                    self.pose_from_direction(&baked, self.to_right_direction_f32(unit))?
+            let pose = match self.arm.fast_located(located[k], true) {
+                Some(baked) => {
+                    self.pose_from_direction(&baked, given[k], lengths_squared[k].sqrt())?
                 }
-                _ => self.evaluate_direction_outlined(directions[k])?,
+                None => self.evaluate_direction_outlined(directions[k])?,
             };
             write(k, pose);
         }

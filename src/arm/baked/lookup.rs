@@ -111,9 +111,13 @@ pub(crate) fn locate_four(directions: [Vec3; 4]) -> [Located; 4] {
 macro_rules! settled_at {
     ($map:ident, $cell:ident, $e:ident, $p:ident) => {{
         let [first, second] = $map.grid[$cell].map(usize::from);
-        let settled = $map
-            .settles(first, $e, $p)
-            .or_else(|| $map.settles(second, $e, $p));
+        // A match, not `Option::or_else`: the compiler left that closure's
+        // call out of line in some callers (direction batches 18-33%
+        // slower there).
+        let settled = match $map.settles(first, $e, $p) {
+            Some(settled) => Some(settled),
+            None => $map.settles(second, $e, $p),
+        };
         match settled {
             Some(settled) => settled,
             None => $map.settle_rarely($cell, first, $e, $p)?,

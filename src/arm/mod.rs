@@ -40,7 +40,7 @@ pub use geometry::{
 };
 pub(crate) use geometry::{
     scaled_hanging_axis, scaled_rotation, scaled_z_axis, swing_from_hanging_f32,
-    swing_then_twist_f32,
+    swing_then_twist_f32, swings_from_hanging_f32_four,
 };
 
 use baked::BakedMap;

@@ -6,7 +6,7 @@ use super::checks::{at_working_scale, check_lengths, in_batch, normalisable_f32,
 use super::{ArmPosture, OutOfRange, ShoulderPose, ShoulderPoseF64, Side, Solver};
 use crate::arm::{
     scaled_hanging_axis, swing_from_hanging, swing_from_hanging_f32, swing_then_twist_f32,
-    ArmSolution, Baked, BakedAim, HUMERUS_AXIS,
+    swings_from_hanging_f32_four, ArmSolution, Baked, BakedAim, HUMERUS_AXIS,
 };
 use crate::error::Error;
 use crate::rotation::{mirror_sagittal, mirror_sagittal_f64};
@@ -196,9 +196,15 @@ impl Solver {
         direction: Vec3,
         length: f32,
     ) -> Result<ShoulderPose, Error> {
+        self.pose_from_swing(baked, swing_from_hanging_f32(direction, length))
+    }
+
+    /// [`Solver::pose_from_direction`] from the direction's swing
+    /// ([`swing_from_hanging_f32`]).
+    #[inline(always)]
+    fn pose_from_swing(&self, baked: &Baked, swing: Quat) -> Result<ShoulderPose, Error> {
         // Neither the swing nor the twist is unit: GH's normalisation at the
         // end takes their scale out.
-        let swing = swing_from_hanging_f32(direction, length);
         let humerus = swing_then_twist_f32(swing, baked.twist_tan);
         self.pose_from_baked(baked, humerus)
     }
@@ -279,12 +285,15 @@ impl Solver {
             return Ok(());
         }
         let given = directions.map(|direction| self.to_right_direction_f32(direction.to_array()));
+        // The four swings side by side (lane by lane the single calls').
+        let component = |axis: usize| Vec4::from_array(given.map(|direction| direction[axis]));
+        let lengths = Vec4::from_array(lengths_squared).sqrt();
+        let swings =
+            swings_from_hanging_f32_four([component(0), component(1), component(2)], lengths);
         let located = self.arm.locate_four(given);
         for k in 0..4 {
             let pose = match self.arm.fast_located(located[k], true) {
-                Some(baked) => {
-                    self.pose_from_direction(&baked, given[k], lengths_squared[k].sqrt())?
-                }
+                Some(baked) => self.pose_from_swing(&baked, swings[k])?,
                 None => self.evaluate_direction_outlined(directions[k])?,
             };
             write(k, pose);

@@ -49,11 +49,11 @@ pub fn swing_from_hanging(direction: DVec3) -> DQuat {
 /// the length, `(−z, 0, x, length − y)`, which needs the direction's length
 /// but not the direction normalised (a division and three products fewer
 /// per direction call: direction singles through the C ABI 1-1.6% faster
-/// on the Zen 5 machine, `glm_peer`, six runs alternating). `length − y` is taken as `(x² + z²) / (length + y)`
-/// above the horizon, where the subtraction would lose the digits that
-/// place an arm near straight up: both computed and one selected, since the
-/// sign of y over scattered directions is a coin flip that a branch would
-/// mispredict half the time.
+/// on the Zen 5 machine, `glm_peer`, six runs alternating). `length − y`
+/// is taken as `(x² + z²) / (length + y)` above the horizon, where the
+/// subtraction would lose the digits that place an arm near straight up:
+/// both computed and one selected, since the sign of y over scattered
+/// directions is a coin flip that a branch would mispredict half the time.
 #[inline]
 pub(crate) fn swing_from_hanging_f32(direction: Vec3, length: f32) -> Quat {
     let Vec3 { x, y, z } = direction;

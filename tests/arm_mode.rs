@@ -620,3 +620,76 @@ fn the_fit_report_tiles_the_sphere_and_agrees_with_the_summary() {
         }
     }
 }
+
+/// Directions of any length f32 normalises, next to straight up or down as
+/// well as elsewhere: the pose is unit, its humerus points along the
+/// direction, and it is the pose of the same direction at unit length
+/// (within f32's rounding); a batch mixing lengths gives its single calls
+/// bit for bit. (A fuzzed direction of length 5e-13 next to straight up once
+/// gave a GH far from unit, when the swing took every direction as given.)
+#[test]
+fn direction_calls_are_the_same_at_every_length() {
+    // (−3.66e-23, 5.16e-13, 2.86e-43, a subnormal), as the fuzzer gave it.
+    let fuzzed = Vec3::new(
+        f32::from_bits(0x9a31_0000),
+        f32::from_bits(0x2b11_3e31),
+        f32::from_bits(0x0000_00cc),
+    );
+    for side in [Side::Right, Side::Left] {
+        let solver = Solver::new(Options {
+            side,
+            ..Options::default()
+        })
+        .unwrap();
+        let mut directions = vec![fuzzed];
+        for unit in [
+            Vec3::new(1e-13, 1.0, 0.0),
+            Vec3::new(-3e-7, 1.0, 2e-7),
+            Vec3::new(1e-4, 1.0, -1e-4),
+            Vec3::new(0.0, -1.0, 1e-9),
+            Vec3::new(0.3, -0.5, 0.8),
+            Vec3::new(-0.6, 0.1, -0.2),
+        ] {
+            for exponent in -15..=15 {
+                directions.push(unit * 10f32.powi(exponent));
+            }
+        }
+        for &direction in &directions {
+            let pose = solver.evaluate_direction(direction).unwrap();
+            for joint in Joint::ALL {
+                let q = pose.joint(joint);
+                assert!(
+                    q.is_finite() && (q.length() - 1.0).abs() <= 1e-6,
+                    "{direction:?} {q:?}"
+                );
+            }
+            let axis = (pose.sc * pose.ac * pose.gh).as_dquat() * HUMERUS_AXIS;
+            let wanted = direction.as_dvec3().normalize();
+            assert!((axis - wanted).length() <= 1e-5, "{direction:?}");
+            let at_unit_length = solver.evaluate_direction(direction.normalize()).unwrap();
+            for joint in Joint::ALL {
+                let error = angle_between(
+                    pose.joint(joint).as_dquat(),
+                    at_unit_length.joint(joint).as_dquat(),
+                );
+                assert!(error <= 1e-5, "{direction:?} {joint:?}: {error}");
+            }
+        }
+        let identity = shoulder_ik::ShoulderPose {
+            sc: Quat::IDENTITY,
+            ac: Quat::IDENTITY,
+            gh: Quat::IDENTITY,
+        };
+        let mut batch = vec![identity; directions.len()];
+        solver
+            .evaluate_direction_batch(&directions, &mut batch)
+            .unwrap();
+        for (direction, pose) in directions.iter().zip(&batch) {
+            assert_eq!(
+                *pose,
+                solver.evaluate_direction(*direction).unwrap(),
+                "{direction:?}"
+            );
+        }
+    }
+}

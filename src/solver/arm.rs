@@ -2,7 +2,10 @@
 //! many, in f32 on the baked map or in f64, the girdle rig mode reads, and
 //! the left side's mirror around them.
 
-use super::checks::{at_working_scale, check_lengths, in_batch, normalisable_f32, unit};
+use super::checks::{
+    at_working_scale, at_working_scale_squared, check_lengths, in_batch, normalisable_f32,
+    swing_direction_f32, unit,
+};
 use super::{ArmPosture, OutOfRange, ShoulderPose, ShoulderPoseF64, Side, Solver};
 use crate::arm::{
     scaled_hanging_axis, swing_from_hanging, swing_from_hanging_f32, swing_then_twist_f32,
@@ -169,25 +172,24 @@ impl Solver {
         &self,
         humerus_axis_in_thorax: Vec3,
     ) -> Result<ShoulderPose, Error> {
-        // The baked map reads the direction as given (its angles do not
-        // depend on the scale) and the swing takes its length (wherever f32
-        // normalises it), so that the length's square root runs beside the
-        // map rather than before it, on the chain every evaluation starts
-        // with.
-        let length_squared = humerus_axis_in_thorax.length_squared();
-        let direction = self.to_right_direction_f32(humerus_axis_in_thorax.to_array());
-        let fast = normalisable_f32(length_squared)
-            .then(|| self.arm.fast(direction, true))
-            .flatten();
-        let Some(baked) = fast else {
+        // The baked map reads the direction as the swing takes it (its
+        // angles do not depend on the scale), and the swing takes its length,
+        // so that the length's square root runs beside the map rather than
+        // before it, on the chain every evaluation starts with.
+        let fast = swing_direction_f32(humerus_axis_in_thorax).and_then(|(direction, length)| {
+            let direction = self.to_right_direction_f32(direction.to_array());
+            Some((direction, length, self.arm.fast(direction, true)?))
+        });
+        let Some((direction, length, baked)) = fast else {
             return self
                 .evaluate_direction_f64(humerus_axis_in_thorax.as_dvec3())
                 .map(ShoulderPose::from);
         };
-        self.pose_from_direction(&baked, direction, length_squared.sqrt())
+        self.pose_from_direction(&baked, direction, length)
     }
 
-    /// The fast path's pose for a unit right-side direction from its baked
+    /// The fast path's pose for a right-side direction as
+    /// [`swing_direction_f32`] gives it, with its length, from its baked
     /// answer (the twist asked for): the swing from hanging, then the twist.
     #[inline(always)]
     fn pose_from_direction(
@@ -274,10 +276,12 @@ impl Solver {
         directions: [Vec3; 4],
         mut write: impl FnMut(usize, ShoulderPose),
     ) -> Result<(), Error> {
+        // Nearly always all four at the working scale, where the single
+        // call takes each as it is ([`swing_direction_f32`]).
         let lengths_squared = directions.map(Vec3::length_squared);
         if !lengths_squared
             .iter()
-            .all(|&length_squared| normalisable_f32(length_squared))
+            .all(|&length_squared| at_working_scale_squared(length_squared))
         {
             for (k, &direction) in directions.iter().enumerate() {
                 write(k, self.evaluate_direction_outlined(direction)?);

@@ -3,7 +3,7 @@
 //! scale) in f32 and f64.
 
 use crate::error::Error;
-use glam::Quat;
+use glam::{Quat, Vec3};
 
 /// Every length in `inputs` must equal `outputs`.
 pub(super) fn check_lengths(inputs: &[usize], outputs: usize) -> Result<(), Error> {
@@ -37,7 +37,7 @@ pub(crate) const WORKING_SCALE: [f32; 2] = [1e-8, 1e8];
 /// cannot (the f64 path normalises or refuses).
 #[inline]
 pub(crate) fn at_working_scale(q: Quat) -> Option<Quat> {
-    if (WORKING_SCALE[0]..WORKING_SCALE[1]).contains(&q.length_squared()) {
+    if at_working_scale_squared(q.length_squared()) {
         Some(q)
     } else {
         unit_f32(q.to_array()).map(Quat::from_array)
@@ -63,6 +63,29 @@ pub(crate) fn unit_f32<const N: usize>(components: [f32; N]) -> Option<[f32; N]>
     } else {
         None
     }
+}
+
+/// A direction as the f32 swing from hanging takes it, with its length
+/// ([`swing_from_hanging_f32`](crate::arm::swing_from_hanging_f32)): as it
+/// is where its squared length lies in [`WORKING_SCALE`] (the swing's
+/// components, about as long as the direction's horizontal part, then keep
+/// their squares far from f32's smallest numbers even next to straight
+/// up), else normalised as [`unit_f32`] does, with length 1; `None` where
+/// f32 cannot normalise it (the f64 path normalises or refuses).
+#[inline(always)]
+pub(crate) fn swing_direction_f32(direction: Vec3) -> Option<(Vec3, f32)> {
+    let length_squared = direction.length_squared();
+    if at_working_scale_squared(length_squared) {
+        Some((direction, length_squared.sqrt()))
+    } else {
+        unit_f32(direction.to_array()).map(|unit| (Vec3::from_array(unit), 1.0))
+    }
+}
+
+/// Whether a squared length lies in [`WORKING_SCALE`].
+#[inline(always)]
+pub(crate) fn at_working_scale_squared(length_squared: f32) -> bool {
+    (WORKING_SCALE[0]..WORKING_SCALE[1]).contains(&length_squared)
 }
 
 /// The components scaled to unit length (in f64, so any finite non-zero f32

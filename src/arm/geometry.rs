@@ -43,10 +43,21 @@ pub fn swing_from_hanging(direction: DVec3) -> DQuat {
     }
 }
 
-/// [`swing_from_hanging`] in f32 for a direction of any positive scale
-/// whose length is `length`, times a positive factor (callers normalise
-/// what they build from it): the unit direction's `(−z, 0, x, 1 − y)` times
-/// the length, `(−z, 0, x, length − y)`, which needs the direction's length
+/// A direction above the horizon is straight up for the f32 swings where
+/// its horizontal part's square times this is less than its squared
+/// length: where the f64 swing's unit quaternion is shorter than 1e-12.
+/// Scaled on the horizontal side, since the bound times the squared length
+/// would underflow for short directions (and a product that overflows is
+/// not straight up).
+const STRAIGHT_UP_SCALE: f32 = 1e24;
+
+/// [`swing_from_hanging`] in f32 for a direction whose length is `length`,
+/// at the working scale or unit (as `swing_direction_f32` in the solver's
+/// checks gives it: further from unit, the swing's squares can fall among
+/// f32's subnormals next to straight up), times a positive factor (callers
+/// normalise what they build from it): the unit direction's
+/// `(−z, 0, x, 1 − y)` times the length, `(−z, 0, x, length − y)`, which
+/// needs the direction's length
 /// but not the direction normalised (a division and three products fewer
 /// per direction call: direction singles through the C ABI 1-1.6% faster
 /// on the Zen 5 machine, `glm_peer`, six runs alternating). `length − y`
@@ -58,11 +69,8 @@ pub fn swing_from_hanging(direction: DVec3) -> DQuat {
 pub(crate) fn swing_from_hanging_f32(direction: Vec3, length: f32) -> Quat {
     let Vec3 { x, y, z } = direction;
     let horizontal_squared = x * x + z * z;
-    // Straight up as the f64 swing sees it (its unit quaternion shorter
-    // than 1e-12): the same limit, 180° about z. The bound scaled on the
-    // left: on the right it would underflow for short directions (and a
-    // product that overflows is not straight up).
-    if (y > 0.0) & (horizontal_squared * 1e24 < length * length) {
+    // Straight up as the f64 swing sees it: the same limit, 180° about z.
+    if (y > 0.0) & (horizontal_squared * STRAIGHT_UP_SCALE < length * length) {
         return Quat::from_xyzw(0.0, 0.0, 1.0, 0.0);
     }
     let w = select(y > 0.0, horizontal_squared / (length + y), length - y);
@@ -79,7 +87,7 @@ pub(crate) fn swings_from_hanging_f32_four([x, y, z]: [Vec4; 3], length: Vec4) -
     let horizontal_squared = x * x + z * z;
     let above = y.cmpgt(Vec4::ZERO);
     let w = Vec4::select(above, horizontal_squared / (length + y), length - y);
-    let straight_up = above & (horizontal_squared * 1e24).cmplt(length * length);
+    let straight_up = above & (horizontal_squared * STRAIGHT_UP_SCALE).cmplt(length * length);
     let qx = Vec4::select(straight_up, Vec4::ZERO, -z);
     let qz = Vec4::select(straight_up, Vec4::ONE, x);
     let qw = Vec4::select(straight_up, Vec4::ZERO, w);

@@ -101,6 +101,12 @@ impl ArmModel {
         }
     }
 
+    /// [`BakedMap::drop_aim_fits`] (for tests).
+    #[cfg(test)]
+    pub(crate) fn drop_aim_fits(&mut self, keep: impl Fn(usize) -> bool) {
+        self.baked.drop_aim_fits(keep);
+    }
+
     /// SC and AC with the arm hanging, the same for every plane.
     pub(crate) fn rest_girdle(&self) -> [DQuat; 2] {
         self.extension.rest_girdle()

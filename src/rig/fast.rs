@@ -566,6 +566,101 @@ mod tests {
         assert!(flipped > 100 && kept > 100, "{flipped} {kept}");
     }
 
+    /// A rig without a scapula bone where pieces have no aim polynomial
+    /// (a table whose aim fits miss their tolerance; here every other
+    /// piece's dropped) answers there from the baked girdle instead: the
+    /// f64 path's outputs, sign included, and within 1e-5 of the rig on
+    /// the full map, at weights 1, 0.5 and 0, both sides; a batch, whose
+    /// groups of four mix both paths, gives its single calls bit for bit.
+    #[test]
+    fn without_an_aim_polynomial_the_girdle_answers() {
+        for side in [Side::Right, Side::Left] {
+            let solver = Solver::new(Options {
+                side,
+                ..Options::default()
+            })
+            .unwrap();
+            let thinned = solver.without_aim_fits(|piece| piece % 2 == 0);
+            let bone = |rotation: Quat, position: Vec3| Bone { rotation, position };
+            let tilt = Quat::from_euler(glam::EulerRot::YXZ, 0.3, -0.2, 0.1);
+            let mirror = |v: Vec3| match side {
+                Side::Right => v,
+                Side::Left => Vec3::new(-v.x, v.y, v.z),
+            };
+            let description = RigDescription {
+                axes: Axes::Unity,
+                up: None,
+                forward: None,
+                thorax: bone(tilt, Vec3::ZERO),
+                clavicle: bone(tilt, mirror(Vec3::new(0.02, 0.0, 0.025))),
+                scapula: None,
+                upper_arm: bone(tilt.inverse(), mirror(Vec3::new(0.17, 0.01, 0.02))),
+                elbow: mirror(Vec3::new(0.19, -0.27, 0.03)),
+            };
+            let rig = Rig::new(&thinned, &description).unwrap();
+            let full = Rig::new(&solver, &description).unwrap();
+            let animated = Quat::from_euler(glam::EulerRot::XYZ, 0.2, -0.1, 0.3);
+            let (mut from_girdle, mut from_aim, mut answered) = (0, 0, 0);
+            let mut inputs = Vec::new();
+            for k in 0..600 {
+                let height = 1.0 - 2.0 * (k as f32 + 0.5) / 600.0;
+                let around = 2.4 * k as f32;
+                let radius = (1.0 - height * height).sqrt();
+                let elbow = Vec3::new(radius * around.sin(), height, radius * around.cos());
+                let weight = [1.0, 0.5, 0.0][k % 3];
+                let input = RigInput {
+                    thorax: tilt,
+                    upper_arm: tilt * Quat::from_rotation_arc(Vec3::NEG_Y, elbow),
+                    clavicle_local: animated,
+                    weight,
+                };
+                inputs.push(input);
+                let (_, arm) = rig.fast_arm(&input).unwrap();
+                if thinned.line_aim_right_fast(arm).unwrap().is_some() {
+                    from_aim += 1;
+                } else if solver.line_aim_right_fast(arm).unwrap().is_some() {
+                    from_girdle += 1;
+                }
+                let Some(fast) = rig.evaluate_fast(&input).unwrap() else {
+                    continue;
+                };
+                answered += 1;
+                let reference = rig
+                    .evaluate_checked(&input, &rig.frame(&input), Girdle::Fast)
+                    .unwrap();
+                let on_full_map = full.evaluate(&input).unwrap();
+                for (got, want, other) in [
+                    (
+                        fast.clavicle_local,
+                        reference.clavicle_local,
+                        on_full_map.clavicle_local,
+                    ),
+                    (
+                        fast.upper_arm_local,
+                        reference.upper_arm_local,
+                        on_full_map.upper_arm_local,
+                    ),
+                ] {
+                    assert!((got - want).length() < 1e-5, "{k}: {got:?} {want:?}");
+                    assert!((got - other).length() < 1e-5, "{k}: {got:?} {other:?}");
+                }
+                assert_eq!(fast.scapula_local, Quat::IDENTITY);
+                if weight == 0.0 {
+                    assert_eq!(fast.clavicle_local, animated);
+                }
+            }
+            assert!(
+                from_girdle > 100 && from_aim > 100 && answered > 590,
+                "{from_girdle} {from_aim} {answered}"
+            );
+            let mut batch = vec![rig.bind_locals(); inputs.len()];
+            rig.evaluate_batch(&inputs, &mut batch).unwrap();
+            for (input, batched) in inputs.iter().zip(&batch) {
+                assert_eq!(*batched, rig.evaluate(input).unwrap());
+            }
+        }
+    }
+
     /// Four inputs' arm directions at once are each input's own, bit for
     /// bit, on a rig with general axes (its 4 × 4 product full), for
     /// thoraxes and upper arms of every scale: groups all within f32's

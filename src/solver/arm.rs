@@ -420,6 +420,16 @@ impl Solver {
         Ok(Some(baked))
     }
 
+    /// This solver with the aim polynomials of the pieces `keep` refuses
+    /// dropped, as where their fits miss the tolerance (tables other than
+    /// the shipped one): for tests of rig mode's path from the girdle.
+    #[cfg(test)]
+    pub(crate) fn without_aim_fits(&self, keep: impl Fn(usize) -> bool) -> Solver {
+        let mut solver = self.clone();
+        solver.arm.drop_aim_fits(keep);
+        solver
+    }
+
     /// The aim of the data's clavicle line SC → GH for a direction of the
     /// right humerus (any positive scale), from the baked map's polynomial,
     /// with the range policy: what rig mode without a scapula bone builds

@@ -201,6 +201,18 @@ impl BakedMap {
         }
     }
 
+    /// Drops the aim polynomial of every piece `keep` refuses, as if its
+    /// fit had missed the tolerance (for tests of what rig mode does
+    /// without one: the shipped table fits every piece's aim).
+    #[cfg(test)]
+    pub(crate) fn drop_aim_fits(&mut self, keep: impl Fn(usize) -> bool) {
+        for (index, aim) in self.aim_fits.iter_mut().enumerate() {
+            if !keep(index) {
+                *aim = None;
+            }
+        }
+    }
+
     /// A grid node's extra candidates ([`NO_PIECE`](grid::NO_PIECE) where
     /// there are none).
     fn extra_candidates(&self, node: usize) -> [u16; 2] {

@@ -621,6 +621,46 @@ fn the_fit_report_tiles_the_sphere_and_agrees_with_the_summary() {
     }
 }
 
+/// The f64 calls take any finite non-zero quaternion, also where squaring
+/// its components would overflow or underflow f64 (lengths 1e-250 and
+/// 1e250, and a single subnormal component): the same pose as at unit
+/// length, to f64's rounding of the normalisation (SC and AC are the f32
+/// fast path's, unit to f32's rounding).
+#[test]
+fn f64_arm_calls_take_quaternions_beyond_squaring_range() {
+    let solver = solver(Interpolation::SeedSquad);
+    for (elevation, plane) in [(10.0, 0.0), (60.0, 40.0), (150.0, -30.0)] {
+        let humerus = solver
+            .evaluate_f64(elevation, plane)
+            .unwrap()
+            .humerus_in_thorax()
+            * DQuat::from_rotation_y(0.4);
+        let unit_pose = solver.evaluate_arm_f64(humerus).unwrap();
+        for scale in [1e-250, 1e-160, 1e160, 1e250] {
+            let pose = solver.evaluate_arm_f64(humerus * scale).unwrap();
+            for (got, want) in [
+                (pose.sc, unit_pose.sc),
+                (pose.ac, unit_pose.ac),
+                (pose.gh, unit_pose.gh),
+            ] {
+                assert!((got.length() - 1.0).abs() < 1e-6, "{scale}: {got:?}");
+                assert!(angle_between(got, want) < 1e-9, "{scale}: {got:?} {want:?}");
+            }
+        }
+    }
+    // Only one component, subnormal: the humerus is a half turn about x.
+    let half_turn = DQuat::from_xyzw(f64::from_bits(1), 0.0, 0.0, 0.0);
+    let pose = solver.evaluate_arm_f64(half_turn).unwrap();
+    let want = solver
+        .evaluate_arm_f64(DQuat::from_xyzw(1.0, 0.0, 0.0, 0.0))
+        .unwrap();
+    assert_eq!([pose.sc, pose.ac, pose.gh], [want.sc, want.ac, want.gh]);
+    assert!(matches!(
+        solver.evaluate_arm_f64(DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0)),
+        Err(Error::ZeroLength { .. })
+    ));
+}
+
 /// Directions of any length f32 normalises, next to straight up or down as
 /// well as elsewhere: the pose is unit, its humerus points along the
 /// direction, and it is the pose of the same direction at unit length

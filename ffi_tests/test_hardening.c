@@ -115,6 +115,15 @@ static void test_batch_statuses(SikSolver *solver) {
     CHECK_STATUS(sik_solver_evaluate_arm_batch(solver, humeri, SIZE_MAX / 8, out),
                  SIK_ERROR_INVALID_ARGUMENT);
     CHECK(is_sentinel(out, 4));
+    /* A table length no object can have (over PTRDIFF_MAX): an argument
+       error before the text is read, and no solver handed out. */
+    {
+        SikSolver *never = (SikSolver *)(void *)&storage;
+        CHECK_STATUS(sik_solver_new_from_table("x", (size_t)PTRDIFF_MAX + 1u, NULL, &never),
+                     SIK_ERROR_INVALID_ARGUMENT);
+        CHECK(strstr(sik_last_error_message(), "larger than any object") != NULL);
+        CHECK(never == (SikSolver *)(void *)&storage);
+    }
     /* Misaligned arrays and outputs: a status, no undefined behaviour. */
     {
         const float *misaligned_floats = (const float *)(const void *)(bytes + 1);

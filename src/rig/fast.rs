@@ -482,6 +482,15 @@ mod tests {
     use crate::axes::Axes;
     use crate::solver::{Options, Solver};
 
+    /// The k-th of `count` unit directions spread over the sphere along a
+    /// spiral from straight up to straight down.
+    fn spiral(k: usize, count: usize) -> Vec3 {
+        let height = 1.0 - 2.0 * (k as f32 + 0.5) / count as f32;
+        let around = 2.4 * k as f32;
+        let radius = (1.0 - height * height).sqrt();
+        Vec3::new(radius * around.sin(), height, radius * around.cos())
+    }
+
     /// The fast path on the baked aim gives the f64 path's quaternions, sign
     /// included, whatever the bind's offsets (no real bind needs the larger
     /// ones, so they are set on a rig directly): where the f64 path's half
@@ -521,10 +530,7 @@ mod tests {
                 rig.fast = rig.fast_constants();
                 let mut inputs = Vec::new();
                 for k in 0..60 {
-                    let height = 1.0 - 2.0 * (k as f32 + 0.5) / 60.0;
-                    let around = 2.4 * k as f32;
-                    let radius = (1.0 - height * height).sqrt();
-                    let elbow = Vec3::new(radius * around.sin(), height, radius * around.cos());
+                    let elbow = spiral(k, 60);
                     let input = RigInput {
                         thorax: Quat::IDENTITY,
                         upper_arm: Quat::from_rotation_arc(Vec3::NEG_Y, elbow),
@@ -603,10 +609,7 @@ mod tests {
             let (mut from_girdle, mut from_aim, mut answered) = (0, 0, 0);
             let mut inputs = Vec::new();
             for k in 0..600 {
-                let height = 1.0 - 2.0 * (k as f32 + 0.5) / 600.0;
-                let around = 2.4 * k as f32;
-                let radius = (1.0 - height * height).sqrt();
-                let elbow = Vec3::new(radius * around.sin(), height, radius * around.cos());
+                let elbow = spiral(k, 600);
                 let weight = [1.0, 0.5, 0.0][k % 3];
                 let input = RigInput {
                     thorax: tilt,

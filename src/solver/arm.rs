@@ -185,24 +185,13 @@ impl Solver {
                 .evaluate_direction_f64(humerus_axis_in_thorax.as_dvec3())
                 .map(ShoulderPose::from);
         };
-        self.pose_from_direction(&baked, direction, length)
+        self.pose_from_swing(&baked, swing_from_hanging_f32(direction, length))
     }
 
-    /// The fast path's pose for a right-side direction as
-    /// [`swing_direction_f32`] gives it, with its length, from its baked
-    /// answer (the twist asked for): the swing from hanging, then the twist.
-    #[inline(always)]
-    fn pose_from_direction(
-        &self,
-        baked: &Baked,
-        direction: Vec3,
-        length: f32,
-    ) -> Result<ShoulderPose, Error> {
-        self.pose_from_swing(baked, swing_from_hanging_f32(direction, length))
-    }
-
-    /// [`Solver::pose_from_direction`] from the direction's swing
-    /// ([`swing_from_hanging_f32`]).
+    /// The fast path's pose for a right-side direction from its baked
+    /// answer (the twist asked for) and its swing from hanging
+    /// ([`swing_from_hanging_f32`] of the direction as
+    /// [`swing_direction_f32`] gives it): the swing, then the twist.
     #[inline(always)]
     fn pose_from_swing(&self, baked: &Baked, swing: Quat) -> Result<ShoulderPose, Error> {
         // Neither the swing nor the twist is unit: GH's normalisation at the

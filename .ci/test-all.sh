@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs every test of shoulder-ik: rustfmt, clippy -D warnings, cargo test (again
-# built for x86-64-v3 where the processor runs it), then
+# built for x86-64-v3 where the processor runs it), the examples, the
+# validation report's tests and the committed figures drawn again, then
 # the C conformance suites under ctest three times: against the install prefix
 # (with pkg-config), against the build tree with AddressSanitizer + UBSan, and
 # under valgrind memcheck; then the C++ viewer's ctest (headless, xvfb-run).
@@ -51,6 +52,23 @@ echo "== the validation report (docs/report): rustfmt, clippy, its numbers"
 cargo fmt --manifest-path docs/report/Cargo.toml -- --check
 cargo clippy --manifest-path docs/report/Cargo.toml --all-targets -- -D warnings
 cargo test --manifest-path docs/report/Cargo.toml --release
+echo "== the figures: docs/REPORT.md, its SVGs and the girdle map are what the code draws"
+# Drawn again into the build tree and compared byte for byte with the
+# committed files, on x86-64 (where they were drawn: another architecture's
+# libm may round a few pixels otherwise).
+if [ "$(uname -m)" = x86_64 ]; then
+    rm -rf "$build/figures" && mkdir -p "$build/figures"
+    cargo run --release --locked --manifest-path docs/report/Cargo.toml -- "$build/figures"
+    cargo run --release --locked --example girdle_map -- "$build/figures/girdle_map.svg"
+    for figure in "$build"/figures/*; do
+        if ! cmp "$figure" "docs/$(basename "$figure")"; then
+            echo "docs/$(basename "$figure") is not what the code draws now: regenerate it (README, Validation report and Arm mode)"
+            exit 1
+        fi
+    done
+else
+    echo "skipped: the committed figures were drawn on x86-64"
+fi
 
 echo "== library: cargo build through CMake, install to $build/prefix"
 cmake -S . -B "$build/lib" -DCMAKE_BUILD_TYPE=Release

@@ -16,7 +16,7 @@ build=${SIK_BUILD_DIR:-$root/build}
 jobs=$(nproc 2>/dev/null || echo 2)
 
 bash .ci/install-debian-packages.sh cmake g++ make pkg-config valgrind binutils \
-    libglm-dev libglfw3-dev libgl-dev libgl1-mesa-dri libstb-dev xvfb xauth mono-mcs mono-runtime
+    libglm-dev libglfw3-dev libgl-dev libgl1-mesa-dri libstb-dev xvfb xauth mono-mcs mono-runtime python3 python3-numpy
 components=()
 cargo fmt --version >/dev/null 2>&1 || components+=(rustfmt)
 cargo clippy --version >/dev/null 2>&1 || components+=(clippy)
@@ -102,10 +102,12 @@ echo "== cpp_example: the viewer, headless under xvfb-run"
 cmake -S cpp_example -B "$build/example" -DCMAKE_PREFIX_PATH="$build/prefix"
 cmake --build "$build/example" -j "$jobs"
 (cd "$build/example" && ctest --output-on-failure)
-echo "== bindings: C# on Mono, the Unreal module against stub engine types"
+echo "== bindings: C# on Mono, Python (ctypes), the Unreal module against stub engine types"
 cmake -S "bindings/csharp/Tests~" -B "$build/csharp" -DCMAKE_PREFIX_PATH="$build/prefix"
 cmake --build "$build/csharp"
 (cd "$build/csharp" && ctest --output-on-failure)
+cmake -S bindings/python/tests -B "$build/python" -DCMAKE_PREFIX_PATH="$build/prefix"
+(cd "$build/python" && ctest --output-on-failure)
 cmake -S bindings/unreal -B "$build/unreal" -DCMAKE_PREFIX_PATH="$build/prefix" \
     -DSIK_UNREAL_PLUGIN="$build/dist/unreal/ShoulderIk"
 cmake --build "$build/unreal" -j "$jobs"

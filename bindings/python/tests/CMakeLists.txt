@@ -1,0 +1,17 @@
+# The Python bindings' tests: unittest with the system's python3, against
+# the library found by find_package(shoulder_ik) (its file handed to the
+# bindings by SHOULDER_IK_LIBRARY). Nothing is built.
+cmake_minimum_required(VERSION 3.16)
+project(shoulder_ik_python LANGUAGES C)
+find_package(shoulder_ik 0.2 CONFIG REQUIRED)
+find_package(Python3 3.8 COMPONENTS Interpreter REQUIRED)
+enable_testing()
+add_test(NAME python_bindings
+         COMMAND "${CMAKE_COMMAND}" -E env PYTHONDONTWRITEBYTECODE=1 "SHOULDER_IK_LIBRARY=$<TARGET_FILE:shoulder_ik::shoulder_ik>"
+                 "${Python3_EXECUTABLE}" -m unittest -v test_shoulder_ik
+         WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")
+add_test(NAME python_conformance
+         COMMAND "${CMAKE_COMMAND}" -E env PYTHONDONTWRITEBYTECODE=1 "SHOULDER_IK_LIBRARY=$<TARGET_FILE:shoulder_ik::shoulder_ik>"
+                 "${Python3_EXECUTABLE}" test_conformance.py "${CMAKE_CURRENT_SOURCE_DIR}/../../../conformance/vectors.csv"
+         WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")
+set_tests_properties(python_conformance PROPERTIES PASS_REGULAR_EXPRESSION "python conformance: [0-9]+ cases, 0 failed")

@@ -15,3 +15,10 @@ add_test(NAME python_conformance
                  "${Python3_EXECUTABLE}" test_conformance.py "${CMAKE_CURRENT_SOURCE_DIR}/../../../conformance/vectors.csv"
          WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")
 set_tests_properties(python_conformance PROPERTIES PASS_REGULAR_EXPRESSION "python conformance: [0-9]+ cases, 0 failed")
+# The example runs to its last row (the arm straight up, from arm mode).
+add_test(NAME python_example_elevation_sweep
+         COMMAND "${CMAKE_COMMAND}" -E env PYTHONDONTWRITEBYTECODE=1 "SHOULDER_IK_LIBRARY=$<TARGET_FILE:shoulder_ik::shoulder_ik>"
+                 "${Python3_EXECUTABLE}" ../examples/elevation_sweep.py 40 10
+         WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")
+set_tests_properties(python_example_elevation_sweep PROPERTIES
+                     PASS_REGULAR_EXPRESSION "paper,120,40,[-0-9.,]+\narm,120,40,[-0-9.,]+\narm,130,40,.*\narm,180,40,[-0-9.,]+")

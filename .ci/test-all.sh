@@ -107,6 +107,7 @@ cmake -S "bindings/csharp/Tests~" -B "$build/csharp" -DCMAKE_PREFIX_PATH="$build
 cmake --build "$build/csharp"
 (cd "$build/csharp" && ctest --output-on-failure)
 cmake -S bindings/python/tests -B "$build/python" -DCMAKE_PREFIX_PATH="$build/prefix"
+cmake --build "$build/python"
 (cd "$build/python" && ctest --output-on-failure)
 cmake -S bindings/unreal -B "$build/unreal" -DCMAKE_PREFIX_PATH="$build/prefix" \
     -DSIK_UNREAL_PLUGIN="$build/dist/unreal/ShoulderIk"

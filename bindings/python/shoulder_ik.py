@@ -300,16 +300,18 @@ def load_library(path=None):
         except OSError as error:
             errors.append("%s: %s" % (candidate, error))
             continue
-        for name, result, arguments in _SIGNATURES:
-            function = getattr(loaded, name)
-            function.restype = result
-            function.argtypes = arguments
-        found = loaded.sik_version()
-        major, minor = found >> 16, (found >> 8) & 0xFF
+        # The ABI first: a library of another one may lack exports named below.
+        loaded.sik_version.restype = ctypes.c_uint32
+        loaded.sik_version.argtypes = []
+        major, minor, _ = _version_parts(loaded.sik_version())
         if (major, minor) != (ABI_MAJOR, ABI_MINOR):
             raise OSError(
                 "%s has ABI %d.%d; these bindings need %d.%d" % (candidate, major, minor, ABI_MAJOR, ABI_MINOR)
             )
+        for name, result, arguments in _SIGNATURES:
+            function = getattr(loaded, name)
+            function.restype = result
+            function.argtypes = arguments
         _library = loaded
         return loaded
     raise OSError("shoulder-ik's library not found (set SHOULDER_IK_LIBRARY): " + "; ".join(errors))
@@ -325,10 +327,14 @@ def status_name(status):
     return library().sik_status_name(int(status)).decode()
 
 
+def _version_parts(packed):
+    """``sik_version``'s ``(major << 16) | (minor << 8) | patch`` as a tuple."""
+    return (packed >> 16, (packed >> 8) & 0xFF, packed & 0xFF)
+
+
 def version():
     """The library's version as (major, minor, patch)."""
-    found = library().sik_version()
-    return (found >> 16, (found >> 8) & 0xFF, found & 0xFF)
+    return _version_parts(library().sik_version())
 
 
 def _check(status):
@@ -392,6 +398,20 @@ class _Owned:
     _free = None  # the export that releases the handle
     _handle = None
 
+    def _open(self, create, *arguments):
+        """Takes the handle that ``create(*arguments, &handle)`` makes."""
+        handle = ctypes.c_void_p()
+        _check(create(*arguments, ctypes.byref(handle)))
+        self._handle = handle
+
+    def _batch(self, evaluate, values, element, result):
+        """``evaluate(handle, inputs, count, outputs)`` on ``values`` as an
+        array of ``element`` (:func:`_array`), its outputs a new array of ``result``."""
+        inputs, count = _array(values, element)
+        outputs = (result * count)()
+        _check(evaluate(self.handle, inputs, count, outputs))
+        return outputs
+
     def close(self):
         """Releases the handle (a second call does nothing)."""
         handle, self._handle = self._handle, None
@@ -433,13 +453,11 @@ class Solver(_Owned):
         options.interpolation = int(interpolation)
         options.side = int(side)
         options.out_of_range = int(out_of_range)
-        handle = ctypes.c_void_p()
         if table_text is None:
-            _check(self._lib.sik_solver_new(ctypes.byref(options), ctypes.byref(handle)))
+            self._open(self._lib.sik_solver_new, ctypes.byref(options))
         else:
             text = table_text.encode() if isinstance(table_text, str) else bytes(table_text)
-            _check(self._lib.sik_solver_new_from_table(text, len(text), ctypes.byref(options), ctypes.byref(handle)))
-        self._handle = handle
+            self._open(self._lib.sik_solver_new_from_table, text, len(text), ctypes.byref(options))
 
     def evaluate(self, elevation_deg, plane_deg):
         """Paper mode: the pose at humerothoracic elevation and plane of elevation (degrees)."""
@@ -471,17 +489,11 @@ class Solver(_Owned):
 
     def evaluate_arm_batch(self, humeri_in_thorax):
         """Arm mode for many humeri: all or nothing."""
-        humeri, count = _array(humeri_in_thorax, Quat)
-        poses = (ShoulderPose * count)()
-        _check(self._lib.sik_solver_evaluate_arm_batch(self.handle, humeri, count, poses))
-        return poses
+        return self._batch(self._lib.sik_solver_evaluate_arm_batch, humeri_in_thorax, Quat, ShoulderPose)
 
     def evaluate_direction_batch(self, humerus_axes_in_thorax):
         """Direction calls for many directions: all or nothing."""
-        axes, count = _array(humerus_axes_in_thorax, Vec3)
-        poses = (ShoulderPose * count)()
-        _check(self._lib.sik_solver_evaluate_direction_batch(self.handle, axes, count, poses))
-        return poses
+        return self._batch(self._lib.sik_solver_evaluate_direction_batch, humerus_axes_in_thorax, Vec3, ShoulderPose)
 
     def joint_angles(self, pose):
         """A pose's joint angles in the table's Euler sequences (degrees)."""
@@ -501,9 +513,7 @@ class Rig(_Owned):
 
     def __init__(self, solver, desc):
         self._lib = library()
-        handle = ctypes.c_void_p()
-        _check(self._lib.sik_rig_new(solver.handle, ctypes.byref(desc), ctypes.byref(handle)))
-        self._handle = handle
+        self._open(self._lib.sik_rig_new, solver.handle, ctypes.byref(desc))
 
     def evaluate(self, thorax, upper_arm, clavicle_local=(0.0, 0.0, 0.0, 1.0), weight=1.0):
         """One frame: the thorax and upper arm (model space), the animation's clavicle and the weight."""
@@ -514,10 +524,7 @@ class Rig(_Owned):
 
     def evaluate_batch(self, frames):
         """Many frames (``RigInput``s, or tuples of their fields): all or nothing."""
-        inputs, count = _array(frames, RigInput)
-        outputs = (RigOutput * count)()
-        _check(self._lib.sik_rig_evaluate_batch(self.handle, inputs, count, outputs))
-        return outputs
+        return self._batch(self._lib.sik_rig_evaluate_batch, frames, RigInput, RigOutput)
 
 
 def axes_convert_quat(q, from_axes, to_axes):

@@ -1,13 +1,17 @@
 # The Python bindings' tests: unittest with the system's python3, against
 # the library found by find_package(shoulder_ik) (its file handed to the
-# bindings by SHOULDER_IK_LIBRARY). Nothing is built.
+# bindings by SHOULDER_IK_LIBRARY). Built: only a stand-in library of
+# another ABI.
 cmake_minimum_required(VERSION 3.16)
 project(shoulder_ik_python LANGUAGES C)
 find_package(shoulder_ik 0.2 CONFIG REQUIRED)
 find_package(Python3 3.8 COMPONENTS Interpreter REQUIRED)
 enable_testing()
+# A stand-in library of another ABI, which the bindings must refuse.
+add_library(sik_other_abi SHARED other_abi.c)
 add_test(NAME python_bindings
          COMMAND "${CMAKE_COMMAND}" -E env PYTHONDONTWRITEBYTECODE=1 "SHOULDER_IK_LIBRARY=$<TARGET_FILE:shoulder_ik::shoulder_ik>"
+                 "SIK_OTHER_ABI_LIBRARY=$<TARGET_FILE:sik_other_abi>"
                  "${Python3_EXECUTABLE}" -m unittest -v test_shoulder_ik
          WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")
 add_test(NAME python_conformance

@@ -96,6 +96,17 @@ class HeaderAgreement(unittest.TestCase):
         # The library loaded before stays in use.
         self.assertIs(sik.library(), loaded)
 
+    def test_a_library_of_another_abi_is_refused_by_its_version(self):
+        other = os.environ.get("SIK_OTHER_ABI_LIBRARY")
+        if not other:
+            self.skipTest("SIK_OTHER_ABI_LIBRARY names no stand-in library (the ctest suite builds one)")
+        loaded = sik.library()
+        # It exports only sik_version: refused by the version, not by a missing export.
+        with self.assertRaises(OSError) as raised:
+            sik.load_library(other)
+        self.assertIn("has ABI 1.0; these bindings need 0.2", str(raised.exception))
+        self.assertIs(sik.library(), loaded)
+
     def test_enumerations_match_the_header(self):
         for prefix, enumeration in (
             ("SIK_INTERPOLATION_", sik.Interpolation),
@@ -157,7 +168,7 @@ class SolverCalls(unittest.TestCase):
         pose = self.solver.evaluate(90.0, 40.0)
         for joint in (pose.sc, pose.ac, pose.gh):
             self.assertAlmostEqual(length(joint), 1.0, delta=1e-5)
-        # The exact f64 method agrees within the fast path's tolerance.
+        # Another posture gives another girdle (the call reads its inputs).
         self.assertNotEqual(tuple(pose.sc), tuple(self.solver.evaluate(60.0, 40.0).sc))
 
     def test_errors_raise_with_status_and_message(self):

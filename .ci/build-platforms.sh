@@ -11,7 +11,9 @@
 # Then stages the engine packages with those binaries: build/dist/unity/
 # (the Unity package, Runtime/Plugins/<OS>/<CPU>/ with their .meta import
 # settings) and build/dist/unreal/ShoulderIk/ (the Unreal plugin,
-# Source/ThirdParty/shoulder_ik/lib/<platform>/).
+# Source/ThirdParty/shoulder_ik/lib/<platform>/) and build/dist/blender/
+# shoulder_ik_blender.zip (the Blender add-on with the Python bindings and
+# lib/<platform>/, for Edit > Preferences > Add-ons > Install).
 # With --test, also builds the C conformance suites (ffi_tests) for each
 # cross target and runs them under ctest with the target's emulator: Wine for
 # Windows, qemu-aarch64 for ARM64.
@@ -81,4 +83,19 @@ cp include/shoulder_ik.h include/shoulder_ik.hpp "$third_party/include/"
 cp "$dist/x86_64-pc-windows-gnu/bin/shoulder_ik.dll" "$dist/x86_64-pc-windows-gnu/lib/shoulder_ik.lib" "$third_party/lib/Win64/"
 cp "$dist/x86_64-unknown-linux-gnu/lib/libshoulder_ik.so.$so_version" "$third_party/lib/Linux/$soname"
 cp "$dist/aarch64-unknown-linux-gnu/lib/libshoulder_ik.so.$so_version" "$third_party/lib/LinuxArm64/$soname"
+echo "== build-platforms: the Blender add-on ($dist/blender/shoulder_ik_blender.zip)"
+blender_addon=$dist/blender/shoulder_ik_blender
+rm -rf "$dist/blender"
+mkdir -p "$blender_addon/lib/linux-x86_64" "$blender_addon/lib/linux-arm64" "$blender_addon/lib/windows-x86_64"
+cp bindings/blender/shoulder_ik_blender/*.py bindings/python/shoulder_ik.py LICENSE-MIT LICENSE-APACHE "$blender_addon/"
+cp "$dist/x86_64-unknown-linux-gnu/lib/libshoulder_ik.so.$so_version" "$blender_addon/lib/linux-x86_64/$soname"
+cp "$dist/aarch64-unknown-linux-gnu/lib/libshoulder_ik.so.$so_version" "$blender_addon/lib/linux-arm64/$soname"
+cp "$dist/x86_64-pc-windows-gnu/bin/shoulder_ik.dll" "$blender_addon/lib/windows-x86_64/"
+(cd "$dist/blender" && find shoulder_ik_blender -type f | sort | python3 -c '
+import sys, zipfile
+with zipfile.ZipFile("shoulder_ik_blender.zip", "w", zipfile.ZIP_DEFLATED) as archive:
+    for name in sys.stdin.read().split():
+        archive.write(name)
+')
+echo "   $(cd "$dist/blender" && find shoulder_ik_blender -type f | wc -l) files"
 echo "== build-platforms: artifacts in $dist/"

@@ -4,7 +4,9 @@
 # validation report's tests and the committed figures drawn again, then
 # the C conformance suites under ctest three times: against the install prefix
 # (with pkg-config), against the build tree with AddressSanitizer + UBSan, and
-# under valgrind memcheck; then the C++ viewer's ctest (headless, xvfb-run).
+# under valgrind memcheck; then the C++ viewer's ctest (headless, xvfb-run),
+# the bindings' suites (C# on Mono, Python, the Blender add-on inside Blender,
+# the Unreal module against stand-ins), the GLM peer's check and a fuzz smoke.
 #
 # Installs what it needs on a fresh Debian 12 machine that has the Rust
 # toolchain: Debian packages through apt-get when missing, Rust components
@@ -16,7 +18,7 @@ build=${SIK_BUILD_DIR:-$root/build}
 jobs=$(nproc 2>/dev/null || echo 2)
 
 bash .ci/install-debian-packages.sh cmake g++ make pkg-config valgrind binutils \
-    libglm-dev libglfw3-dev libgl-dev libgl1-mesa-dri libstb-dev xvfb xauth mono-mcs mono-runtime python3 python3-numpy
+    libglm-dev libglfw3-dev libgl-dev libgl1-mesa-dri libstb-dev xvfb xauth mono-mcs mono-runtime python3 python3-numpy blender
 components=()
 cargo fmt --version >/dev/null 2>&1 || components+=(rustfmt)
 cargo clippy --version >/dev/null 2>&1 || components+=(clippy)
@@ -102,13 +104,16 @@ echo "== cpp_example: the viewer, headless under xvfb-run"
 cmake -S cpp_example -B "$build/example" -DCMAKE_PREFIX_PATH="$build/prefix"
 cmake --build "$build/example" -j "$jobs"
 (cd "$build/example" && ctest --output-on-failure)
-echo "== bindings: C# on Mono, Python (ctypes), the Unreal module against stub engine types"
+echo "== bindings: C# on Mono, Python (ctypes), the Blender add-on (in Blender, background), the Unreal module against stub engine types"
 cmake -S "bindings/csharp/Tests~" -B "$build/csharp" -DCMAKE_PREFIX_PATH="$build/prefix"
 cmake --build "$build/csharp"
 (cd "$build/csharp" && ctest --output-on-failure)
 cmake -S bindings/python/tests -B "$build/python" -DCMAKE_PREFIX_PATH="$build/prefix"
 cmake --build "$build/python"
 (cd "$build/python" && ctest --output-on-failure)
+cmake -S bindings/blender/tests -B "$build/blender" -DCMAKE_PREFIX_PATH="$build/prefix" \
+    -DSIK_BLENDER_ADDON_ZIP="$build/dist/blender/shoulder_ik_blender.zip"
+(cd "$build/blender" && ctest --output-on-failure)
 cmake -S bindings/unreal -B "$build/unreal" -DCMAKE_PREFIX_PATH="$build/prefix" \
     -DSIK_UNREAL_PLUGIN="$build/dist/unreal/ShoulderIk"
 cmake --build "$build/unreal" -j "$jobs"

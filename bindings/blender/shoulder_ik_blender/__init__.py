@@ -1,0 +1,306 @@
+# SPDX-License-Identifier: MIT OR Apache-2.0
+"""shoulder-ik for Blender: natural shoulders baked onto an armature.
+
+For each side the add-on takes the armature's rest pose as rig mode's
+reference pose and, frame by frame, the animated chest and upper arm; it
+keys the clavicle rotation measured shoulders have for that arm and an
+upper-arm rotation that keeps the arm where the animation put it (the
+shoulder joint moves with the clavicle, as a real one does).
+
+The sidebar's "Shoulder IK" tab (3D viewport, N) holds the settings of
+the active armature; scripts call :func:`sides_of` and
+:func:`rigging.bake`, or the operators ``shoulder_ik.detect_bones``,
+``shoulder_ik.bake`` and ``shoulder_ik.apply_pose``.
+"""
+
+import os
+import platform
+import sys
+
+import bpy
+
+from . import rigging
+
+bl_info = {
+    "name": "shoulder-ik",
+    "author": "The shoulder-ik developers",
+    "version": (0, 2, 1),
+    "blender": (3, 4, 0),
+    "location": "3D Viewport > Sidebar > Shoulder IK",
+    "description": "Natural clavicle motion from measured shoulders (Ludewig et al. 2009), baked onto an armature",
+    "category": "Animation",
+}
+
+_SONAME = "libshoulder_ik.so.%d.%d" % (rigging.sik.ABI_MAJOR, rigging.sik.ABI_MINOR)
+# Where the staged add-on keeps each platform's library (.ci/build-platforms.sh).
+_LIBRARY_FOLDERS = {
+    ("linux", "x86_64"): ("linux-x86_64", _SONAME),
+    ("linux", "aarch64"): ("linux-arm64", _SONAME),
+    ("win32", "AMD64"): ("windows-x86_64", "shoulder_ik.dll"),
+}
+
+
+def load_library():
+    """Loads the library: ``SHOULDER_IK_LIBRARY`` if set, else the staged
+    add-on's ``lib/<platform>/`` copy, else what the bindings find."""
+    if os.environ.get("SHOULDER_IK_LIBRARY"):
+        return rigging.sik.load_library()
+    system = "win32" if sys.platform.startswith("win") else sys.platform
+    folder = _LIBRARY_FOLDERS.get((system, platform.machine()))
+    if folder:
+        path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "lib", *folder)
+        if os.path.exists(path):
+            return rigging.sik.load_library(path)
+    return rigging.sik.load_library()
+
+
+class ShoulderIkSide(bpy.types.PropertyGroup):
+    enabled: bpy.props.BoolProperty(name="Enabled", default=True)
+    upper_arm: bpy.props.StringProperty(name="Upper Arm", description="The upper arm bone")
+    clavicle: bpy.props.StringProperty(name="Clavicle", description="The upper arm's parent bone")
+    chest: bpy.props.StringProperty(name="Chest", description="The clavicle's parent (or an ancestor of it)")
+    forearm: bpy.props.StringProperty(name="Forearm", description="The bone whose head is the elbow")
+    weight: bpy.props.FloatProperty(
+        name="Weight",
+        description="0 leaves the animation's clavicle, 1 is the data's",
+        default=1.0,
+        min=0.0,
+        max=1.0,
+    )
+
+    def bones(self):
+        return rigging.SideBones(self.chest, self.clavicle, self.upper_arm, self.forearm)
+
+    def fill(self, armature, upper_arm):
+        chain = rigging.SideBones.from_upper_arm(armature, upper_arm)
+        self.upper_arm, self.clavicle = chain.upper_arm, chain.clavicle
+        self.chest, self.forearm = chain.chest, chain.forearm
+
+
+class ShoulderIkSettings(bpy.types.PropertyGroup):
+    right: bpy.props.PointerProperty(type=ShoulderIkSide)
+    left: bpy.props.PointerProperty(type=ShoulderIkSide)
+    interpolation: bpy.props.EnumProperty(
+        name="Interpolation",
+        items=[
+            ("SEED_SQUAD", "Squad", "Squad with the seed method's controls (the paper's)"),
+            ("C1_SQUAD", "C1 Squad", "Squad with controls continuous across the knots"),
+            ("SLERP", "Slerp", "Spherical linear interpolation"),
+        ],
+        default="SEED_SQUAD",
+    )
+    forward: bpy.props.EnumProperty(
+        name="Forward",
+        description="The direction the character faces in the armature's space",
+        items=[
+            ("NEG_Y", "-Y", "Facing Blender's front view (the usual)"),
+            ("POS_Y", "+Y", ""),
+            ("NEG_X", "-X", ""),
+            ("POS_X", "+X", ""),
+        ],
+        default="NEG_Y",
+    )
+    use_scene_range: bpy.props.BoolProperty(name="Scene Frame Range", default=True)
+    frame_start: bpy.props.IntProperty(name="Start", default=1)
+    frame_end: bpy.props.IntProperty(name="End", default=250)
+
+
+def sides_of(obj):
+    """The armature's enabled sides with a weight above 0, as rigs
+    (:class:`rigging.SideRig`; close them after use). Raises
+    :class:`rigging.RigError` with what to fix."""
+    if obj is None or obj.type != "ARMATURE":
+        raise rigging.RigError("the active object is not an armature")
+    load_library()
+    settings = obj.shoulder_ik
+    sides = []
+    try:
+        for side_settings, side in ((settings.right, rigging.sik.Side.RIGHT), (settings.left, rigging.sik.Side.LEFT)):
+            if side_settings.enabled and side_settings.weight > 0.0:
+                sides.append(
+                    rigging.SideRig(
+                        obj, side_settings.bones(), side, settings.interpolation, settings.forward, side_settings.weight
+                    )
+                )
+    except (rigging.RigError, OSError):
+        for side in sides:
+            side.close()
+        raise
+    if not sides:
+        raise rigging.RigError("no side is enabled with a weight above 0")
+    return sides
+
+
+class SHOULDER_IK_OT_detect_bones(bpy.types.Operator):
+    """Find the upper arms by common names and the chains around them"""
+
+    bl_idname = "shoulder_ik.detect_bones"
+    bl_label = "Detect Bones"
+    bl_options = {"REGISTER", "UNDO"}
+
+    @classmethod
+    def poll(cls, context):
+        return context.object is not None and context.object.type == "ARMATURE"
+
+    def execute(self, context):
+        obj = context.object
+        right, left = rigging.find_upper_arms(obj)
+        if right is None:
+            self.report({"ERROR"}, "No upper arms by a known name: set each side's upper arm, then Detect From Upper Arm")
+            return {"CANCELLED"}
+        try:
+            obj.shoulder_ik.right.fill(obj, right)
+            obj.shoulder_ik.left.fill(obj, left)
+        except rigging.RigError as error:
+            self.report({"ERROR"}, str(error))
+            return {"CANCELLED"}
+        return {"FINISHED"}
+
+
+class SHOULDER_IK_OT_detect_chain(bpy.types.Operator):
+    """Fill a side's clavicle, chest and forearm from its upper arm"""
+
+    bl_idname = "shoulder_ik.detect_chain"
+    bl_label = "Detect From Upper Arm"
+    bl_options = {"REGISTER", "UNDO"}
+
+    side: bpy.props.EnumProperty(items=[("RIGHT", "Right", ""), ("LEFT", "Left", "")])
+
+    @classmethod
+    def poll(cls, context):
+        return context.object is not None and context.object.type == "ARMATURE"
+
+    def execute(self, context):
+        obj = context.object
+        side = obj.shoulder_ik.right if self.side == "RIGHT" else obj.shoulder_ik.left
+        try:
+            side.fill(obj, side.upper_arm)
+        except rigging.RigError as error:
+            self.report({"ERROR"}, str(error))
+            return {"CANCELLED"}
+        return {"FINISHED"}
+
+
+class SHOULDER_IK_OT_bake(bpy.types.Operator):
+    """Key natural clavicles (and upper arms that keep the animation's arm) over the frame range"""
+
+    bl_idname = "shoulder_ik.bake"
+    bl_label = "Bake Shoulders"
+    bl_options = {"REGISTER", "UNDO"}
+
+    @classmethod
+    def poll(cls, context):
+        return context.object is not None and context.object.type == "ARMATURE"
+
+    def execute(self, context):
+        obj, scene = context.object, context.scene
+        settings = obj.shoulder_ik
+        if settings.use_scene_range:
+            start, end = scene.frame_start, scene.frame_end
+        else:
+            start, end = settings.frame_start, settings.frame_end
+        try:
+            sides = sides_of(obj)
+        except (rigging.RigError, OSError) as error:
+            self.report({"ERROR"}, str(error))
+            return {"CANCELLED"}
+        try:
+            count = rigging.bake(scene, sides, range(start, end + 1))
+        except rigging.RigError as error:
+            self.report({"ERROR"}, str(error))
+            return {"CANCELLED"}
+        finally:
+            for side in sides:
+                side.close()
+        self.report({"INFO"}, "Keyed %d frames on %d side(s)" % (count, len(sides)))
+        return {"FINISHED"}
+
+
+class SHOULDER_IK_OT_apply_pose(bpy.types.Operator):
+    """Set natural clavicles for the current pose (no keys)"""
+
+    bl_idname = "shoulder_ik.apply_pose"
+    bl_label = "Apply to Pose"
+    bl_options = {"REGISTER", "UNDO"}
+
+    @classmethod
+    def poll(cls, context):
+        return context.object is not None and context.object.type == "ARMATURE"
+
+    def execute(self, context):
+        try:
+            sides = sides_of(context.object)
+        except (rigging.RigError, OSError) as error:
+            self.report({"ERROR"}, str(error))
+            return {"CANCELLED"}
+        try:
+            rigging.apply_pose(sides)
+        except rigging.RigError as error:
+            self.report({"ERROR"}, str(error))
+            return {"CANCELLED"}
+        finally:
+            for side in sides:
+                side.close()
+        return {"FINISHED"}
+
+
+class SHOULDER_IK_PT_panel(bpy.types.Panel):
+    bl_label = "Shoulder IK"
+    bl_space_type = "VIEW_3D"
+    bl_region_type = "UI"
+    bl_category = "Shoulder IK"
+
+    @classmethod
+    def poll(cls, context):
+        return context.object is not None and context.object.type == "ARMATURE"
+
+    def draw(self, context):
+        obj = context.object
+        settings = obj.shoulder_ik
+        layout = self.layout
+        layout.operator(SHOULDER_IK_OT_detect_bones.bl_idname)
+        for label, key, side in (("Right", "RIGHT", settings.right), ("Left", "LEFT", settings.left)):
+            box = layout.box()
+            box.prop(side, "enabled", text=label)
+            box.prop_search(side, "upper_arm", obj.data, "bones")
+            box.operator(SHOULDER_IK_OT_detect_chain.bl_idname).side = key
+            for field in ("clavicle", "chest", "forearm"):
+                box.prop_search(side, field, obj.data, "bones")
+            box.prop(side, "weight")
+        layout.prop(settings, "interpolation")
+        layout.prop(settings, "forward")
+        layout.prop(settings, "use_scene_range")
+        if not settings.use_scene_range:
+            row = layout.row()
+            row.prop(settings, "frame_start")
+            row.prop(settings, "frame_end")
+        layout.operator(SHOULDER_IK_OT_bake.bl_idname)
+        layout.operator(SHOULDER_IK_OT_apply_pose.bl_idname)
+        layout.label(text="The rest pose is the reference pose.")
+
+
+_CLASSES = (
+    ShoulderIkSide,
+    ShoulderIkSettings,
+    SHOULDER_IK_OT_detect_bones,
+    SHOULDER_IK_OT_detect_chain,
+    SHOULDER_IK_OT_bake,
+    SHOULDER_IK_OT_apply_pose,
+    SHOULDER_IK_PT_panel,
+)
+
+
+def register():
+    try:  # now, so that scripts using the bindings get this library too
+        load_library()
+    except OSError:
+        pass  # the add-on stays usable for its settings; each bake reports the error
+    for cls in _CLASSES:
+        bpy.utils.register_class(cls)
+    bpy.types.Object.shoulder_ik = bpy.props.PointerProperty(type=ShoulderIkSettings)
+
+
+def unregister():
+    del bpy.types.Object.shoulder_ik
+    for cls in reversed(_CLASSES):
+        bpy.utils.unregister_class(cls)

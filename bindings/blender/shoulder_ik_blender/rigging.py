@@ -1,0 +1,298 @@
+# SPDX-License-Identifier: MIT OR Apache-2.0
+"""Rig mode on a Blender armature: the bones of a side, its reference pose,
+and the clavicle and upper-arm rotations baked into keyframes.
+
+Everything here is in the armature's own space (Blender's "pose space"):
+the object's transform plays no part, as rig mode's model space. Blender's
+quaternions are (w, x, y, z); the library's are (x, y, z, w): the two
+helpers below are the only places that convert.
+
+A pose bone's rotation property (its ``matrix_basis``) is relative to its
+rest pose in its parent, so that with P the parent's pose rotation and R the
+bone's rest rotation relative to the parent's rest, the bone's pose rotation
+is ``P · R · basis``. Rig mode returns engine locals (``P⁻¹ · pose``), so the
+rotation written is ``basis = R⁻¹ · local``.
+"""
+
+import math
+
+from mathutils import Quaternion
+
+try:  # the add-on as staged: the bindings beside this file
+    from . import shoulder_ik as sik
+except ImportError:  # the repository: bindings/python on sys.path
+    import shoulder_ik as sik
+
+# The directions a character can face in the armature's space. Blender's
+# front view looks along +Y, so a character made facing it faces -Y.
+FORWARD_AXES = {
+    "NEG_Y": (0.0, -1.0, 0.0),
+    "POS_Y": (0.0, 1.0, 0.0),
+    "NEG_X": (-1.0, 0.0, 0.0),
+    "POS_X": (1.0, 0.0, 0.0),
+}
+UP = (0.0, 0.0, 1.0)
+
+INTERPOLATIONS = {
+    "SEED_SQUAD": sik.Interpolation.SEED_SQUAD,
+    "SLERP": sik.Interpolation.SLERP,
+    "C1_SQUAD": sik.Interpolation.C1_SQUAD,
+}
+
+
+class RigError(Exception):
+    """A side that cannot be rigged or baked, with what to fix."""
+
+
+def to_sik(q):
+    """A Blender quaternion as the library's (x, y, z, w)."""
+    return (q.x, q.y, q.z, q.w)
+
+
+def from_sik(q):
+    """The library's (x, y, z, w) as a Blender quaternion."""
+    return Quaternion((q.w, q.x, q.y, q.z))
+
+
+class SideBones:
+    """The four bones rig mode needs for one side, by name."""
+
+    def __init__(self, chest, clavicle, upper_arm, forearm):
+        self.chest = chest
+        self.clavicle = clavicle
+        self.upper_arm = upper_arm
+        self.forearm = forearm
+
+    @staticmethod
+    def from_upper_arm(armature, upper_arm):
+        """The chain around an upper arm: its parent the clavicle, the
+        clavicle's parent the chest, its first child the forearm."""
+        bone = armature.data.bones.get(upper_arm)
+        if bone is None:
+            raise RigError("no bone named %r" % upper_arm)
+        clavicle = bone.parent
+        chest = clavicle.parent if clavicle else None
+        if clavicle is None or chest is None:
+            raise RigError("%r needs a parent (the clavicle) and a grandparent (the chest)" % upper_arm)
+        if not bone.children:
+            raise RigError("%r has no child bone (the forearm)" % upper_arm)
+        # The child nearest the upper arm's tail is the forearm (not a twist bone beside it).
+        forearm = min(bone.children, key=lambda child: (child.head_local - bone.tail_local).length)
+        return SideBones(chest.name, clavicle.name, bone.name, forearm.name)
+
+    def check(self, armature):
+        """Every bone present, and the chain rig mode assumes: the upper arm
+        a child of the clavicle (whose local rotation closes the chain)."""
+        bones = armature.data.bones
+        for role in ("chest", "clavicle", "upper_arm", "forearm"):
+            name = getattr(self, role)
+            if not name or bones.get(name) is None:
+                raise RigError("the %s bone %r is not in %r" % (role.replace("_", " "), name, armature.name))
+        if bones[self.upper_arm].parent is None or bones[self.upper_arm].parent.name != self.clavicle:
+            raise RigError("the upper arm %r must be a child of the clavicle %r" % (self.upper_arm, self.clavicle))
+        if len({self.chest, self.clavicle, self.upper_arm, self.forearm}) != 4:
+            raise RigError("the chest, clavicle, upper arm and forearm must be four different bones")
+
+
+# Names of upper arms in common skeletons, right side first: Blender's
+# metarig and Rigify, Mixamo, Unreal's mannequin, and generic ones.
+UPPER_ARM_NAMES = (
+    ("upper_arm.R", "upper_arm.L"),
+    ("DEF-upper_arm.R", "DEF-upper_arm.L"),
+    ("mixamorig:RightArm", "mixamorig:LeftArm"),
+    ("upperarm_r", "upperarm_l"),
+    ("RightArm", "LeftArm"),
+    ("RightUpperArm", "LeftUpperArm"),
+    ("UpperArm.R", "UpperArm.L"),
+    ("upperarm.R", "upperarm.L"),
+    ("arm.R", "arm.L"),
+)
+
+
+def find_upper_arms(armature):
+    """The right and left upper arms' names by the conventions above, or None each."""
+    names = {bone.name for bone in armature.data.bones}
+    for right, left in UPPER_ARM_NAMES:
+        if right in names and left in names:
+            return right, left
+    return None, None
+
+
+def reference_desc(armature, bones, forward="NEG_Y"):
+    """The side's reference pose for rig mode: the armature's rest pose."""
+    bones.check(armature)
+    rest = armature.data.bones
+    desc = sik.RigDesc.default()
+    desc.axes = sik.Axes.ISB  # right-handed, as Blender; up and forward given below
+    desc.up = sik.Vec3(*UP)
+    try:
+        desc.forward = sik.Vec3(*FORWARD_AXES[forward])
+    except KeyError:
+        raise RigError("forward must be one of %s" % ", ".join(FORWARD_AXES)) from None
+    for field, name in (("thorax", bones.chest), ("clavicle", bones.clavicle), ("upper_arm", bones.upper_arm)):
+        bone = rest[name]
+        getattr(desc, field).rotation = sik.Quat(*to_sik(bone.matrix_local.to_quaternion()))
+        getattr(desc, field).position = sik.Vec3(*bone.head_local)
+    desc.elbow = sik.Vec3(*rest[bones.forearm].head_local)
+    return desc
+
+
+def _rest_in_parent(bone):
+    """R: the bone's rest rotation relative to its parent's rest."""
+    own = bone.matrix_local.to_quaternion()
+    if bone.parent is None:
+        return own
+    return bone.parent.matrix_local.to_quaternion().inverted() @ own
+
+
+class SideRig:
+    """One side of an armature in rig mode: its bones, rig and weight."""
+
+    def __init__(self, armature, bones, side, interpolation="SEED_SQUAD", forward="NEG_Y", weight=1.0):
+        if not 0.0 <= weight <= 1.0:
+            raise RigError("the weight must be within 0 and 1 (got %r)" % weight)
+        try:
+            method = INTERPOLATIONS[interpolation]
+        except KeyError:
+            raise RigError("interpolation must be one of %s" % ", ".join(INTERPOLATIONS)) from None
+        desc = reference_desc(armature, bones, forward)
+        self.armature = armature
+        self.bones = bones
+        self.weight = weight
+        rest = armature.data.bones
+        self._clavicle_rest = _rest_in_parent(rest[bones.clavicle])
+        self._upper_arm_rest = _rest_in_parent(rest[bones.upper_arm])
+        self._clavicle_parent = rest[bones.clavicle].parent.name if rest[bones.clavicle].parent else None
+        try:
+            with sik.Solver(interpolation=method, side=side) as solver:
+                self._rig = sik.Rig(solver, desc)
+        except sik.ShoulderIkError as error:
+            raise RigError("%s: %s" % (bones.upper_arm, error.message)) from None
+
+    def close(self):
+        self._rig.close()
+
+    def read_frame(self):
+        """This frame's rig input from the evaluated pose (after animation and
+        constraints), with the clavicle's parent's rotation, which the
+        clavicle's rotation property is relative to."""
+        pose = self.armature.pose.bones
+        chest = pose[self.bones.chest].matrix.to_quaternion()
+        clavicle = pose[self.bones.clavicle].matrix.to_quaternion()
+        upper_arm = pose[self.bones.upper_arm].matrix.to_quaternion()
+        if self._clavicle_parent is None:
+            parent = Quaternion()
+        else:  # the chest, or a bone between it and the clavicle
+            parent = pose[self._clavicle_parent].matrix.to_quaternion()
+        rig_input = sik.RigInput(
+            sik.Quat(*to_sik(chest)),
+            sik.Quat(*to_sik(upper_arm)),
+            sik.Quat(*to_sik(chest.inverted() @ clavicle)),
+            self.weight,
+        )
+        return Frame(rig_input, chest, parent)
+
+    def evaluate(self, frames):
+        """Rig outputs for a list of frames (one batch call)."""
+        try:
+            return self._rig.evaluate_batch([frame.rig_input for frame in frames])
+        except sik.ShoulderIkError as error:
+            raise RigError("%s: %s" % (self.bones.upper_arm, error.message)) from None
+
+    def clavicle_basis(self, frame, output):
+        """The clavicle's rotation property (basis) for a rig output."""
+        clavicle_pose = frame.chest @ from_sik(output.clavicle_local)
+        return ((frame.clavicle_parent @ self._clavicle_rest).inverted() @ clavicle_pose).normalized()
+
+    def upper_arm_basis(self, frame, clavicle_basis):
+        """The upper arm's rotation property (basis) that keeps the frame's
+        upper arm where the animation put it under the clavicle as stored
+        (``clavicle_basis`` read back after rounding to its rotation mode),
+        so that an Euler or axis-angle clavicle's rounding does not move the arm."""
+        clavicle_pose = frame.clavicle_parent @ self._clavicle_rest @ clavicle_basis
+        upper_arm_pose = from_sik(frame.rig_input.upper_arm)
+        return ((clavicle_pose @ self._upper_arm_rest).inverted() @ upper_arm_pose).normalized()
+
+    def write(self, frame, output, key_frame=None, previous=(None, None)):
+        """Sets (and with ``key_frame``, keys) the clavicle and upper arm for
+        a frame's output; returns their rotations for the next frame's ``previous``."""
+        pose = self.armature.pose.bones
+        clavicle, upper_arm = pose[self.bones.clavicle], pose[self.bones.upper_arm]
+        clavicle_set = _write_rotation(clavicle, self.clavicle_basis(frame, output), key_frame, previous[0])
+        stored = clavicle.matrix_basis.to_quaternion()
+        upper_arm_set = _write_rotation(upper_arm, self.upper_arm_basis(frame, stored), key_frame, previous[1])
+        return clavicle_set, upper_arm_set
+
+
+class Frame:
+    """One frame of a side as read: the rig's input, and the chest's and
+    the clavicle's parent's pose rotations (Blender quaternions)."""
+
+    def __init__(self, rig_input, chest, clavicle_parent):
+        self.rig_input = rig_input
+        self.chest = chest
+        self.clavicle_parent = clavicle_parent
+
+
+def _write_rotation(pose_bone, rotation, frame, previous):
+    """Sets a pose bone's rotation in its own rotation mode and keys it at
+    ``frame`` (None: no key). ``previous``: the last value written, for
+    keys that do not flip between a quaternion and its negative or between
+    equivalent Euler angles."""
+    mode = pose_bone.rotation_mode
+    if previous is not None and rotation.dot(previous) < 0.0:
+        rotation = -rotation
+    if mode == "QUATERNION":
+        pose_bone.rotation_quaternion = rotation
+        path = "rotation_quaternion"
+    elif mode == "AXIS_ANGLE":
+        # In double precision: mathutils' to_axis_angle takes an arccosine
+        # of w in floats, which loses small angles (1e-5 rad at a few degrees).
+        w, x, y, z = (float(c) for c in rotation)
+        length = math.sqrt(x * x + y * y + z * z)
+        angle = 2.0 * math.atan2(length, w)
+        axis = (x / length, y / length, z / length) if length > 0.0 else (0.0, 1.0, 0.0)
+        pose_bone.rotation_axis_angle = (angle,) + axis
+        path = "rotation_axis_angle"
+    else:
+        compatible = previous.to_euler(mode) if previous is not None else pose_bone.rotation_euler
+        pose_bone.rotation_euler = rotation.to_euler(mode, compatible)
+        path = "rotation_euler"
+    if frame is not None:
+        pose_bone.keyframe_insert(path, frame=frame, group=pose_bone.name)
+    return rotation
+
+
+def bake(scene, sides, frames):
+    """Bakes every side's clavicle and upper arm into keys at ``frames``.
+
+    All frames are read first (the animation as it is), then evaluated in
+    one batch per side, then keyed, so what is written never feeds what is
+    read. Returns the number of frames keyed. The scene's frame is restored.
+    """
+    frames = list(frames)
+    if not frames:
+        raise RigError("no frames to bake")
+    current = scene.frame_current, scene.frame_subframe
+    read = {id(side): [] for side in sides}
+    try:
+        for frame in frames:
+            scene.frame_set(frame)
+            for side in sides:
+                read[id(side)].append(side.read_frame())
+        outputs = {id(side): side.evaluate(read[id(side)]) for side in sides}
+    finally:
+        scene.frame_set(current[0], subframe=current[1])
+    for side in sides:
+        previous = (None, None)
+        for frame, side_frame, output in zip(frames, read[id(side)], outputs[id(side)]):
+            previous = side.write(side_frame, output, frame, previous)
+    scene.frame_set(current[0], subframe=current[1])
+    return len(frames)
+
+
+def apply_pose(sides):
+    """Sets every side's clavicle and upper arm for the pose as it is now (no keys)."""
+    for side in sides:
+        frame = side.read_frame()
+        side.write(frame, side.evaluate([frame])[0])

@@ -1,0 +1,202 @@
+# SPDX-License-Identifier: MIT OR Apache-2.0
+"""Armatures, clips and measurements shared by the add-on's tests (run
+inside Blender; nothing here imports the bindings, which each test hands in)."""
+
+import math
+
+import bpy
+from mathutils import Matrix, Quaternion, Vector
+
+CHEST_TOP = 1.45
+SIDE_NAMES = {
+    "RIGHT": ("chest", "clavicle.R", "upper_arm.R", "forearm.R"),
+    "LEFT": ("chest", "clavicle.L", "upper_arm.L", "forearm.L"),
+}
+POSE_NAMES = ("chest", "clavicle.R", "clavicle.L", "upper_arm.R", "upper_arm.L")
+
+
+def angle_between(a, b):
+    """The angle of the rotation between two quaternions, in double precision
+    (mathutils keeps floats: its dot product cannot resolve 1e-5 rad)."""
+    aw, ax, ay, az = (float(c) for c in a)
+    bw, bx, by, bz = (float(c) for c in b)
+    w = aw * bw + ax * bx + ay * by + az * bz
+    x = aw * bx - ax * bw - ay * bz + az * by
+    y = aw * by + ax * bz - ay * bw - az * bx
+    z = aw * bz - ax * by + ay * bx - az * bw
+    return 2.0 * math.atan2(math.sqrt(x * x + y * y + z * z), abs(w))
+
+
+def bone_layout(pose, sign):
+    """Heads and tails of one side (sign -1: the right, at -X; +1: the left)."""
+    s = sign
+    layout = {
+        "clavicle": ((0.02 * s, -0.06, 1.42), (0.17 * s, 0.0, 1.45)),
+    }
+    shoulder = Vector((0.17 * s, 0.0, 1.45))
+    if pose == "T":
+        arm = Vector((s, 0.0, 0.0))
+    else:  # an A-pose: 45 degrees down
+        arm = Vector((s, 0.0, -1.0)).normalized()
+    elbow = shoulder + 0.28 * arm
+    wrist = elbow + 0.25 * arm
+    layout["upper_arm"] = (tuple(shoulder), tuple(elbow))
+    layout["forearm"] = (tuple(elbow), tuple(wrist))
+    return layout
+
+
+def build_armature(name, pose="T", names=None, rolls=(0.3, -1.1, 2.0, 0.7)):
+    """An armature root -> chest -> clavicle -> upper arm -> forearm per side."""
+    names = names or {
+        "chest": "chest",
+        ("clavicle", -1): "clavicle.R",
+        ("clavicle", 1): "clavicle.L",
+        ("upper_arm", -1): "upper_arm.R",
+        ("upper_arm", 1): "upper_arm.L",
+        ("forearm", -1): "forearm.R",
+        ("forearm", 1): "forearm.L",
+    }
+    data = bpy.data.armatures.new(name)
+    obj = bpy.data.objects.new(name, data)
+    bpy.context.scene.collection.objects.link(obj)
+    bpy.context.view_layer.objects.active = obj
+    bpy.ops.object.mode_set(mode="EDIT")
+    root = data.edit_bones.new("root")
+    root.head, root.tail = (0, 0, 0.9), (0, 0, 1.1)
+    chest = data.edit_bones.new(names["chest"])
+    chest.head, chest.tail, chest.roll, chest.parent = (0, 0, 1.1), (0, 0, CHEST_TOP), rolls[0], root
+    for sign in (-1, 1):
+        layout = bone_layout(pose, sign)
+        parent = chest
+        for index, role in enumerate(("clavicle", "upper_arm", "forearm")):
+            bone = data.edit_bones.new(names[(role, sign)])
+            bone.head, bone.tail = layout[role]
+            bone.roll = rolls[index + 1] * sign  # mirrored rolls
+            bone.parent = parent
+            bone.use_connect = role != "clavicle"
+            parent = bone
+    bpy.ops.object.mode_set(mode="OBJECT")
+    for pose_bone in obj.pose.bones:
+        pose_bone.rotation_mode = "QUATERNION"
+    return obj
+
+
+def arm_directions(count=24):
+    """Right-arm directions (armature space): frontal, scapular and forward
+    raises from hanging to overhead, then a circle at 60 degrees."""
+    directions = []
+    for plane in (0.0, 30.0, 90.0):  # 0: lateral (frontal plane), 90: forward
+        p = math.radians(plane)
+        for i in range(count):
+            elevation = math.radians(170.0 * i / (count - 1))
+            horizontal = Vector((-math.cos(p), -math.sin(p), 0.0))
+            directions.append(math.sin(elevation) * horizontal + Vector((0.0, 0.0, -math.cos(elevation))))
+    for i in range(count):
+        p = math.radians(-30.0 + 150.0 * i / count)
+        e = math.radians(60.0)
+        directions.append(Vector((-math.sin(e) * math.cos(p), -math.sin(e) * math.sin(p), -math.cos(e))))
+    return directions
+
+
+def animate(obj, directions, names=("upper_arm.R", "upper_arm.L"), clavicles=None, sway=True):
+    """Keys frame 1 at the rest pose, then one frame per direction: the right
+    arm along it, the left arm its mirror image, each with a twist, the
+    chest swaying. Returns the frames' upper-arm rotations as keyed
+    (armature space), read back from Blender's evaluated pose."""
+    scene = bpy.context.scene
+    pose = obj.pose.bones
+    scene.frame_start, scene.frame_end = 1, len(directions) + 1
+    for pose_bone in pose:
+        pose_bone.keyframe_insert("rotation_quaternion", frame=1)
+    rest = {name: obj.data.bones[name].matrix_local.to_quaternion() for name in names}
+    chest_rest = obj.data.bones["chest"].matrix_local.to_quaternion()
+    rest_dir = {name: (obj.data.bones[name].tail_local - obj.data.bones[name].head_local).normalized()
+                for name in names}
+    for index, direction in enumerate(directions):
+        frame = index + 2
+        scene.frame_set(frame)
+        # The chest sways about the armature's X axis (which the left and right mirror alike).
+        chest = pose["chest"]
+        sway_rotation = Quaternion((1, 0, 0), math.radians(6.0) * math.sin(index * 0.4) if sway else 0.0)
+        chest.matrix = Matrix.LocRotScale(chest.matrix.translation, sway_rotation @ chest_rest, Vector((1, 1, 1)))
+        chest.keyframe_insert("rotation_quaternion", frame=frame)
+        for clavicle in clavicles or ():
+            pose[clavicle].rotation_quaternion = Quaternion((0, 0, 1), math.radians(4.0) * math.cos(index * 0.3))
+            pose[clavicle].keyframe_insert("rotation_quaternion", frame=frame)
+        bpy.context.view_layer.update()
+        for name, sign in zip(names, (-1, 1)):
+            wanted = direction if sign < 0 else Vector((-direction.x, direction.y, direction.z))
+            swing = rest_dir[name].rotation_difference(wanted)
+            twist = Quaternion(wanted, math.radians(25.0) * math.sin(index * 0.25) * -sign)
+            rotation = twist @ swing @ rest[name]
+            bone = pose[name]
+            bone.matrix = Matrix.LocRotScale(bone.matrix.translation, rotation, Vector((1, 1, 1)))
+            bpy.context.view_layer.update()
+            if bone.rotation_mode == "QUATERNION":
+                bone.keyframe_insert("rotation_quaternion", frame=frame)
+            else:
+                bone.keyframe_insert("rotation_euler", frame=frame)
+    return read_pose(obj, POSE_NAMES, range(1, len(directions) + 2))
+
+
+def read_pose(obj, names, frames):
+    """{frame: {bone: (rotation, head, tail)}} of Blender's evaluated pose, armature space."""
+    scene = bpy.context.scene
+    result = {}
+    for frame in frames:
+        scene.frame_set(frame)
+        result[frame] = {
+            name: (obj.pose.bones[name].matrix.to_quaternion(), obj.pose.bones[name].head.copy(),
+                   obj.pose.bones[name].tail.copy())
+            for name in names
+        }
+    return result
+
+
+def expected_clavicles(sik, obj, side_names, side, weight, before):
+    """The clavicle's armature-space rotation per frame by the library's rig,
+    its reference pose read from the rest bones by this test's own code."""
+    chest_name, clavicle_name, upper_arm_name, forearm_name = side_names
+    bones = obj.data.bones
+    desc = sik.RigDesc.default()
+    desc.axes = sik.Axes.ISB
+    desc.up = sik.Vec3(0.0, 0.0, 1.0)
+    desc.forward = sik.Vec3(0.0, -1.0, 0.0)
+    for field, name in (("thorax", chest_name), ("clavicle", clavicle_name), ("upper_arm", upper_arm_name)):
+        q = bones[name].matrix_local.to_quaternion()
+        getattr(desc, field).rotation = sik.Quat(q.x, q.y, q.z, q.w)
+        getattr(desc, field).position = sik.Vec3(*bones[name].head_local)
+    desc.elbow = sik.Vec3(*bones[forearm_name].head_local)
+    result = {}
+    with sik.Solver(side=side) as solver, sik.Rig(solver, desc) as rig:
+        for frame, bones_now in before.items():
+            chest = bones_now[chest_name][0]
+            clavicle_local = chest.inverted() @ bones_now[clavicle_name][0]
+            arm = bones_now[upper_arm_name][0]
+            out = rig.evaluate((chest.x, chest.y, chest.z, chest.w), (arm.x, arm.y, arm.z, arm.w),
+                               (clavicle_local.x, clavicle_local.y, clavicle_local.z, clavicle_local.w), weight)
+            c = out.clavicle_local
+            result[frame] = chest @ Quaternion((c.w, c.x, c.y, c.z))
+    return result
+
+
+def rotation_keys(obj, bone_name, path="rotation_quaternion", width=4):
+    action = obj.animation_data.action
+    curves = [action.fcurves.find('pose.bones["%s"].%s' % (bone_name, path), index=i) for i in range(width)]
+    if any(curve is None for curve in curves):
+        return {}
+    frames = sorted({int(point.co[0]) for point in curves[0].keyframe_points})
+    return {frame: tuple(curve.evaluate(frame) for curve in curves) for frame in frames}
+
+
+def clavicle_line(obj, bones_now, clavicle):
+    """The clavicle bone's elevation and retraction (degrees) from head to
+    tail, in the chest's frame as it stood in the rest pose (up +Z, facing
+    -Y), where rig mode adds the data's changes."""
+    chest_now = bones_now["chest"][0]
+    chest_rest = obj.data.bones["chest"].matrix_local.to_quaternion()
+    _, head, tail = bones_now[clavicle]
+    line = (chest_now @ chest_rest.inverted()).inverted() @ (tail - head)
+    elevation = math.degrees(math.asin(line.z / line.length))
+    backward = math.degrees(math.atan2(line.y, abs(line.x)))  # +Y is behind a character facing -Y
+    return elevation, backward

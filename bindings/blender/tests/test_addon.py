@@ -1,0 +1,263 @@
+# SPDX-License-Identifier: MIT OR Apache-2.0
+"""The Blender add-on's tests, run inside Blender:
+
+    blender -b --factory-startup --python-exit-code 1 --python test_addon.py
+
+with SHOULDER_IK_LIBRARY naming the library and PYTHONPATH holding
+bindings/python and bindings/blender. Armatures are built here (a T-pose
+and an A-pose skeleton facing -Y, every bone with its own roll), animated
+(arm raises in three planes and a circle, a swaying chest), baked by the
+add-on, and Blender's evaluated pose read back: the upper arms where the
+animation put them, the clavicles where the library's own rig evaluation
+(made here from the fixture, not through the add-on) puts them.
+"""
+
+import math
+import os
+import re
+import sys
+import unittest
+
+import bpy
+from mathutils import Quaternion, Vector
+
+import shoulder_ik as sik
+import shoulder_ik_blender as addon
+from fixtures import (POSE_NAMES, angle_between, animate, arm_directions, build_armature, clavicle_line,
+                      expected_clavicles, read_pose, rotation_keys)
+from shoulder_ik_blender import rigging
+
+ARM_TOLERANCE = 1e-5  # rad: Blender's float matrices on top of the library's 3.6e-7
+CLAVICLE_TOLERANCE = 1e-5  # rad
+
+
+def configure(obj, right="upper_arm.R", left="upper_arm.L"):
+    bpy.context.view_layer.objects.active = obj
+    obj.shoulder_ik.right.fill(obj, right)
+    obj.shoulder_ik.left.fill(obj, left)
+
+
+class AddonTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        addon.register()
+
+    @classmethod
+    def tearDownClass(cls):
+        addon.unregister()
+
+    def setUp(self):
+        bpy.ops.wm.read_factory_settings(use_empty=True)
+
+    SIDES = {
+        sik.Side.RIGHT: ("chest", "clavicle.R", "upper_arm.R", "forearm.R"),
+        sik.Side.LEFT: ("chest", "clavicle.L", "upper_arm.L", "forearm.L"),
+    }
+
+    def bake_checked(self, obj, weight_left=1.0, clavicles=None):
+        directions = arm_directions()
+        animate(obj, directions, clavicles=clavicles)
+        frames = range(1, len(directions) + 2)
+        before = read_pose(obj, POSE_NAMES, frames)
+        configure(obj)
+        obj.shoulder_ik.left.weight = weight_left
+        self.assertEqual(bpy.ops.shoulder_ik.bake(), {"FINISHED"})
+        after = read_pose(obj, POSE_NAMES, frames)
+        worst_arm = worst_clavicle = 0.0
+        for side, weight in ((sik.Side.RIGHT, 1.0), (sik.Side.LEFT, weight_left)):
+            names = self.SIDES[side]
+            expected = expected_clavicles(sik, obj, names, side, weight, before)
+            for frame in frames:
+                worst_arm = max(worst_arm, angle_between(before[frame][names[2]][0], after[frame][names[2]][0]))
+                worst_clavicle = max(worst_clavicle, angle_between(expected[frame], after[frame][names[1]][0]))
+        self.assertLess(worst_arm, ARM_TOLERANCE)
+        self.assertLess(worst_clavicle, CLAVICLE_TOLERANCE)
+        print("  %s: %d frames, upper arms within %.2e rad of the animation, clavicles within %.2e rad of the rig"
+              % (obj.name, len(frames), worst_arm, worst_clavicle))
+        return before, after
+
+    def test_t_pose_bake(self):
+        obj = build_armature("T")
+        before, after = self.bake_checked(obj)
+        # The reference pose (frame 1, the rest pose) replays: nothing turns.
+        for name in ("clavicle.R", "clavicle.L", "upper_arm.R", "upper_arm.L"):
+            self.assertLess(angle_between(obj.data.bones[name].matrix_local.to_quaternion(), after[1][name][0]), 1e-5)
+        # The clavicle's own motion on a frontal raise, hanging (frame 2) to 170 degrees (frame 25).
+        hanging, overhead = clavicle_line(obj, after[2], "clavicle.R"), clavicle_line(obj, after[25], "clavicle.R")
+        rise, retraction = overhead[0] - hanging[0], overhead[1] - hanging[1]
+        print("  frontal raise: the clavicle rises %.2f deg and retracts %.2f deg" % (rise, retraction))
+        self.assertGreater(rise, 12.0)
+        self.assertLess(rise, 25.0)
+        self.assertGreater(retraction, 2.0)
+        # The shoulder joint moves with the clavicle: the upper arm's head is the clavicle's tail.
+        for frame in after:
+            self.assertLess((after[frame]["upper_arm.R"][1] - after[frame]["clavicle.R"][2]).length, 1e-5)
+        # Left mirrors right (the left arm's animation is the right's mirror image).
+        worst = 0.0
+        for frame in after:
+            for role in ("clavicle", "upper_arm"):
+                right_tail = after[frame][role + ".R"][2]
+                left_tail = after[frame][role + ".L"][2]
+                worst = max(worst, (Vector((-right_tail.x, right_tail.y, right_tail.z)) - left_tail).length)
+        self.assertLess(worst, 1e-5)
+        # Keys on every frame, without sign flips between consecutive ones.
+        for name in ("clavicle.R", "upper_arm.R", "clavicle.L", "upper_arm.L"):
+            keys = rotation_keys(obj, name)
+            self.assertEqual(sorted(keys), list(range(1, len(after) + 1)))
+            for frame in range(2, len(after) + 1):
+                self.assertGreater(Quaternion(keys[frame - 1]).dot(Quaternion(keys[frame])), 0.0, (name, frame))
+
+    def test_a_pose_moves_like_t_pose(self):
+        lines = {}
+        for pose in ("T", "A"):
+            bpy.ops.wm.read_factory_settings(use_empty=True)
+            obj = build_armature(pose, pose=pose)
+            _, after = self.bake_checked(obj)
+            lines[pose] = [clavicle_line(obj, after[frame], "clavicle.R") for frame in sorted(after)]
+        # The same clip moves the clavicle alike on either reference pose
+        # (relative to each one's own first animated frame).
+        worst = 0.0
+        for t_line, a_line in zip(lines["T"][1:], lines["A"][1:]):
+            for axis in (0, 1):
+                worst = max(worst, abs((t_line[axis] - lines["T"][1][axis]) - (a_line[axis] - lines["A"][1][axis])))
+        print("  T- and A-pose references: clavicle motions within %.2e deg" % worst)
+        self.assertLess(worst, 1e-3)
+
+    def test_half_weight_and_animated_clavicles(self):
+        obj = build_armature("Half")
+        self.bake_checked(obj, weight_left=0.5, clavicles=("clavicle.R", "clavicle.L"))
+
+    def test_weight_zero_and_disabled_sides_are_left_alone(self):
+        obj = build_armature("Zero")
+        animate(obj, arm_directions(6), clavicles=("clavicle.L",))
+        configure(obj)
+        obj.shoulder_ik.left.weight = 0.0
+        left_before = (rotation_keys(obj, "clavicle.L"), rotation_keys(obj, "upper_arm.L"))
+        self.assertEqual(bpy.ops.shoulder_ik.bake(), {"FINISHED"})
+        self.assertEqual((rotation_keys(obj, "clavicle.L"), rotation_keys(obj, "upper_arm.L")), left_before)
+        self.assertEqual(len(rotation_keys(obj, "clavicle.R")), len(arm_directions(6)) + 1)
+        obj.shoulder_ik.right.enabled = False
+        right_before = rotation_keys(obj, "clavicle.R")
+        with self.assertRaisesRegex(RuntimeError, "no side is enabled"):  # the operator's error, raised by bpy.ops
+            bpy.ops.shoulder_ik.bake()
+        self.assertEqual(rotation_keys(obj, "clavicle.R"), right_before)
+
+    def test_euler_and_axis_angle_bones(self):
+        obj = build_armature("Modes")
+        obj.pose.bones["upper_arm.L"].rotation_mode = "XYZ"
+        obj.pose.bones["clavicle.L"].rotation_mode = "ZXY"
+        obj.pose.bones["clavicle.R"].rotation_mode = "AXIS_ANGLE"
+        directions = arm_directions()
+        animate(obj, directions)
+        frames = range(1, len(directions) + 2)
+        before = read_pose(obj, POSE_NAMES, frames)
+        configure(obj)
+        self.assertEqual(bpy.ops.shoulder_ik.bake(), {"FINISHED"})
+        after = read_pose(obj, POSE_NAMES, frames)
+        for frame in frames:
+            for name in ("upper_arm.R", "upper_arm.L"):
+                self.assertLess(angle_between(before[frame][name][0], after[frame][name][0]), ARM_TOLERANCE)
+        expected = expected_clavicles(sik, obj, self.SIDES[sik.Side.LEFT], sik.Side.LEFT, 1.0, before)
+        for frame in frames:
+            self.assertLess(angle_between(expected[frame], after[frame]["clavicle.L"][0]), CLAVICLE_TOLERANCE)
+        self.assertEqual(len(rotation_keys(obj, "upper_arm.L", "rotation_euler", 3)), len(frames))
+        self.assertEqual(len(rotation_keys(obj, "clavicle.R", "rotation_axis_angle", 4)), len(frames))
+        # Where the arm moves little between frames, so do the Euler keys
+        # (no flips to an equivalent triple); the clip's jumps back to a
+        # hanging arm between its raises are left out.
+        for name, mode in (("upper_arm.L", "XYZ"), ("clavicle.L", "ZXY")):
+            keys = rotation_keys(obj, name, "rotation_euler", 3)
+            smooth = 0
+            for frame in range(2, len(frames) + 1):
+                if angle_between(after[frame - 1][name][0], after[frame][name][0]) < math.radians(15.0):
+                    smooth += 1
+                    step = max(abs(a - b) for a, b in zip(keys[frame - 1], keys[frame]))
+                    self.assertLess(step, math.radians(45.0), (name, frame))
+            self.assertGreater(smooth, len(frames) * 3 // 4, name)
+
+    def test_apply_pose_sets_the_current_frame_only(self):
+        obj = build_armature("Apply")
+        animate(obj, arm_directions(6))
+        configure(obj)
+        bpy.context.scene.frame_set(10)
+        before = read_pose(obj, POSE_NAMES, [10])
+        keys = rotation_keys(obj, "clavicle.R")
+        self.assertEqual(bpy.ops.shoulder_ik.apply_pose(), {"FINISHED"})
+        bpy.context.view_layer.update()
+        now = {name: obj.pose.bones[name].matrix.to_quaternion() for name in POSE_NAMES}
+        expected = expected_clavicles(sik, obj, self.SIDES[sik.Side.RIGHT], sik.Side.RIGHT, 1.0, before)
+        self.assertLess(angle_between(expected[10], now["clavicle.R"]), CLAVICLE_TOLERANCE)
+        self.assertLess(angle_between(before[10]["upper_arm.R"][0], now["upper_arm.R"]), ARM_TOLERANCE)
+        self.assertEqual(rotation_keys(obj, "clavicle.R"), keys)  # no keys written
+
+    def test_version_is_the_library_package_version(self):
+        with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "Cargo.toml")) as cargo:
+            version = re.search(r'^version = "([0-9.]+)"$', cargo.read(), re.M).group(1)
+        self.assertEqual(".".join(map(str, addon.bl_info["version"])), version)
+        self.assertEqual(sik.version()[:2], addon.bl_info["version"][:2])
+
+    def test_detects_common_skeletons(self):
+        skeletons = {
+            "mixamo": ("mixamorig:Spine2", "mixamorig:{}Shoulder", "mixamorig:{}Arm", "mixamorig:{}ForeArm",
+                       ("Right", "Left")),
+            "unreal": ("spine_05", "clavicle_{}", "upperarm_{}", "lowerarm_{}", ("r", "l")),
+            "metarig": ("spine.003", "shoulder.{}", "upper_arm.{}", "forearm.{}", ("R", "L")),
+        }
+        for kind, (chest, clavicle, upper_arm, forearm, (right, left)) in skeletons.items():
+            bpy.ops.wm.read_factory_settings(use_empty=True)
+            names = {"chest": chest}
+            for sign, suffix in ((-1, right), (1, left)):
+                names[("clavicle", sign)] = clavicle.format(suffix)
+                names[("upper_arm", sign)] = upper_arm.format(suffix)
+                names[("forearm", sign)] = forearm.format(suffix)
+            obj = build_armature(kind, names=names)
+            # A twist bone beside the forearm, as many rigs have: not the forearm.
+            bpy.ops.object.mode_set(mode="EDIT")
+            twist = obj.data.edit_bones.new("twist_" + right)
+            arm = obj.data.edit_bones[upper_arm.format(right)]
+            twist.head, twist.tail, twist.parent = arm.head, arm.head + (arm.tail - arm.head) * 0.5, arm
+            bpy.ops.object.mode_set(mode="OBJECT")
+            self.assertEqual(bpy.ops.shoulder_ik.detect_bones(), {"FINISHED"})
+            settings = obj.shoulder_ik
+            self.assertEqual((settings.right.chest, settings.right.clavicle, settings.right.upper_arm,
+                              settings.right.forearm),
+                             (chest, clavicle.format(right), upper_arm.format(right), forearm.format(right)), kind)
+            self.assertEqual(settings.left.clavicle, clavicle.format(left), kind)
+            self.assertEqual(settings.left.forearm, forearm.format(left), kind)
+
+    def test_errors_say_what_to_fix_and_write_nothing(self):
+        obj = build_armature("Errors")
+        animate(obj, arm_directions(4))
+        configure(obj)
+        keys = rotation_keys(obj, "clavicle.R")
+        obj.shoulder_ik.right.clavicle = "no such bone"
+        with self.assertRaisesRegex(rigging.RigError, "clavicle bone 'no such bone'"):
+            addon.sides_of(obj)
+        with self.assertRaisesRegex(RuntimeError, "clavicle bone 'no such bone'"):
+            bpy.ops.shoulder_ik.bake()
+        obj.shoulder_ik.right.clavicle = "chest"  # not the upper arm's parent
+        with self.assertRaisesRegex(rigging.RigError, "must be a child of the clavicle"):
+            addon.sides_of(obj)
+        obj.shoulder_ik.right.fill(obj, "upper_arm.R")
+        obj.shoulder_ik.right.forearm = "upper_arm.R"
+        with self.assertRaisesRegex(rigging.RigError, "four different bones"):
+            addon.sides_of(obj)
+        # The elbow on the shoulder: the library refuses the rig, and says why.
+        obj.shoulder_ik.right.fill(obj, "upper_arm.R")
+        obj.shoulder_ik.right.forearm = "clavicle.L"
+        bpy.ops.object.mode_set(mode="EDIT")
+        bones = obj.data.edit_bones
+        bones["clavicle.L"].head = bones["upper_arm.R"].head
+        bpy.ops.object.mode_set(mode="OBJECT")
+        with self.assertRaisesRegex(rigging.RigError, "upper_arm.R: .+"):
+            addon.sides_of(obj)
+        self.assertEqual(rotation_keys(obj, "clavicle.R"), keys)
+        with self.assertRaisesRegex(rigging.RigError, "no bone named"):
+            obj.shoulder_ik.right.fill(obj, "nothing")
+
+
+if __name__ == "__main__":
+    suite = unittest.defaultTestLoader.loadTestsFromTestCase(AddonTest)
+    result = unittest.TextTestRunner(verbosity=2, stream=sys.stdout).run(suite)
+    if not result.wasSuccessful():
+        raise SystemExit("blender add-on tests failed")

@@ -112,7 +112,8 @@ cmake -S bindings/python/tests -B "$build/python" -DCMAKE_PREFIX_PATH="$build/pr
 cmake --build "$build/python"
 (cd "$build/python" && ctest --output-on-failure)
 cmake -S bindings/blender/tests -B "$build/blender" -DCMAKE_PREFIX_PATH="$build/prefix" \
-    -DSIK_BLENDER_ADDON_ZIP="$build/dist/blender/shoulder_ik_blender.zip"
+    -DSIK_BLENDER_ADDON_ZIP="$build/dist/blender/shoulder_ik_blender.zip" \
+    -DSIK_BVH_CLIP="$build/arm_raises.bvh" -DSIK_BVH_SHOULDERS="$build/arm_raises_shoulders.bvh"
 (cd "$build/blender" && ctest --output-on-failure)
 cmake -S bindings/unreal -B "$build/unreal" -DCMAKE_PREFIX_PATH="$build/prefix" \
     -DSIK_UNREAL_PLUGIN="$build/dist/unreal/ShoulderIk"

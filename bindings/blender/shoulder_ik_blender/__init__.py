@@ -77,6 +77,16 @@ class ShoulderIkSide(bpy.types.PropertyGroup):
         self.chest, self.forearm = chain.chest, chain.forearm
 
 
+_AXIS_ITEMS = [
+    ("POS_X", "+X", ""),
+    ("NEG_X", "-X", ""),
+    ("POS_Y", "+Y", ""),
+    ("NEG_Y", "-Y", "Facing Blender's front view (the usual forward)"),
+    ("POS_Z", "+Z", "Blender's up"),
+    ("NEG_Z", "-Z", ""),
+]
+
+
 class ShoulderIkSettings(bpy.types.PropertyGroup):
     right: bpy.props.PointerProperty(type=ShoulderIkSide)
     left: bpy.props.PointerProperty(type=ShoulderIkSide)
@@ -92,13 +102,14 @@ class ShoulderIkSettings(bpy.types.PropertyGroup):
     forward: bpy.props.EnumProperty(
         name="Forward",
         description="The direction the character faces in the armature's space",
-        items=[
-            ("NEG_Y", "-Y", "Facing Blender's front view (the usual)"),
-            ("POS_Y", "+Y", ""),
-            ("NEG_X", "-X", ""),
-            ("POS_X", "+X", ""),
-        ],
+        items=_AXIS_ITEMS,
         default="NEG_Y",
+    )
+    up: bpy.props.EnumProperty(
+        name="Up",
+        description="The character's up in the armature's space (+Z in Blender; +Y for a clip kept in a file's y-up axes)",
+        items=_AXIS_ITEMS,
+        default="POS_Z",
     )
     use_scene_range: bpy.props.BoolProperty(name="Scene Frame Range", default=True)
     frame_start: bpy.props.IntProperty(name="Start", default=1)
@@ -119,7 +130,13 @@ def sides_of(obj):
             if side_settings.enabled and side_settings.weight > 0.0:
                 sides.append(
                     rigging.SideRig(
-                        obj, side_settings.bones(), side, settings.interpolation, settings.forward, side_settings.weight
+                        obj,
+                        side_settings.bones(),
+                        side,
+                        settings.interpolation,
+                        settings.forward,
+                        settings.up,
+                        side_settings.weight,
                     )
                 )
     except (rigging.RigError, OSError):
@@ -269,6 +286,7 @@ class SHOULDER_IK_PT_panel(bpy.types.Panel):
             box.prop(side, "weight")
         layout.prop(settings, "interpolation")
         layout.prop(settings, "forward")
+        layout.prop(settings, "up")
         layout.prop(settings, "use_scene_range")
         if not settings.use_scene_range:
             row = layout.row()

@@ -23,15 +23,18 @@ try:  # the add-on as staged: the bindings beside this file
 except ImportError:  # the repository: bindings/python on sys.path
     import shoulder_ik as sik
 
-# The directions a character can face in the armature's space. Blender's
-# front view looks along +Y, so a character made facing it faces -Y.
-FORWARD_AXES = {
-    "NEG_Y": (0.0, -1.0, 0.0),
-    "POS_Y": (0.0, 1.0, 0.0),
-    "NEG_X": (-1.0, 0.0, 0.0),
+# The axes of the armature's space a character's up and forward may take.
+# Blender's characters stand on +Z; its front view looks along +Y, so a
+# character made facing it faces -Y. A clip imported in its own axes (a BVH
+# or FBX file's y up) keeps them: up +Y, forward +Z mostly.
+AXES = {
     "POS_X": (1.0, 0.0, 0.0),
+    "NEG_X": (-1.0, 0.0, 0.0),
+    "POS_Y": (0.0, 1.0, 0.0),
+    "NEG_Y": (0.0, -1.0, 0.0),
+    "POS_Z": (0.0, 0.0, 1.0),
+    "NEG_Z": (0.0, 0.0, -1.0),
 }
-UP = (0.0, 0.0, 1.0)
 
 INTERPOLATIONS = {
     "SEED_SQUAD": sik.Interpolation.SEED_SQUAD,
@@ -118,17 +121,18 @@ def find_upper_arms(armature):
     return None, None
 
 
-def reference_desc(armature, bones, forward="NEG_Y"):
+def reference_desc(armature, bones, forward="NEG_Y", up="POS_Z"):
     """The side's reference pose for rig mode: the armature's rest pose."""
     bones.check(armature)
+    if forward not in AXES or up not in AXES:
+        raise RigError("up and forward must be among %s" % ", ".join(AXES))
+    if abs(sum(a * b for a, b in zip(AXES[forward], AXES[up]))) > 0.0:
+        raise RigError("the character's up (%s) and forward (%s) must be perpendicular" % (up, forward))
     rest = armature.data.bones
     desc = sik.RigDesc.default()
     desc.axes = sik.Axes.ISB  # right-handed, as Blender; up and forward given below
-    desc.up = sik.Vec3(*UP)
-    try:
-        desc.forward = sik.Vec3(*FORWARD_AXES[forward])
-    except KeyError:
-        raise RigError("forward must be one of %s" % ", ".join(FORWARD_AXES)) from None
+    desc.up = sik.Vec3(*AXES[up])
+    desc.forward = sik.Vec3(*AXES[forward])
     for field, name in (("thorax", bones.chest), ("clavicle", bones.clavicle), ("upper_arm", bones.upper_arm)):
         bone = rest[name]
         getattr(desc, field).rotation = sik.Quat(*to_sik(bone.matrix_local.to_quaternion()))
@@ -148,14 +152,14 @@ def _rest_in_parent(bone):
 class SideRig:
     """One side of an armature in rig mode: its bones, rig and weight."""
 
-    def __init__(self, armature, bones, side, interpolation="SEED_SQUAD", forward="NEG_Y", weight=1.0):
+    def __init__(self, armature, bones, side, interpolation="SEED_SQUAD", forward="NEG_Y", up="POS_Z", weight=1.0):
         if not 0.0 <= weight <= 1.0:
             raise RigError("the weight must be within 0 and 1 (got %r)" % weight)
         try:
             method = INTERPOLATIONS[interpolation]
         except KeyError:
             raise RigError("interpolation must be one of %s" % ", ".join(INTERPOLATIONS)) from None
-        desc = reference_desc(armature, bones, forward)
+        desc = reference_desc(armature, bones, forward, up)
         self.armature = armature
         self.bones = bones
         self.weight = weight

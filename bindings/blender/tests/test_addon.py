@@ -242,6 +242,11 @@ class AddonTest(unittest.TestCase):
         obj.shoulder_ik.right.forearm = "upper_arm.R"
         with self.assertRaisesRegex(rigging.RigError, "four different bones"):
             addon.sides_of(obj)
+        obj.shoulder_ik.right.fill(obj, "upper_arm.R")
+        obj.shoulder_ik.up = "NEG_Y"  # the forward's opposite
+        with self.assertRaisesRegex(rigging.RigError, "must be perpendicular"):
+            addon.sides_of(obj)
+        obj.shoulder_ik.up = "POS_Z"
         # The elbow on the shoulder: the library refuses the rig, and says why.
         obj.shoulder_ik.right.fill(obj, "upper_arm.R")
         obj.shoulder_ik.right.forearm = "clavicle.L"

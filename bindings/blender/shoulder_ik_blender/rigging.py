@@ -240,15 +240,16 @@ class Frame:
 
 def _write_rotation(pose_bone, rotation, frame, previous):
     """Sets a pose bone's rotation in its own rotation mode and keys it at
-    ``frame`` (None: no key). ``previous``: the last value written, for
-    keys that do not flip between a quaternion and its negative or between
-    equivalent Euler angles."""
+    ``frame`` (None: no key). ``previous``: what the call before returned
+    (None at the first frame), so that consecutive keys do not flip between
+    a quaternion and its negative, nor between equivalent Euler angles.
+    Returns what it wrote (a quaternion, or the Euler angles)."""
     mode = pose_bone.rotation_mode
-    if previous is not None and rotation.dot(previous) < 0.0:
+    if mode in ("QUATERNION", "AXIS_ANGLE") and previous is not None and rotation.dot(previous) < 0.0:
         rotation = -rotation
     if mode == "QUATERNION":
         pose_bone.rotation_quaternion = rotation
-        path = "rotation_quaternion"
+        path, written = "rotation_quaternion", rotation
     elif mode == "AXIS_ANGLE":
         # In double precision: mathutils' to_axis_angle takes an arccosine
         # of w in floats, which loses small angles (1e-5 rad at a few degrees).
@@ -257,14 +258,16 @@ def _write_rotation(pose_bone, rotation, frame, previous):
         angle = 2.0 * math.atan2(length, w)
         axis = (x / length, y / length, z / length) if length > 0.0 else (0.0, 1.0, 0.0)
         pose_bone.rotation_axis_angle = (angle,) + axis
-        path = "rotation_axis_angle"
+        path, written = "rotation_axis_angle", rotation
     else:
-        compatible = previous.to_euler(mode) if previous is not None else pose_bone.rotation_euler
+        # Compatible with the angles written last (not with the previous
+        # rotation's own angles, which may lie a turn away from them).
+        compatible = previous if previous is not None else pose_bone.rotation_euler
         pose_bone.rotation_euler = rotation.to_euler(mode, compatible)
-        path = "rotation_euler"
+        path, written = "rotation_euler", pose_bone.rotation_euler.copy()
     if frame is not None:
         pose_bone.keyframe_insert(path, frame=frame, group=pose_bone.name)
-    return rotation
+    return written
 
 
 def bake(scene, sides, frames):

@@ -98,7 +98,7 @@ def arm_directions(count=24):
     return directions
 
 
-def animate(obj, directions, names=("upper_arm.R", "upper_arm.L"), clavicles=None, sway=True):
+def animate(obj, directions, names=("upper_arm.R", "upper_arm.L"), clavicles=None, sway=True, twist_deg=None):
     """Keys frame 1 at the rest pose, then one frame per direction: the right
     arm along it, the left arm its mirror image, each with a twist, the
     chest swaying. Returns the frames' upper-arm rotations as keyed
@@ -127,7 +127,8 @@ def animate(obj, directions, names=("upper_arm.R", "upper_arm.L"), clavicles=Non
         for name, sign in zip(names, (-1, 1)):
             wanted = direction if sign < 0 else Vector((-direction.x, direction.y, direction.z))
             swing = rest_dir[name].rotation_difference(wanted)
-            twist = Quaternion(wanted, math.radians(25.0) * math.sin(index * 0.25) * -sign)
+            turn = twist_deg(index) if twist_deg else 25.0 * math.sin(index * 0.25)
+            twist = Quaternion(wanted, math.radians(turn) * -sign)
             rotation = twist @ swing @ rest[name]
             bone = pose[name]
             bone.matrix = Matrix.LocRotScale(bone.matrix.translation, rotation, Vector((1, 1, 1)))

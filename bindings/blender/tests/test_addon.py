@@ -175,6 +175,22 @@ class AddonTest(unittest.TestCase):
                     self.assertLess(step, math.radians(45.0), (name, frame))
             self.assertGreater(smooth, len(frames) * 3 // 4, name)
 
+    def test_euler_keys_follow_a_spinning_arm(self):
+        # An upper arm turning about itself 10 degrees a frame, 800 in all:
+        # its Euler keys must wind on (each step near 10 degrees), not jump
+        # back a turn where the angle passes 180 degrees.
+        obj = build_armature("Spin")
+        obj.pose.bones["upper_arm.R"].rotation_mode = "YXZ"  # the bone's own axis (y) first
+        direction = Vector((-0.5, -0.2, -0.84)).normalized()
+        animate(obj, [direction] * 80, sway=False, twist_deg=lambda index: 10.0 * index)
+        configure(obj)
+        self.assertEqual(bpy.ops.shoulder_ik.bake(), {"FINISHED"})
+        keys = rotation_keys(obj, "upper_arm.R", "rotation_euler", 3)
+        steps = [max(abs(a - b) for a, b in zip(keys[frame - 1], keys[frame])) for frame in range(3, 82)]
+        self.assertLess(max(steps), math.radians(15.0))
+        spread = max(abs(keys[81][axis] - keys[2][axis]) for axis in range(3))
+        self.assertGreater(spread, math.radians(700.0))
+
     def test_apply_pose_sets_the_current_frame_only(self):
         obj = build_armature("Apply")
         animate(obj, arm_directions(6))

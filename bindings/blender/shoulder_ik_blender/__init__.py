@@ -148,66 +148,83 @@ def sides_of(obj):
     return sides
 
 
-class SHOULDER_IK_OT_detect_bones(bpy.types.Operator):
+class _ArmatureOperator:
+    """An operator on the active armature; errors become reports."""
+
+    bl_options = {"REGISTER", "UNDO"}
+
+    @classmethod
+    def poll(cls, context):
+        return context.object is not None and context.object.type == "ARMATURE"
+
+    def run(self, action):
+        """``action()``'s result, or CANCELLED with its error reported."""
+        try:
+            return action()
+        except (rigging.RigError, OSError) as error:
+            self.report({"ERROR"}, str(error))
+            return {"CANCELLED"}
+
+    def with_sides(self, obj, action):
+        """``action(sides)`` with the armature's rigs, closed after it."""
+
+        def opened():
+            sides = sides_of(obj)
+            try:
+                return action(sides)
+            finally:
+                for side in sides:
+                    side.close()
+
+        return self.run(opened)
+
+
+class SHOULDER_IK_OT_detect_bones(_ArmatureOperator, bpy.types.Operator):
     """Find the upper arms by common names and the chains around them"""
 
     bl_idname = "shoulder_ik.detect_bones"
     bl_label = "Detect Bones"
-    bl_options = {"REGISTER", "UNDO"}
-
-    @classmethod
-    def poll(cls, context):
-        return context.object is not None and context.object.type == "ARMATURE"
 
     def execute(self, context):
         obj = context.object
-        right, left = rigging.find_upper_arms(obj)
-        if right is None:
-            self.report({"ERROR"}, "No upper arms by a known name: set each side's upper arm, then Detect From Upper Arm")
-            return {"CANCELLED"}
-        try:
+
+        def detect():
+            right, left = rigging.find_upper_arms(obj)
+            if right is None:
+                raise rigging.RigError(
+                    "no upper arms by a known name: set each side's upper arm, then Detect From Upper Arm"
+                )
             obj.shoulder_ik.right.fill(obj, right)
             obj.shoulder_ik.left.fill(obj, left)
-        except rigging.RigError as error:
-            self.report({"ERROR"}, str(error))
-            return {"CANCELLED"}
-        return {"FINISHED"}
+            return {"FINISHED"}
+
+        return self.run(detect)
 
 
-class SHOULDER_IK_OT_detect_chain(bpy.types.Operator):
+class SHOULDER_IK_OT_detect_chain(_ArmatureOperator, bpy.types.Operator):
     """Fill a side's clavicle, chest and forearm from its upper arm"""
 
     bl_idname = "shoulder_ik.detect_chain"
     bl_label = "Detect From Upper Arm"
-    bl_options = {"REGISTER", "UNDO"}
 
     side: bpy.props.EnumProperty(items=[("RIGHT", "Right", ""), ("LEFT", "Left", "")])
-
-    @classmethod
-    def poll(cls, context):
-        return context.object is not None and context.object.type == "ARMATURE"
 
     def execute(self, context):
         obj = context.object
         side = obj.shoulder_ik.right if self.side == "RIGHT" else obj.shoulder_ik.left
-        try:
+
+        def detect():
             side.fill(obj, side.upper_arm)
-        except rigging.RigError as error:
-            self.report({"ERROR"}, str(error))
-            return {"CANCELLED"}
-        return {"FINISHED"}
+            return {"FINISHED"}
+
+        return self.run(detect)
 
 
-class SHOULDER_IK_OT_bake(bpy.types.Operator):
+class SHOULDER_IK_OT_bake(_ArmatureOperator, bpy.types.Operator):
     """Key natural clavicles (and upper arms that keep the animation's arm) over the frame range"""
 
     bl_idname = "shoulder_ik.bake"
     bl_label = "Bake Shoulders"
-    bl_options = {"REGISTER", "UNDO"}
-
-    @classmethod
-    def poll(cls, context):
-        return context.object is not None and context.object.type == "ARMATURE"
 
     def execute(self, context):
         obj, scene = context.object, context.scene
@@ -216,49 +233,27 @@ class SHOULDER_IK_OT_bake(bpy.types.Operator):
             start, end = scene.frame_start, scene.frame_end
         else:
             start, end = settings.frame_start, settings.frame_end
-        try:
-            sides = sides_of(obj)
-        except (rigging.RigError, OSError) as error:
-            self.report({"ERROR"}, str(error))
-            return {"CANCELLED"}
-        try:
+
+        def bake(sides):
             count = rigging.bake(scene, sides, range(start, end + 1))
-        except rigging.RigError as error:
-            self.report({"ERROR"}, str(error))
-            return {"CANCELLED"}
-        finally:
-            for side in sides:
-                side.close()
-        self.report({"INFO"}, "Keyed %d frames on %d side(s)" % (count, len(sides)))
-        return {"FINISHED"}
+            self.report({"INFO"}, "Keyed %d frames on %d side(s)" % (count, len(sides)))
+            return {"FINISHED"}
+
+        return self.with_sides(obj, bake)
 
 
-class SHOULDER_IK_OT_apply_pose(bpy.types.Operator):
+class SHOULDER_IK_OT_apply_pose(_ArmatureOperator, bpy.types.Operator):
     """Set natural clavicles for the current pose (no keys)"""
 
     bl_idname = "shoulder_ik.apply_pose"
     bl_label = "Apply to Pose"
-    bl_options = {"REGISTER", "UNDO"}
-
-    @classmethod
-    def poll(cls, context):
-        return context.object is not None and context.object.type == "ARMATURE"
 
     def execute(self, context):
-        try:
-            sides = sides_of(context.object)
-        except (rigging.RigError, OSError) as error:
-            self.report({"ERROR"}, str(error))
-            return {"CANCELLED"}
-        try:
+        def apply(sides):
             rigging.apply_pose(sides)
-        except rigging.RigError as error:
-            self.report({"ERROR"}, str(error))
-            return {"CANCELLED"}
-        finally:
-            for side in sides:
-                side.close()
-        return {"FINISHED"}
+            return {"FINISHED"}
+
+        return self.with_sides(context.object, apply)
 
 
 class SHOULDER_IK_PT_panel(bpy.types.Panel):

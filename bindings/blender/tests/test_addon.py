@@ -240,6 +240,12 @@ class AddonTest(unittest.TestCase):
                              (chest, clavicle.format(right), upper_arm.format(right), forearm.format(right)), kind)
             self.assertEqual(settings.left.clavicle, clavicle.format(left), kind)
             self.assertEqual(settings.left.forearm, forearm.format(left), kind)
+        bpy.ops.wm.read_factory_settings(use_empty=True)
+        names = {"chest": "torso", ("clavicle", -1): "a", ("clavicle", 1): "b", ("upper_arm", -1): "c",
+                 ("upper_arm", 1): "d", ("forearm", -1): "e", ("forearm", 1): "f"}
+        build_armature("unknown", names=names)
+        with self.assertRaisesRegex(RuntimeError, "no upper arms by a known name"):
+            bpy.ops.shoulder_ik.detect_bones()
 
     def test_errors_say_what_to_fix_and_write_nothing(self):
         obj = build_armature("Errors")

@@ -4,7 +4,8 @@
 # .ci/build-platforms.sh stages), also that zip installed by Blender's add-on
 # installer into an empty user folder and baked with nothing else on the path;
 # with SIK_BVH_CLIP and SIK_BVH_SHOULDERS, the example pipeline
-# (examples/bake_bvh.py) against the Rust example bvh_shoulders on one clip.
+# (examples/bake_clip.py) against the Rust example bvh_shoulders on one BVH
+# clip, and on FBX and glTF files.
 cmake_minimum_required(VERSION 3.18)
 project(shoulder_ik_blender LANGUAGES C)
 find_package(shoulder_ik 0.2 CONFIG REQUIRED)
@@ -23,15 +24,16 @@ add_test(NAME blender_addon
          WORKING_DIRECTORY "${tests_dir}")
 set_tests_properties(blender_addon PROPERTIES PASS_REGULAR_EXPRESSION "Ran [0-9]+ tests in [0-9.]+s\n\nOK")
 if(SIK_BVH_CLIP AND SIK_BVH_SHOULDERS)
-    # examples/bake_bvh.py on the clip against the Rust example's output.
-    add_test(NAME blender_bvh_pipeline
+    # examples/bake_clip.py: on the clip against the Rust example's output,
+    # and on FBX and glTF files of the test's own character.
+    add_test(NAME blender_clip_pipeline
              COMMAND "${CMAKE_COMMAND}" -E env PYTHONDONTWRITEBYTECODE=1
                      "SHOULDER_IK_LIBRARY=$<TARGET_FILE:shoulder_ik::shoulder_ik>"
                      "PYTHONPATH=${tests_dir}/../../python:${tests_dir}/..:${tests_dir}"
-                     ${blender_run} "${tests_dir}/test_bvh.py" --
-                     "${SIK_BVH_CLIP}" "${SIK_BVH_SHOULDERS}" "${CMAKE_CURRENT_BINARY_DIR}/clip_shoulders.bvh"
+                     ${blender_run} "${tests_dir}/test_clips.py" --
+                     "${SIK_BVH_CLIP}" "${SIK_BVH_SHOULDERS}" "${CMAKE_CURRENT_BINARY_DIR}/clips"
              WORKING_DIRECTORY "${tests_dir}")
-    set_tests_properties(blender_bvh_pipeline PROPERTIES PASS_REGULAR_EXPRESSION "bvh pipeline: [0-9]+ frames")
+    set_tests_properties(blender_clip_pipeline PROPERTIES PASS_REGULAR_EXPRESSION "clip pipeline: bvh, fbx and glb checked")
 endif()
 if(SIK_BLENDER_ADDON_ZIP)
     set(user_scripts "${CMAKE_CURRENT_BINARY_DIR}/user_scripts")

@@ -1,0 +1,224 @@
+# SPDX-License-Identifier: MIT OR Apache-2.0
+"""Natural shoulders on animation files, headless, through Blender:
+
+    blender -b --factory-startup --python bake_clip.py -- IN OUT \
+        [--forward AXIS] [--weight W] [--interpolation SEED_SQUAD|C1_SQUAD|SLERP]
+
+IN and OUT are .fbx, .glb/.gltf or .bvh files (OUT in the same format as
+IN). The file is imported with Blender's importer, both arms' chains found
+(README, "Use"), every action of the armature baked with the add-on over its
+own frame range, and the file exported again with Blender's exporter:
+
+- FBX and glTF: converted to Blender's axes on import (a character standing
+  on the file's y, facing its +z, stands on +Z facing -Y) and back on
+  export; every action is kept (FBX takes, glTF animations), and the meshes
+  skinned to the armature go along.
+- BVH: imported in the file's own axes (y up, facing --forward, +z unless
+  told) and exported in them, each joint in its own rotation order (BVH has
+  one clip).
+
+The reference pose is the file's rest pose (for BVH, every rotation zero).
+For a folder of files, run it once per file. The add-on must be installed
+and enabled, or on PYTHONPATH with the Python bindings (then
+SHOULDER_IK_LIBRARY names the library).
+"""
+
+import builtins
+import math
+import os
+import sys
+
+import addon_utils
+import bpy
+
+
+def enable_addon():
+    """The add-on module, enabled (installed, or found on sys.path)."""
+    try:
+        import shoulder_ik_blender
+    except ImportError:
+        raise SystemExit("shoulder_ik_blender is neither installed nor on PYTHONPATH") from None
+    if not hasattr(bpy.types.Object, "shoulder_ik"):
+        addon_utils.enable("shoulder_ik_blender", default_set=False, handle_error=None)
+        if not hasattr(bpy.types.Object, "shoulder_ik"):
+            shoulder_ik_blender.register()
+    return shoulder_ik_blender
+
+
+def _importer_on_python_311():
+    """Blender 3.4's BVH importer opens files in mode "rU", which Python 3.11
+    removed (Debian 12's Blender runs on the system's 3.11): the importer's
+    module gets an ``open`` that drops the "U" (later Blenders open "r")."""
+    from io_anim_bvh import import_bvh
+
+    def open_without_u(file, mode="r", *arguments, **keywords):
+        return builtins.open(file, mode.replace("U", ""), *arguments, **keywords)
+
+    import_bvh.open = open_without_u
+
+
+def _format(path):
+    extension = os.path.splitext(path)[1].lower()
+    if extension not in (".fbx", ".glb", ".gltf", ".bvh"):
+        raise SystemExit("%s: not a .fbx, .glb, .gltf or .bvh file" % path)
+    return extension
+
+
+def import_clip(path):
+    """Imports a file; returns its armature (the first with known upper arms)."""
+    from shoulder_ik_blender import rigging
+
+    before = set(bpy.data.objects)
+    extension = _format(path)
+    if extension == ".bvh":
+        _importer_on_python_311()
+        # Blender's own axes as the file's (no conversion), so that the
+        # export writes the axes it read: the character stands on +Y.
+        bpy.ops.import_anim.bvh(filepath=path, rotate_mode="NATIVE", update_scene_fps=True,
+                                update_scene_duration=True, axis_forward="Y", axis_up="Z")
+    elif extension == ".fbx":
+        bpy.ops.import_scene.fbx(filepath=path)
+    else:
+        bpy.ops.import_scene.gltf(filepath=path)
+    armatures = [obj for obj in bpy.data.objects if obj not in before and obj.type == "ARMATURE"]
+    for obj in armatures:
+        if rigging.find_upper_arms(obj)[0] is not None:
+            return obj
+    raise SystemExit("%s: no armature with upper arms by a known name (%s)" % (
+        path, ", ".join("/".join(pair) for pair in rigging.UPPER_ARM_NAMES)))
+
+
+def armature_actions(obj):
+    """The actions that animate this armature's bones."""
+    bones = {bone.name for bone in obj.data.bones}
+    actions = []
+    for action in bpy.data.actions:
+        for curve in action.fcurves:
+            if curve.data_path.startswith('pose.bones["') and curve.data_path.split('"')[1] in bones:
+                actions.append(action)
+                break
+    return actions
+
+
+def bake_armature(obj, up, forward, weight=1.0, interpolation="SEED_SQUAD"):
+    """Bakes every action of the armature; returns {action name: (frames,
+    right and left clavicle elevation ranges in degrees)}."""
+    addon = enable_addon()
+    from shoulder_ik_blender import rigging
+
+    right, left = rigging.find_upper_arms(obj)
+    settings = obj.shoulder_ik
+    settings.right.fill(obj, right)
+    settings.left.fill(obj, left)
+    settings.interpolation = interpolation
+    settings.up, settings.forward = up, forward
+    for side in (settings.right, settings.left):
+        side.weight = weight
+    scene = bpy.context.scene
+    animation = obj.animation_data or obj.animation_data_create()
+    active, use_nla = animation.action, animation.use_nla
+    animation.use_nla = False  # each action alone, not mixed with NLA strips
+    summary = {}
+    sides = addon.sides_of(obj)
+    try:
+        for action in armature_actions(obj):
+            animation.action = action
+            start, end = (int(round(frame)) for frame in action.frame_range)
+            rigging.bake(scene, sides, range(start, end + 1))
+            summary[action.name] = (end - start + 1, [elevation_range(obj, side, range(start, end + 1))
+                                                      for side in (settings.right, settings.left)])
+    finally:
+        for side in sides:
+            side.close()
+        animation.action, animation.use_nla = active, use_nla
+    return summary
+
+
+def elevation_range(obj, side, frames):
+    """The clavicle's lowest and highest elevation (degrees) over frames, in
+    the chest's frame at rest, above the plane normal to the character's up."""
+    from shoulder_ik_blender import rigging
+
+    up = rigging.AXES[obj.shoulder_ik.up]
+    scene = bpy.context.scene
+    rest_chest = obj.data.bones[side.chest].matrix_local.to_quaternion()
+    elevations = []
+    for frame in frames:
+        scene.frame_set(frame)
+        pose = obj.pose.bones
+        chest = pose[side.chest].matrix.to_quaternion() @ rest_chest.inverted()
+        line = chest.inverted() @ (pose[side.clavicle].tail - pose[side.clavicle].head)
+        height = sum(a * b for a, b in zip(line, up))
+        elevations.append(math.degrees(math.asin(height / line.length)))
+    return min(elevations), max(elevations)
+
+
+def export_clip(obj, path):
+    """Exports the armature (and its meshes) in the format of ``path``."""
+    extension = _format(path)
+    bpy.ops.object.select_all(action="DESELECT")
+    obj.select_set(True)
+    for child in obj.children_recursive:
+        child.select_set(True)
+    bpy.context.view_layer.objects.active = obj
+    if extension == ".bvh":
+        start, end = (int(round(frame)) for frame in obj.animation_data.action.frame_range)
+        bpy.ops.export_anim.bvh(filepath=path, frame_start=start, frame_end=end, rotate_mode="NATIVE",
+                                root_transform_only=True)
+    elif extension == ".fbx":
+        # The importer named each take's action "<object>|<take>" and the
+        # exporter names each take "<object>|<action>": the actions get
+        # their takes' names back, so that the file keeps its take names.
+        prefix = obj.name + "|"
+        for action in armature_actions(obj):
+            while action.name.startswith(prefix):
+                action.name = action.name[len(prefix):]
+        bpy.ops.export_scene.fbx(filepath=path, use_selection=True, add_leaf_bones=False, bake_anim=True,
+                                 bake_anim_use_all_actions=True, bake_anim_use_nla_strips=False,
+                                 bake_anim_simplify_factor=0.0)  # every frame as baked, not simplified
+    else:
+        bpy.ops.export_scene.gltf(filepath=path, use_selection=True,
+                                  export_format="GLB" if extension == ".glb" else "GLTF_SEPARATE",
+                                  export_animations=True, export_nla_strips=True)
+
+
+def bake_file(source, target, forward=None, weight=1.0, interpolation="SEED_SQUAD"):
+    """Imports ``source``, bakes every action, exports ``target``; returns
+    the armature and the summary of :func:`bake_armature`."""
+    if _format(source) != _format(target):
+        raise SystemExit("%s and %s: the output must be in the input's format" % (source, target))
+    enable_addon()
+    obj = import_clip(source)
+    if _format(source) == ".bvh":
+        up, forward = "POS_Y", forward or "POS_Z"
+    else:
+        up, forward = "POS_Z", forward or "NEG_Y"
+    summary = bake_armature(obj, up, forward, weight, interpolation)
+    export_clip(obj, target)
+    return obj, summary
+
+
+def main(argv):
+    arguments = argv[argv.index("--") + 1:] if "--" in argv else []
+    options = {"--forward": None, "--weight": "1.0", "--interpolation": "SEED_SQUAD"}
+    files = []
+    while arguments:
+        argument = arguments.pop(0)
+        if argument in options and arguments:
+            options[argument] = arguments.pop(0)
+        elif argument.startswith("--"):
+            raise SystemExit("unknown option %s (options: %s)" % (argument, ", ".join(options)))
+        else:
+            files.append(argument)
+    if len(files) != 2:
+        raise SystemExit(__doc__)
+    _, summary = bake_file(files[0], files[1], options["--forward"], float(options["--weight"]),
+                           options["--interpolation"])
+    for name, (frames, ranges) in summary.items():
+        print("%s: action %s, %d frames, %s" % (files[1], name, frames, "; ".join(
+            "%s clavicle elevation %.1f to %.1f deg" % (side, low, high)
+            for side, (low, high) in zip(("right", "left"), ranges))))
+
+
+if __name__ == "__main__":
+    main(sys.argv)

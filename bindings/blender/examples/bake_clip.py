@@ -57,6 +57,16 @@ def _importer_on_python_311():
     import_bvh.open = open_without_u
 
 
+def _gltf_importer_on_numpy_124():
+    """Blender 3.4's glTF importer reads meshes with ``numpy.bool``, which
+    NumPy 1.24 (Debian 12's) removed: the alias is restored (it was the
+    builtin ``bool``; later Blenders do not use it)."""
+    import numpy
+
+    if numpy.__dict__.get("bool") is not bool:
+        numpy.bool = bool
+
+
 def _format(path):
     extension = os.path.splitext(path)[1].lower()
     if extension not in (".fbx", ".glb", ".gltf", ".bvh"):
@@ -79,6 +89,7 @@ def import_clip(path):
     elif extension == ".fbx":
         bpy.ops.import_scene.fbx(filepath=path)
     else:
+        _gltf_importer_on_numpy_124()
         bpy.ops.import_scene.gltf(filepath=path)
     armatures = [obj for obj in bpy.data.objects if obj not in before and obj.type == "ARMATURE"]
     for obj in armatures:

@@ -94,9 +94,18 @@ def test_bvh(clip, rust_output, work):
 
 
 def character_with_two_actions():
-    """The fixtures' T-pose character with a "raise" and a "lower" action."""
+    """The fixtures' T-pose character with a "raise" and a "lower" action,
+    and a mesh (a box around the chest) skinned to it."""
     bpy.ops.wm.read_factory_settings(use_empty=True)
     obj = build_armature("Character")
+    mesh = bpy.data.meshes.new("Body")
+    corners = [(x, y, z) for x in (-0.2, 0.2) for y in (-0.1, 0.1) for z in (1.1, 1.45)]
+    mesh.from_pydata(corners, [], [(0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4), (1, 5, 7, 3)])
+    body = bpy.data.objects.new("Body", mesh)
+    bpy.context.scene.collection.objects.link(body)
+    body.parent = obj
+    body.modifiers.new("Armature", "ARMATURE").object = obj
+    body.vertex_groups.new(name="chest").add(range(8), 1.0, "REPLACE")
     animate(obj, arm_directions(8))
     obj.animation_data.action.name = "raise"
     obj.animation_data.action = None
@@ -132,6 +141,7 @@ def test_formats(work):
             obj.animation_data.nla_tracks.new().strips.new(action.name, int(action.frame_range[0]), action)
         bpy.ops.object.select_all(action="DESELECT")
         obj.select_set(True)
+        bpy.data.objects["Body"].select_set(True)
         if extension == ".fbx":
             bpy.ops.export_scene.fbx(filepath=source, use_selection=True, add_leaf_bones=False,
                                      bake_anim_use_all_actions=True, bake_anim_use_nla_strips=False,
@@ -146,6 +156,9 @@ def test_formats(work):
         bake_clip.bake_file(source, output)
         bpy.ops.wm.read_factory_settings(use_empty=True)
         written = bake_clip.import_clip(output)
+        meshes = [child for child in written.children_recursive if child.type == "MESH" and "Body" in child.name]
+        if len(meshes) != 1 or "chest" not in meshes[0].vertex_groups:
+            raise SystemExit("%s: the skinned mesh was not written with the armature" % extension)
         actions = {action.name: action for action in bake_clip.armature_actions(written)}
         print("%s: actions %s" % (extension, ", ".join(sorted(actions))))
         if sorted(actions) != sorted(expected):  # the takes' (animations') names kept

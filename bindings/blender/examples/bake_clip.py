@@ -99,18 +99,6 @@ def import_clip(path):
         path, ", ".join("/".join(pair) for pair in rigging.UPPER_ARM_NAMES)))
 
 
-def armature_actions(obj):
-    """The actions that animate this armature's bones."""
-    bones = {bone.name for bone in obj.data.bones}
-    actions = []
-    for action in bpy.data.actions:
-        for curve in action.fcurves:
-            if curve.data_path.startswith('pose.bones["') and curve.data_path.split('"')[1] in bones:
-                actions.append(action)
-                break
-    return actions
-
-
 def bake_armature(obj, up, forward, weight=1.0, interpolation="SEED_SQUAD"):
     """Bakes every action of the armature; returns {action name: (frames,
     right and left clavicle elevation ranges in degrees)}."""
@@ -126,22 +114,17 @@ def bake_armature(obj, up, forward, weight=1.0, interpolation="SEED_SQUAD"):
     for side in (settings.right, settings.left):
         side.weight = weight
     scene = bpy.context.scene
-    animation = obj.animation_data or obj.animation_data_create()
-    active, use_nla = animation.action, animation.use_nla
-    animation.use_nla = False  # each action alone, not mixed with NLA strips
-    summary = {}
+    actions = rigging.armature_actions(obj)
     sides = addon.sides_of(obj)
     try:
-        for action in armature_actions(obj):
-            animation.action = action
-            start, end = (int(round(frame)) for frame in action.frame_range)
-            rigging.bake(scene, sides, range(start, end + 1))
-            summary[action.name] = (end - start + 1, [elevation_range(obj, side, range(start, end + 1))
-                                                      for side in (settings.right, settings.left)])
+        rigging.bake_actions(scene, sides, obj, actions)
     finally:
         for side in sides:
             side.close()
-        animation.action, animation.use_nla = active, use_nla
+    summary = {}
+    for action, frames in rigging.each_action(obj, actions):
+        summary[action.name] = (len(frames), [elevation_range(obj, side, frames)
+                                              for side in (settings.right, settings.left)])
     return summary
 
 
@@ -166,6 +149,8 @@ def elevation_range(obj, side, frames):
 
 def export_clip(obj, path):
     """Exports the armature (and its meshes) in the format of ``path``."""
+    from shoulder_ik_blender import rigging
+
     extension = _format(path)
     bpy.ops.object.select_all(action="DESELECT")
     obj.select_set(True)
@@ -181,7 +166,7 @@ def export_clip(obj, path):
         # exporter names each take "<object>|<action>": the actions get
         # their takes' names back, so that the file keeps its take names.
         prefix = obj.name + "|"
-        for action in armature_actions(obj):
+        for action in rigging.armature_actions(obj):
             while action.name.startswith(prefix):
                 action.name = action.name[len(prefix):]
         bpy.ops.export_scene.fbx(filepath=path, use_selection=True, add_leaf_bones=False, bake_anim=True,

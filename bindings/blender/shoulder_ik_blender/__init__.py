@@ -111,6 +111,11 @@ class ShoulderIkSettings(bpy.types.PropertyGroup):
         items=_AXIS_ITEMS,
         default="POS_Z",
     )
+    all_actions: bpy.props.BoolProperty(
+        name="All Actions",
+        description="Bake every action of the armature over its own frame range (not only the active one)",
+        default=False,
+    )
     use_scene_range: bpy.props.BoolProperty(name="Scene Frame Range", default=True)
     frame_start: bpy.props.IntProperty(name="Start", default=1)
     frame_end: bpy.props.IntProperty(name="End", default=250)
@@ -235,8 +240,15 @@ class SHOULDER_IK_OT_bake(_ArmatureOperator, bpy.types.Operator):
             start, end = settings.frame_start, settings.frame_end
 
         def bake(sides):
-            count = rigging.bake(scene, sides, range(start, end + 1))
-            self.report({"INFO"}, "Keyed %d frames on %d side(s)" % (count, len(sides)))
+            if settings.all_actions:
+                counts = rigging.bake_actions(scene, sides, obj, rigging.armature_actions(obj))
+                if not counts:
+                    raise rigging.RigError("the armature has no action to bake")
+                self.report({"INFO"}, "Keyed %d actions (%d frames) on %d side(s)"
+                            % (len(counts), sum(counts.values()), len(sides)))
+            else:
+                count = rigging.bake(scene, sides, range(start, end + 1))
+                self.report({"INFO"}, "Keyed %d frames on %d side(s)" % (count, len(sides)))
             return {"FINISHED"}
 
         return self.with_sides(obj, bake)
@@ -282,8 +294,9 @@ class SHOULDER_IK_PT_panel(bpy.types.Panel):
         layout.prop(settings, "interpolation")
         layout.prop(settings, "forward")
         layout.prop(settings, "up")
+        layout.prop(settings, "all_actions")
         layout.prop(settings, "use_scene_range")
-        if not settings.use_scene_range:
+        if not settings.use_scene_range and not settings.all_actions:
             row = layout.row()
             row.prop(settings, "frame_start")
             row.prop(settings, "frame_end")

@@ -16,6 +16,7 @@ rotation written is ``basis = R⁻¹ · local``.
 
 import math
 
+import bpy
 from mathutils import Quaternion
 
 try:  # the add-on as staged: the bindings beside this file
@@ -296,6 +297,40 @@ def bake(scene, sides, frames):
             previous = side.write(side_frame, output, frame, previous)
     scene.frame_set(current[0], subframe=current[1])
     return len(frames)
+
+
+def armature_actions(armature):
+    """The actions that animate this armature's bones (by their curves' paths)."""
+    bones = {bone.name for bone in armature.data.bones}
+    actions = []
+    for action in bpy.data.actions:
+        for curve in action.fcurves:
+            if curve.data_path.startswith('pose.bones["') and curve.data_path.split('"')[1] in bones:
+                actions.append(action)
+                break
+    return actions
+
+
+def each_action(armature, actions):
+    """Yields (action, frames) with each action active alone over its own
+    frame range (the armature's NLA muted meanwhile); the active action and
+    the NLA are restored after."""
+    animation = armature.animation_data or armature.animation_data_create()
+    active, use_nla = animation.action, animation.use_nla
+    animation.use_nla = False
+    try:
+        for action in actions:
+            animation.action = action
+            start, end = (int(round(frame)) for frame in action.frame_range)
+            yield action, range(start, end + 1)
+    finally:
+        animation.action, animation.use_nla = active, use_nla
+
+
+def bake_actions(scene, sides, armature, actions):
+    """Bakes each action over its own frame range (:func:`each_action`).
+    Returns {action name: frames keyed}."""
+    return {action.name: bake(scene, sides, frames) for action, frames in each_action(armature, actions)}
 
 
 def apply_pose(sides):

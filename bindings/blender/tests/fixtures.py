@@ -201,3 +201,26 @@ def clavicle_line(obj, bones_now, clavicle):
     elevation = math.degrees(math.asin(line.z / line.length))
     backward = math.degrees(math.atan2(line.y, abs(line.x)))  # +Y is behind a character facing -Y
     return elevation, backward
+
+
+def character_with_two_actions():
+    """The fixtures' T-pose character with a "raise" and a "lower" action,
+    and a mesh (a box around the chest) skinned to it."""
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+    obj = build_armature("Character")
+    mesh = bpy.data.meshes.new("Body")
+    corners = [(x, y, z) for x in (-0.2, 0.2) for y in (-0.1, 0.1) for z in (1.1, 1.45)]
+    mesh.from_pydata(corners, [], [(0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4), (1, 5, 7, 3)])
+    body = bpy.data.objects.new("Body", mesh)
+    bpy.context.scene.collection.objects.link(body)
+    body.parent = obj
+    body.modifiers.new("Armature", "ARMATURE").object = obj
+    body.vertex_groups.new(name="chest").add(range(8), 1.0, "REPLACE")
+    animate(obj, arm_directions(8))
+    obj.animation_data.action.name = "raise"
+    obj.animation_data.action = None
+    for pose_bone in obj.pose.bones:
+        pose_bone.rotation_quaternion = (1.0, 0.0, 0.0, 0.0)
+    animate(obj, arm_directions(5)[::-1])
+    obj.animation_data.action.name = "lower"
+    return obj

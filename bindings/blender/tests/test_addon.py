@@ -23,8 +23,8 @@ from mathutils import Quaternion, Vector
 
 import shoulder_ik as sik
 import shoulder_ik_blender as addon
-from fixtures import (POSE_NAMES, angle_between, animate, arm_directions, build_armature, clavicle_line,
-                      expected_clavicles, read_pose, rotation_keys)
+from fixtures import (POSE_NAMES, angle_between, animate, arm_directions, build_armature, character_with_two_actions,
+                      clavicle_line, expected_clavicles, read_pose, rotation_keys)
 from shoulder_ik_blender import rigging
 
 ARM_TOLERANCE = 1e-5  # rad: Blender's float matrices on top of the library's 3.6e-7
@@ -174,6 +174,22 @@ class AddonTest(unittest.TestCase):
                     step = max(abs(a - b) for a, b in zip(keys[frame - 1], keys[frame]))
                     self.assertLess(step, math.radians(45.0), (name, frame))
             self.assertGreater(smooth, len(frames) * 3 // 4, name)
+
+    def test_all_actions(self):
+        obj = character_with_two_actions()
+        configure(obj)
+        active = obj.animation_data.action
+        bpy.context.scene.frame_end = 5  # not the range of either action
+        obj.shoulder_ik.all_actions = True
+        self.assertEqual(bpy.ops.shoulder_ik.bake(), {"FINISHED"})
+        self.assertEqual(obj.animation_data.action, active)
+        for action in bpy.data.actions:
+            obj.animation_data.action = action
+            keys = rotation_keys(obj, "clavicle.R")
+            self.assertEqual(sorted(keys), list(range(1, int(action.frame_range[1]) + 1)), action.name)
+            moved = max(angle_between(Quaternion(keys[1]), Quaternion(key)) for key in keys.values())
+            self.assertGreater(moved, math.radians(5.0), action.name)  # keyed by the bake, not the fixture's rest
+        obj.animation_data.action = active
 
     def test_euler_keys_follow_a_spinning_arm(self):
         # An upper arm turning about itself 10 degrees a frame, 800 in all:

@@ -25,7 +25,8 @@ import bpy
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "examples"))
 import bake_clip  # noqa: E402
-from fixtures import angle_between, animate, arm_directions, build_armature  # noqa: E402
+from fixtures import angle_between, character_with_two_actions  # noqa: E402
+from shoulder_ik_blender import rigging  # noqa: E402
 
 # A BVH file keeps each Euler angle to 1e-6 degrees (1.7e-8 rad), which near
 # gimbal lock (the hanging arms' middle angle near 90 degrees) turns the
@@ -93,47 +94,14 @@ def test_bvh(clip, rust_output, work):
         raise SystemExit("the clavicle did not move")
 
 
-def character_with_two_actions():
-    """The fixtures' T-pose character with a "raise" and a "lower" action,
-    and a mesh (a box around the chest) skinned to it."""
-    bpy.ops.wm.read_factory_settings(use_empty=True)
-    obj = build_armature("Character")
-    mesh = bpy.data.meshes.new("Body")
-    corners = [(x, y, z) for x in (-0.2, 0.2) for y in (-0.1, 0.1) for z in (1.1, 1.45)]
-    mesh.from_pydata(corners, [], [(0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4), (1, 5, 7, 3)])
-    body = bpy.data.objects.new("Body", mesh)
-    bpy.context.scene.collection.objects.link(body)
-    body.parent = obj
-    body.modifiers.new("Armature", "ARMATURE").object = obj
-    body.vertex_groups.new(name="chest").add(range(8), 1.0, "REPLACE")
-    animate(obj, arm_directions(8))
-    obj.animation_data.action.name = "raise"
-    obj.animation_data.action = None
-    for pose_bone in obj.pose.bones:
-        pose_bone.rotation_quaternion = (1.0, 0.0, 0.0, 0.0)
-    animate(obj, arm_directions(5)[::-1])
-    obj.animation_data.action.name = "lower"
-    return obj
-
-
-def in_memory_bake(obj):
-    """{action: (frames, rotations relative to rest)} baked by the add-on in memory."""
-    bake_clip.bake_armature(obj, "POS_Z", "NEG_Y")
-    result = {}
-    for action in bake_clip.armature_actions(obj):
-        obj.animation_data.action = action
-        start, end = (int(round(frame)) for frame in action.frame_range)
-        result[action.name] = pose_rotations(obj, FIXTURE_BONES, range(start, end + 1), motion=True)
-    return result
+def action_motions(obj):
+    """{action name: each bone's motion per frame} over every action, each alone."""
+    return {action.name: pose_rotations(obj, FIXTURE_BONES, frames, motion=True)
+            for action, frames in rigging.each_action(obj, rigging.armature_actions(obj))}
 
 
 def test_formats(work):
-    obj = character_with_two_actions()
-    unbaked = {}
-    for action in bake_clip.armature_actions(obj):
-        obj.animation_data.action = action
-        start, end = (int(round(frame)) for frame in action.frame_range)
-        unbaked[action.name] = pose_rotations(obj, FIXTURE_BONES, range(start, end + 1), motion=True)
+    unbaked = action_motions(character_with_two_actions())
     for extension in (".fbx", ".glb"):
         source = os.path.join(work, "character" + extension)
         obj = character_with_two_actions()
@@ -150,7 +118,9 @@ def test_formats(work):
             bpy.ops.export_scene.gltf(filepath=source, use_selection=True, export_nla_strips=True)
         # The reference: the same file baked in memory by the add-on.
         bpy.ops.wm.read_factory_settings(use_empty=True)
-        expected = in_memory_bake(bake_clip.import_clip(source))  # keyed by the imported actions' names
+        reference = bake_clip.import_clip(source)
+        bake_clip.bake_armature(reference, "POS_Z", "NEG_Y")
+        expected = action_motions(reference)  # keyed by the imported actions' names
         output = os.path.join(work, "character_shoulders" + extension)
         bpy.ops.wm.read_factory_settings(use_empty=True)
         bake_clip.bake_file(source, output)
@@ -159,19 +129,16 @@ def test_formats(work):
         meshes = [child for child in written.children_recursive if child.type == "MESH" and "Body" in child.name]
         if len(meshes) != 1 or "chest" not in meshes[0].vertex_groups:
             raise SystemExit("%s: the skinned mesh was not written with the armature" % extension)
-        actions = {action.name: action for action in bake_clip.armature_actions(written)}
-        print("%s: actions %s" % (extension, ", ".join(sorted(actions))))
-        if sorted(actions) != sorted(expected):  # the takes' (animations') names kept
-            raise SystemExit("%s: actions %s written, %s read" % (extension, sorted(actions), sorted(expected)))
+        written_motions = action_motions(written)
+        print("%s: actions %s" % (extension, ", ".join(sorted(written_motions))))
+        if sorted(written_motions) != sorted(expected):  # the takes' (animations') names kept
+            raise SystemExit("%s: actions %s written, %s read" % (extension, sorted(written_motions), sorted(expected)))
         worst = {"baked": 0.0, "arms": 0.0, "moved": 0.0}
         for name in ("raise", "lower"):
-            found = [action for key, action in actions.items() if name in key]
-            reference = [key for key in expected if name in key]
-            if len(found) != 1 or len(reference) != 1:
-                raise SystemExit("%s: action %r missing or repeated in %s" % (extension, name, sorted(actions)))
-            written.animation_data.action = found[0]
-            ours = expected[reference[0]]
-            theirs = pose_rotations(written, FIXTURE_BONES, ours.keys(), motion=True)
+            keys = [key for key in expected if name in key]
+            if len(keys) != 1:
+                raise SystemExit("%s: action %r missing or repeated in %s" % (extension, name, sorted(expected)))
+            ours, theirs = expected[keys[0]], written_motions[keys[0]]
             worst["baked"] = max(worst["baked"], worst_difference(ours, theirs, FIXTURE_BONES))
             worst["arms"] = max(worst["arms"], worst_difference(unbaked[name], theirs, FIXTURE_BONES[2:]))
             worst["moved"] = max(worst["moved"], worst_difference(unbaked[name], theirs, FIXTURE_BONES[:2]))

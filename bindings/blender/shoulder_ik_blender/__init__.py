@@ -19,7 +19,7 @@ import sys
 
 import bpy
 
-from . import rigging
+from . import live, rigging
 
 bl_info = {
     "name": "shoulder-ik",
@@ -116,15 +116,20 @@ class ShoulderIkSettings(bpy.types.PropertyGroup):
         description="Bake every action of the armature over its own frame range (not only the active one)",
         default=False,
     )
+    live: bpy.props.BoolProperty(
+        name="Live Preview",
+        description="Set the data's clavicles on every frame change, without keys (weight 1, or an animated clavicle)",
+        default=False,
+    )
     use_scene_range: bpy.props.BoolProperty(name="Scene Frame Range", default=True)
     frame_start: bpy.props.IntProperty(name="Start", default=1)
     frame_end: bpy.props.IntProperty(name="End", default=250)
 
 
-def sides_of(obj):
-    """The armature's enabled sides with a weight above 0, as rigs
-    (:class:`rigging.SideRig`; close them after use). Raises
-    :class:`rigging.RigError` with what to fix."""
+def sides_of(obj, weightless=False):
+    """The armature's enabled sides with a weight above 0 (``weightless``:
+    at any weight), as rigs (:class:`rigging.SideRig`; close them after
+    use). Raises :class:`rigging.RigError` with what to fix."""
     if obj is None or obj.type != "ARMATURE":
         raise rigging.RigError("the active object is not an armature")
     load_library()
@@ -132,7 +137,7 @@ def sides_of(obj):
     sides = []
     try:
         for side_settings, side in ((settings.right, rigging.sik.Side.RIGHT), (settings.left, rigging.sik.Side.LEFT)):
-            if side_settings.enabled and side_settings.weight > 0.0:
+            if side_settings.enabled and (weightless or side_settings.weight > 0.0):
                 sides.append(
                     rigging.SideRig(
                         obj,
@@ -149,7 +154,7 @@ def sides_of(obj):
             side.close()
         raise
     if not sides:
-        raise rigging.RigError("no side is enabled with a weight above 0")
+        raise rigging.RigError("no side is enabled" + ("" if weightless else " with a weight above 0"))
     return sides
 
 
@@ -302,6 +307,9 @@ class SHOULDER_IK_PT_panel(bpy.types.Panel):
             row.prop(settings, "frame_end")
         layout.operator(SHOULDER_IK_OT_bake.bl_idname)
         layout.operator(SHOULDER_IK_OT_apply_pose.bl_idname)
+        layout.prop(settings, "live")
+        if live.errors.get(obj.name_full):
+            layout.label(text=live.errors[obj.name_full], icon="ERROR")
         layout.label(text="The rest pose is the reference pose.")
 
 
@@ -324,9 +332,11 @@ def register():
     for cls in _CLASSES:
         bpy.utils.register_class(cls)
     bpy.types.Object.shoulder_ik = bpy.props.PointerProperty(type=ShoulderIkSettings)
+    live.register(sides_of)
 
 
 def unregister():
+    live.unregister()
     del bpy.types.Object.shoulder_ik
     for cls in reversed(_CLASSES):
         bpy.utils.unregister_class(cls)

@@ -48,6 +48,11 @@ class RigError(Exception):
     """A side that cannot be rigged or baked, with what to fix."""
 
 
+# Above 0 while a bake steps through frames: the live preview (live.py)
+# then leaves the pose alone, so that the bake reads the animation itself.
+baking = 0
+
+
 def to_sik(q):
     """A Blender quaternion as the library's (x, y, z, w)."""
     return (q.x, q.y, q.z, q.w)
@@ -163,6 +168,7 @@ class SideRig:
         desc = reference_desc(armature, bones, forward, up)
         self.armature = armature
         self.bones = bones
+        self.side = side
         self.weight = weight
         rest = armature.data.bones
         self._clavicle_rest = _rest_in_parent(rest[bones.clavicle])
@@ -281,8 +287,10 @@ def bake(scene, sides, frames):
     frames = list(frames)
     if not frames:
         raise RigError("no frames to bake")
+    global baking
     current = scene.frame_current, scene.frame_subframe
     read = {id(side): [] for side in sides}
+    baking += 1
     try:
         for frame in frames:
             scene.frame_set(frame)
@@ -291,6 +299,7 @@ def bake(scene, sides, frames):
         outputs = {id(side): side.evaluate(read[id(side)]) for side in sides}
     finally:
         scene.frame_set(current[0], subframe=current[1])
+        baking -= 1
     for side in sides:
         previous = (None, None)
         for frame, side_frame, output in zip(frames, read[id(side)], outputs[id(side)]):

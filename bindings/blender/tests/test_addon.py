@@ -175,6 +175,46 @@ class AddonTest(unittest.TestCase):
                     self.assertLess(step, math.radians(45.0), (name, frame))
             self.assertGreater(smooth, len(frames) * 3 // 4, name)
 
+    def test_live_preview(self):
+        obj = build_armature("Live")
+        directions = arm_directions(8)
+        animate(obj, directions, clavicles=("clavicle.L",))
+        frames = range(1, len(directions) + 2)
+        before = read_pose(obj, POSE_NAMES, frames)
+        configure(obj)
+        obj.shoulder_ik.left.weight = 0.5  # blends with the left clavicle's own animation
+        keys = rotation_keys(obj, "clavicle.R")
+        expected = {
+            "clavicle.R": expected_clavicles(sik, obj, self.SIDES[sik.Side.RIGHT], sik.Side.RIGHT, 1.0, before),
+            "clavicle.L": expected_clavicles(sik, obj, self.SIDES[sik.Side.LEFT], sik.Side.LEFT, 0.5, before),
+        }
+        obj.shoulder_ik.live = True
+        scene = bpy.context.scene
+        for frame in (5, 12, 20, 3, 12):
+            scene.frame_set(frame)  # the handler sets the pose
+            bpy.context.view_layer.update()
+            for name in ("clavicle.R", "clavicle.L"):
+                now = obj.pose.bones[name].matrix.to_quaternion()
+                self.assertLess(angle_between(expected[name][frame], now), CLAVICLE_TOLERANCE, (name, frame))
+            for name in ("upper_arm.R", "upper_arm.L"):
+                now = obj.pose.bones[name].matrix.to_quaternion()
+                self.assertLess(angle_between(before[frame][name][0], now), ARM_TOLERANCE, (name, frame))
+        self.assertEqual(rotation_keys(obj, "clavicle.R"), keys)  # no keys
+        # A bake with the preview on reads the animation itself (the left
+        # side's weight 0.5 blends with its own keys, not with the preview's).
+        self.assertEqual(bpy.ops.shoulder_ik.bake(), {"FINISHED"})
+        obj.shoulder_ik.live = False
+        after = read_pose(obj, POSE_NAMES, frames)
+        for frame in frames:
+            self.assertLess(angle_between(expected["clavicle.L"][frame], after[frame]["clavicle.L"][0]),
+                            CLAVICLE_TOLERANCE, frame)
+        # An armature the preview cannot rig: its error is kept for the panel, nothing is raised or written.
+        obj.shoulder_ik.live = True
+        obj.shoulder_ik.right.clavicle = "missing"
+        scene.frame_set(7)
+        self.assertIn("missing", addon.live.errors[obj.name_full])
+        self.assertEqual(len(rotation_keys(obj, "clavicle.R")), len(frames))
+
     def test_all_actions(self):
         obj = character_with_two_actions()
         configure(obj)

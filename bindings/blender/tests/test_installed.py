@@ -37,6 +37,18 @@ def main(archive):
             raise SystemExit("%s loaded from %s, not the installed add-on" % (module.__name__, module.__file__))
     if "shoulder_ik" in sys.modules:
         raise SystemExit("the repository's bindings were imported: %s" % sys.modules["shoulder_ik"].__file__)
+    # Every platform the loader names has its library where the loader looks
+    # (the staging and the loader agree), and no staged library is unnamed.
+    named = set()
+    for (system, machine), folder in addon._LIBRARY_FOLDERS.items():
+        path = os.path.join(installed, "lib", *folder)
+        if not os.path.isfile(path):
+            raise SystemExit("no library for %s %s at %s" % (system, machine, path))
+        named.add(os.path.abspath(path))
+    for folder, _, files in os.walk(os.path.join(installed, "lib")):
+        for name in files:
+            if os.path.abspath(os.path.join(folder, name)) not in named:
+                raise SystemExit("a staged library no platform loads: %s" % os.path.join(folder, name))
     obj = build_armature("Installed")
     directions = arm_directions(12)
     animate(obj, directions)
@@ -60,8 +72,9 @@ def main(archive):
             worst_clavicle = max(worst_clavicle, angle_between(expected[frame], after[frame][names[1]][0]))
     if worst_arm > 1e-5 or worst_clavicle > 1e-5:
         raise SystemExit("arms within %.2e rad, clavicles within %.2e rad: over 1e-5" % (worst_arm, worst_clavicle))
-    print("installed add-on: %s, library %s; %d frames baked, arms within %.2e rad, clavicles within %.2e rad"
-          % (addon.bl_info["version"], os.path.relpath(library, installed), len(frames), worst_arm, worst_clavicle))
+    print("installed add-on: %s, libraries for %d platforms, this one's %s; %d frames baked, arms within %.2e rad, clavicles within %.2e rad"
+          % (addon.bl_info["version"], len(named), os.path.relpath(library, installed), len(frames), worst_arm,
+             worst_clavicle))
 
 
 main(sys.argv[sys.argv.index("--") + 1])

@@ -101,6 +101,11 @@ class SideBones:
             raise RigError("the upper arm %r must be a child of the clavicle %r" % (self.upper_arm, self.clavicle))
         if len({self.chest, self.clavicle, self.upper_arm, self.forearm}) != 4:
             raise RigError("the chest, clavicle, upper arm and forearm must be four different bones")
+        for role in ("clavicle", "upper_arm"):
+            bone = bones[getattr(self, role)]
+            if not bone.use_inherit_rotation:  # its rotation property would not be relative to its parent
+                raise RigError("the %s %r must inherit its parent's rotation (Bone > Relations)"
+                               % (role.replace("_", " "), bone.name))
 
 
 # Names of upper arms in common skeletons, right side first: Blender's

@@ -321,6 +321,10 @@ class AddonTest(unittest.TestCase):
         with self.assertRaisesRegex(rigging.RigError, "four different bones"):
             addon.sides_of(obj)
         obj.shoulder_ik.right.fill(obj, "upper_arm.R")
+        obj.data.bones["upper_arm.R"].use_inherit_rotation = False
+        with self.assertRaisesRegex(rigging.RigError, "must inherit its parent's rotation"):
+            addon.sides_of(obj)
+        obj.data.bones["upper_arm.R"].use_inherit_rotation = True
         obj.shoulder_ik.up = "NEG_Y"  # the forward's opposite
         with self.assertRaisesRegex(rigging.RigError, "must be perpendicular"):
             addon.sides_of(obj)

@@ -116,6 +116,16 @@ class ShoulderIkSettings(bpy.types.PropertyGroup):
         description="Bake every action of the armature over its own frame range (not only the active one)",
         default=False,
     )
+    use_rest_reference: bpy.props.BoolProperty(
+        name="Rest Pose as Reference",
+        description="The reference pose is the rest pose; untick to take the pose at the reference frame",
+        default=True,
+    )
+    reference_frame: bpy.props.IntProperty(
+        name="Reference Frame",
+        description="The frame whose pose is the reference (the character holding its bind pose)",
+        default=0,
+    )
     live: bpy.props.BoolProperty(
         name="Live Preview",
         description="Set the data's clavicles on every frame change, without keys (weight 1, or an animated clavicle)",
@@ -134,21 +144,29 @@ def sides_of(obj, weightless=False):
         raise rigging.RigError("the active object is not an armature")
     load_library()
     settings = obj.shoulder_ik
+    chosen = [
+        (side_settings, side)
+        for side_settings, side in ((settings.right, rigging.sik.Side.RIGHT), (settings.left, rigging.sik.Side.LEFT))
+        if side_settings.enabled and (weightless or side_settings.weight > 0.0)
+    ]
+    references = {id(side_settings): None for side_settings, _ in chosen}
+    if not settings.use_rest_reference and chosen:
+        references = _frame_references(obj, [side_settings for side_settings, _ in chosen], settings.reference_frame)
     sides = []
     try:
-        for side_settings, side in ((settings.right, rigging.sik.Side.RIGHT), (settings.left, rigging.sik.Side.LEFT)):
-            if side_settings.enabled and (weightless or side_settings.weight > 0.0):
-                sides.append(
-                    rigging.SideRig(
-                        obj,
-                        side_settings.bones(),
-                        side,
-                        settings.interpolation,
-                        settings.forward,
-                        settings.up,
-                        side_settings.weight,
-                    )
+        for side_settings, side in chosen:
+            sides.append(
+                rigging.SideRig(
+                    obj,
+                    side_settings.bones(),
+                    side,
+                    settings.interpolation,
+                    settings.forward,
+                    settings.up,
+                    side_settings.weight,
+                    references[id(side_settings)],
                 )
+            )
     except (rigging.RigError, OSError):
         for side in sides:
             side.close()
@@ -156,6 +174,21 @@ def sides_of(obj, weightless=False):
     if not sides:
         raise rigging.RigError("no side is enabled" + ("" if weightless else " with a weight above 0"))
     return sides
+
+
+def _frame_references(obj, side_settings, frame):
+    """Each side's reference pose read at ``frame`` (the scene's frame restored after)."""
+    scene = bpy.context.scene
+    current = scene.frame_current, scene.frame_subframe
+    rigging.baking += 1  # the pose as animated, not as the live preview sets it
+    try:
+        scene.frame_set(frame)
+        for side in side_settings:
+            side.bones().check(obj)
+        return {id(side): rigging.pose_reference(obj, side.bones()) for side in side_settings}
+    finally:
+        scene.frame_set(current[0], subframe=current[1])
+        rigging.baking -= 1
 
 
 class _ArmatureOperator:
@@ -296,6 +329,9 @@ class SHOULDER_IK_PT_panel(bpy.types.Panel):
             for field in ("clavicle", "chest", "forearm"):
                 box.prop_search(side, field, obj.data, "bones")
             box.prop(side, "weight")
+        layout.prop(settings, "use_rest_reference")
+        if not settings.use_rest_reference:
+            layout.prop(settings, "reference_frame")
         layout.prop(settings, "interpolation")
         layout.prop(settings, "forward")
         layout.prop(settings, "up")

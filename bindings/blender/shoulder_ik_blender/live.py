@@ -61,6 +61,10 @@ def apply(scene):
                 _drop(obj.name_full)
             continue
         try:
+            if not obj.shoulder_ik.use_rest_reference:
+                # Reading another frame's pose inside a frame change would
+                # evaluate the scene within its own evaluation.
+                raise rigging.RigError("the live preview takes the rest pose as reference (bake for a reference frame)")
             sides = _sides(obj)
             settings = {rigging.sik.Side.RIGHT: obj.shoulder_ik.right, rigging.sik.Side.LEFT: obj.shoulder_ik.left}
             for side in sides:

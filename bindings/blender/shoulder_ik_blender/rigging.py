@@ -132,23 +132,35 @@ def find_upper_arms(armature):
     return None, None
 
 
-def reference_desc(armature, bones, forward="NEG_Y", up="POS_Z"):
-    """The side's reference pose for rig mode: the armature's rest pose."""
+def pose_reference(armature, bones):
+    """The pose as evaluated now, as a reference pose for
+    :func:`reference_desc`: {bone: (armature-space rotation, head)}."""
+    pose = armature.pose.bones
+    return {name: (pose[name].matrix.to_quaternion(), pose[name].head.copy())
+            for name in (bones.chest, bones.clavicle, bones.upper_arm, bones.forearm)}
+
+
+def reference_desc(armature, bones, forward="NEG_Y", up="POS_Z", reference=None):
+    """The side's reference pose for rig mode: the armature's rest pose, or
+    ``reference`` (from :func:`pose_reference`, a frame the character holds)."""
     bones.check(armature)
     if forward not in AXES or up not in AXES:
         raise RigError("up and forward must be among %s" % ", ".join(AXES))
     if abs(sum(a * b for a, b in zip(AXES[forward], AXES[up]))) > 0.0:
         raise RigError("the character's up (%s) and forward (%s) must be perpendicular" % (up, forward))
-    rest = armature.data.bones
+    if reference is None:
+        rest = armature.data.bones
+        reference = {name: (rest[name].matrix_local.to_quaternion(), rest[name].head_local)
+                     for name in (bones.chest, bones.clavicle, bones.upper_arm, bones.forearm)}
     desc = sik.RigDesc.default()
     desc.axes = sik.Axes.ISB  # right-handed, as Blender; up and forward given below
     desc.up = sik.Vec3(*AXES[up])
     desc.forward = sik.Vec3(*AXES[forward])
     for field, name in (("thorax", bones.chest), ("clavicle", bones.clavicle), ("upper_arm", bones.upper_arm)):
-        bone = rest[name]
-        getattr(desc, field).rotation = sik.Quat(*to_sik(bone.matrix_local.to_quaternion()))
-        getattr(desc, field).position = sik.Vec3(*bone.head_local)
-    desc.elbow = sik.Vec3(*rest[bones.forearm].head_local)
+        rotation, head = reference[name]
+        getattr(desc, field).rotation = sik.Quat(*to_sik(rotation))
+        getattr(desc, field).position = sik.Vec3(*head)
+    desc.elbow = sik.Vec3(*reference[bones.forearm][1])
     return desc
 
 
@@ -161,16 +173,18 @@ def _rest_in_parent(bone):
 
 
 class SideRig:
-    """One side of an armature in rig mode: its bones, rig and weight."""
+    """One side of an armature in rig mode: its bones, rig and weight
+    (``reference``: see :func:`reference_desc`; the rest pose by default)."""
 
-    def __init__(self, armature, bones, side, interpolation="SEED_SQUAD", forward="NEG_Y", up="POS_Z", weight=1.0):
+    def __init__(self, armature, bones, side, interpolation="SEED_SQUAD", forward="NEG_Y", up="POS_Z", weight=1.0,
+                 reference=None):
         if not 0.0 <= weight <= 1.0:
             raise RigError("the weight must be within 0 and 1 (got %r)" % weight)
         try:
             method = INTERPOLATIONS[interpolation]
         except KeyError:
             raise RigError("interpolation must be one of %s" % ", ".join(INTERPOLATIONS)) from None
-        desc = reference_desc(armature, bones, forward, up)
+        desc = reference_desc(armature, bones, forward, up, reference)
         self.armature = armature
         self.bones = bones
         self.side = side

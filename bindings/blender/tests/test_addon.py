@@ -215,6 +215,38 @@ class AddonTest(unittest.TestCase):
         self.assertIn("missing", addon.live.errors[obj.name_full])
         self.assertEqual(len(rotation_keys(obj, "clavicle.R")), len(frames))
 
+    def test_reference_frame(self):
+        # An A-pose frame of the T-pose armature as the reference pose: at
+        # that frame the bake replays the animation's clavicle; elsewhere the
+        # clavicle moves as with the rest pose as reference (the same
+        # skeleton, T- or A-pose reference: rig mode moves it alike).
+        directions = arm_directions(8)
+        lines = {}
+        for use_rest in (True, False):
+            bpy.ops.wm.read_factory_settings(use_empty=True)
+            obj = build_armature("Reference")
+            animate(obj, directions, sway=False)
+            frames = range(1, len(directions) + 2)
+            before = read_pose(obj, POSE_NAMES, frames)
+            configure(obj)
+            obj.shoulder_ik.use_rest_reference = use_rest
+            obj.shoulder_ik.reference_frame = 5
+            bpy.context.scene.frame_set(2)
+            self.assertEqual(bpy.ops.shoulder_ik.bake(), {"FINISHED"})
+            self.assertEqual(bpy.context.scene.frame_current, 2)
+            after = read_pose(obj, POSE_NAMES, frames)
+            if not use_rest:
+                for name in ("clavicle.R", "clavicle.L", "upper_arm.R", "upper_arm.L"):
+                    self.assertLess(angle_between(before[5][name][0], after[5][name][0]), 1e-5, name)
+                obj.shoulder_ik.live = True
+                bpy.context.scene.frame_set(7)
+                self.assertIn("rest pose as reference", addon.live.errors[obj.name_full])
+                obj.shoulder_ik.live = False
+            lines[use_rest] = [clavicle_line(obj, after[frame], "clavicle.R") for frame in frames]
+        worst = max(abs((a[axis] - lines[True][4][axis]) - (b[axis] - lines[False][4][axis]))
+                    for a, b in zip(lines[True], lines[False]) for axis in (0, 1))
+        self.assertLess(worst, 1e-3)
+
     def test_all_actions(self):
         obj = character_with_two_actions()
         configure(obj)

@@ -294,6 +294,46 @@ class AddonTest(unittest.TestCase):
         self.assertLess(angle_between(before[10]["upper_arm.R"][0], now["upper_arm.R"]), ARM_TOLERANCE)
         self.assertEqual(rotation_keys(obj, "clavicle.R"), keys)  # no keys written
 
+    def test_panel_draws_existing_properties_and_operators(self):
+        # The panel's draw against a stand-in layout (background Blender has
+        # no interface) that checks every property and operator it names.
+        test = self
+        drawn = []
+
+        class Layout:
+            def prop(self, data, name, **_):
+                test.assertIn(name, data.bl_rna.properties.keys(), name)
+                drawn.append(name)
+
+            def prop_search(self, data, name, search_data, search_name, **_):
+                self.prop(data, name)
+                test.assertIn(search_name, search_data.bl_rna.properties.keys())
+
+            def operator(self, idname, **_):
+                module, name = idname.split(".")
+                test.assertTrue(hasattr(getattr(bpy.ops, module), name), idname)
+                drawn.append(idname)
+                return type("Properties", (), {})()
+
+            def label(self, **_):
+                pass
+
+            def box(self):
+                return self
+
+            def row(self):
+                return self
+
+        obj = build_armature("Panel")
+        panel = type("PanelInstance", (), {"layout": Layout()})()
+        for use_rest, scene_range in ((True, True), (False, False)):
+            obj.shoulder_ik.use_rest_reference = use_rest
+            obj.shoulder_ik.use_scene_range = scene_range
+            addon.SHOULDER_IK_PT_panel.draw(panel, bpy.context)
+        self.assertTrue(addon.SHOULDER_IK_PT_panel.poll(bpy.context))
+        for name in ("reference_frame", "frame_start", "live", "weight", "shoulder_ik.bake"):
+            self.assertIn(name, drawn)
+
     def test_version_is_the_library_package_version(self):
         with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "Cargo.toml")) as cargo:
             version = re.search(r'^version = "([0-9.]+)"$', cargo.read(), re.M).group(1)

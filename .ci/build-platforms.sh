@@ -13,7 +13,8 @@
 # settings) and build/dist/unreal/ShoulderIk/ (the Unreal plugin,
 # Source/ThirdParty/shoulder_ik/lib/<platform>/) and build/dist/blender/
 # shoulder_ik_blender.zip (the Blender add-on with the Python bindings and
-# lib/<platform>/, for Edit > Preferences > Add-ons > Install).
+# lib/<platform>/, for Edit > Preferences > Add-ons > Install) and
+# build/dist/python/ (wheels of the Python bindings with each library).
 # With --test, also builds the C conformance suites (ffi_tests) for each
 # cross target and runs them under ctest with the target's emulator: Wine for
 # Windows, qemu-aarch64 for ARM64.
@@ -28,7 +29,7 @@ run_tests=no
 
 bash .ci/install-debian-packages.sh cmake make cpio binutils rustc-web cargo-web rust-web-src llvm \
     gcc-mingw-w64-x86-64 g++-mingw-w64-x86-64 wine64 \
-    gcc-aarch64-linux-gnu g++-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user libglm-dev
+    gcc-aarch64-linux-gnu g++-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user libglm-dev python3
 
 for target in x86_64-unknown-linux-gnu aarch64-unknown-linux-gnu x86_64-pc-windows-gnu; do
     echo "== build-platforms: $target"
@@ -98,4 +99,11 @@ with zipfile.ZipFile("shoulder_ik_blender.zip", "w", zipfile.ZIP_DEFLATED) as ar
         archive.write(name)
 ')
 echo "   $(cd "$dist/blender" && find shoulder_ik_blender -type f | wc -l) files"
+echo "== build-platforms: the Python wheels ($dist/python)"
+rm -rf "$dist/python"
+for library in "$dist/x86_64-unknown-linux-gnu/lib/libshoulder_ik.so.$so_version" \
+        "$dist/aarch64-unknown-linux-gnu/lib/libshoulder_ik.so.$so_version" \
+        "$dist/x86_64-pc-windows-gnu/bin/shoulder_ik.dll"; do
+    echo "   $(python3 bindings/python/make_wheel.py "$library" "$dist/python")"
+done
 echo "== build-platforms: artifacts in $dist/"

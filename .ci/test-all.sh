@@ -18,7 +18,7 @@ build=${SIK_BUILD_DIR:-$root/build}
 jobs=$(nproc 2>/dev/null || echo 2)
 
 bash .ci/install-debian-packages.sh cmake g++ make pkg-config valgrind binutils \
-    libglm-dev libglfw3-dev libgl-dev libgl1-mesa-dri libstb-dev xvfb xauth mono-mcs mono-runtime python3 python3-numpy blender
+    libglm-dev libglfw3-dev libgl-dev libgl1-mesa-dri libstb-dev xvfb xauth mono-mcs mono-runtime python3 python3-numpy python3-venv blender
 components=()
 cargo fmt --version >/dev/null 2>&1 || components+=(rustfmt)
 cargo clippy --version >/dev/null 2>&1 || components+=(clippy)

@@ -19,6 +19,14 @@ add_test(NAME python_conformance
                  "${Python3_EXECUTABLE}" test_conformance.py "${CMAKE_CURRENT_SOURCE_DIR}/../../../conformance/vectors.csv"
          WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")
 set_tests_properties(python_conformance PROPERTIES PASS_REGULAR_EXPRESSION "python conformance: [0-9]+ cases, 0 failed")
+# The wheel (make_wheel.py) of the library, installed by pip into a virtual
+# environment, and the tests above run against the installed package.
+add_test(NAME python_wheel
+         COMMAND "${CMAKE_COMMAND}" -E env "SIK_OTHER_ABI_LIBRARY=$<TARGET_FILE:sik_other_abi>"
+                 "${Python3_EXECUTABLE}" test_wheel.py "$<TARGET_FILE:shoulder_ik::shoulder_ik>"
+                 "${CMAKE_CURRENT_BINARY_DIR}/wheel" "${CMAKE_CURRENT_SOURCE_DIR}/../../../conformance/vectors.csv"
+         WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")
+set_tests_properties(python_wheel PROPERTIES PASS_REGULAR_EXPRESSION "unit tests and conformance vectors passed")
 # The example runs to its last row (the arm straight up, from arm mode).
 add_test(NAME python_example_elevation_sweep
          COMMAND "${CMAKE_COMMAND}" -E env PYTHONDONTWRITEBYTECODE=1 "SHOULDER_IK_LIBRARY=$<TARGET_FILE:shoulder_ik::shoulder_ik>"

@@ -18,7 +18,8 @@ import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", "..", ".."))
-sys.path.insert(0, os.path.dirname(HERE))
+if not os.environ.get("SIK_TEST_INSTALLED"):  # else the installed package (test_wheel.py)
+    sys.path.insert(0, os.path.dirname(HERE))
 
 import shoulder_ik as sik  # noqa: E402
 

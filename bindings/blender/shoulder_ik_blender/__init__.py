@@ -57,7 +57,10 @@ def load_library():
 class ShoulderIkSide(bpy.types.PropertyGroup):
     enabled: bpy.props.BoolProperty(name="Enabled", default=True)
     upper_arm: bpy.props.StringProperty(name="Upper Arm", description="The upper arm bone")
-    clavicle: bpy.props.StringProperty(name="Clavicle", description="The upper arm's parent bone")
+    clavicle: bpy.props.StringProperty(name="Clavicle", description="The upper arm's (or the scapula's) parent bone")
+    scapula: bpy.props.StringProperty(
+        name="Scapula", description="Optional: a scapula bone between clavicle and upper arm (empty: none)"
+    )
     chest: bpy.props.StringProperty(name="Chest", description="The clavicle's parent (or an ancestor of it)")
     forearm: bpy.props.StringProperty(name="Forearm", description="The bone whose head is the elbow")
     weight: bpy.props.FloatProperty(
@@ -69,11 +72,11 @@ class ShoulderIkSide(bpy.types.PropertyGroup):
     )
 
     def bones(self):
-        return rigging.SideBones(self.chest, self.clavicle, self.upper_arm, self.forearm)
+        return rigging.SideBones(self.chest, self.clavicle, self.upper_arm, self.forearm, self.scapula)
 
     def fill(self, armature, upper_arm):
         chain = rigging.SideBones.from_upper_arm(armature, upper_arm)
-        self.upper_arm, self.clavicle = chain.upper_arm, chain.clavicle
+        self.upper_arm, self.clavicle, self.scapula = chain.upper_arm, chain.clavicle, chain.scapula or ""
         self.chest, self.forearm = chain.chest, chain.forearm
 
 
@@ -326,7 +329,7 @@ class SHOULDER_IK_PT_panel(bpy.types.Panel):
             box.prop(side, "enabled", text=label)
             box.prop_search(side, "upper_arm", obj.data, "bones")
             box.operator(SHOULDER_IK_OT_detect_chain.bl_idname).side = key
-            for field in ("clavicle", "chest", "forearm"):
+            for field in ("clavicle", "scapula", "chest", "forearm"):
                 box.prop_search(side, field, obj.data, "bones")
             box.prop(side, "weight")
         layout.prop(settings, "use_rest_reference")

@@ -27,8 +27,8 @@ def _key(obj):
     settings = obj.shoulder_ik
     key = [settings.interpolation, settings.forward, settings.up]
     for side in (settings.right, settings.left):
-        key += [side.enabled, side.chest, side.clavicle, side.upper_arm, side.forearm]
-        for name in (side.chest, side.clavicle, side.upper_arm, side.forearm):
+        key += [side.enabled, side.chest, side.clavicle, side.scapula, side.upper_arm, side.forearm]
+        for name in (side.chest, side.clavicle, side.scapula, side.upper_arm, side.forearm):
             bone = obj.data.bones.get(name)
             key.append(tuple(tuple(row) for row in bone.matrix_local) if bone else None)
     return tuple(key)

@@ -64,22 +64,27 @@ def from_sik(q):
 
 
 class SideBones:
-    """The four bones rig mode needs for one side, by name."""
+    """The bones rig mode needs for one side, by name: chest, clavicle,
+    upper arm, forearm, and optionally a scapula bone between clavicle and
+    upper arm ("" or None: none)."""
 
-    def __init__(self, chest, clavicle, upper_arm, forearm):
+    def __init__(self, chest, clavicle, upper_arm, forearm, scapula=None):
         self.chest = chest
         self.clavicle = clavicle
         self.upper_arm = upper_arm
         self.forearm = forearm
+        self.scapula = scapula or None
 
     @staticmethod
     def from_upper_arm(armature, upper_arm):
-        """The chain around an upper arm: its parent the clavicle, the
-        clavicle's parent the chest, its first child the forearm."""
+        """The chain around an upper arm: its parent the clavicle (or the
+        scapula, when its name says "scap", and the clavicle its parent), the
+        clavicle's parent the chest, its child nearest its tail the forearm."""
         bone = armature.data.bones.get(upper_arm)
         if bone is None:
             raise RigError("no bone named %r" % upper_arm)
-        clavicle = bone.parent
+        scapula = bone.parent if bone.parent and "scap" in bone.parent.name.lower() else None
+        clavicle = scapula.parent if scapula else bone.parent
         chest = clavicle.parent if clavicle else None
         if clavicle is None or chest is None:
             raise RigError("%r needs a parent (the clavicle) and a grandparent (the chest)" % upper_arm)
@@ -87,25 +92,36 @@ class SideBones:
             raise RigError("%r has no child bone (the forearm)" % upper_arm)
         # The child nearest the upper arm's tail is the forearm (not a twist bone beside it).
         forearm = min(bone.children, key=lambda child: (child.head_local - bone.tail_local).length)
-        return SideBones(chest.name, clavicle.name, bone.name, forearm.name)
+        return SideBones(chest.name, clavicle.name, bone.name, forearm.name, scapula.name if scapula else None)
+
+    def roles(self):
+        """(role, bone name) of every bone, the scapula only when there is one."""
+        roles = [("chest", self.chest), ("clavicle", self.clavicle)]
+        if self.scapula:
+            roles.append(("scapula", self.scapula))
+        return roles + [("upper_arm", self.upper_arm), ("forearm", self.forearm)]
 
     def check(self, armature):
         """Every bone present, and the chain rig mode assumes: the upper arm
-        a child of the clavicle (whose local rotation closes the chain)."""
+        a child of the clavicle (or of the scapula, a child of the clavicle),
+        each rotating with its parent."""
         bones = armature.data.bones
-        for role in ("chest", "clavicle", "upper_arm", "forearm"):
-            name = getattr(self, role)
+        for role, name in self.roles():
             if not name or bones.get(name) is None:
                 raise RigError("the %s bone %r is not in %r" % (role.replace("_", " "), name, armature.name))
-        if bones[self.upper_arm].parent is None or bones[self.upper_arm].parent.name != self.clavicle:
-            raise RigError("the upper arm %r must be a child of the clavicle %r" % (self.upper_arm, self.clavicle))
-        if len({self.chest, self.clavicle, self.upper_arm, self.forearm}) != 4:
-            raise RigError("the chest, clavicle, upper arm and forearm must be four different bones")
-        for role in ("clavicle", "upper_arm"):
-            bone = bones[getattr(self, role)]
-            if not bone.use_inherit_rotation:  # its rotation property would not be relative to its parent
+        chain = [("upper_arm", self.scapula or self.clavicle)] + ([("scapula", self.clavicle)] if self.scapula else [])
+        for role, parent in chain:
+            child = bones[getattr(self, role)]
+            if child.parent is None or child.parent.name != parent:
+                raise RigError("the %s %r must be a child of %r" % (role.replace("_", " "), child.name, parent))
+        names = [name for _, name in self.roles()]
+        if len(set(names)) != len(names):
+            raise RigError("the chest, clavicle, %supper arm and forearm must be different bones"
+                           % ("scapula, " if self.scapula else ""))
+        for role, name in self.roles()[1:-1]:
+            if not bones[name].use_inherit_rotation:  # its rotation property would not be relative to its parent
                 raise RigError("the %s %r must inherit its parent's rotation (Bone > Relations)"
-                               % (role.replace("_", " "), bone.name))
+                               % (role.replace("_", " "), name))
 
 
 # Names of upper arms in common skeletons, right side first: Blender's
@@ -136,8 +152,7 @@ def pose_reference(armature, bones):
     """The pose as evaluated now, as a reference pose for
     :func:`reference_desc`: {bone: (armature-space rotation, head)}."""
     pose = armature.pose.bones
-    return {name: (pose[name].matrix.to_quaternion(), pose[name].head.copy())
-            for name in (bones.chest, bones.clavicle, bones.upper_arm, bones.forearm)}
+    return {name: (pose[name].matrix.to_quaternion(), pose[name].head.copy()) for _, name in bones.roles()}
 
 
 def reference_desc(armature, bones, forward="NEG_Y", up="POS_Z", reference=None):
@@ -151,12 +166,16 @@ def reference_desc(armature, bones, forward="NEG_Y", up="POS_Z", reference=None)
     if reference is None:
         rest = armature.data.bones
         reference = {name: (rest[name].matrix_local.to_quaternion(), rest[name].head_local)
-                     for name in (bones.chest, bones.clavicle, bones.upper_arm, bones.forearm)}
+                     for _, name in bones.roles()}
     desc = sik.RigDesc.default()
     desc.axes = sik.Axes.ISB  # right-handed, as Blender; up and forward given below
     desc.up = sik.Vec3(*AXES[up])
     desc.forward = sik.Vec3(*AXES[forward])
-    for field, name in (("thorax", bones.chest), ("clavicle", bones.clavicle), ("upper_arm", bones.upper_arm)):
+    fields = [("thorax", bones.chest), ("clavicle", bones.clavicle), ("upper_arm", bones.upper_arm)]
+    if bones.scapula:
+        desc.flags = sik.RIG_HAS_SCAPULA
+        fields.append(("scapula", bones.scapula))
+    for field, name in fields:
         rotation, head = reference[name]
         getattr(desc, field).rotation = sik.Quat(*to_sik(rotation))
         getattr(desc, field).position = sik.Vec3(*head)
@@ -192,6 +211,7 @@ class SideRig:
         rest = armature.data.bones
         self._clavicle_rest = _rest_in_parent(rest[bones.clavicle])
         self._upper_arm_rest = _rest_in_parent(rest[bones.upper_arm])
+        self._scapula_rest = _rest_in_parent(rest[bones.scapula]) if bones.scapula else None
         self._clavicle_parent = rest[bones.clavicle].parent.name if rest[bones.clavicle].parent else None
         try:
             with sik.Solver(interpolation=method, side=side) as solver:
@@ -234,24 +254,33 @@ class SideRig:
         clavicle_pose = frame.chest @ from_sik(output.clavicle_local)
         return ((frame.clavicle_parent @ self._clavicle_rest).inverted() @ clavicle_pose).normalized()
 
-    def upper_arm_basis(self, frame, clavicle_basis):
-        """The upper arm's rotation property (basis) that keeps the frame's
-        upper arm where the animation put it under the clavicle as stored
-        (``clavicle_basis`` read back after rounding to its rotation mode),
-        so that an Euler or axis-angle clavicle's rounding does not move the arm."""
-        clavicle_pose = frame.clavicle_parent @ self._clavicle_rest @ clavicle_basis
-        upper_arm_pose = from_sik(frame.rig_input.upper_arm)
-        return ((clavicle_pose @ self._upper_arm_rest).inverted() @ upper_arm_pose).normalized()
+    def write(self, frame, output, key_frame=None, previous=(None, None, None)):
+        """Sets (and with ``key_frame``, keys) the clavicle, the scapula if
+        any and the upper arm for a frame's output; returns their rotations
+        for the next frame's ``previous``.
 
-    def write(self, frame, output, key_frame=None, previous=(None, None)):
-        """Sets (and with ``key_frame``, keys) the clavicle and upper arm for
-        a frame's output; returns their rotations for the next frame's ``previous``."""
+        Each bone below the clavicle is set against its parent as stored
+        (read back after its rotation mode rounds it), so that an Euler or
+        axis-angle parent's rounding does not move the bones under it: the
+        scapula to the rig's scapula, the upper arm to where the animation
+        put it."""
         pose = self.armature.pose.bones
-        clavicle, upper_arm = pose[self.bones.clavicle], pose[self.bones.upper_arm]
-        clavicle_set = _write_rotation(clavicle, self.clavicle_basis(frame, output), key_frame, previous[0])
-        stored = clavicle.matrix_basis.to_quaternion()
-        upper_arm_set = _write_rotation(upper_arm, self.upper_arm_basis(frame, stored), key_frame, previous[1])
-        return clavicle_set, upper_arm_set
+        written = []
+        bone = pose[self.bones.clavicle]
+        written.append(_write_rotation(bone, self.clavicle_basis(frame, output), key_frame, previous[0]))
+        parent_pose = frame.clavicle_parent @ self._clavicle_rest @ bone.matrix_basis.to_quaternion()
+        if self.bones.scapula:
+            bone = pose[self.bones.scapula]
+            wanted = frame.chest @ from_sik(output.clavicle_local) @ from_sik(output.scapula_local)
+            basis = ((parent_pose @ self._scapula_rest).inverted() @ wanted).normalized()
+            written.append(_write_rotation(bone, basis, key_frame, previous[1]))
+            parent_pose = parent_pose @ self._scapula_rest @ bone.matrix_basis.to_quaternion()
+        else:
+            written.append(None)
+        upper_arm_pose = from_sik(frame.rig_input.upper_arm)
+        basis = ((parent_pose @ self._upper_arm_rest).inverted() @ upper_arm_pose).normalized()
+        written.append(_write_rotation(pose[self.bones.upper_arm], basis, key_frame, previous[2]))
+        return tuple(written)
 
 
 class Frame:
@@ -320,7 +349,7 @@ def bake(scene, sides, frames):
         scene.frame_set(current[0], subframe=current[1])
         baking -= 1
     for side in sides:
-        previous = (None, None)
+        previous = (None, None, None)
         for frame, side_frame, output in zip(frames, read[id(side)], outputs[id(side)]):
             previous = side.write(side_frame, output, frame, previous)
     scene.frame_set(current[0], subframe=current[1])

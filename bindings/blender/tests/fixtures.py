@@ -27,12 +27,17 @@ def angle_between(a, b):
     return 2.0 * math.atan2(math.sqrt(x * x + y * y + z * z), abs(w))
 
 
-def bone_layout(pose, sign):
-    """Heads and tails of one side (sign -1: the right, at -X; +1: the left)."""
+def bone_layout(pose, sign, scapula=False):
+    """Heads and tails of one side (sign -1: the right, at -X; +1: the left);
+    with ``scapula``, the clavicle ends at the acromion and a scapula bone
+    runs from there to the shoulder joint."""
     s = sign
     layout = {
         "clavicle": ((0.02 * s, -0.06, 1.42), (0.17 * s, 0.0, 1.45)),
     }
+    if scapula:
+        layout["clavicle"] = ((0.02 * s, -0.06, 1.42), (0.16 * s, -0.01, 1.48))
+        layout["scapula"] = ((0.16 * s, -0.01, 1.48), (0.17 * s, 0.0, 1.45))
     shoulder = Vector((0.17 * s, 0.0, 1.45))
     if pose == "T":
         arm = Vector((s, 0.0, 0.0))
@@ -45,8 +50,9 @@ def bone_layout(pose, sign):
     return layout
 
 
-def build_armature(name, pose="T", names=None, rolls=(0.3, -1.1, 2.0, 0.7)):
-    """An armature root -> chest -> clavicle -> upper arm -> forearm per side."""
+def build_armature(name, pose="T", names=None, rolls=(0.3, -1.1, 2.0, 0.7), scapula=False):
+    """An armature root -> chest -> clavicle -> upper arm -> forearm per side
+    (with ``scapula``, a scapula bone "scapula.R/L" between clavicle and upper arm)."""
     names = names or {
         "chest": "chest",
         ("clavicle", -1): "clavicle.R",
@@ -65,13 +71,14 @@ def build_armature(name, pose="T", names=None, rolls=(0.3, -1.1, 2.0, 0.7)):
     root.head, root.tail = (0, 0, 0.9), (0, 0, 1.1)
     chest = data.edit_bones.new(names["chest"])
     chest.head, chest.tail, chest.roll, chest.parent = (0, 0, 1.1), (0, 0, CHEST_TOP), rolls[0], root
+    roles = ("clavicle", "scapula", "upper_arm", "forearm") if scapula else ("clavicle", "upper_arm", "forearm")
     for sign in (-1, 1):
-        layout = bone_layout(pose, sign)
+        layout = bone_layout(pose, sign, scapula)
         parent = chest
-        for index, role in enumerate(("clavicle", "upper_arm", "forearm")):
-            bone = data.edit_bones.new(names[(role, sign)])
+        for index, role in enumerate(roles):
+            bone = data.edit_bones.new(names.get((role, sign), "scapula." + ("R" if sign < 0 else "L")))
             bone.head, bone.tail = layout[role]
-            bone.roll = rolls[index + 1] * sign  # mirrored rolls
+            bone.roll = rolls[index % 3 + 1] * sign  # mirrored rolls
             bone.parent = parent
             bone.use_connect = role != "clavicle"
             parent = bone
@@ -154,16 +161,21 @@ def read_pose(obj, names, frames):
     return result
 
 
-def expected_clavicles(sik, obj, side_names, side, weight, before):
-    """The clavicle's armature-space rotation per frame by the library's rig,
-    its reference pose read from the rest bones by this test's own code."""
+def expected_girdle(sik, obj, side_names, side, weight, before, scapula=None):
+    """{frame: (clavicle, scapula or None)}: armature-space rotations by the
+    library's rig, its reference pose read from the rest bones by this
+    test's own code (with ``scapula``, the rig has that scapula bone)."""
     chest_name, clavicle_name, upper_arm_name, forearm_name = side_names
     bones = obj.data.bones
     desc = sik.RigDesc.default()
     desc.axes = sik.Axes.ISB
     desc.up = sik.Vec3(0.0, 0.0, 1.0)
     desc.forward = sik.Vec3(0.0, -1.0, 0.0)
-    for field, name in (("thorax", chest_name), ("clavicle", clavicle_name), ("upper_arm", upper_arm_name)):
+    fields = [("thorax", chest_name), ("clavicle", clavicle_name), ("upper_arm", upper_arm_name)]
+    if scapula:
+        desc.flags = sik.RIG_HAS_SCAPULA
+        fields.append(("scapula", scapula))
+    for field, name in fields:
         q = bones[name].matrix_local.to_quaternion()
         getattr(desc, field).rotation = sik.Quat(q.x, q.y, q.z, q.w)
         getattr(desc, field).position = sik.Vec3(*bones[name].head_local)
@@ -176,9 +188,15 @@ def expected_clavicles(sik, obj, side_names, side, weight, before):
             arm = bones_now[upper_arm_name][0]
             out = rig.evaluate((chest.x, chest.y, chest.z, chest.w), (arm.x, arm.y, arm.z, arm.w),
                                (clavicle_local.x, clavicle_local.y, clavicle_local.z, clavicle_local.w), weight)
-            c = out.clavicle_local
-            result[frame] = chest @ Quaternion((c.w, c.x, c.y, c.z))
+            c, p = out.clavicle_local, out.scapula_local
+            clavicle = chest @ Quaternion((c.w, c.x, c.y, c.z))
+            result[frame] = (clavicle, clavicle @ Quaternion((p.w, p.x, p.y, p.z)) if scapula else None)
     return result
+
+
+def expected_clavicles(sik, obj, side_names, side, weight, before):
+    """{frame: the clavicle's armature-space rotation} by the library's rig (:func:`expected_girdle`)."""
+    return {frame: girdle[0] for frame, girdle in expected_girdle(sik, obj, side_names, side, weight, before).items()}
 
 
 def rotation_keys(obj, bone_name, path="rotation_quaternion", width=4):

@@ -24,7 +24,7 @@ from mathutils import Quaternion, Vector
 import shoulder_ik as sik
 import shoulder_ik_blender as addon
 from fixtures import (POSE_NAMES, angle_between, animate, arm_directions, build_armature, character_with_two_actions,
-                      clavicle_line, expected_clavicles, read_pose, rotation_keys)
+                      clavicle_line, expected_clavicles, expected_girdle, read_pose, rotation_keys)
 from shoulder_ik_blender import rigging
 
 ARM_TOLERANCE = 1e-5  # rad: Blender's float matrices on top of the library's 3.6e-7
@@ -247,6 +247,45 @@ class AddonTest(unittest.TestCase):
                     for a, b in zip(lines[True], lines[False]) for axis in (0, 1))
         self.assertLess(worst, 1e-3)
 
+    def test_scapula_bone(self):
+        # A clavicle from the sternum to the acromion and a scapula bone from
+        # there to the shoulder (found by its name from the upper arm): the
+        # scapula follows the data's, the upper arm stays where it was put.
+        obj = build_armature("Scapula", scapula=True)
+        obj.pose.bones["scapula.L"].rotation_mode = "XZY"  # an Euler parent's rounding under the upper arm
+        directions = arm_directions(10)
+        animate(obj, directions)
+        frames = range(1, len(directions) + 2)
+        names = POSE_NAMES + ("scapula.R", "scapula.L")
+        before = read_pose(obj, names, frames)
+        configure(obj)
+        self.assertEqual((obj.shoulder_ik.right.scapula, obj.shoulder_ik.left.scapula), ("scapula.R", "scapula.L"))
+        self.assertEqual(obj.shoulder_ik.right.clavicle, "clavicle.R")
+        self.assertEqual(bpy.ops.shoulder_ik.bake(), {"FINISHED"})
+        after = read_pose(obj, names, frames)
+        worst = {"arm": 0.0, "clavicle": 0.0, "scapula": 0.0}
+        for side, suffix in ((sik.Side.RIGHT, "R"), (sik.Side.LEFT, "L")):
+            expected = expected_girdle(sik, obj, self.SIDES[side], side, 1.0, before, "scapula." + suffix)
+            for frame in frames:
+                worst["arm"] = max(worst["arm"], angle_between(before[frame]["upper_arm." + suffix][0],
+                                                               after[frame]["upper_arm." + suffix][0]))
+                worst["clavicle"] = max(worst["clavicle"], angle_between(expected[frame][0],
+                                                                         after[frame]["clavicle." + suffix][0]))
+                worst["scapula"] = max(worst["scapula"], angle_between(expected[frame][1],
+                                                                       after[frame]["scapula." + suffix][0]))
+        self.assertLess(worst["arm"], ARM_TOLERANCE)
+        self.assertLess(worst["clavicle"], CLAVICLE_TOLERANCE)
+        self.assertLess(worst["scapula"], CLAVICLE_TOLERANCE)
+        turned = max(angle_between(after[frames[0]]["scapula.R"][0], after[frame]["scapula.R"][0]) for frame in frames)
+        self.assertGreater(turned, math.radians(10.0))  # the scapula bone does move
+        print("  scapula bones: upper arms within %.2e rad, clavicles %.2e, scapulae %.2e of the rig; "
+              "the scapula turns up to %.1f deg" % (worst["arm"], worst["clavicle"], worst["scapula"],
+                                                    math.degrees(turned)))
+        # Without it named, the rig is the two-bone chain, which this skeleton is not.
+        obj.shoulder_ik.right.scapula = ""
+        with self.assertRaisesRegex(rigging.RigError, "must be a child of 'clavicle.R'"):
+            addon.sides_of(obj)
+
     def test_all_actions(self):
         obj = character_with_two_actions()
         configure(obj)
@@ -386,11 +425,11 @@ class AddonTest(unittest.TestCase):
         with self.assertRaisesRegex(RuntimeError, "clavicle bone 'no such bone'"):
             bpy.ops.shoulder_ik.bake()
         obj.shoulder_ik.right.clavicle = "chest"  # not the upper arm's parent
-        with self.assertRaisesRegex(rigging.RigError, "must be a child of the clavicle"):
+        with self.assertRaisesRegex(rigging.RigError, "the upper arm 'upper_arm.R' must be a child of 'chest'"):
             addon.sides_of(obj)
         obj.shoulder_ik.right.fill(obj, "upper_arm.R")
         obj.shoulder_ik.right.forearm = "upper_arm.R"
-        with self.assertRaisesRegex(rigging.RigError, "four different bones"):
+        with self.assertRaisesRegex(rigging.RigError, "must be different bones"):
             addon.sides_of(obj)
         obj.shoulder_ik.right.fill(obj, "upper_arm.R")
         obj.data.bones["upper_arm.R"].use_inherit_rotation = False

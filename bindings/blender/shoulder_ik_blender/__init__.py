@@ -1,15 +1,19 @@
 # SPDX-License-Identifier: MIT OR Apache-2.0
 """shoulder-ik for Blender: natural shoulders baked onto an armature.
 
-For each side the add-on takes the armature's rest pose as rig mode's
-reference pose and, frame by frame, the animated chest and upper arm; it
-keys the clavicle rotation measured shoulders have for that arm and an
-upper-arm rotation that keeps the arm where the animation put it (the
+For each side the add-on takes the armature's rest pose (or a chosen
+frame's pose) as rig mode's reference pose and, frame by frame, the
+animated chest and upper arm; it keys the clavicle rotation measured
+shoulders have for that arm (and a scapula bone's, where there is one) and
+an upper-arm rotation that keeps the arm where the animation put it (the
 shoulder joint moves with the clavicle, as a real one does).
 
-The sidebar's "Shoulder IK" tab (3D viewport, N) holds the settings of
-the active armature; scripts call :func:`sides_of` and
-:func:`rigging.bake`, or the operators ``shoulder_ik.detect_bones``,
+Modules: ``rigging`` (the bones, the reference pose, reading and writing
+the pose, baking), ``live`` (the preview on frame changes), this one (the
+settings, operators and panel). The sidebar's "Shoulder IK" tab (3D
+viewport, N) holds the settings of the active armature; scripts call
+:func:`sides_of` and :func:`rigging.bake` or :func:`rigging.bake_actions`,
+or the operators ``shoulder_ik.detect_bones``, ``shoulder_ik.detect_chain``,
 ``shoulder_ik.bake`` and ``shoulder_ik.apply_pose``.
 """
 

@@ -10,14 +10,18 @@ IN). The file is imported with Blender's importer, both arms' chains found
 own frame range, and the file exported again with Blender's exporter:
 
 - FBX and glTF: converted to Blender's axes on import (a character standing
-  on the file's y, facing its +z, stands on +Z facing -Y) and back on
-  export; every action is kept (FBX takes, glTF animations), and the meshes
+  on the file's y, facing its +z, stands on +Z facing -Y, whether the
+  importer turned the armature's data or its object) and back on export; every action is kept (FBX takes, glTF animations), and the meshes
   skinned to the armature go along.
 - BVH: imported in the file's own axes (y up, facing --forward, +z unless
   told) and exported in them, each joint in its own rotation order (BVH has
   one clip).
 
-The reference pose is the file's rest pose (for BVH, every rotation zero).
+--forward names the axis the character faces in the armature's space:
+for BVH the file's (+z unless told); for FBX and glTF it overrides the one
+taken from Blender's world through the imported object's rotation (rarely
+needed). The reference pose is the file's rest pose (for BVH, every
+rotation zero).
 For a folder of files, run it once per file. The add-on must be installed
 and enabled, or on PYTHONPATH with the Python bindings (then
 SHOULDER_IK_LIBRARY names the library).
@@ -133,7 +137,7 @@ def elevation_range(obj, side, frames):
     the chest's frame at rest, above the plane normal to the character's up."""
     from shoulder_ik_blender import rigging
 
-    up = rigging.AXES[obj.shoulder_ik.up]
+    up, _ = rigging.character_axes(obj, obj.shoulder_ik.up, obj.shoulder_ik.forward)
     scene = bpy.context.scene
     rest_chest = obj.data.bones[side.chest].matrix_local.to_quaternion()
     elevations = []
@@ -184,11 +188,13 @@ def bake_file(source, target, forward=None, weight=1.0, interpolation="SEED_SQUA
     if _format(source) != _format(target):
         raise SystemExit("%s and %s: the output must be in the input's format" % (source, target))
     enable_addon()
+    from shoulder_ik_blender import rigging
+
     obj = import_clip(source)
     if _format(source) == ".bvh":
         up, forward = "POS_Y", forward or "POS_Z"
-    else:
-        up, forward = "POS_Z", forward or "NEG_Y"
+    else:  # Blender's world axes through the object, however the importer turned it
+        up, forward = rigging.AUTO, forward or rigging.AUTO
     summary = bake_armature(obj, up, forward, weight, interpolation)
     export_clip(obj, target)
     return obj, summary

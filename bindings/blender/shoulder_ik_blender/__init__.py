@@ -85,6 +85,7 @@ class ShoulderIkSide(bpy.types.PropertyGroup):
 
 
 _AXIS_ITEMS = [
+    ("AUTO", "From Object", "Blender's world axes (up +Z, facing -Y) through the armature object's rotation"),
     ("POS_X", "+X", ""),
     ("NEG_X", "-X", ""),
     ("POS_Y", "+Y", ""),
@@ -110,13 +111,13 @@ class ShoulderIkSettings(bpy.types.PropertyGroup):
         name="Forward",
         description="The direction the character faces in the armature's space",
         items=_AXIS_ITEMS,
-        default="NEG_Y",
+        default="AUTO",
     )
     up: bpy.props.EnumProperty(
         name="Up",
         description="The character's up in the armature's space (+Z in Blender; +Y for a clip kept in a file's y-up axes)",
         items=_AXIS_ITEMS,
-        default="POS_Z",
+        default="AUTO",
     )
     all_actions: bpy.props.BoolProperty(
         name="All Actions",

@@ -25,7 +25,7 @@ _make_sides = None
 def _key(obj):
     """What the rigs depend on: the settings but the weights, and the rest pose."""
     settings = obj.shoulder_ik
-    key = [settings.interpolation, settings.forward, settings.up]
+    key = [settings.interpolation, settings.forward, settings.up, tuple(obj.matrix_world.to_quaternion())]
     for side in (settings.right, settings.left):
         key += [side.enabled, side.chest, side.clavicle, side.scapula, side.upper_arm, side.forearm]
         for name in (side.chest, side.clavicle, side.scapula, side.upper_arm, side.forearm):

@@ -17,17 +17,22 @@ rotation written is ``basis = R⁻¹ · local``.
 import math
 
 import bpy
-from mathutils import Quaternion
+from mathutils import Quaternion, Vector
 
 try:  # the add-on as staged: the bindings beside this file
     from . import shoulder_ik as sik
 except ImportError:  # the repository: bindings/python on sys.path
     import shoulder_ik as sik
 
-# The axes of the armature's space a character's up and forward may take.
-# Blender's characters stand on +Z; its front view looks along +Y, so a
-# character made facing it faces -Y. A clip imported in its own axes (a BVH
-# or FBX file's y up) keeps them: up +Y, forward +Z mostly.
+# The axes of the armature's space a character's up and forward may take,
+# or "AUTO": Blender's world up (+Z) and forward (-Y: its front view looks
+# along +Y, so a character made facing it faces -Y) carried into the
+# armature's space by the object's rotation, which is right both for
+# armatures made in Blender and for imports that keep a file's y up in the
+# armature and turn the object (as FBX imports of Mixamo characters do).
+# A clip imported in its own axes with the object unturned (BVH, by
+# examples/bake_clip.py) needs them named: up +Y, forward +Z mostly.
+AUTO = "AUTO"
 AXES = {
     "POS_X": (1.0, 0.0, 0.0),
     "NEG_X": (-1.0, 0.0, 0.0),
@@ -155,22 +160,36 @@ def pose_reference(armature, bones):
     return {name: (pose[name].matrix.to_quaternion(), pose[name].head.copy()) for _, name in bones.roles()}
 
 
-def reference_desc(armature, bones, forward="NEG_Y", up="POS_Z", reference=None):
+def character_axes(armature, up=AUTO, forward=AUTO):
+    """The character's up and forward in the armature's space, as vectors,
+    for axis names of :data:`AXES` or :data:`AUTO`."""
+    world = armature.matrix_world.to_quaternion().inverted()
+    vectors = []
+    for name, world_axis in ((up, (0.0, 0.0, 1.0)), (forward, (0.0, -1.0, 0.0))):
+        if name == AUTO:
+            vectors.append(tuple(world @ Vector(world_axis)))
+        elif name in AXES:
+            vectors.append(AXES[name])
+        else:
+            raise RigError("up and forward must be AUTO or among %s" % ", ".join(AXES))
+    if abs(sum(a * b for a, b in zip(*vectors))) > 1e-6:
+        raise RigError("the character's up (%s) and forward (%s) must be perpendicular" % (up, forward))
+    return vectors
+
+
+def reference_desc(armature, bones, forward=AUTO, up=AUTO, reference=None):
     """The side's reference pose for rig mode: the armature's rest pose, or
     ``reference`` (from :func:`pose_reference`, a frame the character holds)."""
     bones.check(armature)
-    if forward not in AXES or up not in AXES:
-        raise RigError("up and forward must be among %s" % ", ".join(AXES))
-    if abs(sum(a * b for a, b in zip(AXES[forward], AXES[up]))) > 0.0:
-        raise RigError("the character's up (%s) and forward (%s) must be perpendicular" % (up, forward))
+    up_vector, forward_vector = character_axes(armature, up, forward)
     if reference is None:
         rest = armature.data.bones
         reference = {name: (rest[name].matrix_local.to_quaternion(), rest[name].head_local)
                      for _, name in bones.roles()}
     desc = sik.RigDesc.default()
     desc.axes = sik.Axes.ISB  # right-handed, as Blender; up and forward given below
-    desc.up = sik.Vec3(*AXES[up])
-    desc.forward = sik.Vec3(*AXES[forward])
+    desc.up = sik.Vec3(*up_vector)
+    desc.forward = sik.Vec3(*forward_vector)
     fields = [("thorax", bones.chest), ("clavicle", bones.clavicle), ("upper_arm", bones.upper_arm)]
     if bones.scapula:
         desc.flags = sik.RIG_HAS_SCAPULA
@@ -195,7 +214,7 @@ class SideRig:
     """One side of an armature in rig mode: its bones, rig and weight
     (``reference``: see :func:`reference_desc`; the rest pose by default)."""
 
-    def __init__(self, armature, bones, side, interpolation="SEED_SQUAD", forward="NEG_Y", up="POS_Z", weight=1.0,
+    def __init__(self, armature, bones, side, interpolation="SEED_SQUAD", forward=AUTO, up=AUTO, weight=1.0,
                  reference=None):
         if not 0.0 <= weight <= 1.0:
             raise RigError("the weight must be within 0 and 1 (got %r)" % weight)

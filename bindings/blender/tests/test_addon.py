@@ -19,7 +19,7 @@ import sys
 import unittest
 
 import bpy
-from mathutils import Quaternion, Vector
+from mathutils import Matrix, Quaternion, Vector
 
 import shoulder_ik as sik
 import shoulder_ik_blender as addon
@@ -286,6 +286,34 @@ class AddonTest(unittest.TestCase):
         with self.assertRaisesRegex(rigging.RigError, "must be a child of 'clavicle.R'"):
             addon.sides_of(obj)
 
+    def test_turned_object_with_y_up_data(self):
+        # An armature whose data stands on +Y with its object turned 90
+        # degrees about X (as FBX imports of Mixamo characters come), the
+        # same character and clip in the world as an unturned one: with the
+        # axes taken from the object, both bake the same world rotations.
+        directions = arm_directions(8)
+        world = {}
+        for turned in (False, True):
+            bpy.ops.wm.read_factory_settings(use_empty=True)
+            obj = build_armature("Turned" if turned else "Upright")
+            turn = Matrix.Rotation(math.radians(90.0), 4, "X")
+            if turned:
+                obj.data.transform(turn.inverted())  # the rest pose in y-up data
+                obj.matrix_world = turn
+            into_data = turn.to_quaternion().inverted() if turned else Quaternion()
+            animate(obj, [into_data @ direction for direction in directions], sway=False)
+            configure(obj)
+            self.assertEqual(bpy.ops.shoulder_ik.bake(), {"FINISHED"})
+            frames = range(1, len(directions) + 2)
+            pose = read_pose(obj, POSE_NAMES, frames)
+            rotation = obj.matrix_world.to_quaternion()
+            world[turned] = {frame: {name: rotation @ pose[frame][name][0] for name in POSE_NAMES}
+                             for frame in frames}
+        worst = max(angle_between(world[False][frame][name], world[True][frame][name])
+                    for frame in world[False] for name in POSE_NAMES)
+        self.assertLess(worst, 1e-5)
+        print("  a turned object with y-up data: the same world rotations within %.2e rad" % worst)
+
     def test_all_actions(self):
         obj = character_with_two_actions()
         configure(obj)
@@ -439,7 +467,7 @@ class AddonTest(unittest.TestCase):
         obj.shoulder_ik.up = "NEG_Y"  # the forward's opposite
         with self.assertRaisesRegex(rigging.RigError, "must be perpendicular"):
             addon.sides_of(obj)
-        obj.shoulder_ik.up = "POS_Z"
+        obj.shoulder_ik.up = "AUTO"
         # The elbow on the shoulder: the library refuses the rig, and says why.
         obj.shoulder_ik.right.fill(obj, "upper_arm.R")
         obj.shoulder_ik.right.forearm = "clavicle.L"

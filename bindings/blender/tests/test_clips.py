@@ -119,7 +119,7 @@ def test_formats(work):
         # The reference: the same file baked in memory by the add-on.
         bpy.ops.wm.read_factory_settings(use_empty=True)
         reference = bake_clip.import_clip(source)
-        bake_clip.bake_armature(reference, "POS_Z", "NEG_Y")
+        bake_clip.bake_armature(reference, "AUTO", "AUTO")
         expected = action_motions(reference)  # keyed by the imported actions' names
         output = os.path.join(work, "character_shoulders" + extension)
         bpy.ops.wm.read_factory_settings(use_empty=True)

@@ -115,7 +115,8 @@ class ShoulderIkSettings(bpy.types.PropertyGroup):
     )
     up: bpy.props.EnumProperty(
         name="Up",
-        description="The character's up in the armature's space (+Z in Blender; +Y for a clip kept in a file's y-up axes)",
+        description="The character's up in the armature's space "
+        "(From Object: Blender's +Z through the object's rotation)",
         items=_AXIS_ITEMS,
         default="AUTO",
     )
@@ -157,12 +158,12 @@ def sides_of(obj, weightless=False):
         for side_settings, side in ((settings.right, rigging.sik.Side.RIGHT), (settings.left, rigging.sik.Side.LEFT))
         if side_settings.enabled and (weightless or side_settings.weight > 0.0)
     ]
-    references = {id(side_settings): None for side_settings, _ in chosen}
+    references = [None] * len(chosen)  # the rest pose
     if not settings.use_rest_reference and chosen:
         references = _frame_references(obj, [side_settings for side_settings, _ in chosen], settings.reference_frame)
     sides = []
     try:
-        for side_settings, side in chosen:
+        for (side_settings, side), reference in zip(chosen, references):
             sides.append(
                 rigging.SideRig(
                     obj,
@@ -172,7 +173,7 @@ def sides_of(obj, weightless=False):
                     settings.forward,
                     settings.up,
                     side_settings.weight,
-                    references[id(side_settings)],
+                    reference,
                 )
             )
     except (rigging.RigError, OSError):
@@ -185,18 +186,13 @@ def sides_of(obj, weightless=False):
 
 
 def _frame_references(obj, side_settings, frame):
-    """Each side's reference pose read at ``frame`` (the scene's frame restored after)."""
+    """Each side's reference pose read at ``frame``, in order."""
     scene = bpy.context.scene
-    current = scene.frame_current, scene.frame_subframe
-    rigging.baking += 1  # the pose as animated, not as the live preview sets it
-    try:
+    with rigging.reading_frames(scene):  # the pose as animated, not as the live preview sets it
         scene.frame_set(frame)
         for side in side_settings:
             side.bones().check(obj)
-        return {id(side): rigging.pose_reference(obj, side.bones()) for side in side_settings}
-    finally:
-        scene.frame_set(current[0], subframe=current[1])
-        rigging.baking -= 1
+        return [rigging.pose_reference(obj, side.bones()) for side in side_settings]
 
 
 class _ArmatureOperator:

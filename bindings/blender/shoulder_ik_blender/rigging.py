@@ -2,8 +2,9 @@
 """Rig mode on a Blender armature: the bones of a side, its reference pose,
 and the clavicle and upper-arm rotations baked into keyframes.
 
-Everything here is in the armature's own space (Blender's "pose space"):
-the object's transform plays no part, as rig mode's model space. Blender's
+Everything here is in the armature's own space (Blender's "pose space"),
+rig mode's model space: the object's transform plays no part but for the
+character's up and forward taken from it (``AUTO``). Blender's
 quaternions are (w, x, y, z); the library's are (x, y, z, w): the two
 helpers below are the only places that convert.
 
@@ -14,6 +15,7 @@ is ``P · R · basis``. Rig mode returns engine locals (``P⁻¹ · pose``), so 
 rotation written is ``basis = R⁻¹ · local``.
 """
 
+import contextlib
 import math
 
 import bpy
@@ -56,6 +58,21 @@ class RigError(Exception):
 # Above 0 while a bake steps through frames: the live preview (live.py)
 # then leaves the pose alone, so that the bake reads the animation itself.
 baking = 0
+
+
+@contextlib.contextmanager
+def reading_frames(scene):
+    """A block that steps the scene through frames to read the animation:
+    the live preview leaves the pose alone meanwhile (:data:`baking`), and
+    the scene's frame is restored after, error or not."""
+    global baking
+    current = scene.frame_current, scene.frame_subframe
+    baking += 1
+    try:
+        yield
+    finally:
+        scene.frame_set(current[0], subframe=current[1])
+        baking -= 1
 
 
 def to_sik(q):
@@ -268,37 +285,29 @@ class SideRig:
         except sik.ShoulderIkError as error:
             raise RigError("%s: %s" % (self.bones.upper_arm, error.message)) from None
 
-    def clavicle_basis(self, frame, output):
-        """The clavicle's rotation property (basis) for a rig output."""
-        clavicle_pose = frame.chest @ from_sik(output.clavicle_local)
-        return ((frame.clavicle_parent @ self._clavicle_rest).inverted() @ clavicle_pose).normalized()
-
     def write(self, frame, output, key_frame=None, previous=(None, None, None)):
         """Sets (and with ``key_frame``, keys) the clavicle, the scapula if
         any and the upper arm for a frame's output; returns their rotations
-        for the next frame's ``previous``.
+        (clavicle, scapula or None, upper arm) for the next frame's ``previous``.
 
-        Each bone below the clavicle is set against its parent as stored
-        (read back after its rotation mode rounds it), so that an Euler or
+        Down the chain, each bone is set against its parent as stored (read
+        back after its rotation mode rounds it), so that an Euler or
         axis-angle parent's rounding does not move the bones under it: the
-        scapula to the rig's scapula, the upper arm to where the animation
-        put it."""
-        pose = self.armature.pose.bones
-        written = []
-        bone = pose[self.bones.clavicle]
-        written.append(_write_rotation(bone, self.clavicle_basis(frame, output), key_frame, previous[0]))
-        parent_pose = frame.clavicle_parent @ self._clavicle_rest @ bone.matrix_basis.to_quaternion()
+        clavicle and the scapula to the rig's, the upper arm to where the
+        animation put it."""
+        clavicle_pose = frame.chest @ from_sik(output.clavicle_local)
+        chain = [(0, self.bones.clavicle, self._clavicle_rest, clavicle_pose)]
         if self.bones.scapula:
-            bone = pose[self.bones.scapula]
-            wanted = frame.chest @ from_sik(output.clavicle_local) @ from_sik(output.scapula_local)
-            basis = ((parent_pose @ self._scapula_rest).inverted() @ wanted).normalized()
-            written.append(_write_rotation(bone, basis, key_frame, previous[1]))
-            parent_pose = parent_pose @ self._scapula_rest @ bone.matrix_basis.to_quaternion()
-        else:
-            written.append(None)
-        upper_arm_pose = from_sik(frame.rig_input.upper_arm)
-        basis = ((parent_pose @ self._upper_arm_rest).inverted() @ upper_arm_pose).normalized()
-        written.append(_write_rotation(pose[self.bones.upper_arm], basis, key_frame, previous[2]))
+            chain.append((1, self.bones.scapula, self._scapula_rest, clavicle_pose @ from_sik(output.scapula_local)))
+        chain.append((2, self.bones.upper_arm, self._upper_arm_rest, from_sik(frame.rig_input.upper_arm)))
+        pose = self.armature.pose.bones
+        written = [None, None, None]
+        parent_pose = frame.clavicle_parent
+        for index, name, rest_in_parent, wanted in chain:
+            bone = pose[name]
+            basis = ((parent_pose @ rest_in_parent).inverted() @ wanted).normalized()
+            written[index] = _write_rotation(bone, basis, key_frame, previous[index])
+            parent_pose = parent_pose @ rest_in_parent @ bone.matrix_basis.to_quaternion()
         return tuple(written)
 
 
@@ -354,24 +363,19 @@ def bake(scene, sides, frames):
     frames = list(frames)
     if not frames:
         raise RigError("no frames to bake")
-    global baking
-    current = scene.frame_current, scene.frame_subframe
     read = {id(side): [] for side in sides}
-    baking += 1
-    try:
+    with reading_frames(scene):
         for frame in frames:
             scene.frame_set(frame)
             for side in sides:
                 read[id(side)].append(side.read_frame())
         outputs = {id(side): side.evaluate(read[id(side)]) for side in sides}
-    finally:
-        scene.frame_set(current[0], subframe=current[1])
-        baking -= 1
     for side in sides:
         previous = (None, None, None)
         for frame, side_frame, output in zip(frames, read[id(side)], outputs[id(side)]):
             previous = side.write(side_frame, output, frame, previous)
-    scene.frame_set(current[0], subframe=current[1])
+    # Evaluated again, so that the pose shows the keys just written.
+    scene.frame_set(scene.frame_current, subframe=scene.frame_subframe)
     return len(frames)
 
 

@@ -117,38 +117,36 @@ def bake_armature(obj, up, forward, weight=1.0, interpolation="SEED_SQUAD"):
     settings.up, settings.forward = up, forward
     for side in (settings.right, settings.left):
         side.weight = weight
-    scene = bpy.context.scene
     actions = rigging.armature_actions(obj)
     sides = addon.sides_of(obj)
     try:
-        rigging.bake_actions(scene, sides, obj, actions)
+        rigging.bake_actions(bpy.context.scene, sides, obj, actions)
     finally:
         for side in sides:
             side.close()
-    summary = {}
-    for action, frames in rigging.each_action(obj, actions):
-        summary[action.name] = (len(frames), [elevation_range(obj, side, frames)
-                                              for side in (settings.right, settings.left)])
-    return summary
+    return {action.name: (len(frames), elevation_ranges(obj, (settings.right, settings.left), frames))
+            for action, frames in rigging.each_action(obj, actions)}
 
 
-def elevation_range(obj, side, frames):
-    """The clavicle's lowest and highest elevation (degrees) over frames, in
-    the chest's frame at rest, above the plane normal to the character's up."""
+def elevation_ranges(obj, sides, frames):
+    """Each side's clavicle's lowest and highest elevation (degrees) over
+    frames (one pass), in the chest's frame at rest, above the plane normal
+    to the character's up."""
     from shoulder_ik_blender import rigging
 
     up, _ = rigging.character_axes(obj, obj.shoulder_ik.up, obj.shoulder_ik.forward)
     scene = bpy.context.scene
-    rest_chest = obj.data.bones[side.chest].matrix_local.to_quaternion()
-    elevations = []
+    rest_chests = [obj.data.bones[side.chest].matrix_local.to_quaternion().inverted() for side in sides]
+    elevations = [[] for _ in sides]
     for frame in frames:
         scene.frame_set(frame)
         pose = obj.pose.bones
-        chest = pose[side.chest].matrix.to_quaternion() @ rest_chest.inverted()
-        line = chest.inverted() @ (pose[side.clavicle].tail - pose[side.clavicle].head)
-        height = sum(a * b for a, b in zip(line, up))
-        elevations.append(math.degrees(math.asin(height / line.length)))
-    return min(elevations), max(elevations)
+        for side, rest_chest, side_elevations in zip(sides, rest_chests, elevations):
+            chest = pose[side.chest].matrix.to_quaternion() @ rest_chest
+            line = chest.inverted() @ (pose[side.clavicle].tail - pose[side.clavicle].head)
+            height = sum(a * b for a, b in zip(line, up))
+            side_elevations.append(math.degrees(math.asin(height / line.length)))
+    return [(min(side_elevations), max(side_elevations)) for side_elevations in elevations]
 
 
 def export_clip(obj, path):

@@ -23,6 +23,8 @@ import zipfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
+sys.path.insert(0, HERE)
+import shoulder_ik  # noqa: E402  (its file names; importing loads no library)
 ELF_MACHINES = {62: "x86_64", 183: "aarch64"}
 
 
@@ -39,7 +41,7 @@ def platform_tag(library):
         offset = struct.unpack_from("<I", data, 0x3C)[0]
         if data[offset:offset + 4] != b"PE\0\0" or struct.unpack_from("<H", data, offset + 4)[0] != 0x8664:
             raise SystemExit("%s: not an x86-64 Windows DLL" % library)
-        return "win_amd64", "shoulder_ik.dll"
+        return "win_amd64", shoulder_ik.LIBRARY_FILES["windows"]
     if data[:4] != b"\x7fELF" or data[4] != 2 or data[5] != 1:
         raise SystemExit("%s: not a 64-bit little-endian ELF or PE file" % library)
     machine = ELF_MACHINES.get(struct.unpack_from("<H", data, 18)[0])
@@ -50,16 +52,7 @@ def platform_tag(library):
     versions = [int(minor) for minor in re.findall(rb"GLIBC_2\.([0-9]+)", data)]
     if not versions:
         raise SystemExit("%s: no glibc symbol versions found" % library)
-    major, minor = bindings_abi()
-    return "manylinux_2_%d_%s" % (max(versions), machine), "libshoulder_ik.so.%d.%d" % (major, minor)
-
-
-def bindings_abi():
-    """The bindings' ABI (major, minor), read from shoulder_ik.py."""
-    with open(os.path.join(HERE, "shoulder_ik.py")) as module:
-        text = module.read()
-    return (int(re.search(r"^ABI_MAJOR = ([0-9]+)$", text, re.M).group(1)),
-            int(re.search(r"^ABI_MINOR = ([0-9]+)$", text, re.M).group(1)))
+    return "manylinux_2_%d_%s" % (max(versions), machine), shoulder_ik.LIBRARY_FILES["linux"]
 
 
 def record_line(name, data):

@@ -34,6 +34,7 @@ __all__ = [
     "Bone",
     "Interpolation",
     "JointAngles",
+    "LIBRARY_FILES",
     "Options",
     "OutOfRange",
     "Quat",
@@ -65,6 +66,14 @@ ABI_MINOR = 2
 
 #: ``SikRigDesc.flags``: the rig has a scapula bone between clavicle and upper arm.
 RIG_HAS_SCAPULA = 1
+
+#: The shared library's file name on each system ("linux", "windows",
+#: "macos"): on Linux its SONAME, which carries the ABI.
+LIBRARY_FILES = {
+    "linux": "libshoulder_ik.so.%d.%d" % (ABI_MAJOR, ABI_MINOR),
+    "windows": "shoulder_ik.dll",
+    "macos": "libshoulder_ik.dylib",
+}
 
 
 class Status(enum.IntEnum):
@@ -267,10 +276,10 @@ _library = None
 
 def _default_names():
     if sys.platform.startswith("win"):
-        return ["shoulder_ik.dll"]
+        return [LIBRARY_FILES["windows"]]
     if sys.platform == "darwin":
-        return ["libshoulder_ik.dylib"]
-    return ["libshoulder_ik.so.%d.%d" % (ABI_MAJOR, ABI_MINOR), "libshoulder_ik.so"]
+        return [LIBRARY_FILES["macos"]]
+    return [LIBRARY_FILES["linux"], "libshoulder_ik.so"]
 
 
 def load_library(path=None):

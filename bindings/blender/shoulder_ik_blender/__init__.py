@@ -35,12 +35,11 @@ bl_info = {
     "category": "Animation",
 }
 
-_SONAME = "libshoulder_ik.so.%d.%d" % (rigging.sik.ABI_MAJOR, rigging.sik.ABI_MINOR)
 # Where the staged add-on keeps each platform's library (.ci/build-platforms.sh).
 _LIBRARY_FOLDERS = {
-    ("linux", "x86_64"): ("linux-x86_64", _SONAME),
-    ("linux", "aarch64"): ("linux-arm64", _SONAME),
-    ("win32", "AMD64"): ("windows-x86_64", "shoulder_ik.dll"),
+    ("linux", "x86_64"): ("linux-x86_64", rigging.sik.LIBRARY_FILES["linux"]),
+    ("linux", "aarch64"): ("linux-arm64", rigging.sik.LIBRARY_FILES["linux"]),
+    ("win32", "AMD64"): ("windows-x86_64", rigging.sik.LIBRARY_FILES["windows"]),
 }
 
 

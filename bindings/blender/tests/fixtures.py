@@ -199,6 +199,20 @@ def expected_clavicles(sik, obj, side_names, side, weight, before):
     return {frame: girdle[0] for frame, girdle in expected_girdle(sik, obj, side_names, side, weight, before).items()}
 
 
+def bake_errors(sik, obj, before, after, weights=(1.0, 1.0)):
+    """(upper arms' worst turn from ``before``, clavicles' worst turn from the
+    library's rig at each side's weight), in rad, over both sides and every
+    frame of ``before`` and ``after`` (read_pose of the clip before and after a bake)."""
+    worst_arm = worst_clavicle = 0.0
+    for (key, side), weight in zip((("RIGHT", sik.Side.RIGHT), ("LEFT", sik.Side.LEFT)), weights):
+        names = SIDE_NAMES[key]
+        expected = expected_clavicles(sik, obj, names, side, weight, before)
+        for frame in before:
+            worst_arm = max(worst_arm, angle_between(before[frame][names[2]][0], after[frame][names[2]][0]))
+            worst_clavicle = max(worst_clavicle, angle_between(expected[frame], after[frame][names[1]][0]))
+    return worst_arm, worst_clavicle
+
+
 def rotation_keys(obj, bone_name, path="rotation_quaternion", width=4):
     action = obj.animation_data.action
     curves = [action.fcurves.find('pose.bones["%s"].%s' % (bone_name, path), index=i) for i in range(width)]

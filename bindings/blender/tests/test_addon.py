@@ -23,8 +23,9 @@ from mathutils import Matrix, Quaternion, Vector
 
 import shoulder_ik as sik
 import shoulder_ik_blender as addon
-from fixtures import (POSE_NAMES, angle_between, animate, arm_directions, build_armature, character_with_two_actions,
-                      clavicle_line, expected_clavicles, expected_girdle, read_pose, rotation_keys)
+from fixtures import (POSE_NAMES, SIDE_NAMES, angle_between, animate, arm_directions, bake_errors, build_armature,
+                      character_with_two_actions, clavicle_line, expected_clavicles, expected_girdle, read_pose,
+                      rotation_keys)
 from shoulder_ik_blender import rigging
 
 ARM_TOLERANCE = 1e-5  # rad: Blender's float matrices on top of the library's 3.6e-7
@@ -49,10 +50,7 @@ class AddonTest(unittest.TestCase):
     def setUp(self):
         bpy.ops.wm.read_factory_settings(use_empty=True)
 
-    SIDES = {
-        sik.Side.RIGHT: ("chest", "clavicle.R", "upper_arm.R", "forearm.R"),
-        sik.Side.LEFT: ("chest", "clavicle.L", "upper_arm.L", "forearm.L"),
-    }
+    SIDES = {sik.Side.RIGHT: SIDE_NAMES["RIGHT"], sik.Side.LEFT: SIDE_NAMES["LEFT"]}
 
     def bake_checked(self, obj, weight_left=1.0, clavicles=None):
         directions = arm_directions()
@@ -63,13 +61,7 @@ class AddonTest(unittest.TestCase):
         obj.shoulder_ik.left.weight = weight_left
         self.assertEqual(bpy.ops.shoulder_ik.bake(), {"FINISHED"})
         after = read_pose(obj, POSE_NAMES, frames)
-        worst_arm = worst_clavicle = 0.0
-        for side, weight in ((sik.Side.RIGHT, 1.0), (sik.Side.LEFT, weight_left)):
-            names = self.SIDES[side]
-            expected = expected_clavicles(sik, obj, names, side, weight, before)
-            for frame in frames:
-                worst_arm = max(worst_arm, angle_between(before[frame][names[2]][0], after[frame][names[2]][0]))
-                worst_clavicle = max(worst_clavicle, angle_between(expected[frame], after[frame][names[1]][0]))
+        worst_arm, worst_clavicle = bake_errors(sik, obj, before, after, (1.0, weight_left))
         self.assertLess(worst_arm, ARM_TOLERANCE)
         self.assertLess(worst_clavicle, CLAVICLE_TOLERANCE)
         print("  %s: %d frames, upper arms within %.2e rad of the animation, clavicles within %.2e rad of the rig"

@@ -17,8 +17,7 @@ import sys
 import addon_utils
 import bpy
 
-from fixtures import (POSE_NAMES, SIDE_NAMES, angle_between, animate, arm_directions, build_armature,
-                      expected_clavicles, read_pose)
+from fixtures import POSE_NAMES, animate, arm_directions, bake_errors, build_armature, read_pose
 
 
 def main(archive):
@@ -63,13 +62,7 @@ def main(archive):
     if bpy.ops.shoulder_ik.bake() != {"FINISHED"}:
         raise SystemExit("bake failed")
     after = read_pose(obj, POSE_NAMES, frames)
-    worst_arm = worst_clavicle = 0.0
-    for key, side in (("RIGHT", sik.Side.RIGHT), ("LEFT", sik.Side.LEFT)):
-        names = SIDE_NAMES[key]
-        expected = expected_clavicles(sik, obj, names, side, 1.0, before)
-        for frame in frames:
-            worst_arm = max(worst_arm, angle_between(before[frame][names[2]][0], after[frame][names[2]][0]))
-            worst_clavicle = max(worst_clavicle, angle_between(expected[frame], after[frame][names[1]][0]))
+    worst_arm, worst_clavicle = bake_errors(sik, obj, before, after)
     if worst_arm > 1e-5 or worst_clavicle > 1e-5:
         raise SystemExit("arms within %.2e rad, clavicles within %.2e rad: over 1e-5" % (worst_arm, worst_clavicle))
     print("installed add-on: %s, libraries for %d platforms, this one's %s; %d frames baked, arms within %.2e rad, clavicles within %.2e rad"

@@ -16,21 +16,19 @@ set(SIK_BVH_SHOULDERS "" CACHE FILEPATH "That clip through the Rust example bvh_
 enable_testing()
 set(tests_dir "${CMAKE_CURRENT_SOURCE_DIR}")
 set(blender_run "${BLENDER_EXECUTABLE}" -b --factory-startup --python-exit-code 1 --python)
+# Blender with the library under test and the repository's add-on and bindings on its path.
+set(blender_repository_run "${CMAKE_COMMAND}" -E env PYTHONDONTWRITEBYTECODE=1
+    "SHOULDER_IK_LIBRARY=$<TARGET_FILE:shoulder_ik::shoulder_ik>"
+    "PYTHONPATH=${tests_dir}/../../python:${tests_dir}/..:${tests_dir}" ${blender_run})
 add_test(NAME blender_addon
-         COMMAND "${CMAKE_COMMAND}" -E env PYTHONDONTWRITEBYTECODE=1
-                 "SHOULDER_IK_LIBRARY=$<TARGET_FILE:shoulder_ik::shoulder_ik>"
-                 "PYTHONPATH=${tests_dir}/../../python:${tests_dir}/..:${tests_dir}"
-                 ${blender_run} "${tests_dir}/test_addon.py"
+         COMMAND ${blender_repository_run} "${tests_dir}/test_addon.py"
          WORKING_DIRECTORY "${tests_dir}")
 set_tests_properties(blender_addon PROPERTIES PASS_REGULAR_EXPRESSION "Ran [0-9]+ tests in [0-9.]+s\n\nOK")
 if(SIK_BVH_CLIP AND SIK_BVH_SHOULDERS)
     # examples/bake_clip.py: on the clip against the Rust example's output,
     # and on FBX and glTF files of the test's own character.
     add_test(NAME blender_clip_pipeline
-             COMMAND "${CMAKE_COMMAND}" -E env PYTHONDONTWRITEBYTECODE=1
-                     "SHOULDER_IK_LIBRARY=$<TARGET_FILE:shoulder_ik::shoulder_ik>"
-                     "PYTHONPATH=${tests_dir}/../../python:${tests_dir}/..:${tests_dir}"
-                     ${blender_run} "${tests_dir}/test_clips.py" --
+             COMMAND ${blender_repository_run} "${tests_dir}/test_clips.py" --
                      "${SIK_BVH_CLIP}" "${SIK_BVH_SHOULDERS}" "${CMAKE_CURRENT_BINARY_DIR}/clips"
              WORKING_DIRECTORY "${tests_dir}")
     set_tests_properties(blender_clip_pipeline PROPERTIES PASS_REGULAR_EXPRESSION "clip pipeline: bvh, fbx and glb checked")

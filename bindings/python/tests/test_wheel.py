@@ -29,7 +29,8 @@ def run(arguments, environment, **keywords):
 
 def main(library, work, vectors):
     shutil.rmtree(work, ignore_errors=True)
-    wheel = make_wheel.build(library, os.path.join(work, "dist"), make_wheel.cargo_version())
+    version = make_wheel.cargo_version()
+    wheel = make_wheel.build(library, os.path.join(work, "dist"), version)
     environment_dir = os.path.join(work, "venv")
     venv.create(environment_dir, system_site_packages=True, with_pip=True)
     python = os.path.join(environment_dir, "bin", "python")
@@ -38,7 +39,7 @@ def main(library, work, vectors):
     environment["PYTHONDONTWRITEBYTECODE"] = "1"
     run([python, "-m", "pip", "install", "--no-index", "--no-deps", "--quiet", wheel], environment)
     shown = run([python, "-m", "pip", "show", "shoulder-ik"], environment, capture_output=True, text=True).stdout
-    if "Version: %s" % make_wheel.cargo_version() not in shown:
+    if "Version: %s" % version not in shown:
         raise SystemExit("pip shows another version:\n" + shown)
     where = run([python, "-c", "import shoulder_ik as s; print(s.__file__); print(s.library()._name)"],
                 environment, capture_output=True, text=True, cwd=work).stdout.split("\n")

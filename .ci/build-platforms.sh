@@ -92,12 +92,7 @@ cp bindings/blender/shoulder_ik_blender/*.py bindings/python/shoulder_ik.py LICE
 cp "$dist/x86_64-unknown-linux-gnu/lib/libshoulder_ik.so.$so_version" "$blender_addon/lib/linux-x86_64/$soname"
 cp "$dist/aarch64-unknown-linux-gnu/lib/libshoulder_ik.so.$so_version" "$blender_addon/lib/linux-arm64/$soname"
 cp "$dist/x86_64-pc-windows-gnu/bin/shoulder_ik.dll" "$blender_addon/lib/windows-x86_64/"
-(cd "$dist/blender" && find shoulder_ik_blender -type f | sort | python3 -c '
-import sys, zipfile
-with zipfile.ZipFile("shoulder_ik_blender.zip", "w", zipfile.ZIP_DEFLATED) as archive:
-    for name in sys.stdin.read().split():
-        archive.write(name)
-')
+(cd "$dist/blender" && python3 -m zipfile -c shoulder_ik_blender.zip shoulder_ik_blender)
 echo "   $(cd "$dist/blender" && find shoulder_ik_blender -type f | wc -l) files"
 echo "== build-platforms: the Python wheels ($dist/python)"
 rm -rf "$dist/python"

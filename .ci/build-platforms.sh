@@ -88,7 +88,8 @@ echo "== build-platforms: the Blender add-on ($dist/blender/shoulder_ik_blender.
 blender_addon=$dist/blender/shoulder_ik_blender
 rm -rf "$dist/blender"
 mkdir -p "$blender_addon/lib/linux-x86_64" "$blender_addon/lib/linux-arm64" "$blender_addon/lib/windows-x86_64"
-cp bindings/blender/shoulder_ik_blender/*.py bindings/python/shoulder_ik.py LICENSE-MIT LICENSE-APACHE "$blender_addon/"
+cp bindings/blender/shoulder_ik_blender/*.py bindings/blender/shoulder_ik_blender/blender_manifest.toml \
+    bindings/python/shoulder_ik.py LICENSE-MIT LICENSE-APACHE "$blender_addon/"
 cp "$dist/x86_64-unknown-linux-gnu/lib/libshoulder_ik.so.$so_version" "$blender_addon/lib/linux-x86_64/$soname"
 cp "$dist/aarch64-unknown-linux-gnu/lib/libshoulder_ik.so.$so_version" "$blender_addon/lib/linux-arm64/$soname"
 cp "$dist/x86_64-pc-windows-gnu/bin/shoulder_ik.dll" "$blender_addon/lib/windows-x86_64/"

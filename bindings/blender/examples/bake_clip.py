@@ -28,25 +28,38 @@ SHOULDER_IK_LIBRARY names the library).
 """
 
 import builtins
+import importlib
 import math
 import os
 import sys
 
-import addon_utils
-import bpy
+import bpy  # first: Blender's bpy module puts addon_utils on the path
+
+import addon_utils  # noqa: E402
+
+
+ADDON = "shoulder_ik_blender"
 
 
 def enable_addon():
-    """The add-on module, enabled (installed, or found on sys.path)."""
-    try:
-        import shoulder_ik_blender
-    except ImportError:
-        raise SystemExit("shoulder_ik_blender is neither installed nor on PYTHONPATH") from None
-    if not hasattr(bpy.types.Object, "shoulder_ik"):
-        addon_utils.enable("shoulder_ik_blender", default_set=False, handle_error=None)
+    """The add-on module, enabled (again, after a factory reset disabled
+    it): installed, as an extension (``bl_ext.<repository>.shoulder_ik_blender``,
+    Blender 4.2 and later) or as a legacy add-on, else found on sys.path."""
+    installed = [module.__name__ for module in addon_utils.modules() if module.__name__.rsplit(".", 1)[-1] == ADDON]
+    if installed:
         if not hasattr(bpy.types.Object, "shoulder_ik"):
-            shoulder_ik_blender.register()
-    return shoulder_ik_blender
+            addon_utils.enable(installed[0], default_set=False, handle_error=None)
+        module = sys.modules.get(installed[0])
+    else:
+        try:
+            module = importlib.import_module(ADDON)
+        except ImportError:
+            raise SystemExit("%s is neither installed nor on PYTHONPATH" % ADDON) from None
+        if not hasattr(bpy.types.Object, "shoulder_ik"):
+            module.register()
+    if module is None or not hasattr(bpy.types.Object, "shoulder_ik"):
+        raise SystemExit("the %s add-on could not be enabled" % ADDON)
+    return module
 
 
 def _importer_on_python_311():
@@ -80,7 +93,7 @@ def _format(path):
 
 def import_clip(path):
     """Imports a file; returns its armature (the first with known upper arms)."""
-    from shoulder_ik_blender import rigging
+    rigging = enable_addon().rigging
 
     before = set(bpy.data.objects)
     extension = _format(path)
@@ -107,7 +120,7 @@ def bake_armature(obj, up, forward, weight=1.0, interpolation="SEED_SQUAD"):
     """Bakes every action of the armature; returns {action name: (frames,
     right and left clavicle elevation ranges in degrees)}."""
     addon = enable_addon()
-    from shoulder_ik_blender import rigging
+    rigging = addon.rigging
 
     right, left = rigging.find_upper_arms(obj)
     settings = obj.shoulder_ik
@@ -132,7 +145,7 @@ def elevation_ranges(obj, sides, frames):
     """Each side's clavicle's lowest and highest elevation (degrees) over
     frames (one pass), in the chest's frame at rest, above the plane normal
     to the character's up."""
-    from shoulder_ik_blender import rigging
+    rigging = enable_addon().rigging
 
     up, _ = rigging.character_axes(obj, obj.shoulder_ik.up, obj.shoulder_ik.forward)
     scene = bpy.context.scene
@@ -151,7 +164,7 @@ def elevation_ranges(obj, sides, frames):
 
 def export_clip(obj, path):
     """Exports the armature (and its meshes) in the format of ``path``."""
-    from shoulder_ik_blender import rigging
+    rigging = enable_addon().rigging
 
     extension = _format(path)
     bpy.ops.object.select_all(action="DESELECT")
@@ -171,6 +184,8 @@ def export_clip(obj, path):
         for action in rigging.armature_actions(obj):
             while action.name.startswith(prefix):
                 action.name = action.name[len(prefix):]
+        if (4, 4, 0) <= bpy.app.version < (5, 0, 0):
+            _slots_named_for_fbx(obj)
         bpy.ops.export_scene.fbx(filepath=path, use_selection=True, add_leaf_bones=False, bake_anim=True,
                                  bake_anim_use_all_actions=True, bake_anim_use_nla_strips=False,
                                  bake_anim_simplify_factor=0.0)  # every frame as baked, not simplified
@@ -180,13 +195,26 @@ def export_clip(obj, path):
                                   export_animations=True, export_nla_strips=True)
 
 
+def _slots_named_for_fbx(obj):
+    """Blender 4.4 and 4.5's FBX exporter plays each action on the armature
+    without choosing its slot (5.0's chooses), so that Blender picks the
+    slot named for the object, and an action whose bone slot is named
+    otherwise (the importer names one per take) plays nothing: those slots
+    take the object's name."""
+    rigging = enable_addon().rigging
+
+    for action in rigging.armature_actions(obj):
+        slot = rigging.bone_slot(obj, action)[1]
+        if slot is not None and slot.name_display != obj.name:
+            slot.name_display = obj.name
+
+
 def bake_file(source, target, forward=None, weight=1.0, interpolation="SEED_SQUAD"):
     """Imports ``source``, bakes every action, exports ``target``; returns
     the armature and the summary of :func:`bake_armature`."""
     if _format(source) != _format(target):
         raise SystemExit("%s and %s: the output must be in the input's format" % (source, target))
-    enable_addon()
-    from shoulder_ik_blender import rigging
+    rigging = enable_addon().rigging
 
     obj = import_clip(source)
     if _format(source) == ".bvh":

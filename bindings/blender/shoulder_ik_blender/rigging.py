@@ -379,32 +379,62 @@ def bake(scene, sides, frames):
     return len(frames)
 
 
-def armature_actions(armature):
-    """The actions that animate this armature's bones (by their curves' paths)."""
+def action_slots(action):
+    """(slot, F-curves) for each part of an action an object can play.
+
+    Blender 4.4 made actions layered, with a slot per animated data-block
+    (each slot's curves in a channelbag of every strip), and 5.0 removed
+    the single list ``action.fcurves`` older Blenders have: there an action
+    is one part, its slot None."""
+    if not hasattr(action, "slots"):  # before 4.4
+        return [(None, list(action.fcurves))]
+    parts = []
+    for slot in action.slots:
+        if slot.target_id_type in ("OBJECT", "UNSPECIFIED"):
+            curves = [curve for layer in action.layers for strip in layer.strips
+                      for bag in strip.channelbags if bag.slot == slot for curve in bag.fcurves]
+            parts.append((slot, curves))
+    return parts
+
+
+def bone_slot(armature, action):
+    """The part of ``action`` (:func:`action_slots`) that animates the
+    armature's bones (by its curves' paths): (True, slot or None), or
+    (False, None) when no part does."""
     bones = {bone.name for bone in armature.data.bones}
-    actions = []
-    for action in bpy.data.actions:
-        for curve in action.fcurves:
+    for slot, curves in action_slots(action):
+        for curve in curves:
             if curve.data_path.startswith('pose.bones["') and curve.data_path.split('"')[1] in bones:
-                actions.append(action)
-                break
-    return actions
+                return True, slot
+    return False, None
+
+
+def armature_actions(armature):
+    """The actions that animate this armature's bones (:func:`bone_slot`)."""
+    return [action for action in bpy.data.actions if bone_slot(armature, action)[0]]
 
 
 def each_action(armature, actions):
     """Yields (action, frames) with each action active alone over its own
-    frame range (the armature's NLA muted meanwhile); the active action and
-    the NLA are restored after."""
+    frame range (the armature's NLA muted meanwhile; in Blender 4.4 and
+    later, the action's slot that animates the bones assigned with it); the
+    active action, its slot and the NLA are restored after."""
     animation = armature.animation_data or armature.animation_data_create()
+    slotted = hasattr(animation, "action_slot")
     active, use_nla = animation.action, animation.use_nla
+    active_slot = animation.action_slot if slotted else None
     animation.use_nla = False
     try:
         for action in actions:
             animation.action = action
+            if slotted:
+                animation.action_slot = bone_slot(armature, action)[1]
             start, end = (int(round(frame)) for frame in action.frame_range)
             yield action, range(start, end + 1)
     finally:
         animation.action, animation.use_nla = active, use_nla
+        if slotted and active is not None:
+            animation.action_slot = active_slot
 
 
 def bake_actions(scene, sides, armature, actions):

@@ -15,6 +15,30 @@ SIDE_NAMES = {
 POSE_NAMES = ("chest", "clavicle.R", "clavicle.L", "upper_arm.R", "upper_arm.L")
 
 
+def run_script(main, *arguments):
+    """Runs a test script's ``main``. In a Python with Blender's bpy module
+    (not the ``blender`` program) the process then ends at once, with
+    status 1 after an exception: bpy 4.5's exit handlers can deadlock after
+    file imports (a file-closing thread and its state's destructor wait on
+    each other), so that a run would hang at exit, passed or failed."""
+    if bpy.app.binary_path:
+        main(*arguments)
+        return
+    import os
+    import sys
+    import traceback
+
+    status = 0
+    try:
+        main(*arguments)
+    except BaseException:
+        traceback.print_exc()
+        status = 1
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(status)
+
+
 def angle_between(a, b):
     """The angle of the rotation between two quaternions, in double precision
     (mathutils keeps floats: its dot product cannot resolve 1e-5 rad)."""
@@ -213,9 +237,22 @@ def bake_errors(sik, obj, before, after, weights=(1.0, 1.0)):
     return worst_arm, worst_clavicle
 
 
+def active_curves(obj):
+    """The F-curves the object's active action plays on it: in Blender 4.4
+    and later those of the slot assigned (5.0 has no ``action.fcurves``)."""
+    animation = obj.animation_data
+    if not hasattr(animation, "action_slot"):
+        return animation.action.fcurves
+    from bpy_extras import anim_utils
+    channelbag = anim_utils.action_get_channelbag_for_slot(animation.action, animation.action_slot)
+    return channelbag.fcurves if channelbag else []
+
+
 def rotation_keys(obj, bone_name, path="rotation_quaternion", width=4):
-    action = obj.animation_data.action
-    curves = [action.fcurves.find('pose.bones["%s"].%s' % (bone_name, path), index=i) for i in range(width)]
+    fcurves = active_curves(obj)
+    if not fcurves:
+        return {}
+    curves = [fcurves.find('pose.bones["%s"].%s' % (bone_name, path), index=i) for i in range(width)]
     if any(curve is None for curve in curves):
         return {}
     frames = sorted({int(point.co[0]) for point in curves[0].keyframe_points})

@@ -25,7 +25,7 @@ import shoulder_ik as sik
 import shoulder_ik_blender as addon
 from fixtures import (POSE_NAMES, SIDE_NAMES, angle_between, animate, arm_directions, bake_errors, build_armature,
                       character_with_two_actions, clavicle_line, expected_clavicles, expected_girdle, read_pose,
-                      rotation_keys)
+                      rotation_keys, run_script)
 from shoulder_ik_blender import rigging
 
 ARM_TOLERANCE = 1e-5  # rad: Blender's float matrices on top of the library's 3.6e-7
@@ -399,6 +399,19 @@ class AddonTest(unittest.TestCase):
         self.assertEqual(".".join(map(str, addon.bl_info["version"])), version)
         self.assertEqual(sik.version()[:2], addon.bl_info["version"][:2])
 
+    def test_extension_manifest_agrees_with_the_add_on(self):
+        import tomllib
+
+        with open(os.path.join(os.path.dirname(os.path.abspath(addon.__file__)), "blender_manifest.toml"), "rb") as f:
+            manifest = tomllib.load(f)
+        self.assertEqual(manifest["version"], ".".join(map(str, addon.bl_info["version"])))
+        self.assertEqual(manifest["id"], "shoulder_ik_blender")  # the module's name, which bake_clip.py looks for
+        self.assertEqual(manifest["type"], "add-on")
+        # Blender's platform names for the platforms whose library the add-on loads.
+        systems, machines = {"linux": "linux", "win32": "windows"}, {"x86_64": "x64", "AMD64": "x64", "aarch64": "arm64"}
+        staged = sorted("%s-%s" % (systems[system], machines[machine]) for system, machine in addon._LIBRARY_FOLDERS)
+        self.assertEqual(sorted(manifest["platforms"]), staged)
+
     def test_detects_common_skeletons(self):
         skeletons = {
             "mixamo": ("mixamorig:Spine2", "mixamorig:{}Shoulder", "mixamorig:{}Arm", "mixamorig:{}ForeArm",
@@ -474,8 +487,12 @@ class AddonTest(unittest.TestCase):
             obj.shoulder_ik.right.fill(obj, "nothing")
 
 
-if __name__ == "__main__":
+def main():
     suite = unittest.defaultTestLoader.loadTestsFromTestCase(AddonTest)
     result = unittest.TextTestRunner(verbosity=2, stream=sys.stdout).run(suite)
     if not result.wasSuccessful():
         raise SystemExit("blender add-on tests failed")
+
+
+if __name__ == "__main__":
+    run_script(main)

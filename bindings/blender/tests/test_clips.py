@@ -25,7 +25,7 @@ import bpy
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "examples"))
 import bake_clip  # noqa: E402
-from fixtures import angle_between, character_with_two_actions  # noqa: E402
+from fixtures import angle_between, character_with_two_actions, run_script  # noqa: E402
 from shoulder_ik_blender import rigging  # noqa: E402
 
 # A BVH file keeps each Euler angle to 1e-6 degrees (1.7e-8 rad), which near
@@ -156,4 +156,4 @@ def main(clip, rust_output, work):
     print("clip pipeline: bvh, fbx and glb checked")
 
 
-main(*sys.argv[sys.argv.index("--") + 1:])
+run_script(main, *sys.argv[sys.argv.index("--") + 1:])

@@ -5,12 +5,14 @@
 # the C conformance suites under ctest three times: against the install prefix
 # (with pkg-config), against the build tree with AddressSanitizer + UBSan, and
 # under valgrind memcheck; then the C++ viewer's ctest (headless, xvfb-run),
-# the bindings' suites (C# on Mono, Python, the Blender add-on inside Blender,
+# the bindings' suites (C# on Mono, Python, the Blender add-on inside Blender
+# 3.4 and the bpy modules of 4.2, 4.5 and 5.0 from PyPI,
 # the Unreal module against stand-ins), the GLM peer's check and a fuzz smoke.
 #
 # Installs what it needs on a fresh Debian 12 machine that has the Rust
 # toolchain: Debian packages through apt-get when missing, Rust components
-# through rustup. Build trees go to $SIK_BUILD_DIR (default: build/).
+# through rustup, Blender's bpy module through pip (PyPI). Build trees go to
+# $SIK_BUILD_DIR (default: build/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -111,9 +113,24 @@ cmake --build "$build/csharp"
 cmake -S bindings/python/tests -B "$build/python" -DCMAKE_PREFIX_PATH="$build/prefix"
 cmake --build "$build/python"
 (cd "$build/python" && ctest --output-on-failure)
+# The add-on in Debian's Blender (3.4) and in the bpy module of the Blenders
+# users have now (4.2 LTS: the first with extensions; 4.5 LTS: slotted
+# actions; 5.0: action.fcurves gone), from PyPI, a venv each (kept between
+# local runs; about 15 s and 1 GB each).
+bpy_pythons=()
+for version in 4.2.23 4.5.18 5.0.1; do
+    venv="$build/bpy/$version"
+    if ! "$venv/bin/python" -c "import bpy" >/dev/null 2>&1; then
+        rm -rf "$venv"
+        python3 -m venv "$venv"
+        "$venv/bin/pip" install --quiet --disable-pip-version-check --only-binary=:all: "bpy==$version"
+    fi
+    bpy_pythons+=("$venv/bin/python")
+done
 cmake -S bindings/blender/tests -B "$build/blender" -DCMAKE_PREFIX_PATH="$build/prefix" \
     -DSIK_BLENDER_ADDON_ZIP="$build/dist/blender/shoulder_ik_blender.zip" \
-    -DSIK_BVH_CLIP="$build/arm_raises.bvh" -DSIK_BVH_SHOULDERS="$build/arm_raises_shoulders.bvh"
+    -DSIK_BVH_CLIP="$build/arm_raises.bvh" -DSIK_BVH_SHOULDERS="$build/arm_raises_shoulders.bvh" \
+    -DSIK_BPY_PYTHONS="$(IFS=';'; echo "${bpy_pythons[*]}")"
 (cd "$build/blender" && ctest --output-on-failure)
 cmake -S bindings/unreal -B "$build/unreal" -DCMAKE_PREFIX_PATH="$build/prefix" \
     -DSIK_UNREAL_PLUGIN="$build/dist/unreal/ShoulderIk"

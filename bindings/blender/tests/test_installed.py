@@ -1,41 +1,80 @@
 # SPDX-License-Identifier: MIT OR Apache-2.0
 """The staged add-on as a user installs it, run inside Blender:
 
-    BLENDER_USER_SCRIPTS=<empty folder> blender -b --factory-startup \
-        --python-exit-code 1 --python test_installed.py -- shoulder_ik_blender.zip
+    BLENDER_USER_SCRIPTS=<empty folder> BLENDER_USER_RESOURCES=<the same> \
+        blender -b --factory-startup --python-exit-code 1 \
+        --python test_installed.py -- shoulder_ik_blender.zip
 
-Installs the zip through Blender's own add-on installer, enables it, and
-bakes a clip with nothing from the repository on the path and no
-SHOULDER_IK_LIBRARY: the add-on must find its bindings and this platform's
-library inside itself.
+(or the same script run by a Python with Blender's ``bpy`` module).
+Installs the zip as users do: in Blender 4.2 and later as an extension
+(by its blender_manifest.toml, into the user's extension repository), in
+earlier Blenders through the legacy add-on installer; enables it, and
+bakes a clip with nothing from the repository on the path but the
+example pipeline (which must find the installed add-on) and no
+SHOULDER_IK_LIBRARY: the add-on must find its bindings and this
+platform's library inside itself.
 """
 
 import os
 import shutil
 import sys
 
-import addon_utils
-import bpy
+import bpy  # first: Blender's bpy module puts addon_utils on the path
 
-from fixtures import POSE_NAMES, animate, arm_directions, bake_errors, build_armature, read_pose
+import addon_utils  # noqa: E402
+import bake_clip  # noqa: E402
+
+from fixtures import POSE_NAMES, animate, arm_directions, bake_errors, build_armature, read_pose, run_script
+
+
+def install(archive):
+    """Installs and enables the zip; returns the add-on module and the
+    folder it was installed in, which must lie in the empty user folder."""
+    if hasattr(bpy.ops, "extensions") and bpy.app.version >= (4, 2, 0):
+        user = os.environ["BLENDER_USER_RESOURCES"]
+        if bpy.ops.extensions.package_install_files(filepath=archive, repo="user_default",
+                                                    enable_on_install=True) != {"FINISHED"}:
+            raise SystemExit("the extension was not installed")
+        name = "bl_ext.user_default.shoulder_ik_blender"
+    else:
+        user = os.environ["BLENDER_USER_SCRIPTS"]
+        bpy.ops.preferences.addon_install(filepath=archive, overwrite=True)
+        name = "shoulder_ik_blender"
+        addon_utils.enable(name, default_set=True, handle_error=None)
+    addon = sys.modules.get(name)
+    if addon is None or not hasattr(bpy.types.Object, "shoulder_ik"):
+        raise SystemExit("%s was not enabled" % name)
+    installed = os.path.dirname(os.path.abspath(addon.__file__))
+    if not installed.startswith(os.path.abspath(user) + os.sep):
+        raise SystemExit("%s loaded from %s, not the user folder %s" % (name, installed, user))
+    return addon, installed
+
+
+def installed_version(addon, installed):
+    """The version the installer read: an extension's manifest (Blender
+    drops bl_info from extensions), a legacy add-on's bl_info."""
+    if hasattr(addon, "bl_info"):
+        return ".".join(map(str, addon.bl_info["version"]))
+    import tomllib
+
+    with open(os.path.join(installed, "blender_manifest.toml"), "rb") as manifest:
+        return tomllib.load(manifest)["version"]
 
 
 def main(archive):
     if os.environ.get("SHOULDER_IK_LIBRARY"):
         raise SystemExit("unset SHOULDER_IK_LIBRARY: the installed add-on must load its own library")
-    scripts = os.environ["BLENDER_USER_SCRIPTS"]
-    shutil.rmtree(scripts, ignore_errors=True)  # a user folder with nothing in it
-    bpy.ops.preferences.addon_install(filepath=archive, overwrite=True)
-    addon_utils.enable("shoulder_ik_blender", default_set=True, handle_error=None)
-    import shoulder_ik_blender as addon
-    from shoulder_ik_blender import shoulder_ik as sik
-
-    installed = os.path.join(scripts, "addons", "shoulder_ik_blender")
-    for module in (addon, sik):
-        if not os.path.abspath(module.__file__).startswith(os.path.abspath(installed)):
-            raise SystemExit("%s loaded from %s, not the installed add-on" % (module.__name__, module.__file__))
-    if "shoulder_ik" in sys.modules:
-        raise SystemExit("the repository's bindings were imported: %s" % sys.modules["shoulder_ik"].__file__)
+    for variable in ("BLENDER_USER_SCRIPTS", "BLENDER_USER_RESOURCES"):
+        shutil.rmtree(os.environ[variable], ignore_errors=True)  # a user folder with nothing in it
+    addon, installed = install(archive)
+    sik = addon.rigging.sik
+    if os.path.dirname(os.path.abspath(sik.__file__)) != installed:
+        raise SystemExit("the bindings were loaded from %s, not the installed add-on" % sik.__file__)
+    foreign = [name for name in ("shoulder_ik", "shoulder_ik_blender") if sys.modules.get(name) not in (None, addon)]
+    if foreign:
+        raise SystemExit("the repository's %s was imported" % " and ".join(foreign))
+    if bake_clip.enable_addon() is not addon:
+        raise SystemExit("the example pipeline did not find the installed add-on")
     # Every platform the loader names has its library where the loader looks
     # (the staging and the loader agree), and no staged library is unnamed.
     named = set()
@@ -65,9 +104,10 @@ def main(archive):
     worst_arm, worst_clavicle = bake_errors(sik, obj, before, after)
     if worst_arm > 1e-5 or worst_clavicle > 1e-5:
         raise SystemExit("arms within %.2e rad, clavicles within %.2e rad: over 1e-5" % (worst_arm, worst_clavicle))
-    print("installed add-on: %s, libraries for %d platforms, this one's %s; %d frames baked, arms within %.2e rad, clavicles within %.2e rad"
-          % (addon.bl_info["version"], len(named), os.path.relpath(library, installed), len(frames), worst_arm,
-             worst_clavicle))
+    print("installed add-on: %s as %s, libraries for %d platforms, this one's %s; %d frames baked, "
+          "arms within %.2e rad, clavicles within %.2e rad"
+          % (installed_version(addon, installed), addon.__name__, len(named), os.path.relpath(library, installed), len(frames),
+             worst_arm, worst_clavicle))
 
 
-main(sys.argv[sys.argv.index("--") + 1])
+run_script(main, sys.argv[sys.argv.index("--") + 1])

@@ -17,7 +17,8 @@
 # build/dist/python/ (wheels of the Python bindings with each library).
 # With --test, also builds the C conformance suites (ffi_tests) for each
 # cross target and runs them under ctest with the target's emulator: Wine for
-# Windows, qemu-aarch64 for ARM64.
+# Windows, qemu-aarch64 for ARM64, and checks the Linux wheels' tags with
+# auditwheel (from PyPI, by pip).
 # Installs the Debian packages it needs. Build trees: $SIK_BUILD_DIR/platforms.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -29,7 +30,7 @@ run_tests=no
 
 bash .ci/install-debian-packages.sh cmake make cpio binutils rustc-web cargo-web rust-web-src llvm \
     gcc-mingw-w64-x86-64 g++-mingw-w64-x86-64 wine64 \
-    gcc-aarch64-linux-gnu g++-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user libglm-dev python3
+    gcc-aarch64-linux-gnu g++-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user libglm-dev python3 python3-venv
 
 for target in x86_64-unknown-linux-gnu aarch64-unknown-linux-gnu x86_64-pc-windows-gnu; do
     echo "== build-platforms: $target"
@@ -102,4 +103,24 @@ for library in "$dist/x86_64-unknown-linux-gnu/lib/libshoulder_ik.so.$so_version
         "$dist/x86_64-pc-windows-gnu/bin/shoulder_ik.dll"; do
     echo "   $(python3 bindings/python/make_wheel.py "$library" "$dist/python")"
 done
+if [ "$run_tests" = yes ]; then
+    # The tag make_wheel.py gives a Linux wheel must be the one auditwheel
+    # (PyPI's checker of manylinux wheels) reads from its library's symbols.
+    echo "== build-platforms: the Linux wheels' manylinux tags, against auditwheel"
+    auditwheel=$build/platforms/auditwheel
+    if ! "$auditwheel/bin/auditwheel" --version >/dev/null 2>&1; then
+        rm -rf "$auditwheel"
+        python3 -m venv "$auditwheel"
+        "$auditwheel/bin/pip" install --quiet --disable-pip-version-check auditwheel==6.8.2
+    fi
+    for wheel in "$dist/python"/*manylinux*.whl; do
+        tag=$(basename "$wheel" .whl)
+        tag=${tag##*-}
+        report=$("$auditwheel/bin/auditwheel" show "$wheel" | tr -s ' \n' '  ')
+        case "$report" in
+            *"consistent with the following platform tag: \"$tag\""*) echo "   $(basename "$wheel"): auditwheel reads $tag" ;;
+            *) echo "$(basename "$wheel"): auditwheel does not read $tag: $report"; exit 1 ;;
+        esac
+    done
+fi
 echo "== build-platforms: artifacts in $dist/"

@@ -17,8 +17,10 @@
 # build/dist/python/ (wheels of the Python bindings with each library).
 # With --test, also builds the C conformance suites (ffi_tests) for each
 # cross target and runs them under ctest with the target's emulator: Wine for
-# Windows, qemu-aarch64 for ARM64, and checks the Linux wheels' tags with
-# auditwheel (from PyPI, by pip).
+# Windows, qemu-aarch64 for ARM64, checks the Linux wheels' tags with
+# auditwheel (from PyPI, by pip), and installs the ARM64 wheel and runs the
+# Python bindings' tests on it with Debian's arm64 Python under qemu-aarch64
+# (.ci/test-arm64-wheel.sh).
 # Installs the Debian packages it needs. Build trees: $SIK_BUILD_DIR/platforms.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -122,5 +124,8 @@ if [ "$run_tests" = yes ]; then
             *) echo "$(basename "$wheel"): auditwheel does not read $tag: $report"; exit 1 ;;
         esac
     done
+    echo "== build-platforms: the ARM64 wheel installed and tested under qemu-aarch64"
+    bash .ci/test-arm64-wheel.sh "$(ls "$dist"/python/*manylinux*_aarch64.whl)" "$auditwheel/bin/pip" \
+        "$build/platforms/arm64-python"
 fi
 echo "== build-platforms: artifacts in $dist/"

@@ -136,8 +136,9 @@ class ShoulderIkSettings(bpy.types.PropertyGroup):
     )
     live: bpy.props.BoolProperty(
         name="Live Preview",
-        description="Set the data's clavicles on every frame change, without keys (weight 1, or an animated clavicle)",
+        description="Set the data's clavicles on every frame change, without keys",
         default=False,
+        update=lambda settings, _context: None if settings.live else live.stop(settings.id_data),
     )
     use_scene_range: bpy.props.BoolProperty(name="Scene Frame Range", default=True)
     frame_start: bpy.props.IntProperty(name="Start", default=1)

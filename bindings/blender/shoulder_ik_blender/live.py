@@ -5,11 +5,14 @@ keys, for armatures whose "Live Preview" is on.
 A handler after each frame change reads the evaluated pose and writes the
 clavicle's and upper arm's rotation properties, as "Apply to Pose" does.
 The animation sets animated bones again on the next frame change; a bone
-without keys keeps what was written, so that the animation's own clavicle
-(read when a side's weight is below 1) is the last one written for an
-unanimated clavicle: use weight 1 there, or bake. The rigs are kept
-between frames, made again when a setting or the rest pose changes
-(building one takes tens of milliseconds).
+without keys would keep what was written, so the handler remembers what
+each bone held before (``rigging.preview_writes``) and puts it back before
+the next frame is read, and when the preview is turned off: a side's
+weight below 1 blends with the animation's own clavicle, keyed or not,
+and scrubbing gives each frame the same pose whatever came before. A
+bone set by hand meanwhile keeps the new value (it no longer holds what
+the preview wrote). The rigs are kept between frames, made again when a
+setting or the rest pose changes (building one takes tens of milliseconds).
 """
 
 import bpy
@@ -51,14 +54,22 @@ def _drop(name):
         side.close()
 
 
-def apply(scene):
+def stop(obj):
+    """The preview off for an armature: its rigs closed, its writes on bones
+    without keys put back."""
+    _drop(obj.name_full)
+    errors.pop(obj.name_full, None)
+    rigging.restore_preview_writes(obj)
+
+
+def apply(scene, depsgraph=None):
     """Sets every live armature of the scene for the pose as evaluated now."""
     if rigging.baking:
         return
     for obj in scene.objects:
         if obj.type != "ARMATURE" or not obj.shoulder_ik.live:
             if obj.name_full in _rigs:
-                _drop(obj.name_full)
+                stop(obj)
             continue
         try:
             if not obj.shoulder_ik.use_rest_reference:
@@ -69,15 +80,25 @@ def apply(scene):
             settings = {rigging.sik.Side.RIGHT: obj.shoulder_ik.right, rigging.sik.Side.LEFT: obj.shoulder_ik.left}
             for side in sides:
                 side.weight = settings[side.side].weight
-            rigging.apply_pose([side for side in sides if side.weight > 0.0])
+            if rigging.restore_preview_writes(obj):  # evaluated again without the last frame's writes
+                if depsgraph is not None:
+                    depsgraph.update()
+                else:
+                    bpy.context.view_layer.update()
+            writing = [side for side in sides if side.weight > 0.0]
+            pose = obj.pose.bones
+            before = {name: rigging.rotation_value(pose[name]) for side in writing for name in side.bones.written()}
+            rigging.apply_pose(writing)
+            for name, (path, value) in before.items():
+                rigging.preview_writes[(obj.name_full, name)] = (path, value, rigging.rotation_value(pose[name])[1])
             errors.pop(obj.name_full, None)
         except (rigging.RigError, OSError) as error:
             errors[obj.name_full] = str(error)  # no exception out of a handler: the panel shows it
 
 
 @persistent
-def _on_frame_change(scene, _depsgraph=None):
-    apply(scene)
+def _on_frame_change(scene, depsgraph=None):
+    apply(scene, depsgraph)
 
 
 def register(make_sides):
@@ -92,3 +113,4 @@ def unregister():
     for name in list(_rigs):
         _drop(name)
     errors.clear()
+    rigging.restore_preview_writes()

@@ -59,14 +59,48 @@ class RigError(Exception):
 # then leaves the pose alone, so that the bake reads the animation itself.
 baking = 0
 
+# What the live preview wrote: {(armature name, bone name): (rotation
+# property, its value before, the value written)}. The animation sets an
+# animated bone again on every frame change, but a bone without keys keeps
+# what was written: :func:`restore_preview_writes` puts those back, so
+# that a frame read is the animation's pose, not the preview's last one.
+preview_writes = {}
+
+
+def rotation_value(pose_bone):
+    """(the rotation property of the bone's rotation mode, its value)."""
+    path = {"QUATERNION": "rotation_quaternion", "AXIS_ANGLE": "rotation_axis_angle"}.get(
+        pose_bone.rotation_mode, "rotation_euler")
+    return path, tuple(getattr(pose_bone, path))
+
+
+def restore_preview_writes(armature=None):
+    """Puts back the values the live preview replaced on bones that still
+    hold what it wrote (nothing set them since: neither the animation nor a
+    user), on ``armature`` or on every armature; forgets the rest. Returns
+    whether any bone was put back."""
+    restored = False
+    for key, (path, before, written) in list(preview_writes.items()):
+        if armature is not None and key[0] != armature.name_full:
+            continue
+        del preview_writes[key]
+        obj = bpy.data.objects.get(key[0])
+        bone = obj.pose.bones.get(key[1]) if obj is not None and obj.pose else None
+        if bone is not None and rotation_value(bone) == (path, written):
+            setattr(bone, path, before)
+            restored = True
+    return restored
+
 
 @contextlib.contextmanager
 def reading_frames(scene):
     """A block that steps the scene through frames to read the animation:
-    the live preview leaves the pose alone meanwhile (:data:`baking`), and
-    the scene's frame is restored after, error or not."""
+    the live preview's writes on bones without keys are put back first and
+    the preview leaves the pose alone meanwhile (:data:`baking`), and the
+    scene's frame is restored after, error or not."""
     global baking
     current = scene.frame_current, scene.frame_subframe
+    restore_preview_writes()
     baking += 1
     try:
         yield
@@ -115,6 +149,10 @@ class SideBones:
         # The child nearest the upper arm's tail is the forearm (not a twist bone beside it).
         forearm = min(bone.children, key=lambda child: (child.head_local - bone.tail_local).length)
         return SideBones(chest.name, clavicle.name, bone.name, forearm.name, scapula.name if scapula else None)
+
+    def written(self):
+        """The bones a bake or the preview writes: clavicle, scapula if any, upper arm."""
+        return [self.clavicle] + ([self.scapula] if self.scapula else []) + [self.upper_arm]
 
     def roles(self):
         """(role, bone name) of every bone, the scapula only when there is one."""

@@ -23,7 +23,7 @@ from mathutils import Matrix, Quaternion, Vector
 
 import shoulder_ik as sik
 import shoulder_ik_blender as addon
-from fixtures import (POSE_NAMES, SIDE_NAMES, angle_between, animate, arm_directions, bake_errors, build_armature,
+from fixtures import (POSE_NAMES, SIDE_NAMES, active_curves, angle_between, animate, arm_directions, bake_errors, build_armature,
                       character_with_two_actions, clavicle_line, expected_clavicles, expected_girdle, read_pose,
                       rotation_keys, run_script)
 from shoulder_ik_blender import rigging
@@ -206,6 +206,58 @@ class AddonTest(unittest.TestCase):
         scene.frame_set(7)
         self.assertIn("missing", addon.live.errors[obj.name_full])
         self.assertEqual(len(rotation_keys(obj, "clavicle.R")), len(frames))
+
+    def test_live_preview_with_unkeyed_bones(self):
+        # The left clavicle without keys, held turned by hand: at weight 0.5
+        # the preview blends with that pose on every frame, whatever frame
+        # came before (not with what it wrote itself the frame before), a
+        # bake beside it reads it too, and turning the preview off puts it
+        # back as it was.
+        obj = build_armature("Unkeyed")
+        directions = arm_directions(8)
+        animate(obj, directions)
+        curves = active_curves(obj)
+        for curve in [curve for curve in curves if '"clavicle.L"' in curve.data_path]:
+            curves.remove(curve)
+        held = Quaternion((0, 0, 1), math.radians(6.0))
+        obj.pose.bones["clavicle.L"].rotation_quaternion = held
+        held_value = tuple(obj.pose.bones["clavicle.L"].rotation_quaternion)
+        frames = range(1, len(directions) + 2)
+        before = read_pose(obj, POSE_NAMES, frames)
+        configure(obj)
+        obj.shoulder_ik.left.weight = 0.5
+        expected = expected_clavicles(sik, obj, self.SIDES[sik.Side.LEFT], sik.Side.LEFT, 0.5, before)
+        obj.shoulder_ik.live = True
+        scene = bpy.context.scene
+        worst = 0.0
+        for frame in (5, 12, 20, 3, 12, 12, 4):
+            scene.frame_set(frame)
+            bpy.context.view_layer.update()
+            now = obj.pose.bones["clavicle.L"].matrix.to_quaternion()
+            worst = max(worst, angle_between(expected[frame], now))
+            self.assertLess(angle_between(expected[frame], now), CLAVICLE_TOLERANCE, frame)
+        print("  live preview, an unkeyed clavicle at weight 0.5: within %.2e rad of the rig over 7 frames" % worst)
+        self.assertNotEqual(tuple(obj.pose.bones["clavicle.L"].rotation_quaternion), held_value)
+        obj.shoulder_ik.live = False
+        self.assertEqual(tuple(obj.pose.bones["clavicle.L"].rotation_quaternion), held_value)
+        # A bake with the preview on reads the held clavicle, not the preview's.
+        obj.shoulder_ik.live = True
+        scene.frame_set(7)
+        self.assertEqual(bpy.ops.shoulder_ik.bake(), {"FINISHED"})
+        obj.shoulder_ik.live = False
+        after = read_pose(obj, POSE_NAMES, frames)
+        for frame in frames:
+            self.assertLess(angle_between(expected[frame], after[frame]["clavicle.L"][0]), CLAVICLE_TOLERANCE, frame)
+        # A bone set by hand while the preview is on keeps what was set.
+        obj.shoulder_ik.live = True
+        for curve in [curve for curve in active_curves(obj) if '"clavicle.L"' in curve.data_path]:
+            active_curves(obj).remove(curve)
+        scene.frame_set(6)
+        by_hand = Quaternion((1, 0, 0), math.radians(3.0))
+        obj.pose.bones["clavicle.L"].rotation_quaternion = by_hand
+        by_hand_value = tuple(obj.pose.bones["clavicle.L"].rotation_quaternion)
+        obj.shoulder_ik.live = False
+        self.assertEqual(tuple(obj.pose.bones["clavicle.L"].rotation_quaternion), by_hand_value)
 
     def test_reference_frame(self):
         # An A-pose frame of the T-pose armature as the reference pose: at

@@ -134,6 +134,9 @@ def bake_armature(obj, up, forward, weight=1.0, interpolation="SEED_SQUAD"):
     sides = addon.sides_of(obj)
     try:
         rigging.bake_actions(bpy.context.scene, sides, obj, actions)
+        for name, degrees in (override for side in sides for override in side.overrides):
+            print("warning: %s does not show its keys (%.2f deg off): a constraint or driver sets its rotation"
+                  % (name, degrees))
     finally:
         for side in sides:
             side.close()

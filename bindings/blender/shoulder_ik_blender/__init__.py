@@ -291,6 +291,9 @@ class SHOULDER_IK_OT_bake(_ArmatureOperator, bpy.types.Operator):
             else:
                 count = rigging.bake(scene, sides, range(start, end + 1))
                 self.report({"INFO"}, "Keyed %d frames on %d side(s)" % (count, len(sides)))
+            for name, degrees in (override for side in sides for override in side.overrides):
+                self.report({"WARNING"}, "%s does not show its keys (%.2f deg off): a constraint or driver sets its "
+                            "rotation; bake on bones without them, or bake those first" % (name, degrees))
             return {"FINISHED"}
 
         return self.with_sides(obj, bake)

@@ -282,6 +282,7 @@ class SideRig:
         self.bones = bones
         self.side = side
         self.weight = weight
+        self.overrides = []  # set by bake()
         rest = armature.data.bones
         self._clavicle_rest = _rest_in_parent(rest[bones.clavicle])
         self._upper_arm_rest = _rest_in_parent(rest[bones.upper_arm])
@@ -333,20 +334,45 @@ class SideRig:
         axis-angle parent's rounding does not move the bones under it: the
         clavicle and the scapula to the rig's, the upper arm to where the
         animation put it."""
-        clavicle_pose = frame.chest @ from_sik(output.clavicle_local)
-        chain = [(0, self.bones.clavicle, self._clavicle_rest, clavicle_pose)]
-        if self.bones.scapula:
-            chain.append((1, self.bones.scapula, self._scapula_rest, clavicle_pose @ from_sik(output.scapula_local)))
-        chain.append((2, self.bones.upper_arm, self._upper_arm_rest, from_sik(frame.rig_input.upper_arm)))
         pose = self.armature.pose.bones
         written = [None, None, None]
         parent_pose = frame.clavicle_parent
-        for index, name, rest_in_parent, wanted in chain:
+        for index, name, rest_in_parent, wanted in self._targets(frame, output):
             bone = pose[name]
             basis = ((parent_pose @ rest_in_parent).inverted() @ wanted).normalized()
             written[index] = _write_rotation(bone, basis, key_frame, previous[index])
             parent_pose = parent_pose @ rest_in_parent @ bone.matrix_basis.to_quaternion()
         return tuple(written)
+
+
+    def _targets(self, frame, output):
+        """(index in write's result, bone, its rest in its parent, its wanted
+        armature-space rotation) down the chain, for a frame's output."""
+        clavicle_pose = frame.chest @ from_sik(output.clavicle_local)
+        chain = [(0, self.bones.clavicle, self._clavicle_rest, clavicle_pose)]
+        if self.bones.scapula:
+            chain.append((1, self.bones.scapula, self._scapula_rest, clavicle_pose @ from_sik(output.scapula_local)))
+        chain.append((2, self.bones.upper_arm, self._upper_arm_rest, from_sik(frame.rig_input.upper_arm)))
+        return chain
+
+    def overridden(self, frame, output):
+        """[(bone, degrees)]: the bones whose evaluated pose now is not what
+        :meth:`write` set for this frame's output (a constraint or a driver
+        sets their rotation on top of the keys: Copy Transforms from a
+        control rig, say), by how far they are off."""
+        pose = self.armature.pose.bones
+        off = []
+        for _, name, _, wanted in self._targets(frame, output):
+            angle = _angle_between(pose[name].matrix.to_quaternion(), wanted)
+            if angle > OVERRIDE_TOLERANCE:
+                off.append((name, math.degrees(angle)))
+        return off
+
+
+# How far (rad) a bone's evaluated pose may lie from what was keyed before
+# something else is taken to set it: Blender's float matrices and an Euler
+# or axis-angle bone's rounding stay within about 1e-6.
+OVERRIDE_TOLERANCE = 1e-4
 
 
 class Frame:
@@ -357,6 +383,19 @@ class Frame:
         self.rig_input = rig_input
         self.chest = chest
         self.clavicle_parent = clavicle_parent
+
+
+def _angle_between(a, b):
+    """The angle (rad) of the rotation between two quaternions, in double
+    precision (mathutils' floats cannot resolve a small one: the arccosine
+    of a w within one float step of 1 is already 7e-4 rad)."""
+    aw, ax, ay, az = (float(c) for c in a)
+    bw, bx, by, bz = (float(c) for c in b)
+    w = aw * bw + ax * bx + ay * by + az * bz
+    x = aw * bx - ax * bw - ay * bz + az * by
+    y = aw * by + ax * bz - ay * bw - az * bx
+    z = aw * bz - ax * by + ay * bx - az * bw
+    return 2.0 * math.atan2(math.sqrt(x * x + y * y + z * z), abs(w))
 
 
 def _write_rotation(pose_bone, rotation, frame, previous):
@@ -397,6 +436,8 @@ def bake(scene, sides, frames):
     All frames are read first (the animation as it is), then evaluated in
     one batch per side, then keyed, so what is written never feeds what is
     read. Returns the number of frames keyed. The scene's frame is restored.
+    Each side's ``overrides`` then lists the bones that do not show their
+    keys at the first frame (:meth:`SideRig.overridden`; empty when all do).
     """
     frames = list(frames)
     if not frames:
@@ -412,6 +453,11 @@ def bake(scene, sides, frames):
         previous = (None, None, None)
         for frame, side_frame, output in zip(frames, read[id(side)], outputs[id(side)]):
             previous = side.write(side_frame, output, frame, previous)
+    # The keys must show: at the first frame, each bone evaluated as keyed.
+    with reading_frames(scene):
+        scene.frame_set(frames[0])
+        for side in sides:
+            side.overrides = side.overridden(read[id(side)][0], outputs[id(side)][0])
     # Evaluated again, so that the pose shows the keys just written.
     scene.frame_set(scene.frame_current, subframe=scene.frame_subframe)
     return len(frames)
@@ -477,8 +523,18 @@ def each_action(armature, actions):
 
 def bake_actions(scene, sides, armature, actions):
     """Bakes each action over its own frame range (:func:`each_action`).
-    Returns {action name: frames keyed}."""
-    return {action.name: bake(scene, sides, frames) for action, frames in each_action(armature, actions)}
+    Returns {action name: frames keyed}; each side's ``overrides`` then
+    lists every bone that did not show its keys in some action (by the
+    farthest it was off)."""
+    counts, overrides = {}, {id(side): {} for side in sides}
+    for action, frames in each_action(armature, actions):
+        counts[action.name] = bake(scene, sides, frames)
+        for side in sides:
+            for name, degrees in side.overrides:
+                overrides[id(side)][name] = max(degrees, overrides[id(side)].get(name, 0.0))
+    for side in sides:
+        side.overrides = sorted(overrides[id(side)].items())
+    return counts
 
 
 def apply_pose(sides):

@@ -259,6 +259,34 @@ class AddonTest(unittest.TestCase):
         obj.shoulder_ik.live = False
         self.assertEqual(tuple(obj.pose.bones["clavicle.L"].rotation_quaternion), by_hand_value)
 
+    def test_bones_a_constraint_sets_are_named_after_a_bake(self):
+        obj = build_armature("Constrained")
+        animate(obj, arm_directions(6))
+        configure(obj)
+        scene = bpy.context.scene
+        sides = addon.sides_of(obj)
+        try:
+            rigging.bake(scene, sides, range(1, 8))
+            self.assertEqual([side.overrides for side in sides], [[], []])  # every key shows
+            # The right clavicle copies the chest's rotation (as a deform bone
+            # follows a control rig's): its keys do not show, and the bake says so.
+            constraint = obj.pose.bones["clavicle.R"].constraints.new("COPY_ROTATION")
+            constraint.target, constraint.subtarget = obj, "chest"
+            rigging.bake(scene, sides, range(1, 8))
+            right = {side.side: side for side in sides}[sik.Side.RIGHT]
+            left = {side.side: side for side in sides}[sik.Side.LEFT]
+            # (and the upper arm under it: its keys are relative to the clavicle as keyed)
+            self.assertEqual([name for name, _ in right.overrides], ["clavicle.R", "upper_arm.R"])
+            self.assertGreater(right.overrides[0][1], 1.0)
+            self.assertEqual(left.overrides, [])
+            print("  a constrained clavicle: %.1f deg off its keys, named" % right.overrides[0][1])
+        finally:
+            for side in sides:
+                side.close()
+        self.assertEqual(bpy.ops.shoulder_ik.bake(), {"FINISHED"})  # keys written, a warning reported
+        obj.shoulder_ik.all_actions = True
+        self.assertEqual(bpy.ops.shoulder_ik.bake(), {"FINISHED"})
+
     def test_reference_frame(self):
         # An A-pose frame of the T-pose armature as the reference pose: at
         # that frame the bake replays the animation's clavicle; elsewhere the

@@ -5,7 +5,11 @@
         [--forward AXIS] [--weight W] [--interpolation SEED_SQUAD|C1_SQUAD|SLERP]
 
 IN and OUT are .fbx, .glb/.gltf or .bvh files (OUT in the same format as
-IN). The file is imported with Blender's importer, both arms' chains found
+IN), or two folders: then every such file under IN (its subfolders too)
+is baked to the same path under OUT, in one Blender session (the scene
+emptied between files); a file that fails is reported and the others
+still baked, and the run then exits with an error naming the failures.
+The file is imported with Blender's importer, both arms' chains found
 (README, "Use"), every action of the armature baked with the add-on over its
 own frame range, and the file exported again with Blender's exporter:
 
@@ -22,7 +26,7 @@ for BVH the file's (+z unless told); for FBX and glTF it overrides the one
 taken from Blender's world through the imported object's rotation (rarely
 needed). The reference pose is the file's rest pose (for BVH, every
 rotation zero).
-For a folder of files, run it once per file. The add-on must be installed
+The add-on must be installed
 and enabled, or on PYTHONPATH with the Python bindings (then
 SHOULDER_IK_LIBRARY names the library).
 """
@@ -31,6 +35,7 @@ import builtins
 import importlib
 import math
 import os
+import re
 import sys
 
 import bpy  # first: Blender's bpy module puts addon_utils on the path
@@ -229,6 +234,50 @@ def bake_file(source, target, forward=None, weight=1.0, interpolation="SEED_SQUA
     return obj, summary
 
 
+EXTENSIONS = (".fbx", ".glb", ".gltf", ".bvh")
+
+
+def bake_folder(source, target, forward=None, weight=1.0, interpolation="SEED_SQUAD"):
+    """Bakes every file of :data:`EXTENSIONS` under the folder ``source``
+    (sorted, subfolders too) to the same relative path under ``target``,
+    the scene emptied before each. Returns ({relative path: the summary of
+    :func:`bake_armature`}, {relative path: why it failed})."""
+    if not os.path.isdir(source):
+        raise SystemExit("%s is not a folder" % source)
+    if os.path.abspath(target).startswith(os.path.abspath(source) + os.sep):
+        raise SystemExit("the output folder %s lies inside the input folder %s" % (target, source))
+    baked, failed = {}, {}
+    for folder, subfolders, names in os.walk(source):
+        subfolders.sort()
+        for name in sorted(names):
+            if os.path.splitext(name)[1].lower() not in EXTENSIONS:
+                continue
+            relative = os.path.relpath(os.path.join(folder, name), source)
+            output = os.path.join(target, relative)
+            os.makedirs(os.path.dirname(output), exist_ok=True)
+            bpy.ops.wm.read_factory_settings(use_empty=True)
+            try:
+                baked[relative] = bake_file(os.path.join(folder, name), output, forward, weight, interpolation)[1]
+            except (Exception, SystemExit) as error:  # the next file is still baked
+                failed[relative] = _error_line(error)
+    return baked, failed
+
+
+def _error_line(error):
+    """One line for a failure: an operator's error comes as Blender's whole
+    traceback, whose last "...Error: ..." line says what went wrong."""
+    lines = [line.strip() for line in str(error).splitlines() if line.strip()] or [type(error).__name__]
+    named = [line for line in lines if re.match(r"^[A-Za-z_.]*(Error|Exception)\b", line)]
+    return named[-1] if named else lines[-1]
+
+
+def print_summary(path, summary):
+    for name, (frames, ranges) in summary.items():
+        print("%s: action %s, %d frames, %s" % (path, name, frames, "; ".join(
+            "%s clavicle elevation %.1f to %.1f deg" % (side, low, high)
+            for side, (low, high) in zip(("right", "left"), ranges))))
+
+
 def main(argv):
     arguments = argv[argv.index("--") + 1:] if "--" in argv else []
     options = {"--forward": None, "--weight": "1.0", "--interpolation": "SEED_SQUAD"}
@@ -243,12 +292,16 @@ def main(argv):
             files.append(argument)
     if len(files) != 2:
         raise SystemExit(__doc__)
-    _, summary = bake_file(files[0], files[1], options["--forward"], float(options["--weight"]),
-                           options["--interpolation"])
-    for name, (frames, ranges) in summary.items():
-        print("%s: action %s, %d frames, %s" % (files[1], name, frames, "; ".join(
-            "%s clavicle elevation %.1f to %.1f deg" % (side, low, high)
-            for side, (low, high) in zip(("right", "left"), ranges))))
+    settings = (options["--forward"], float(options["--weight"]), options["--interpolation"])
+    if not os.path.isdir(files[0]):
+        print_summary(files[1], bake_file(files[0], files[1], *settings)[1])
+        return
+    baked, failed = bake_folder(files[0], files[1], *settings)
+    for relative, summary in baked.items():
+        print_summary(os.path.join(files[1], relative), summary)
+    print("%d files baked, %d failed" % (len(baked), len(failed)))
+    if failed:
+        raise SystemExit("failed:\n" + "\n".join("  %s: %s" % item for item in failed.items()))
 
 
 if __name__ == "__main__":

@@ -41,7 +41,7 @@ function(add_blender_suites prefix)
                          "${SIK_BVH_CLIP}" "${SIK_BVH_SHOULDERS}" "${CMAKE_CURRENT_BINARY_DIR}/${prefix}_clips"
                  WORKING_DIRECTORY "${tests_dir}")
         set_tests_properties(${prefix}_clip_pipeline PROPERTIES TIMEOUT 300
-                             PASS_REGULAR_EXPRESSION "clip pipeline: bvh, fbx and glb checked")
+                             PASS_REGULAR_EXPRESSION "clip pipeline: bvh, fbx and glb checked, and a folder")
     endif()
     if(SIK_BLENDER_ADDON_ZIP)
         # An empty user folder for the installers (legacy add-ons under

@@ -19,6 +19,7 @@
 """
 
 import os
+import shutil
 import sys
 
 import bpy
@@ -149,11 +150,40 @@ def test_formats(work):
             raise SystemExit("%s: the clavicles were not baked" % extension)
 
 
+def test_folder(clip, work):
+    """A folder of clips, in subfolders, with a file that is no clip and one
+    that is broken: the clips baked as one file alone is, byte for byte."""
+    source, target = os.path.join(work, "folder_in"), os.path.join(work, "folder_out")
+    shutil.rmtree(source, ignore_errors=True)
+    shutil.rmtree(target, ignore_errors=True)
+    os.makedirs(os.path.join(source, "walk"))
+    shutil.copy(clip, os.path.join(source, "a.bvh"))
+    shutil.copy(clip, os.path.join(source, "walk", "b.bvh"))
+    with open(os.path.join(source, "notes.txt"), "w") as notes:
+        notes.write("not a clip\n")
+    with open(os.path.join(source, "broken.bvh"), "w") as broken:
+        broken.write("HIERARCHY\nROOT Hips\n{\n")
+    baked, failed = bake_clip.bake_folder(source, target)
+    print("folder: baked %s, failed %s" % (sorted(baked), sorted(failed)))
+    if sorted(baked) != ["a.bvh", os.path.join("walk", "b.bvh")] or sorted(failed) != ["broken.bvh"]:
+        raise SystemExit("folder: baked %s and failed %s" % (sorted(baked), failed))
+    with open(os.path.join(work, "clip_shoulders.bvh"), "rb") as alone:
+        expected = alone.read()
+    for relative in baked:
+        with open(os.path.join(target, relative), "rb") as written:
+            if written.read() != expected:
+                raise SystemExit("folder: %s differs from the clip baked alone" % relative)
+    if os.path.exists(os.path.join(target, "notes.txt")):
+        raise SystemExit("folder: a file that is no clip was written")
+    print("  folder: 2 clips as baked alone, byte for byte; the broken one reported: %s" % failed["broken.bvh"])
+
+
 def main(clip, rust_output, work):
     os.makedirs(work, exist_ok=True)
     test_bvh(clip, rust_output, work)
     test_formats(work)
-    print("clip pipeline: bvh, fbx and glb checked")
+    test_folder(clip, work)
+    print("clip pipeline: bvh, fbx and glb checked, and a folder")
 
 
 run_script(main, *sys.argv[sys.argv.index("--") + 1:])

@@ -119,6 +119,12 @@ class ShoulderIkSettings(bpy.types.PropertyGroup):
         items=_AXIS_ITEMS,
         default="AUTO",
     )
+    new_actions: bpy.props.BoolProperty(
+        name="Into New Actions",
+        description='Bake into a copy of each action baked ("<name> shoulders"), which becomes the active one; '
+        "the original actions stay as they were",
+        default=False,
+    )
     all_actions: bpy.props.BoolProperty(
         name="All Actions",
         description="Bake every action of the armature over its own frame range (not only the active one)",
@@ -282,15 +288,33 @@ class SHOULDER_IK_OT_bake(_ArmatureOperator, bpy.types.Operator):
             start, end = settings.frame_start, settings.frame_end
 
         def bake(sides):
+            animation = obj.animation_data
+            active = animation.action if animation else None
             if settings.all_actions:
-                counts = rigging.bake_actions(scene, sides, obj, rigging.armature_actions(obj))
-                if not counts:
+                actions = rigging.armature_actions(obj)
+                if not actions:
                     raise rigging.RigError("the armature has no action to bake")
-                self.report({"INFO"}, "Keyed %d actions (%d frames) on %d side(s)"
-                            % (len(counts), sum(counts.values()), len(sides)))
             else:
-                count = rigging.bake(scene, sides, range(start, end + 1))
-                self.report({"INFO"}, "Keyed %d frames on %d side(s)" % (count, len(sides)))
+                actions = [active] if active is not None else []
+            copies = rigging.baking_copies(obj, actions) if settings.new_actions else {}
+            try:
+                if settings.all_actions:
+                    counts = rigging.bake_actions(scene, sides, obj, [copies.get(action, action) for action in actions])
+                    self.report({"INFO"}, "Keyed %d actions (%d frames) on %d side(s)"
+                                % (len(counts), sum(counts.values()), len(sides)))
+                else:
+                    if active in copies:
+                        rigging.assign_action(obj, copies[active])
+                    count = rigging.bake(scene, sides, range(start, end + 1))
+                    self.report({"INFO"}, "Keyed %d frames on %d side(s)" % (count, len(sides)))
+            except BaseException:  # the originals as they were, and no copy left behind
+                if active is not None:
+                    rigging.assign_action(obj, active)
+                for copy in copies.values():
+                    bpy.data.actions.remove(copy)
+                raise
+            if active in copies:
+                rigging.assign_action(obj, copies[active])
             for name, degrees in (override for side in sides for override in side.overrides):
                 self.report({"WARNING"}, "%s does not show its keys (%.2f deg off): a constraint or driver sets its "
                             "rotation; bake on bones without them, or bake those first" % (name, degrees))
@@ -343,6 +367,7 @@ class SHOULDER_IK_PT_panel(bpy.types.Panel):
         layout.prop(settings, "forward")
         layout.prop(settings, "up")
         layout.prop(settings, "all_actions")
+        layout.prop(settings, "new_actions")
         layout.prop(settings, "use_scene_range")
         if not settings.use_scene_range and not settings.all_actions:
             row = layout.row()

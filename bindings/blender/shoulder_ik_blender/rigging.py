@@ -498,6 +498,26 @@ def armature_actions(armature):
     return [action for action in bpy.data.actions if bone_slot(armature, action)[0]]
 
 
+def assign_action(armature, action):
+    """Makes ``action`` the armature's active action (in Blender 4.4 and
+    later with its slot that animates the bones)."""
+    animation = armature.animation_data or armature.animation_data_create()
+    animation.action = action
+    if hasattr(animation, "action_slot"):
+        animation.action_slot = bone_slot(armature, action)[1]
+
+
+def baking_copies(armature, actions):
+    """{action: its copy named "<name> shoulders"}, for a bake that leaves
+    the actions as they were (the copies keep their slots)."""
+    copies = {}
+    for action in actions:
+        copy = action.copy()
+        copy.name = action.name + " shoulders"
+        copies[action] = copy
+    return copies
+
+
 def each_action(armature, actions):
     """Yields (action, frames) with each action active alone over its own
     frame range (the armature's NLA muted meanwhile; in Blender 4.4 and
@@ -510,9 +530,7 @@ def each_action(armature, actions):
     animation.use_nla = False
     try:
         for action in actions:
-            animation.action = action
-            if slotted:
-                animation.action_slot = bone_slot(armature, action)[1]
+            assign_action(armature, action)
             start, end = (int(round(frame)) for frame in action.frame_range)
             yield action, range(start, end + 1)
     finally:

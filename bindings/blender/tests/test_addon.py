@@ -287,6 +287,53 @@ class AddonTest(unittest.TestCase):
         obj.shoulder_ik.all_actions = True
         self.assertEqual(bpy.ops.shoulder_ik.bake(), {"FINISHED"})
 
+    def test_bake_into_new_actions(self):
+        obj = build_armature("Copies")
+        animate(obj, arm_directions(6))
+        configure(obj)
+        original = obj.animation_data.action
+        keys = rotation_keys(obj, "clavicle.R")
+        frames = range(bpy.context.scene.frame_start, bpy.context.scene.frame_end + 1)
+        before = read_pose(obj, POSE_NAMES, frames)
+        obj.shoulder_ik.new_actions = True
+        self.assertEqual(bpy.ops.shoulder_ik.bake(), {"FINISHED"})
+        self.assertEqual(obj.animation_data.action.name, original.name + " shoulders")
+        self.assertEqual(sorted(rotation_keys(obj, "clavicle.R")), list(frames))
+        worst_arm, worst_clavicle = bake_errors(sik, obj, before, read_pose(obj, POSE_NAMES, frames))
+        self.assertLess(worst_arm, ARM_TOLERANCE)
+        self.assertLess(worst_clavicle, CLAVICLE_TOLERANCE)
+        rigging.assign_action(obj, original)
+        self.assertEqual(rotation_keys(obj, "clavicle.R"), keys)  # the original as it was
+        # Every action: each copied and baked, the originals untouched, the
+        # active action's copy active after.
+        obj = character_with_two_actions()
+        configure(obj)
+        obj.shoulder_ik.all_actions = obj.shoulder_ik.new_actions = True
+        originals = {}
+        for action in list(bpy.data.actions):
+            rigging.assign_action(obj, action)
+            originals[action.name] = rotation_keys(obj, "clavicle.L")
+        rigging.assign_action(obj, bpy.data.actions["lower"])
+        self.assertEqual(bpy.ops.shoulder_ik.bake(), {"FINISHED"})
+        self.assertEqual(obj.animation_data.action.name, "lower shoulders")
+        self.assertEqual(sorted(action.name for action in bpy.data.actions),
+                         ["lower", "lower shoulders", "raise", "raise shoulders"])
+        for name, keys in originals.items():
+            rigging.assign_action(obj, bpy.data.actions[name])
+            self.assertEqual(rotation_keys(obj, "clavicle.L"), keys, name)
+            rigging.assign_action(obj, bpy.data.actions[name + " shoulders"])
+            start, end = (int(frame) for frame in bpy.data.actions[name].frame_range)
+            self.assertEqual(sorted(rotation_keys(obj, "clavicle.L")), list(range(start, end + 1)), name)
+        # A bake that fails after the copy was made (no frames in its range)
+        # leaves no copy behind and the active action as it was.
+        rigging.assign_action(obj, bpy.data.actions["lower shoulders"])
+        obj.shoulder_ik.all_actions, obj.shoulder_ik.use_scene_range = False, False
+        obj.shoulder_ik.frame_start, obj.shoulder_ik.frame_end = 10, 5
+        with self.assertRaisesRegex(RuntimeError, "no frames to bake"):
+            bpy.ops.shoulder_ik.bake()
+        self.assertEqual(len(bpy.data.actions), 4)
+        self.assertEqual(obj.animation_data.action.name, "lower shoulders")
+
     def test_reference_frame(self):
         # An A-pose frame of the T-pose armature as the reference pose: at
         # that frame the bake replays the animation's clavicle; elsewhere the

@@ -386,16 +386,12 @@ class Frame:
 
 
 def _angle_between(a, b):
-    """The angle (rad) of the rotation between two quaternions, in double
-    precision (mathutils' floats cannot resolve a small one: the arccosine
-    of a w within one float step of 1 is already 7e-4 rad)."""
-    aw, ax, ay, az = (float(c) for c in a)
-    bw, bx, by, bz = (float(c) for c in b)
-    w = aw * bw + ax * bx + ay * by + az * bz
-    x = aw * bx - ax * bw - ay * bz + az * by
-    y = aw * by + ax * bz - ay * bw - az * bx
-    z = aw * bz - ax * by + ay * bx - az * bw
-    return 2.0 * math.atan2(math.sqrt(x * x + y * y + z * z), abs(w))
+    """The angle (rad) of the rotation between two unit quaternions, from
+    their dot product in double precision: to about 1e-8 rad, far below
+    :data:`OVERRIDE_TOLERANCE` (mathutils' own angle, in floats, cannot
+    resolve under about 7e-4 rad)."""
+    dot = abs(sum(float(x) * float(y) for x, y in zip(a, b)))
+    return 2.0 * math.acos(min(1.0, dot))
 
 
 def _write_rotation(pose_bone, rotation, frame, previous):

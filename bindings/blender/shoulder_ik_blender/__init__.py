@@ -296,7 +296,7 @@ class SHOULDER_IK_OT_bake(_ArmatureOperator, bpy.types.Operator):
                     raise rigging.RigError("the armature has no action to bake")
             else:
                 actions = [active] if active is not None else []
-            copies = rigging.baking_copies(obj, actions) if settings.new_actions else {}
+            copies = rigging.baking_copies(actions) if settings.new_actions else {}
             try:
                 if settings.all_actions:
                     counts = rigging.bake_actions(scene, sides, obj, [copies.get(action, action) for action in actions])

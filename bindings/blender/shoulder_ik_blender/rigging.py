@@ -503,7 +503,7 @@ def assign_action(armature, action):
         animation.action_slot = bone_slot(armature, action)[1]
 
 
-def baking_copies(armature, actions):
+def baking_copies(actions):
     """{action: its copy named "<name> shoulders"}, for a bake that leaves
     the actions as they were (the copies keep their slots)."""
     copies = {}

@@ -110,7 +110,13 @@ echo "== bindings: C# on Mono, Python (ctypes), the Blender add-on (in Blender, 
 cmake -S "bindings/csharp/Tests~" -B "$build/csharp" -DCMAKE_PREFIX_PATH="$build/prefix"
 cmake --build "$build/csharp"
 (cd "$build/csharp" && ctest --output-on-failure)
-cmake -S bindings/python/tests -B "$build/python" -DCMAKE_PREFIX_PATH="$build/prefix"
+# mypy (PyPI) for the Python bindings' type annotations, in a venv kept between local runs.
+if ! "$build/mypy/bin/mypy" --version 2>/dev/null | grep -q "^mypy 2.5.0"; then
+    rm -rf "$build/mypy"
+    python3 -m venv "$build/mypy"
+    "$build/mypy/bin/pip" install --quiet --disable-pip-version-check --only-binary=:all: mypy==2.5.0
+fi
+cmake -S bindings/python/tests -B "$build/python" -DCMAKE_PREFIX_PATH="$build/prefix" -DSIK_MYPY="$build/mypy/bin/mypy"
 cmake --build "$build/python"
 (cd "$build/python" && ctest --output-on-failure)
 # The add-on in Debian's Blender (3.4) and in the bpy module of the Blenders

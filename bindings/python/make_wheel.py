@@ -86,6 +86,7 @@ def build(library, out_dir, version):
     files = []
     with open(os.path.join(HERE, "shoulder_ik.py"), "rb") as module:
         files.append(("shoulder_ik/__init__.py", module.read()))
+    files.append(("shoulder_ik/py.typed", b""))  # PEP 561: the package's annotations are for type checkers
     with open(library, "rb") as file:
         files.append(("shoulder_ik/" + library_name, file.read()))
     for licence in ("LICENSE-MIT", "LICENSE-APACHE"):

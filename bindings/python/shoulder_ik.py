@@ -21,11 +21,14 @@ releases the GIL during each call); ``close`` must not run while another
 thread uses the object.
 """
 
+from __future__ import annotations
+
 import ctypes
 import ctypes.util
 import enum
 import os
 import sys
+from typing import Any, Callable, Iterator, Optional, Sequence, Tuple, Type, TypeVar, Union
 
 __all__ = [
     "ABI_MAJOR",
@@ -125,47 +128,67 @@ class Axes(enum.IntEnum):
 class _Floats(ctypes.Structure):
     """A structure of float fields that reads as a tuple."""
 
-    def __iter__(self):
-        return (getattr(self, name) for name, _ in self._fields_)
+    def __iter__(self) -> Iterator[float]:
+        return (getattr(self, field[0]) for field in self._fields_)
 
-    def __eq__(self, other):
-        return tuple(self) == tuple(other)
+    def __eq__(self, other: object) -> bool:
+        try:
+            return tuple(self) == tuple(other)  # type: ignore[arg-type]  # any iterable of floats
+        except TypeError:
+            return NotImplemented
 
-    def __repr__(self):
-        values = ", ".join("%s=%.7g" % (name, getattr(self, name)) for name, _ in self._fields_)
+    def __repr__(self) -> str:
+        values = ", ".join("%s=%.7g" % (field[0], getattr(self, field[0])) for field in self._fields_)
         return "%s(%s)" % (type(self).__name__, values)
 
 
 class Quat(_Floats):
     """``SikQuat``: a rotation (x, y, z, w), w the scalar part."""
 
+    x: float
+    y: float
+    z: float
+    w: float
     _fields_ = [("x", ctypes.c_float), ("y", ctypes.c_float), ("z", ctypes.c_float), ("w", ctypes.c_float)]
 
 
 class Vec3(_Floats):
     """``SikVec3``."""
 
+    x: float
+    y: float
+    z: float
     _fields_ = [("x", ctypes.c_float), ("y", ctypes.c_float), ("z", ctypes.c_float)]
 
 
 class ShoulderPose(ctypes.Structure):
     """``SikShoulderPose``: SC (clavicle in thorax), AC (scapula in clavicle), GH (humerus in scapula)."""
 
+    sc: Quat
+    ac: Quat
+    gh: Quat
     _fields_ = [("sc", Quat), ("ac", Quat), ("gh", Quat)]
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return "ShoulderPose(sc=%r, ac=%r, gh=%r)" % (self.sc, self.ac, self.gh)
 
 
 class JointAngles(ctypes.Structure):
     """``SikJointAngles``: each joint's angles in the table's Euler sequences (degrees)."""
 
+    sc: ctypes.Array[ctypes.c_float]
+    ac: ctypes.Array[ctypes.c_float]
+    gh: ctypes.Array[ctypes.c_float]
     _fields_ = [("sc", ctypes.c_float * 3), ("ac", ctypes.c_float * 3), ("gh", ctypes.c_float * 3)]
 
 
 class Options(ctypes.Structure):
     """``SikOptions``; :func:`Options.default` sets ``struct_size``."""
 
+    struct_size: int
+    interpolation: int
+    side: int
+    out_of_range: int
     _fields_ = [
         ("struct_size", ctypes.c_uint32),
         ("interpolation", ctypes.c_uint32),
@@ -174,19 +197,32 @@ class Options(ctypes.Structure):
     ]
 
     @staticmethod
-    def default():
-        return library().sik_options_default()
+    def default() -> Options:
+        options: Options = library().sik_options_default()
+        return options
 
 
 class Bone(ctypes.Structure):
     """``SikBone``: a bone's model-space rotation and origin."""
 
+    rotation: Quat
+    position: Vec3
     _fields_ = [("rotation", Quat), ("position", Vec3)]
 
 
 class RigDesc(ctypes.Structure):
     """``SikRigDesc``: a skeleton's bind pose; :func:`RigDesc.default` sets ``struct_size``."""
 
+    struct_size: int
+    axes: int
+    flags: int
+    up: Vec3
+    forward: Vec3
+    thorax: Bone
+    clavicle: Bone
+    scapula: Bone
+    upper_arm: Bone
+    elbow: Vec3
     _fields_ = [
         ("struct_size", ctypes.c_uint32),
         ("axes", ctypes.c_uint32),
@@ -201,13 +237,18 @@ class RigDesc(ctypes.Structure):
     ]
 
     @staticmethod
-    def default():
-        return library().sik_rig_desc_default()
+    def default() -> RigDesc:
+        desc: RigDesc = library().sik_rig_desc_default()
+        return desc
 
 
 class RigInput(ctypes.Structure):
     """``SikRigInput``: one frame for one side, in the rig's axes."""
 
+    thorax: Quat
+    upper_arm: Quat
+    clavicle_local: Quat
+    weight: float
     _fields_ = [
         ("thorax", Quat),
         ("upper_arm", Quat),
@@ -219,13 +260,19 @@ class RigInput(ctypes.Structure):
 class RigOutput(ctypes.Structure):
     """``SikRigOutput``: the local rotations to write into the skeleton."""
 
+    clavicle_local: Quat
+    scapula_local: Quat
+    upper_arm_local: Quat
     _fields_ = [("clavicle_local", Quat), ("scapula_local", Quat), ("upper_arm_local", Quat)]
 
 
 class ShoulderIkError(Exception):
     """A call returned a status other than ``SIK_OK``."""
 
-    def __init__(self, status, message):
+    status: Union[Status, int]
+    message: str
+
+    def __init__(self, status: int, message: str) -> None:
         try:
             self.status = Status(status)
         except ValueError:
@@ -271,10 +318,17 @@ _SIGNATURES = [
      [_POINTER(ShoulderPose), ctypes.c_uint32, ctypes.c_uint32, _POINTER(ShoulderPose)]),
 ]
 
-_library = None
+_library: Optional[ctypes.CDLL] = None
+
+# What the conversions and batches accept: a structure or a tuple of its
+# fields; for batches also a ctypes array or a float32 buffer (NumPy, array).
+QuatLike = Union["Quat", Sequence[float]]
+Vec3Like = Union["Vec3", Sequence[float]]
+_S = TypeVar("_S", bound=ctypes.Structure)
+_O = TypeVar("_O", bound="_Owned")
 
 
-def _default_names():
+def _default_names() -> list[str]:
     if sys.platform.startswith("win"):
         return [LIBRARY_FILES["windows"]]
     if sys.platform == "darwin":
@@ -282,7 +336,7 @@ def _default_names():
     return [LIBRARY_FILES["linux"], "libshoulder_ik.so"]
 
 
-def load_library(path=None):
+def load_library(path: Optional[str] = None) -> ctypes.CDLL:
     """Loads the shared library and checks its ABI version.
 
     ``path``, else the environment variable ``SHOULDER_IK_LIBRARY`` (either
@@ -294,13 +348,14 @@ def load_library(path=None):
     """
     global _library
     explicit = path or os.environ.get("SHOULDER_IK_LIBRARY")
+    candidates: list[Optional[str]]
     if explicit:
         candidates = [explicit]
     else:
         here = os.path.dirname(os.path.abspath(__file__))
         candidates = [os.path.join(here, name) for name in _default_names()]
         candidates += _default_names() + [ctypes.util.find_library("shoulder_ik")]
-    errors = []
+    errors: list[str] = []
     for candidate in candidates:
         if not candidate or (not explicit and os.sep in candidate and not os.path.exists(candidate)):
             continue
@@ -326,41 +381,42 @@ def load_library(path=None):
     raise OSError("shoulder-ik's library not found (set SHOULDER_IK_LIBRARY): " + "; ".join(errors))
 
 
-def library():
+def library() -> ctypes.CDLL:
     """The loaded library (loaded on first use by :func:`load_library`)."""
     return _library if _library is not None else load_library()
 
 
-def status_name(status):
+def status_name(status: int) -> str:
     """The C name of a status value, such as ``"SIK_OK"``."""
-    return library().sik_status_name(int(status)).decode()
+    name: bytes = library().sik_status_name(int(status))
+    return name.decode()
 
 
-def _version_parts(packed):
+def _version_parts(packed: int) -> Tuple[int, int, int]:
     """``sik_version``'s ``(major << 16) | (minor << 8) | patch`` as a tuple."""
     return (packed >> 16, (packed >> 8) & 0xFF, packed & 0xFF)
 
 
-def version():
+def version() -> Tuple[int, int, int]:
     """The library's version as (major, minor, patch)."""
     return _version_parts(library().sik_version())
 
 
-def _check(status):
+def _check(status: int) -> None:
     if status != Status.OK:
         message = library().sik_last_error_message()
         raise ShoulderIkError(status, message.decode(errors="replace") if message else "")
 
 
-def _quat(value):
+def _quat(value: QuatLike) -> Quat:
     return value if isinstance(value, Quat) else Quat(*value)
 
 
-def _vec3(value):
+def _vec3(value: Vec3Like) -> Vec3:
     return value if isinstance(value, Vec3) else Vec3(*value)
 
 
-def _as_buffer(values, element):
+def _as_buffer(values: Any, element: Type[Any]) -> Optional[Tuple[Any, int]]:
     """``values`` as a ctypes array of ``element`` without converting its
     elements: a ctypes array of that type as it is, a C-contiguous float32
     buffer read in place (copied if read-only); ``None`` for anything else."""
@@ -381,22 +437,24 @@ def _as_buffer(values, element):
     return array_type.from_buffer(view.cast("B")), count
 
 
-def _array(values, element):
+def _array(values: Any, element: Type[_S]) -> Tuple[ctypes.Array[_S], int]:
     """A ctypes array of ``element`` structures holding ``values`` (in place where it can)."""
     found = _as_buffer(values, element)
     if found is not None:
         return found
     items = [item if isinstance(item, element) else element(*item) for item in values]
-    return (element * len(items))(*items), len(items)
+    array: ctypes.Array[_S] = (element * len(items))(*items)
+    return array, len(items)
 
 
-def _floats(values):
+def _floats(values: Any) -> Tuple[ctypes.Array[ctypes.c_float], int]:
     """A ctypes array of floats holding ``values`` (in place where it can)."""
     found = _as_buffer(values, ctypes.c_float)
     if found is not None:
         return found
     items = [float(value) for value in values]
-    return (ctypes.c_float * len(items))(*items), len(items)
+    floats = (ctypes.c_float * len(items))(*items)
+    return floats, len(items)
 
 
 class _Owned:
@@ -404,16 +462,18 @@ class _Owned:
     ``SikRig *``): released by :meth:`close`, by leaving a ``with`` block or
     when collected, after which its calls raise ``ValueError``."""
 
-    _free = None  # the export that releases the handle
-    _handle = None
+    _free = ""  # the export that releases the handle
+    _handle: Optional[ctypes.c_void_p] = None
+    _lib: ctypes.CDLL
 
-    def _open(self, create, *arguments):
+    def _open(self, create: Callable[..., int], *arguments: Any) -> None:
         """Takes the handle that ``create(*arguments, &handle)`` makes."""
         handle = ctypes.c_void_p()
         _check(create(*arguments, ctypes.byref(handle)))
         self._handle = handle
 
-    def _batch(self, evaluate, values, element, result):
+    def _batch(self, evaluate: Callable[..., int], values: Any, element: Type[Any],
+               result: Type[_S]) -> ctypes.Array[_S]:
         """``evaluate(handle, inputs, count, outputs)`` on ``values`` as an
         array of ``element`` (:func:`_array`), its outputs a new array of ``result``."""
         inputs, count = _array(values, element)
@@ -421,7 +481,7 @@ class _Owned:
         _check(evaluate(self.handle, inputs, count, outputs))
         return outputs
 
-    def close(self):
+    def close(self) -> None:
         """Releases the handle (a second call does nothing)."""
         handle, self._handle = self._handle, None
         if handle:
@@ -429,14 +489,14 @@ class _Owned:
 
     __del__ = close
 
-    def __enter__(self):
+    def __enter__(self: _O) -> _O:
         return self
 
-    def __exit__(self, *_):
+    def __exit__(self, *_: object) -> None:
         self.close()
 
     @property
-    def handle(self):
+    def handle(self) -> ctypes.c_void_p:
         """The handle as a ``ctypes.c_void_p``, for calling the C API directly."""
         if not self._handle:
             raise ValueError("this %s was closed" % type(self).__name__)
@@ -455,8 +515,9 @@ class Solver(_Owned):
 
     _free = "sik_solver_free"
 
-    def __init__(self, interpolation=Interpolation.SEED_SQUAD, side=Side.RIGHT,
-                 out_of_range=OutOfRange.CLAMP, table_text=None):
+    def __init__(self, interpolation: Interpolation = Interpolation.SEED_SQUAD, side: Side = Side.RIGHT,
+                 out_of_range: OutOfRange = OutOfRange.CLAMP,
+                 table_text: Union[str, bytes, None] = None) -> None:
         self._lib = library()
         options = self._lib.sik_options_default()
         options.interpolation = int(interpolation)
@@ -468,25 +529,25 @@ class Solver(_Owned):
             text = table_text.encode() if isinstance(table_text, str) else bytes(table_text)
             self._open(self._lib.sik_solver_new_from_table, text, len(text), ctypes.byref(options))
 
-    def evaluate(self, elevation_deg, plane_deg):
+    def evaluate(self, elevation_deg: float, plane_deg: float) -> ShoulderPose:
         """Paper mode: the pose at humerothoracic elevation and plane of elevation (degrees)."""
         pose = ShoulderPose()
         _check(self._lib.sik_solver_evaluate(self.handle, elevation_deg, plane_deg, ctypes.byref(pose)))
         return pose
 
-    def evaluate_arm(self, humerus_in_thorax):
+    def evaluate_arm(self, humerus_in_thorax: QuatLike) -> ShoulderPose:
         """Arm mode: the pose whose chain SC·AC·GH is this humerus (a quaternion, any length)."""
         pose = ShoulderPose()
         _check(self._lib.sik_solver_evaluate_arm(self.handle, _quat(humerus_in_thorax), ctypes.byref(pose)))
         return pose
 
-    def evaluate_direction(self, humerus_axis_in_thorax):
+    def evaluate_direction(self, humerus_axis_in_thorax: Vec3Like) -> ShoulderPose:
         """Arm mode from the GH→elbow direction alone (any length), with the data's axial rotation."""
         pose = ShoulderPose()
         _check(self._lib.sik_solver_evaluate_direction(self.handle, _vec3(humerus_axis_in_thorax), ctypes.byref(pose)))
         return pose
 
-    def evaluate_batch(self, elevations_deg, planes_deg):
+    def evaluate_batch(self, elevations_deg: Any, planes_deg: Any) -> ctypes.Array[ShoulderPose]:
         """Paper mode for many postures: all or nothing."""
         elevations, count = _floats(elevations_deg)
         planes, plane_count = _floats(planes_deg)
@@ -496,15 +557,15 @@ class Solver(_Owned):
         _check(self._lib.sik_solver_evaluate_batch(self.handle, elevations, planes, count, poses))
         return poses
 
-    def evaluate_arm_batch(self, humeri_in_thorax):
+    def evaluate_arm_batch(self, humeri_in_thorax: Any) -> ctypes.Array[ShoulderPose]:
         """Arm mode for many humeri: all or nothing."""
         return self._batch(self._lib.sik_solver_evaluate_arm_batch, humeri_in_thorax, Quat, ShoulderPose)
 
-    def evaluate_direction_batch(self, humerus_axes_in_thorax):
+    def evaluate_direction_batch(self, humerus_axes_in_thorax: Any) -> ctypes.Array[ShoulderPose]:
         """Direction calls for many directions: all or nothing."""
         return self._batch(self._lib.sik_solver_evaluate_direction_batch, humerus_axes_in_thorax, Vec3, ShoulderPose)
 
-    def joint_angles(self, pose):
+    def joint_angles(self, pose: ShoulderPose) -> JointAngles:
         """A pose's joint angles in the table's Euler sequences (degrees)."""
         angles = JointAngles()
         _check(self._lib.sik_solver_joint_angles(self.handle, ctypes.byref(pose), ctypes.byref(angles)))
@@ -520,37 +581,38 @@ class Rig(_Owned):
 
     _free = "sik_rig_free"
 
-    def __init__(self, solver, desc):
+    def __init__(self, solver: Solver, desc: RigDesc) -> None:
         self._lib = library()
         self._open(self._lib.sik_rig_new, solver.handle, ctypes.byref(desc))
 
-    def evaluate(self, thorax, upper_arm, clavicle_local=(0.0, 0.0, 0.0, 1.0), weight=1.0):
+    def evaluate(self, thorax: QuatLike, upper_arm: QuatLike,
+                 clavicle_local: QuatLike = (0.0, 0.0, 0.0, 1.0), weight: float = 1.0) -> RigOutput:
         """One frame: the thorax and upper arm (model space), the animation's clavicle and the weight."""
         frame = RigInput(_quat(thorax), _quat(upper_arm), _quat(clavicle_local), weight)
         output = RigOutput()
         _check(self._lib.sik_rig_evaluate(self.handle, ctypes.byref(frame), ctypes.byref(output)))
         return output
 
-    def evaluate_batch(self, frames):
+    def evaluate_batch(self, frames: Any) -> ctypes.Array[RigOutput]:
         """Many frames (``RigInput``s, or tuples of their fields): all or nothing."""
         return self._batch(self._lib.sik_rig_evaluate_batch, frames, RigInput, RigOutput)
 
 
-def axes_convert_quat(q, from_axes, to_axes):
+def axes_convert_quat(q: QuatLike, from_axes: Axes, to_axes: Axes) -> Quat:
     """A rotation re-expressed from one set of axes in another."""
     out = Quat()
     _check(library().sik_axes_convert_quat(_quat(q), int(from_axes), int(to_axes), ctypes.byref(out)))
     return out
 
 
-def axes_convert_vec3(v, from_axes, to_axes):
+def axes_convert_vec3(v: Vec3Like, from_axes: Axes, to_axes: Axes) -> Vec3:
     """A vector re-expressed from one set of axes in another."""
     out = Vec3()
     _check(library().sik_axes_convert_vec3(_vec3(v), int(from_axes), int(to_axes), ctypes.byref(out)))
     return out
 
 
-def axes_convert_pose(pose, from_axes, to_axes):
+def axes_convert_pose(pose: ShoulderPose, from_axes: Axes, to_axes: Axes) -> ShoulderPose:
     """A pose's three rotations re-expressed from one set of axes in another."""
     out = ShoulderPose()
     _check(library().sik_axes_convert_pose(ctypes.byref(pose), int(from_axes), int(to_axes), ctypes.byref(out)))

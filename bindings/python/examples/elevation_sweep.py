@@ -24,7 +24,7 @@ NAMES = ["sc_protraction", "sc_elevation", "sc_rotation", "ac_internal", "ac_upw
          "gh_plane", "gh_elevation", "gh_axial"]
 
 
-def direction(elevation_deg, plane_deg):
+def direction(elevation_deg: float, plane_deg: float) -> tuple[float, float, float]:
     """The GH -> elbow direction of a humerothoracic (elevation, plane) in the
     thorax frame (ISB: x forward, y up, z right): hanging at 0, forward at
     elevation 90 in plane 90, sideways in plane 0."""
@@ -32,14 +32,15 @@ def direction(elevation_deg, plane_deg):
     return (math.sin(e) * math.sin(p), -math.cos(e), math.sin(e) * math.cos(p))
 
 
-def main(arguments):
+def main(arguments: list[str]) -> int:
     plane_deg = float(arguments[0]) if arguments else 40.0
     step_deg = float(arguments[1]) if len(arguments) > 1 else 10.0
     print("mode,elevation_deg,plane_deg," + ",".join(NAMES))
     with sik.Solver() as solver:
         elevation = 0.0
         while elevation <= 180.0 + 1e-9:
-            rows = [("arm", solver.evaluate_direction(direction(elevation, plane_deg)))]
+            arm = solver.evaluate_direction(direction(elevation, plane_deg))
+            rows: list[tuple[str, sik.ShoulderPose]] = [("arm", arm)]
             if 30.0 <= elevation <= 120.0:
                 rows.insert(0, ("paper", solver.evaluate(elevation, plane_deg)))
             for mode, pose in rows:

@@ -27,6 +27,15 @@ add_test(NAME python_wheel
                  "${CMAKE_CURRENT_BINARY_DIR}/wheel" "${CMAKE_CURRENT_SOURCE_DIR}/../../../conformance/vectors.csv"
          WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")
 set_tests_properties(python_wheel PROPERTIES PASS_REGULAR_EXPRESSION "unit tests and conformance vectors passed")
+# The type annotations: mypy --strict on the bindings and the example, and
+# the misuses it must refuse (test_types.py), with SIK_MYPY (a mypy, as
+# .ci/test-all.sh installs from PyPI into a venv).
+set(SIK_MYPY "" CACHE FILEPATH "mypy for the type annotations' test (optional)")
+if(SIK_MYPY)
+    add_test(NAME python_types COMMAND "${Python3_EXECUTABLE}" test_types.py "${SIK_MYPY}"
+             WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")
+    set_tests_properties(python_types PROPERTIES PASS_REGULAR_EXPRESSION "python types: .* each refused")
+endif()
 # The example runs to its last row (the arm straight up, from arm mode).
 add_test(NAME python_example_elevation_sweep
          COMMAND "${CMAKE_COMMAND}" -E env PYTHONDONTWRITEBYTECODE=1 "SHOULDER_IK_LIBRARY=$<TARGET_FILE:shoulder_ik::shoulder_ik>"

@@ -46,6 +46,8 @@ def main(library, work, vectors):
     package = os.path.dirname(where[0])
     if not package.startswith(os.path.abspath(environment_dir)) or os.path.dirname(where[1]) != package:
         raise SystemExit("the package or its library was not the installed one: %s" % where)
+    if not os.path.isfile(os.path.join(package, "py.typed")):
+        raise SystemExit("the installed package has no py.typed marker (PEP 561)")
     environment["SIK_TEST_INSTALLED"] = "1"
     run([python, "-m", "unittest", "-q", "test_shoulder_ik"], environment, cwd=HERE)
     output = run([python, "test_conformance.py", vectors], environment, cwd=HERE, capture_output=True,

@@ -202,7 +202,8 @@ def _frame_references(obj, side_settings, frame):
 
 
 class _ArmatureOperator:
-    """An operator on the active armature; errors become reports."""
+    """An operator on the active armature (and for bakes and poses, every
+    other selected armature); errors become reports."""
 
     bl_options = {"REGISTER", "UNDO"}
 
@@ -218,16 +219,31 @@ class _ArmatureOperator:
             self.report({"ERROR"}, str(error))
             return {"CANCELLED"}
 
-    def with_sides(self, obj, action):
-        """``action(sides)`` with the armature's rigs, closed after it."""
+    def with_sides(self, context, action, check=None):
+        """``action(obj, sides)`` for the active armature and every other
+        selected one, each with its rigs, all made (so every armature
+        checked, and ``check(obj)`` run on each) before the first action;
+        the rigs closed after."""
+        armatures = [context.object] + [obj for obj in context.selected_objects
+                                        if obj.type == "ARMATURE" and obj != context.object]
 
         def opened():
-            sides = sides_of(obj)
+            rigged = []
             try:
-                return action(sides)
+                for obj in armatures:
+                    try:
+                        if check is not None:
+                            check(obj)
+                        rigged.append((obj, sides_of(obj)))
+                    except rigging.RigError as error:
+                        raise rigging.RigError("%s: %s" % (obj.name, error) if len(armatures) > 1 else error) from None
+                for obj, sides in rigged:
+                    action(obj, sides)
+                return {"FINISHED"}
             finally:
-                for side in sides:
-                    side.close()
+                for _, sides in rigged:
+                    for side in sides:
+                        side.close()
 
         return self.run(opened)
 
@@ -274,67 +290,72 @@ class SHOULDER_IK_OT_detect_chain(_ArmatureOperator, bpy.types.Operator):
 
 
 class SHOULDER_IK_OT_bake(_ArmatureOperator, bpy.types.Operator):
-    """Key natural clavicles (and upper arms that keep the animation's arm) over the frame range"""
+    """Key natural clavicles (and upper arms that keep the animation's arm) over the frame range,
+    on the active and every selected armature"""
 
     bl_idname = "shoulder_ik.bake"
     bl_label = "Bake Shoulders"
 
     def execute(self, context):
-        obj, scene = context.object, context.scene
-        settings = obj.shoulder_ik
+        return self.with_sides(context, self.bake, check=self.check_bakeable)
+
+    @staticmethod
+    def bake_range(obj):
+        settings, scene = obj.shoulder_ik, bpy.context.scene
         if settings.use_scene_range:
-            start, end = scene.frame_start, scene.frame_end
+            return range(scene.frame_start, scene.frame_end + 1)
+        return range(settings.frame_start, settings.frame_end + 1)
+
+    @classmethod
+    def check_bakeable(cls, obj):
+        """What a bake of this armature needs besides its rigs."""
+        if obj.shoulder_ik.all_actions:
+            if not rigging.armature_actions(obj):
+                raise rigging.RigError("the armature has no action to bake")
+        elif not cls.bake_range(obj):
+            raise rigging.RigError("no frames to bake")
+
+    def bake(self, obj, sides):
+        scene = bpy.context.scene
+        settings = obj.shoulder_ik
+        animation = obj.animation_data
+        active = animation.action if animation else None
+        if settings.all_actions:
+            actions = rigging.armature_actions(obj)
         else:
-            start, end = settings.frame_start, settings.frame_end
-
-        def bake(sides):
-            animation = obj.animation_data
-            active = animation.action if animation else None
+            actions = [active] if active is not None else []
+        copies = rigging.baking_copies(actions) if settings.new_actions else {}
+        try:
             if settings.all_actions:
-                actions = rigging.armature_actions(obj)
-                if not actions:
-                    raise rigging.RigError("the armature has no action to bake")
+                counts = rigging.bake_actions(scene, sides, obj, [copies.get(action, action) for action in actions])
+                self.report({"INFO"}, "Keyed %d actions (%d frames) on %d side(s)"
+                            % (len(counts), sum(counts.values()), len(sides)))
             else:
-                actions = [active] if active is not None else []
-            copies = rigging.baking_copies(actions) if settings.new_actions else {}
-            try:
-                if settings.all_actions:
-                    counts = rigging.bake_actions(scene, sides, obj, [copies.get(action, action) for action in actions])
-                    self.report({"INFO"}, "Keyed %d actions (%d frames) on %d side(s)"
-                                % (len(counts), sum(counts.values()), len(sides)))
-                else:
-                    if active in copies:
-                        rigging.assign_action(obj, copies[active])
-                    count = rigging.bake(scene, sides, range(start, end + 1))
-                    self.report({"INFO"}, "Keyed %d frames on %d side(s)" % (count, len(sides)))
-            except BaseException:  # the originals as they were, and no copy left behind
-                if active is not None:
-                    rigging.assign_action(obj, active)
-                for copy in copies.values():
-                    bpy.data.actions.remove(copy)
-                raise
-            if active in copies:
-                rigging.assign_action(obj, copies[active])
-            for name, degrees in (override for side in sides for override in side.overrides):
-                self.report({"WARNING"}, "%s does not show its keys (%.2f deg off): a constraint or driver sets its "
-                            "rotation; bake on bones without them, or bake those first" % (name, degrees))
-            return {"FINISHED"}
-
-        return self.with_sides(obj, bake)
+                if active in copies:
+                    rigging.assign_action(obj, copies[active])
+                count = rigging.bake(scene, sides, self.bake_range(obj))
+                self.report({"INFO"}, "Keyed %d frames on %d side(s)" % (count, len(sides)))
+        except BaseException:  # the originals as they were, and no copy left behind
+            if active is not None:
+                rigging.assign_action(obj, active)
+            for copy in copies.values():
+                bpy.data.actions.remove(copy)
+            raise
+        if active in copies:
+            rigging.assign_action(obj, copies[active])
+        for name, degrees in (override for side in sides for override in side.overrides):
+            self.report({"WARNING"}, "%s does not show its keys (%.2f deg off): a constraint or driver sets its "
+                        "rotation; bake on bones without them, or bake those first" % (name, degrees))
 
 
 class SHOULDER_IK_OT_apply_pose(_ArmatureOperator, bpy.types.Operator):
-    """Set natural clavicles for the current pose (no keys)"""
+    """Set natural clavicles for the current pose (no keys), on the active and every selected armature"""
 
     bl_idname = "shoulder_ik.apply_pose"
     bl_label = "Apply to Pose"
 
     def execute(self, context):
-        def apply(sides):
-            rigging.apply_pose(sides)
-            return {"FINISHED"}
-
-        return self.with_sides(context.object, apply)
+        return self.with_sides(context, lambda _obj, sides: rigging.apply_pose(sides))
 
 
 class SHOULDER_IK_PT_panel(bpy.types.Panel):

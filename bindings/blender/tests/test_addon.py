@@ -324,15 +324,50 @@ class AddonTest(unittest.TestCase):
             rigging.assign_action(obj, bpy.data.actions[name + " shoulders"])
             start, end = (int(frame) for frame in bpy.data.actions[name].frame_range)
             self.assertEqual(sorted(rotation_keys(obj, "clavicle.L")), list(range(start, end + 1)), name)
-        # A bake that fails after the copy was made (no frames in its range)
-        # leaves no copy behind and the active action as it was.
+        # A bake that fails after the copy was made (a fault injected into
+        # the bake) leaves no copy behind and the active action as it was.
         rigging.assign_action(obj, bpy.data.actions["lower shoulders"])
-        obj.shoulder_ik.all_actions, obj.shoulder_ik.use_scene_range = False, False
-        obj.shoulder_ik.frame_start, obj.shoulder_ik.frame_end = 10, 5
-        with self.assertRaisesRegex(RuntimeError, "no frames to bake"):
-            bpy.ops.shoulder_ik.bake()
+        obj.shoulder_ik.all_actions = False
+        bake = rigging.bake
+
+        def failing(*_):
+            raise rigging.RigError("an injected fault")
+
+        rigging.bake = failing
+        try:
+            with self.assertRaisesRegex(RuntimeError, "an injected fault"):
+                bpy.ops.shoulder_ik.bake()
+        finally:
+            rigging.bake = bake
         self.assertEqual(len(bpy.data.actions), 4)
         self.assertEqual(obj.animation_data.action.name, "lower shoulders")
+
+    def test_bakes_every_selected_armature(self):
+        armatures = [build_armature(name) for name in ("One", "Two")]
+        poses = []
+        for obj in armatures:
+            bpy.context.view_layer.objects.active = obj
+            animate(obj, arm_directions(5))
+            configure(obj)
+            obj.select_set(True)
+        frames = range(bpy.context.scene.frame_start, bpy.context.scene.frame_end + 1)
+        poses = [read_pose(obj, POSE_NAMES, frames) for obj in armatures]
+        keys = [rotation_keys(obj, "clavicle.R") for obj in armatures]
+        # One armature that cannot be rigged: neither is keyed, and the error names it.
+        armatures[1].shoulder_ik.right.clavicle = "missing"
+        bpy.context.view_layer.objects.active = armatures[0]
+        with self.assertRaisesRegex(RuntimeError, "Two: the clavicle bone 'missing'"):
+            bpy.ops.shoulder_ik.bake()
+        self.assertEqual([rotation_keys(obj, "clavicle.R") for obj in armatures], keys)
+        armatures[1].shoulder_ik.right.fill(armatures[1], "upper_arm.R")
+        self.assertEqual(bpy.ops.shoulder_ik.bake(), {"FINISHED"})
+        for obj, before in zip(armatures, poses):
+            self.assertEqual(sorted(rotation_keys(obj, "clavicle.R")), list(frames), obj.name)
+            worst_arm, worst_clavicle = bake_errors(sik, obj, before, read_pose(obj, POSE_NAMES, frames))
+            self.assertLess(worst_arm, ARM_TOLERANCE, obj.name)
+            self.assertLess(worst_clavicle, CLAVICLE_TOLERANCE, obj.name)
+        # Apply to Pose on both as well (no keys).
+        self.assertEqual(bpy.ops.shoulder_ik.apply_pose(), {"FINISHED"})
 
     def test_reference_frame(self):
         # An A-pose frame of the T-pose armature as the reference pose: at

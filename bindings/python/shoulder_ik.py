@@ -125,7 +125,23 @@ class Axes(enum.IntEnum):
     GLTF = 3
 
 
-class _Floats(ctypes.Structure):
+def _field_text(value: object) -> str:
+    if isinstance(value, float):
+        return "%.7g" % value
+    if isinstance(value, ctypes.Array):
+        return "[%s]" % ", ".join(_field_text(item) for item in value)
+    return repr(value)
+
+
+class _Struct(ctypes.Structure):
+    """A structure whose repr shows its fields, as ``Name(field=value, ...)``."""
+
+    def __repr__(self) -> str:
+        fields = ", ".join("%s=%s" % (field[0], _field_text(getattr(self, field[0]))) for field in self._fields_)
+        return "%s(%s)" % (type(self).__name__, fields)
+
+
+class _Floats(_Struct):
     """A structure of float fields that reads as a tuple."""
 
     def __iter__(self) -> Iterator[float]:
@@ -136,10 +152,6 @@ class _Floats(ctypes.Structure):
             return tuple(self) == tuple(other)  # type: ignore[arg-type]  # any iterable of floats
         except TypeError:
             return NotImplemented
-
-    def __repr__(self) -> str:
-        values = ", ".join("%s=%.7g" % (field[0], getattr(self, field[0])) for field in self._fields_)
-        return "%s(%s)" % (type(self).__name__, values)
 
 
 class Quat(_Floats):
@@ -161,7 +173,7 @@ class Vec3(_Floats):
     _fields_ = [("x", ctypes.c_float), ("y", ctypes.c_float), ("z", ctypes.c_float)]
 
 
-class ShoulderPose(ctypes.Structure):
+class ShoulderPose(_Struct):
     """``SikShoulderPose``: SC (clavicle in thorax), AC (scapula in clavicle), GH (humerus in scapula)."""
 
     sc: Quat
@@ -169,11 +181,8 @@ class ShoulderPose(ctypes.Structure):
     gh: Quat
     _fields_ = [("sc", Quat), ("ac", Quat), ("gh", Quat)]
 
-    def __repr__(self) -> str:
-        return "ShoulderPose(sc=%r, ac=%r, gh=%r)" % (self.sc, self.ac, self.gh)
 
-
-class JointAngles(ctypes.Structure):
+class JointAngles(_Struct):
     """``SikJointAngles``: each joint's angles in the table's Euler sequences (degrees)."""
 
     sc: ctypes.Array[ctypes.c_float]
@@ -182,7 +191,7 @@ class JointAngles(ctypes.Structure):
     _fields_ = [("sc", ctypes.c_float * 3), ("ac", ctypes.c_float * 3), ("gh", ctypes.c_float * 3)]
 
 
-class Options(ctypes.Structure):
+class Options(_Struct):
     """``SikOptions``; :func:`Options.default` sets ``struct_size``."""
 
     struct_size: int
@@ -202,7 +211,7 @@ class Options(ctypes.Structure):
         return options
 
 
-class Bone(ctypes.Structure):
+class Bone(_Struct):
     """``SikBone``: a bone's model-space rotation and origin."""
 
     rotation: Quat
@@ -210,7 +219,7 @@ class Bone(ctypes.Structure):
     _fields_ = [("rotation", Quat), ("position", Vec3)]
 
 
-class RigDesc(ctypes.Structure):
+class RigDesc(_Struct):
     """``SikRigDesc``: a skeleton's bind pose; :func:`RigDesc.default` sets ``struct_size``."""
 
     struct_size: int
@@ -242,7 +251,7 @@ class RigDesc(ctypes.Structure):
         return desc
 
 
-class RigInput(ctypes.Structure):
+class RigInput(_Struct):
     """``SikRigInput``: one frame for one side, in the rig's axes."""
 
     thorax: Quat
@@ -257,7 +266,7 @@ class RigInput(ctypes.Structure):
     ]
 
 
-class RigOutput(ctypes.Structure):
+class RigOutput(_Struct):
     """``SikRigOutput``: the local rotations to write into the skeleton."""
 
     clavicle_local: Quat

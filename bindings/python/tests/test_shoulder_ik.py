@@ -145,6 +145,16 @@ class HeaderAgreement(unittest.TestCase):
                 if not issubclass(expected_type, ctypes.Array):
                     self.assertIs(actual_type, expected_type, name + "." + field)
 
+    def test_structures_show_their_fields(self):
+        angles = sik.JointAngles()
+        angles.sc[0] = 1.5
+        self.assertEqual(repr(angles), "JointAngles(sc=[1.5, 0, 0], ac=[0, 0, 0], gh=[0, 0, 0])")
+        bone = sik.Bone(sik.Quat(0, 0, 0, 1), sik.Vec3(1, 2, 3))
+        self.assertEqual(repr(bone), "Bone(rotation=Quat(x=0, y=0, z=0, w=1), position=Vec3(x=1, y=2, z=3))")
+        self.assertEqual(repr(sik.Options.default()), "Options(struct_size=16, interpolation=0, side=0, out_of_range=0)")
+        self.assertEqual(sik.Quat(0, 0, 0, 1), (0, 0, 0, 1))
+        self.assertNotEqual(sik.Quat(0, 0, 0, 1), 1.0)  # not iterable: unequal, not an error
+
     def test_layouts_are_the_librarys(self):
         # The library fills in the sizes of its own structures.
         self.assertEqual(sik.Options.default().struct_size, ctypes.sizeof(sik.Options))

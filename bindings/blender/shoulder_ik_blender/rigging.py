@@ -386,12 +386,17 @@ class Frame:
 
 
 def _angle_between(a, b):
-    """The angle (rad) of the rotation between two unit quaternions, from
-    their dot product in double precision: to about 1e-8 rad, far below
-    :data:`OVERRIDE_TOLERANCE` (mathutils' own angle, in floats, cannot
-    resolve under about 7e-4 rad)."""
-    dot = abs(sum(float(x) * float(y) for x, y in zip(a, b)))
-    return 2.0 * math.acos(min(1.0, dot))
+    """The angle (rad) of the rotation between two quaternions, from their
+    chord (as unit 4-vectors, in double precision): well conditioned near
+    0, where an arccosine of their dot product turns the float rounding of
+    Blender's quaternions (1e-7) into 5e-4 rad."""
+    a = [float(c) for c in a]
+    b = [float(c) for c in b]
+    a_length, b_length = math.sqrt(sum(c * c for c in a)), math.sqrt(sum(c * c for c in b))
+    a = [c / a_length for c in a]
+    b = [c / b_length for c in b]
+    chord = min(math.sqrt(sum((x - y) ** 2 for x, y in zip(a, b))), math.sqrt(sum((x + y) ** 2 for x, y in zip(a, b))))
+    return 4.0 * math.asin(min(1.0, chord / 2.0))
 
 
 def _write_rotation(pose_bone, rotation, frame, previous):
@@ -447,8 +452,14 @@ def bake(scene, sides, frames):
         outputs = {id(side): side.evaluate(read[id(side)]) for side in sides}
     for side in sides:
         previous = (None, None, None)
-        for frame, side_frame, output in zip(frames, read[id(side)], outputs[id(side)]):
-            previous = side.write(side_frame, output, frame, previous)
+        pose = side.armature.pose.bones
+        keyed = {name: (rotation_value(pose[name])[0], []) for name in side.bones.written()}
+        for side_frame, output in zip(read[id(side)], outputs[id(side)]):
+            previous = side.write(side_frame, output, None, previous)
+            for name, (_, values) in keyed.items():
+                values.append(rotation_value(pose[name])[1])
+        for name, (path, values) in keyed.items():
+            _key_frames(side.armature, pose[name], path, frames, values)
     # The keys must show: at the first frame, each bone evaluated as keyed.
     with reading_frames(scene):
         scene.frame_set(frames[0])
@@ -457,6 +468,84 @@ def bake(scene, sides, frames):
     # Evaluated again, so that the pose shows the keys just written.
     scene.frame_set(scene.frame_current, subframe=scene.frame_subframe)
     return len(frames)
+
+
+# Keys closer than this (frames) are one key, as Blender's own insertion takes them.
+_SAME_FRAME = 0.01
+
+
+def _key_frames(armature, pose_bone, path, frames, values):
+    """Keys the bone's rotation property ``path`` at each of ``frames`` to
+    the values (one tuple per frame), as ``keyframe_insert`` at every frame
+    would, but in a few calls per curve rather than one per key (a bake of
+    long clips spent most of its time in them): a key already at a frame
+    gets the new value with its handles moved by as much (its interpolation
+    and handle types kept), the others are added with the preferences'
+    interpolation and handle type, and keys at other frames stay. A curve
+    with a free or aligned handle is keyed by ``keyframe_insert`` itself,
+    frame by frame: inserting a key rescales such handles of the keys
+    beside it, which recomputing the curve's handles does not."""
+    setattr(pose_bone, path, values[0])
+    pose_bone.keyframe_insert(path, frame=frames[0], group=pose_bone.name)  # the curves, where Blender keeps them
+    curves = active_curves(armature)
+    data_path = pose_bone.path_from_id(path)
+    preferences = bpy.context.preferences.edit
+    for index in range(len(values[0])):
+        points = curves.find(data_path, index=index).keyframe_points
+        if any({point.handle_left_type, point.handle_right_type} & {"FREE", "ALIGNED"} for point in points):
+            for frame, value in zip(frames[1:], values[1:]):
+                setattr(pose_bone, path, value)
+                pose_bone.keyframe_insert(path, index=index, frame=frame, group=pose_bone.name)
+            continue
+        count = len(points)
+        fields = {}
+        for field in ("co", "handle_left", "handle_right"):
+            fields[field] = [0.0] * (2 * count)
+            points.foreach_get(field, fields[field])
+        co, left, right = fields["co"], fields["handle_left"], fields["handle_right"]
+        existing = {}
+        for point in range(count):
+            nearest = round(co[2 * point])
+            if abs(co[2 * point] - nearest) < _SAME_FRAME:
+                existing[nearest] = point
+        # In time order, as keyframe_insert frame by frame: a new key takes
+        # the interpolation of the key before it (the preferences' without one).
+        keys = sorted([(co[2 * point], 0, point, None) for point in range(count)]
+                      + [(float(frame), 1, None, value[index]) for frame, value in zip(frames, values)])
+        added, interpolation = [], preferences.keyframe_new_interpolation_type
+        for frame, _, point, value in keys:
+            if point is not None:  # a key there: kept, its value replaced if the frame is baked
+                interpolation = points[point].interpolation
+            elif frame in existing:
+                point = existing[frame]
+                delta = value - co[2 * point + 1]
+                co[2 * point + 1] += delta
+                left[2 * point + 1] += delta
+                right[2 * point + 1] += delta
+            else:
+                added.append((frame, value, interpolation))
+        points.add(len(added))
+        for frame, value, _ in added:
+            co += (frame, value)
+            left += (frame, value)
+            right += (frame, value)
+        for field in ("co", "handle_left", "handle_right"):
+            points.foreach_set(field, fields[field])
+        for point, (_, _, interpolation) in zip(points[count:], added):
+            point.interpolation = interpolation
+            point.handle_left_type = point.handle_right_type = preferences.keyframe_new_handle_type
+        curves.find(data_path, index=index).update()  # sorted, handles computed
+
+
+def active_curves(armature):
+    """The F-curves of the armature's active action that play on it (in
+    Blender 4.4 and later, its assigned slot's)."""
+    animation = armature.animation_data
+    if not hasattr(animation, "action_slot"):
+        return animation.action.fcurves
+    from bpy_extras import anim_utils
+
+    return anim_utils.action_get_channelbag_for_slot(animation.action, animation.action_slot).fcurves
 
 
 def action_slots(action):

@@ -342,6 +342,74 @@ class AddonTest(unittest.TestCase):
         self.assertEqual(len(bpy.data.actions), 4)
         self.assertEqual(obj.animation_data.action.name, "lower shoulders")
 
+    def test_a_bakes_keys_are_those_keyframe_insert_makes(self):
+        # The bake keys each curve in bulk: its keys must be those that
+        # keyframe_insert at every frame makes. A twin armature is keyed that
+        # way with the bake's values; on both, each clavicle has a key already
+        # at a baked frame (linear; the right one's handles free and moved
+        # off, a curve the bake keys frame by frame) and one outside the
+        # range (constant), which must stay as it was.
+        twins = [build_armature(name) for name in ("Bulk", "Inserted")]
+        scene = bpy.context.scene
+        for obj in twins:
+            bpy.context.view_layer.objects.active = obj
+            animate(obj, arm_directions(5))
+            for name in ("clavicle.R", "clavicle.L"):
+                bone = obj.pose.bones[name]
+                for frame in (3, 100):
+                    bone.rotation_quaternion = Quaternion((0, 0, 1), math.radians(frame * 0.1))
+                    bone.keyframe_insert("rotation_quaternion", frame=frame, group=bone.name)
+            for curve in active_curves(obj):
+                for point in curve.keyframe_points:
+                    if '"clavicle.' in curve.data_path and round(point.co[0]) == 3:
+                        point.interpolation = "LINEAR"
+                    if '"clavicle.R"' in curve.data_path and round(point.co[0]) == 3:
+                        point.handle_left_type = point.handle_right_type = "FREE"
+                        point.handle_left = (point.handle_left[0], point.handle_left[1] + 0.05)
+                    elif '"clavicle.' in curve.data_path and round(point.co[0]) == 100:
+                        point.interpolation = "CONSTANT"
+        scene.frame_end = 12  # not every key of the fixture: some stay outside the bake
+        bulk, inserted = twins
+        configure(bulk)
+        frames = range(scene.frame_start, scene.frame_end + 1)
+        sides = addon.sides_of(bulk)
+        try:
+            rigging.bake(scene, sides, frames)
+            self.assertEqual([side.overrides for side in sides], [[], []])  # no bone taken for overridden
+        finally:
+            for side in sides:
+                side.close()
+        written = {'pose.bones["%s"].rotation_quaternion' % name
+                   for name in ("clavicle.R", "upper_arm.R", "clavicle.L", "upper_arm.L")}
+        baked = [curve for curve in active_curves(bulk) if curve.data_path in written]
+        self.assertEqual(len(baked), 16)
+        for frame in frames:
+            for path in written:
+                name = path.split('"')[1]
+                values = []
+                for index in range(4):
+                    curve = next(c for c in baked if c.data_path == path and c.array_index == index)
+                    values.append(next(p.co[1] for p in curve.keyframe_points if round(p.co[0]) == frame))
+                inserted.pose.bones[name].rotation_quaternion = values
+                inserted.pose.bones[name].keyframe_insert("rotation_quaternion", frame=frame, group=name)
+        twin_curves = active_curves(inserted)
+        compared = 0
+        for curve in baked:
+            twin = twin_curves.find(curve.data_path, index=curve.array_index)
+            self.assertEqual(len(curve.keyframe_points), len(twin.keyframe_points), curve.data_path)
+            self.assertEqual(getattr(curve.group, "name", None), getattr(twin.group, "name", None))
+            for point, expected in zip(curve.keyframe_points, twin.keyframe_points):
+                for field in ("co", "handle_left", "handle_right"):
+                    for got, wanted in zip(getattr(point, field), getattr(expected, field)):
+                        self.assertAlmostEqual(got, wanted, delta=1e-6, msg=(curve.data_path, field, point.co[0]))
+                for field in ("interpolation", "handle_left_type", "handle_right_type", "type"):
+                    self.assertEqual(getattr(point, field), getattr(expected, field), (curve.data_path, field, point.co[0]))
+                compared += 1
+        kept = [p.interpolation for c in baked if '"clavicle.' in c.data_path
+                for p in c.keyframe_points if round(p.co[0]) in (3, 100)]
+        self.assertEqual(sorted(kept), ["CONSTANT"] * 8 + ["LINEAR"] * 8)
+        print("  bulk keys against keyframe_insert: %d keys alike on %d curves" % (compared, len(baked)))
+
     def test_bakes_every_selected_armature(self):
         armatures = [build_armature(name) for name in ("One", "Two")]
         poses = []

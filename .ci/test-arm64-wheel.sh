@@ -29,8 +29,12 @@ if [ ! -f "$root/.complete" ]; then
     apt-get "${apt[@]}" -qq update
     # The interpreter, its standard library, and the libraries they and the
     # wheel's library link (libgcc_s: Rust's unwinder).
-    (cd "$work/debs" && apt-get "${apt[@]}" -qq download libc6 libgcc-s1 zlib1g libexpat1 libffi8 \
-        python3.11-minimal libpython3.11-minimal libpython3.11-stdlib 2>&1 | grep -v "unsandboxed" || true)
+    # (apt warns that it downloads as root, unsandboxed: said only on failure.)
+    if ! (cd "$work/debs" && apt-get "${apt[@]}" -qq download libc6 libgcc-s1 zlib1g libexpat1 libffi8 \
+            python3.11-minimal libpython3.11-minimal libpython3.11-stdlib) > "$work/download.log" 2>&1; then
+        cat "$work/download.log"
+        exit 1
+    fi
     for deb in "$work"/debs/*.deb; do
         dpkg -x "$deb" "$root"
     done

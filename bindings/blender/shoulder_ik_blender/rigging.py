@@ -142,6 +142,10 @@ class SideBones:
         scapula = bone.parent if bone.parent and "scap" in bone.parent.name.lower() else None
         clavicle = scapula.parent if scapula else bone.parent
         chest = clavicle.parent if clavicle else None
+        if chest is not None and "neck" in chest.name.lower() and chest.parent is not None:
+            # Clavicles hung from the neck (3ds Max's Biped): the chest is the
+            # neck's parent, so that the thorax does not nod with the head.
+            chest = chest.parent
         if clavicle is None or chest is None:
             raise RigError("%r needs a parent (the clavicle) and a grandparent (the chest)" % upper_arm)
         if not bone.children:
@@ -184,27 +188,34 @@ class SideBones:
                                % (role.replace("_", " "), name))
 
 
-# Names of upper arms in common skeletons, right side first: Blender's
-# metarig and Rigify, Mixamo, Unreal's mannequin, and generic ones.
+# Names of upper arms in common skeletons, right side first, matched
+# without regard to case: Blender's metarig and Rigify, Mixamo, Unreal's
+# mannequin, 3ds Max's Biped, Character Creator, VRoid, and generic ones.
 UPPER_ARM_NAMES = (
     ("upper_arm.R", "upper_arm.L"),
     ("DEF-upper_arm.R", "DEF-upper_arm.L"),
     ("mixamorig:RightArm", "mixamorig:LeftArm"),
     ("upperarm_r", "upperarm_l"),
+    ("Bip01 R UpperArm", "Bip01 L UpperArm"),
+    ("Bip001 R UpperArm", "Bip001 L UpperArm"),
+    ("CC_Base_R_Upperarm", "CC_Base_L_Upperarm"),
+    ("J_Bip_R_UpperArm", "J_Bip_L_UpperArm"),
     ("RightArm", "LeftArm"),
     ("RightUpperArm", "LeftUpperArm"),
     ("UpperArm.R", "UpperArm.L"),
-    ("upperarm.R", "upperarm.L"),
     ("arm.R", "arm.L"),
 )
 
 
 def find_upper_arms(armature):
-    """The right and left upper arms' names by the conventions above, or None each."""
-    names = {bone.name for bone in armature.data.bones}
+    """The right and left upper arms' names by the conventions above
+    (either case), or None each."""
+    names = {}
+    for bone in armature.data.bones:
+        names.setdefault(bone.name.lower(), bone.name)
     for right, left in UPPER_ARM_NAMES:
-        if right in names and left in names:
-            return right, left
+        if right.lower() in names and left.lower() in names:
+            return names[right.lower()], names[left.lower()]
     return None, None
 
 

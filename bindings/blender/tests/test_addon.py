@@ -648,8 +648,16 @@ class AddonTest(unittest.TestCase):
                        ("Right", "Left")),
             "unreal": ("spine_05", "clavicle_{}", "upperarm_{}", "lowerarm_{}", ("r", "l")),
             "metarig": ("spine.003", "shoulder.{}", "upper_arm.{}", "forearm.{}", ("R", "L")),
+            # The clavicles hang from the neck: the chest is the neck's parent.
+            "biped": ("Bip01 Spine2", "Bip01 {} Clavicle", "Bip01 {} UpperArm", "Bip01 {} Forearm", ("R", "L"),
+                      "Bip01 Neck"),
+            "character creator": ("CC_Base_Spine02", "CC_Base_{}_Clavicle", "CC_Base_{}_Upperarm",
+                                  "CC_Base_{}_Forearm", ("R", "L")),
+            "vroid": ("J_Bip_C_UpperChest", "J_Bip_{}_Shoulder", "J_Bip_{}_UpperArm", "J_Bip_{}_LowerArm",
+                      ("R", "L")),
+            "other case": ("Chest", "Shoulder_{}", "UpperArm_{}", "LowerArm_{}", ("R", "L")),
         }
-        for kind, (chest, clavicle, upper_arm, forearm, (right, left)) in skeletons.items():
+        for kind, (chest, clavicle, upper_arm, forearm, (right, left), *neck) in skeletons.items():
             bpy.ops.wm.read_factory_settings(use_empty=True)
             names = {"chest": chest}
             for sign, suffix in ((-1, right), (1, left)):
@@ -659,9 +667,15 @@ class AddonTest(unittest.TestCase):
             obj = build_armature(kind, names=names)
             # A twist bone beside the forearm, as many rigs have: not the forearm.
             bpy.ops.object.mode_set(mode="EDIT")
-            twist = obj.data.edit_bones.new("twist_" + right)
-            arm = obj.data.edit_bones[upper_arm.format(right)]
+            bones = obj.data.edit_bones
+            twist = bones.new("twist_" + right)
+            arm = bones[upper_arm.format(right)]
             twist.head, twist.tail, twist.parent = arm.head, arm.head + (arm.tail - arm.head) * 0.5, arm
+            if neck:
+                bone = bones.new(neck[0])
+                bone.head, bone.tail, bone.parent = bones[chest].tail, bones[chest].tail + Vector((0, 0, 0.1)), bones[chest]
+                for suffix in (right, left):
+                    bones[clavicle.format(suffix)].parent = bone
             bpy.ops.object.mode_set(mode="OBJECT")
             self.assertEqual(bpy.ops.shoulder_ik.detect_bones(), {"FINISHED"})
             settings = obj.shoulder_ik
@@ -676,6 +690,49 @@ class AddonTest(unittest.TestCase):
         build_armature("unknown", names=names)
         with self.assertRaisesRegex(RuntimeError, "no upper arms by a known name"):
             bpy.ops.shoulder_ik.detect_bones()
+
+    def test_clavicles_hung_from_a_nodding_neck(self):
+        # 3ds Max's Biped hangs the clavicles from the neck: the chest found
+        # is the neck's parent, and a neck that nods does not move the baked
+        # clavicles (the arms stay where the animation put them).
+        results = []
+        for nod_deg in (0.0, 25.0):
+            bpy.ops.wm.read_factory_settings(use_empty=True)
+            obj = build_armature("Biped")
+            bpy.ops.object.mode_set(mode="EDIT")
+            bones = obj.data.edit_bones
+            neck = bones.new("neck")
+            neck.head, neck.tail, neck.parent = bones["chest"].tail, bones["chest"].tail + Vector((0, 0, 0.1)), bones["chest"]
+            for name in ("clavicle.R", "clavicle.L"):
+                bones[name].parent = neck
+            bpy.ops.object.mode_set(mode="OBJECT")
+            directions = arm_directions(5)
+            frames = range(1, len(directions) + 2)
+            for frame in frames:  # the neck first: the fixture then puts the arms where it wants them in the armature
+                obj.pose.bones["neck"].rotation_quaternion = Quaternion((1, 0, 0), math.radians(nod_deg * math.sin(frame)))
+                obj.pose.bones["neck"].keyframe_insert("rotation_quaternion", frame=frame)
+            bpy.context.scene.frame_set(1)
+            animate(obj, directions)
+            before = read_pose(obj, POSE_NAMES, frames)
+            bpy.context.view_layer.objects.active = obj
+            self.assertEqual(bpy.ops.shoulder_ik.detect_bones(), {"FINISHED"})
+            self.assertEqual((obj.shoulder_ik.right.chest, obj.shoulder_ik.left.chest), ("chest", "chest"))
+            self.assertEqual(bpy.ops.shoulder_ik.bake(), {"FINISHED"})
+            after = read_pose(obj, POSE_NAMES, frames)
+            worst_arm, worst_clavicle = bake_errors(sik, obj, before, after)
+            self.assertLess(worst_arm, ARM_TOLERANCE)
+            self.assertLess(worst_clavicle, CLAVICLE_TOLERANCE)
+            results.append((before, after))
+
+        def apart(index):  # the clavicles' farthest turn between the still and the nodding neck
+            still, nodding = results[0][index], results[1][index]
+            return max(angle_between(still[frame][name][0], nodding[frame][name][0])
+                       for frame in still for name in ("clavicle.R", "clavicle.L"))
+
+        print("  clavicles hung from a neck nodding 25 deg: %.1f deg apart before the bake, within %.2e rad after"
+              % (math.degrees(apart(0)), apart(1)))
+        self.assertGreater(apart(0), math.radians(10.0))  # the nod carries the unbaked clavicles
+        self.assertLess(apart(1), CLAVICLE_TOLERANCE)
 
     def test_errors_say_what_to_fix_and_write_nothing(self):
         obj = build_armature("Errors")

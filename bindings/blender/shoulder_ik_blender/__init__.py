@@ -399,7 +399,10 @@ class SHOULDER_IK_PT_panel(bpy.types.Panel):
         layout.prop(settings, "live")
         if live.errors.get(obj.name_full):
             layout.label(text=live.errors[obj.name_full], icon="ERROR")
-        layout.label(text="The rest pose is the reference pose.")
+        if settings.use_rest_reference:
+            layout.label(text="The rest pose is the reference pose.")
+        else:
+            layout.label(text="Frame %d's pose is the reference pose." % settings.reference_frame)
 
 
 _CLASSES = (

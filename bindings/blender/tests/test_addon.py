@@ -588,6 +588,7 @@ class AddonTest(unittest.TestCase):
         # no interface) that checks every property and operator it names.
         test = self
         drawn = []
+        labels = []
 
         class Layout:
             def prop(self, data, name, **_):
@@ -604,8 +605,8 @@ class AddonTest(unittest.TestCase):
                 drawn.append(idname)
                 return type("Properties", (), {})()
 
-            def label(self, **_):
-                pass
+            def label(self, text="", **_):
+                labels.append(text)
 
             def box(self):
                 return self
@@ -615,10 +616,13 @@ class AddonTest(unittest.TestCase):
 
         obj = build_armature("Panel")
         panel = type("PanelInstance", (), {"layout": Layout()})()
+        obj.shoulder_ik.reference_frame = 7
         for use_rest, scene_range in ((True, True), (False, False)):
             obj.shoulder_ik.use_rest_reference = use_rest
             obj.shoulder_ik.use_scene_range = scene_range
             addon.SHOULDER_IK_PT_panel.draw(panel, bpy.context)
+        # The panel says which pose is the reference.
+        self.assertEqual(labels, ["The rest pose is the reference pose.", "Frame 7's pose is the reference pose."])
         self.assertTrue(addon.SHOULDER_IK_PT_panel.poll(bpy.context))
         for name in ("reference_frame", "frame_start", "live", "weight", "shoulder_ik.bake"):
             self.assertIn(name, drawn)

@@ -15,7 +15,8 @@ own frame range, and the file exported again with Blender's exporter:
 
 - FBX and glTF: converted to Blender's axes on import (a character standing
   on the file's y, facing its +z, stands on +Z facing -Y, whether the
-  importer turned the armature's data or its object) and back on export; every action is kept (FBX takes, glTF animations), and the meshes
+  importer turned the armature's data or its object) and back on export;
+  every action is kept (FBX takes, glTF animations), and the meshes
   skinned to the armature go along.
 - BVH: imported in the file's own axes (y up, facing --forward, +z unless
   told) and exported in them, each joint in its own rotation order (BVH has
@@ -89,9 +90,13 @@ def _gltf_importer_on_numpy_124():
         numpy.bool = bool
 
 
+# The formats read and written.
+EXTENSIONS = (".fbx", ".glb", ".gltf", ".bvh")
+
+
 def _format(path):
     extension = os.path.splitext(path)[1].lower()
-    if extension not in (".fbx", ".glb", ".gltf", ".bvh"):
+    if extension not in EXTENSIONS:
         raise SystemExit("%s: not a .fbx, .glb, .gltf or .bvh file" % path)
     return extension
 
@@ -139,9 +144,8 @@ def bake_armature(obj, up, forward, weight=1.0, interpolation="SEED_SQUAD"):
     sides = addon.sides_of(obj)
     try:
         rigging.bake_actions(bpy.context.scene, sides, obj, actions)
-        for name, degrees in (override for side in sides for override in side.overrides):
-            print("warning: %s does not show its keys (%.2f deg off): a constraint or driver sets its rotation"
-                  % (name, degrees))
+        for message in rigging.override_messages(sides):
+            print("warning: " + message)
     finally:
         for side in sides:
             side.close()
@@ -232,9 +236,6 @@ def bake_file(source, target, forward=None, weight=1.0, interpolation="SEED_SQUA
     summary = bake_armature(obj, up, forward, weight, interpolation)
     export_clip(obj, target)
     return obj, summary
-
-
-EXTENSIONS = (".fbx", ".glb", ".gltf", ".bvh")
 
 
 def bake_folder(source, target, forward=None, weight=1.0, interpolation="SEED_SQUAD"):

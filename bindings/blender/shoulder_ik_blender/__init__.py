@@ -343,9 +343,8 @@ class SHOULDER_IK_OT_bake(_ArmatureOperator, bpy.types.Operator):
             raise
         if active in copies:
             rigging.assign_action(obj, copies[active])
-        for name, degrees in (override for side in sides for override in side.overrides):
-            self.report({"WARNING"}, "%s does not show its keys (%.2f deg off): a constraint or driver sets its "
-                        "rotation; bake on bones without them, or bake those first" % (name, degrees))
+        for message in rigging.override_messages(sides):
+            self.report({"WARNING"}, message)
 
 
 class SHOULDER_IK_OT_apply_pose(_ArmatureOperator, bpy.types.Operator):

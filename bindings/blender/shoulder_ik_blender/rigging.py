@@ -335,10 +335,11 @@ class SideRig:
         except sik.ShoulderIkError as error:
             raise RigError("%s: %s" % (self.bones.upper_arm, error.message)) from None
 
-    def write(self, frame, output, key_frame=None, previous=(None, None, None)):
-        """Sets (and with ``key_frame``, keys) the clavicle, the scapula if
-        any and the upper arm for a frame's output; returns their rotations
-        (clavicle, scapula or None, upper arm) for the next frame's ``previous``.
+    def write(self, frame, output, previous=(None, None, None)):
+        """Sets the clavicle, the scapula if any and the upper arm for a
+        frame's output (a bake keys them after: :func:`_key_frames`); returns
+        their rotations (clavicle, scapula or None, upper arm) for the next
+        frame's ``previous``.
 
         Down the chain, each bone is set against its parent as stored (read
         back after its rotation mode rounds it), so that an Euler or
@@ -351,10 +352,9 @@ class SideRig:
         for index, name, rest_in_parent, wanted in self._targets(frame, output):
             bone = pose[name]
             basis = ((parent_pose @ rest_in_parent).inverted() @ wanted).normalized()
-            written[index] = _write_rotation(bone, basis, key_frame, previous[index])
+            written[index] = _write_rotation(bone, basis, previous[index])
             parent_pose = parent_pose @ rest_in_parent @ bone.matrix_basis.to_quaternion()
         return tuple(written)
-
 
     def _targets(self, frame, output):
         """(index in write's result, bone, its rest in its parent, its wanted
@@ -410,18 +410,18 @@ def _angle_between(a, b):
     return 4.0 * math.asin(min(1.0, chord / 2.0))
 
 
-def _write_rotation(pose_bone, rotation, frame, previous):
-    """Sets a pose bone's rotation in its own rotation mode and keys it at
-    ``frame`` (None: no key). ``previous``: what the call before returned
-    (None at the first frame), so that consecutive keys do not flip between
-    a quaternion and its negative, nor between equivalent Euler angles.
-    Returns what it wrote (a quaternion, or the Euler angles)."""
+def _write_rotation(pose_bone, rotation, previous):
+    """Sets a pose bone's rotation in its own rotation mode. ``previous``:
+    what the call before returned (None at the first frame), so that
+    consecutive frames do not flip between a quaternion and its negative,
+    nor between equivalent Euler angles. Returns what it wrote (a
+    quaternion, or the Euler angles)."""
     mode = pose_bone.rotation_mode
     if mode in ("QUATERNION", "AXIS_ANGLE") and previous is not None and rotation.dot(previous) < 0.0:
         rotation = -rotation
     if mode == "QUATERNION":
         pose_bone.rotation_quaternion = rotation
-        path, written = "rotation_quaternion", rotation
+        written = rotation
     elif mode == "AXIS_ANGLE":
         # In double precision: mathutils' to_axis_angle takes an arccosine
         # of w in floats, which loses small angles (1e-5 rad at a few degrees).
@@ -430,15 +430,13 @@ def _write_rotation(pose_bone, rotation, frame, previous):
         angle = 2.0 * math.atan2(length, w)
         axis = (x / length, y / length, z / length) if length > 0.0 else (0.0, 1.0, 0.0)
         pose_bone.rotation_axis_angle = (angle,) + axis
-        path, written = "rotation_axis_angle", rotation
+        written = rotation
     else:
         # Compatible with the angles written last (not with the previous
         # rotation's own angles, which may lie a turn away from them).
         compatible = previous if previous is not None else pose_bone.rotation_euler
         pose_bone.rotation_euler = rotation.to_euler(mode, compatible)
-        path, written = "rotation_euler", pose_bone.rotation_euler.copy()
-    if frame is not None:
-        pose_bone.keyframe_insert(path, frame=frame, group=pose_bone.name)
+        written = pose_bone.rotation_euler.copy()
     return written
 
 
@@ -466,7 +464,7 @@ def bake(scene, sides, frames):
         pose = side.armature.pose.bones
         keyed = {name: (rotation_value(pose[name])[0], []) for name in side.bones.written()}
         for side_frame, output in zip(read[id(side)], outputs[id(side)]):
-            previous = side.write(side_frame, output, None, previous)
+            previous = side.write(side_frame, output, previous)
             for name, (_, values) in keyed.items():
                 values.append(rotation_value(pose[name])[1])
         for name, (path, values) in keyed.items():
@@ -502,7 +500,8 @@ def _key_frames(armature, pose_bone, path, frames, values):
     data_path = pose_bone.path_from_id(path)
     preferences = bpy.context.preferences.edit
     for index in range(len(values[0])):
-        points = curves.find(data_path, index=index).keyframe_points
+        curve = curves.find(data_path, index=index)
+        points = curve.keyframe_points
         if any({point.handle_left_type, point.handle_right_type} & {"FREE", "ALIGNED"} for point in points):
             for frame, value in zip(frames[1:], values[1:]):
                 setattr(pose_bone, path, value)
@@ -545,7 +544,7 @@ def _key_frames(armature, pose_bone, path, frames, values):
         for point, (_, _, interpolation) in zip(points[count:], added):
             point.interpolation = interpolation
             point.handle_left_type = point.handle_right_type = preferences.keyframe_new_handle_type
-        curves.find(data_path, index=index).update()  # sorted, handles computed
+        curve.update()  # sorted, handles computed
 
 
 def active_curves(armature):
@@ -557,6 +556,13 @@ def active_curves(armature):
     from bpy_extras import anim_utils
 
     return anim_utils.action_get_channelbag_for_slot(animation.action, animation.action_slot).fcurves
+
+
+def override_messages(sides):
+    """A line for each bone a bake found overridden (each side's ``overrides``)."""
+    return ["%s does not show its keys (%.2f deg off): a constraint or driver sets its rotation; "
+            "bake on bones without them, or bake those first" % (name, degrees)
+            for side in sides for name, degrees in side.overrides]
 
 
 def action_slots(action):

@@ -110,11 +110,7 @@ if [ "$run_tests" = yes ]; then
     # (PyPI's checker of manylinux wheels) reads from its library's symbols.
     echo "== build-platforms: the Linux wheels' manylinux tags, against auditwheel"
     auditwheel=$build/platforms/auditwheel
-    if ! "$auditwheel/bin/auditwheel" --version >/dev/null 2>&1; then
-        rm -rf "$auditwheel"
-        python3 -m venv "$auditwheel"
-        "$auditwheel/bin/pip" install --quiet --disable-pip-version-check auditwheel==6.8.2
-    fi
+    bash .ci/pip-venv.sh "$auditwheel" auditwheel==6.8.2
     for wheel in "$dist/python"/*manylinux*.whl; do
         tag=$(basename "$wheel" .whl)
         tag=${tag##*-}

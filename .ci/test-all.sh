@@ -111,11 +111,7 @@ cmake -S "bindings/csharp/Tests~" -B "$build/csharp" -DCMAKE_PREFIX_PATH="$build
 cmake --build "$build/csharp"
 (cd "$build/csharp" && ctest --output-on-failure)
 # mypy (PyPI) for the Python bindings' type annotations, in a venv kept between local runs.
-if ! "$build/mypy/bin/mypy" --version 2>/dev/null | grep -q "^mypy 2.5.0"; then
-    rm -rf "$build/mypy"
-    python3 -m venv "$build/mypy"
-    "$build/mypy/bin/pip" install --quiet --disable-pip-version-check --only-binary=:all: mypy==2.5.0
-fi
+bash .ci/pip-venv.sh "$build/mypy" mypy==2.5.0
 cmake -S bindings/python/tests -B "$build/python" -DCMAKE_PREFIX_PATH="$build/prefix" -DSIK_MYPY="$build/mypy/bin/mypy"
 cmake --build "$build/python"
 (cd "$build/python" && ctest --output-on-failure)
@@ -125,13 +121,8 @@ cmake --build "$build/python"
 # local runs; about 15 s and 1 GB each).
 bpy_pythons=()
 for version in 4.2.23 4.5.18 5.0.1; do
-    venv="$build/bpy/$version"
-    if ! "$venv/bin/python" -c "import bpy" >/dev/null 2>&1; then
-        rm -rf "$venv"
-        python3 -m venv "$venv"
-        "$venv/bin/pip" install --quiet --disable-pip-version-check --only-binary=:all: "bpy==$version"
-    fi
-    bpy_pythons+=("$venv/bin/python")
+    bash .ci/pip-venv.sh "$build/bpy/$version" "bpy==$version"
+    bpy_pythons+=("$build/bpy/$version/bin/python")
 done
 cmake -S bindings/blender/tests -B "$build/blender" -DCMAKE_PREFIX_PATH="$build/prefix" \
     -DSIK_BLENDER_ADDON_ZIP="$build/dist/blender/shoulder_ik_blender.zip" \

@@ -215,6 +215,8 @@ namespace ShoulderIk
         internal static extern Status sik_rig_evaluate_batch(RigHandle rig, RigInput[] inputs, UIntPtr count, [Out] RigOutput[] outputs);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl, EntryPoint = "sik_rig_evaluate_batch")]
         internal static extern Status sik_rig_evaluate_batch_ref(RigHandle rig, ref RigInput inputs, UIntPtr count, ref RigOutput outputs);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, EntryPoint = "sik_rig_evaluate")]
+        internal static extern Status sik_rig_evaluate_unmanaged(IntPtr rig, ref RigInput input, out RigOutput output);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
         internal static extern void sik_rig_free(IntPtr rig);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
@@ -431,7 +433,49 @@ namespace ShoulderIk
                 (UIntPtr)inputs.Length, ref MemoryMarshal.GetReference(outputs)));
         }
 
+        /// <summary>
+        /// The rig as a plain pointer, for code that may hold no managed
+        /// reference (Unity's animation and C# jobs, whose structs must be
+        /// blittable). Valid while this Rig is alive and not disposed: whoever
+        /// hands it to jobs keeps the Rig until they are done.
+        /// </summary>
+        public UnmanagedRig Unmanaged { get { return new UnmanagedRig(handle.DangerousGetHandle()); } }
+
         public void Dispose() { handle.Dispose(); }
+    }
+
+    /// <summary>
+    /// A Rig's native pointer (Rig.Unmanaged), blittable, for jobs: no
+    /// exceptions, no allocation. Valid only while its Rig is alive and not
+    /// disposed (the Rig's owner keeps it); thread-safe like the Rig.
+    /// default(UnmanagedRig) is no rig: TryEvaluate returns NullArgument.
+    /// </summary>
+    [StructLayout(LayoutKind.Sequential)]
+    public struct UnmanagedRig : IEquatable<UnmanagedRig>
+    {
+        readonly IntPtr pointer;
+
+        internal UnmanagedRig(IntPtr pointer) { this.pointer = pointer; }
+
+        /// <summary>Whether it points at a rig (not default(UnmanagedRig)).</summary>
+        public bool IsCreated { get { return pointer != IntPtr.Zero; } }
+
+        /// <summary>
+        /// Rig.Evaluate without an exception: the status (Ok, or why not, the
+        /// message then in LastError on this thread); output written only on Ok.
+        /// </summary>
+        public Status TryEvaluate(ref RigInput input, out RigOutput output)
+        {
+            return Native.sik_rig_evaluate_unmanaged(pointer, ref input, out output);
+        }
+
+        /// <summary>The message of this thread's last failed call.</summary>
+        public static string LastError() { return Native.LastError(); }
+
+        /// <summary>The same rig (for keeping rigs by their pointers).</summary>
+        public bool Equals(UnmanagedRig other) { return pointer == other.pointer; }
+        public override bool Equals(object other) { return other is UnmanagedRig && Equals((UnmanagedRig)other); }
+        public override int GetHashCode() { return pointer.GetHashCode(); }
     }
 
     /// <summary>Re-expresses rotations and vectors between ISB and engine axes.</summary>

@@ -238,6 +238,20 @@ static class ShoulderIkTests
             checks++;
             try { rig.Evaluate(new RigInput { Thorax = identity, UpperArm = identity, ClavicleLocal = identity, Weight = 3 }); failures++; }
             catch (ShoulderIkException e) { if (e.Status != Status.OutOfRange || !e.Message.Contains("weight")) { failures++; Console.Error.WriteLine(e.Message); } }
+            // The unmanaged pointer (for jobs): the same answers, failures as statuses.
+            UnmanagedRig unmanaged = rig.Unmanaged;
+            Check(unmanaged.IsCreated && !default(UnmanagedRig).IsCreated, "unmanaged rig: created, default is not");
+            RigOutput byPointer;
+            Check(unmanaged.TryEvaluate(ref raised, out byPointer) == Status.Ok
+                  && byPointer.ClavicleLocal.Equals(up.ClavicleLocal) && byPointer.UpperArmLocal.Equals(up.UpperArmLocal),
+                  "unmanaged rig: the rig's answer");
+            var badWeight = new RigInput { Thorax = identity, UpperArm = identity, ClavicleLocal = identity, Weight = 3 };
+            RigOutput untouched = up;
+            Check(unmanaged.TryEvaluate(ref badWeight, out untouched) == Status.OutOfRange
+                  && UnmanagedRig.LastError().Contains("weight") && untouched.ClavicleLocal.Equals(up.ClavicleLocal),
+                  "unmanaged rig: a refused input is a status, its message kept, the output untouched");
+            RigOutput none;
+            Check(default(UnmanagedRig).TryEvaluate(ref raised, out none) == Status.NullArgument, "unmanaged rig: default is NullArgument");
             checks++;
             desc.Flags = 4;
             try { using (var s2 = new Solver()) new Rig(s2, desc); failures++; }

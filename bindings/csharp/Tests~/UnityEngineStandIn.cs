@@ -15,6 +15,7 @@ namespace UnityEngine
         public float x, y, z;
         public Vector3(float x, float y, float z) { this.x = x; this.y = y; this.z = z; }
         public static Vector3 zero { get { return new Vector3(0, 0, 0); } }
+        public static Vector3 one { get { return new Vector3(1, 1, 1); } }
         public static Vector3 operator +(Vector3 a, Vector3 b) { return new Vector3(a.x + b.x, a.y + b.y, a.z + b.z); }
         public static Vector3 operator -(Vector3 a, Vector3 b) { return new Vector3(a.x - b.x, a.y - b.y, a.z - b.z); }
         public static Vector3 operator *(Vector3 a, float s) { return new Vector3(a.x * s, a.y * s, a.z * s); }
@@ -86,6 +87,16 @@ namespace UnityEngine
         public GameObject gameObject { get { return owner; } }
         public Transform transform { get { return owner.transform; } }
         public T GetComponent<T>() where T : Component { return owner.GetComponent<T>(); }
+        /// <summary>This GameObject's, else the nearest ancestor's.</summary>
+        public T GetComponentInParent<T>() where T : Component
+        {
+            for (Transform at = transform; at != null; at = at.parent)
+            {
+                T found = at.GetComponent<T>();
+                if (found != null) return found;
+            }
+            return null;
+        }
     }
 
     public class Behaviour : Component
@@ -146,6 +157,12 @@ namespace UnityEngine
             }
         }
         public Vector3 InverseTransformPoint(Vector3 point) { return Quaternion.Inverse(rotation) * (point - position); }
+        /// <summary>Whether this transform is `parent` or below it.</summary>
+        public bool IsChildOf(Transform parent)
+        {
+            for (Transform at = this; at != null; at = at.parentTransform) if (at == parent) return true;
+            return false;
+        }
     }
 
     public enum HumanBodyBones
@@ -176,6 +193,8 @@ namespace UnityEngine
     [AttributeUsage(AttributeTargets.Field)] public sealed class TooltipAttribute : Attribute { public TooltipAttribute(string tooltip) { } }
     [AttributeUsage(AttributeTargets.Field)] public sealed class HeaderAttribute : Attribute { public HeaderAttribute(string header) { } }
     [AttributeUsage(AttributeTargets.Field)] public sealed class RangeAttribute : Attribute { public RangeAttribute(float min, float max) { } }
+    [AttributeUsage(AttributeTargets.Field)] public sealed class SerializeField : Attribute { }
+    [AttributeUsage(AttributeTargets.Method)] public sealed class ContextMenu : Attribute { public ContextMenu(string itemName) { } }
     [AttributeUsage(AttributeTargets.Class)] public sealed class DisallowMultipleComponent : Attribute { }
     [AttributeUsage(AttributeTargets.Class)] public sealed class DefaultExecutionOrder : Attribute { public DefaultExecutionOrder(int order) { } }
     [AttributeUsage(AttributeTargets.Class)] public sealed class AddComponentMenu : Attribute { public AddComponentMenu(string menuName) { } }

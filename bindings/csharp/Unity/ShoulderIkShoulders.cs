@@ -48,18 +48,15 @@ namespace ShoulderIk
         public Transform rightClavicle, rightUpperArm, rightForearm;
         public Transform leftClavicle, leftUpperArm, leftForearm;
 
-        /// <summary>One side's bones, rig and solver.</summary>
+        /// <summary>One side's bones and rig (its solver is the shared one, UnityRigs).</summary>
         sealed class Arm
         {
             public Transform Thorax, Clavicle, UpperArm, Forearm;
-            public Solver Solver;
             public Rig Rig;
             public void Release()
             {
                 if (Rig != null) Rig.Dispose();
-                if (Solver != null) Solver.Dispose();
                 Rig = null;
-                Solver = null;
             }
         }
 
@@ -107,19 +104,10 @@ namespace ShoulderIk
                                      " side's chest, clavicle, upper arm or forearm bone is missing; that side stays off.");
                     continue;
                 }
-                RigDesc desc = RigDesc.Default;
-                desc.Axes = AxesKind.Unity;
-                desc.Thorax = BoneOf(root, arm.Thorax);
-                desc.Clavicle = BoneOf(root, arm.Clavicle);
-                desc.UpperArm = BoneOf(root, arm.UpperArm);
-                desc.Elbow = root.InverseTransformPoint(arm.Forearm.position).ToSik();
                 try
                 {
-                    Options options = Options.Default;
-                    options.Interpolation = interpolation;
-                    options.Side = right ? Side.Right : Side.Left;
-                    arm.Solver = new Solver(options);
-                    arm.Rig = new Rig(arm.Solver, desc);
+                    arm.Rig = UnityRigs.FromCurrentPose(root, arm.Thorax, arm.Clavicle, arm.UpperArm, arm.Forearm,
+                                                        right ? Side.Right : Side.Left, interpolation);
                 }
                 catch (ShoulderIkException e)
                 {
@@ -179,12 +167,6 @@ namespace ShoulderIk
         {
             if (given != null) return given;
             return source != null && source.isHuman ? source.GetBoneTransform(bone) : null;
-        }
-
-        static Bone BoneOf(Transform root, Transform bone)
-        {
-            Quaternion rotation = Quaternion.Inverse(root.rotation) * bone.rotation;
-            return new Bone(rotation.ToSik(), root.InverseTransformPoint(bone.position).ToSik());
         }
     }
 }

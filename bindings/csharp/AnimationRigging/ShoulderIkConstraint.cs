@@ -1,0 +1,190 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
+// shoulder-ik as a constraint of Unity's Animation Rigging package, so that
+// the shoulders move inside the rig's stack, before the hand IK that must
+// reach from the moved shoulder. Compiled only where the package is
+// installed (the assembly's define constraint).
+using System;
+using System.Collections.Generic;
+using UnityEngine;
+using UnityEngine.Animations;
+using UnityEngine.Animations.Rigging;
+
+namespace ShoulderIk
+{
+    /// <summary>
+    /// The bones of one side. The chest is the bone the clavicle hangs from
+    /// (chest or upper chest); the forearm's position at the reference pose
+    /// gives the upper arm's direction.
+    /// </summary>
+    [Serializable]
+    public struct ShoulderIkConstraintData : IAnimationJobData
+    {
+        [Tooltip("The bone the clavicle hangs from (chest or upper chest).")]
+        [SerializeField] Transform m_Chest;
+        [SerializeField] Transform m_Clavicle;
+        [SerializeField] Transform m_UpperArm;
+        [Tooltip("The forearm (lower arm): where it starts at the reference pose gives the upper arm's direction.")]
+        [SerializeField] Transform m_Forearm;
+        [Tooltip("The side these bones are on (the character's own right or left).")]
+        [NotKeyable, SerializeField] Side m_Side;
+        [Tooltip("How the measured table is interpolated.")]
+        [NotKeyable, SerializeField] Interpolation m_Interpolation;
+
+        public Transform chest { get { return m_Chest; } set { m_Chest = value; } }
+        public Transform clavicle { get { return m_Clavicle; } set { m_Clavicle = value; } }
+        public Transform upperArm { get { return m_UpperArm; } set { m_UpperArm = value; } }
+        public Transform forearm { get { return m_Forearm; } set { m_Forearm = value; } }
+        public Side side { get { return m_Side; } set { m_Side = value; } }
+        public Interpolation interpolation { get { return m_Interpolation; } set { m_Interpolation = value; } }
+
+        /// <summary>Every bone set, each below the one before it.</summary>
+        bool IAnimationJobData.IsValid()
+        {
+            return m_Chest != null && m_Clavicle != null && m_UpperArm != null && m_Forearm != null
+                && m_Clavicle != m_Chest && m_UpperArm != m_Clavicle && m_Forearm != m_UpperArm
+                && m_Clavicle.IsChildOf(m_Chest) && m_UpperArm.IsChildOf(m_Clavicle) && m_Forearm.IsChildOf(m_UpperArm);
+        }
+
+        void IAnimationJobData.SetDefaultValues()
+        {
+            m_Chest = null;
+            m_Clavicle = null;
+            m_UpperArm = null;
+            m_Forearm = null;
+            m_Side = Side.Right;
+            m_Interpolation = Interpolation.SeedSquad;
+        }
+    }
+
+    /// <summary>
+    /// The constraint's job: each frame, on the animation stream, the
+    /// clavicle the data gives for the upper arm's direction, and the upper
+    /// arm turned back to exactly the orientation the stream had (the chain
+    /// closed). Holds the rig as a plain pointer (job structs hold no managed
+    /// references); its binder keeps the rig alive.
+    /// </summary>
+    public struct ShoulderIkConstraintJob : IWeightedAnimationJob
+    {
+        public ReadOnlyTransformHandle chest;
+        public ReadWriteTransformHandle clavicle;
+        public ReadWriteTransformHandle upperArm;
+        /// <summary>The side's rig; not created when its reference pose was refused (the bones then pass through).</summary>
+        public UnmanagedRig rig;
+
+        /// <summary>The constraint's weight: 0 the animation's clavicle, 1 the data's.</summary>
+        public FloatProperty jobWeight { get; set; }
+
+        public void ProcessRootMotion(AnimationStream stream) { }
+
+        public void ProcessAnimation(AnimationStream stream)
+        {
+            float weight = jobWeight.Get(stream);
+            if (weight > 0f && rig.IsCreated)
+            {
+                // World rotations: the rig's answers depend only on the
+                // bones relative to each other, so the character's own turn
+                // since the reference pose cancels.
+                Quaternion chestRotation = chest.GetRotation(stream);
+                RigInput input = new RigInput
+                {
+                    Thorax = chestRotation.ToSik(),
+                    UpperArm = upperArm.GetRotation(stream).ToSik(),
+                    ClavicleLocal = (Quaternion.Inverse(chestRotation) * clavicle.GetRotation(stream)).ToSik(),
+                    Weight = Math.Min(weight, 1f),
+                };
+                RigOutput output;
+                if (rig.TryEvaluate(ref input, out output) == Status.Ok)
+                {
+                    Quaternion clavicleRotation = chestRotation * output.ClavicleLocal.ToUnity();
+                    clavicle.SetRotation(stream, clavicleRotation);
+                    upperArm.SetRotation(stream, clavicleRotation * output.UpperArmLocal.ToUnity());
+                    return;
+                }
+            }
+            AnimationRuntimeUtils.PassThrough(stream, clavicle);
+            AnimationRuntimeUtils.PassThrough(stream, upperArm);
+        }
+    }
+
+    /// <summary>
+    /// Builds the job when the Rig Builder builds its graph: the rig's
+    /// reference pose is the pose the bones hold then (as imported, before
+    /// the Animator's first update, when the Rig Builder is enabled with the
+    /// character). Keeps each job's rig alive until the job is destroyed.
+    /// Called on the main thread.
+    /// </summary>
+    public class ShoulderIkConstraintJobBinder : AnimationJobBinder<ShoulderIkConstraintJob, ShoulderIkConstraintData>
+    {
+        static readonly Dictionary<UnmanagedRig, Rig> rigs = new Dictionary<UnmanagedRig, Rig>();
+
+        /// <summary>How many jobs' rigs are alive.</summary>
+        public static int LiveRigs { get { return rigs.Count; } }
+
+        public override ShoulderIkConstraintJob Create(Animator animator, ref ShoulderIkConstraintData data, Component component)
+        {
+            ShoulderIkConstraintJob job = new ShoulderIkConstraintJob();
+            job.chest = ReadOnlyTransformHandle.Bind(animator, data.chest);
+            job.clavicle = ReadWriteTransformHandle.Bind(animator, data.clavicle);
+            job.upperArm = ReadWriteTransformHandle.Bind(animator, data.upperArm);
+            try
+            {
+                Rig rig = UnityRigs.FromCurrentPose(animator.transform, data.chest, data.clavicle, data.upperArm,
+                                                    data.forearm, data.side, data.interpolation);
+                job.rig = rig.Unmanaged;
+                rigs.Add(job.rig, rig);
+            }
+            catch (ShoulderIkException e)
+            {
+                Debug.LogWarning("shoulder-ik: the " + (data.side == Side.Right ? "right" : "left") +
+                                 " shoulder constraint's reference pose was refused (its bones pass through): " + e.Message);
+            }
+            return job;
+        }
+
+        public override void Destroy(ShoulderIkConstraintJob job)
+        {
+            Rig rig;
+            if (job.rig.IsCreated && rigs.TryGetValue(job.rig, out rig))
+            {
+                rigs.Remove(job.rig);
+                rig.Dispose();
+            }
+        }
+    }
+
+    /// <summary>
+    /// Natural shoulders as an Animation Rigging constraint, one per side:
+    /// put it in the character's Rig before the Two Bone IK constraints of
+    /// the hands, so that they reach from the moved shoulders. Its weight
+    /// blends from the animation's clavicle (0) to the data's (1); the upper
+    /// arm keeps the animation's orientation. "Find Humanoid Bones" in its
+    /// context menu fills the bones of its side from a Humanoid avatar.
+    /// </summary>
+    [DisallowMultipleComponent]
+    [AddComponentMenu("Animation Rigging/shoulder-ik Shoulder Constraint")]
+    public class ShoulderIkConstraint : RigConstraint<ShoulderIkConstraintJob, ShoulderIkConstraintData, ShoulderIkConstraintJobBinder>
+    {
+        /// <summary>
+        /// Fills the chest, clavicle, upper arm and forearm of the constraint's
+        /// side from the Humanoid avatar of the Animator above it (the chest:
+        /// the clavicle's parent). Returns false, changing nothing, without a
+        /// Humanoid Animator or when the avatar lacks one of the bones.
+        /// </summary>
+        [ContextMenu("Find Humanoid Bones")]
+        public bool FindHumanoidBones()
+        {
+            Animator animator = GetComponentInParent<Animator>();
+            if (animator == null || !animator.isHuman) return false;
+            bool right = m_Data.side == Side.Right;
+            Transform clavicle = animator.GetBoneTransform(right ? HumanBodyBones.RightShoulder : HumanBodyBones.LeftShoulder);
+            Transform upperArm = animator.GetBoneTransform(right ? HumanBodyBones.RightUpperArm : HumanBodyBones.LeftUpperArm);
+            Transform forearm = animator.GetBoneTransform(right ? HumanBodyBones.RightLowerArm : HumanBodyBones.LeftLowerArm);
+            if (clavicle == null || clavicle.parent == null || upperArm == null || forearm == null) return false;
+            m_Data.chest = clavicle.parent;
+            m_Data.clavicle = clavicle;
+            m_Data.upperArm = upperArm;
+            m_Data.forearm = forearm;
+            return true;
+        }
+    }
+}

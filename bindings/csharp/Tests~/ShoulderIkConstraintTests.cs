@@ -1,0 +1,149 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
+// The Animation Rigging constraint on a stand-in humanoid (UnityEngineStandIn.cs,
+// AnimationRiggingStandIn.cs), on Mono: its jobs built as the Rig Builder
+// builds them (the character in its reference pose) and run on every frame
+// after the Animator writes the clip's pose, beside a twin character that
+// wears the LateUpdate component. Not a test inside the editor.
+using System;
+using ShoulderIk;
+using UnityEngine;
+using UnityEngine.Animations;
+using UnityEngine.Animations.Rigging;
+using static Checks;
+
+static class ShoulderIkConstraintTests
+{
+    static bool Same(Quaternion a, Quaternion b) { return a.x == b.x && a.y == b.y && a.z == b.z && a.w == b.w; }
+
+    /// <summary>A side's constraint on its own GameObject under the character (as in a Rig), bones from the avatar.</summary>
+    static ShoulderIkConstraint Constraint(Humanoid body, int side)
+    {
+        var holder = new GameObject(side == 0 ? "RightShoulderIK" : "LeftShoulderIK");
+        holder.transform.parent = body.Root.transform;
+        var constraint = holder.AddComponent<ShoulderIkConstraint>();
+        constraint.Reset();
+        constraint.data.side = side == 0 ? Side.Right : Side.Left;
+        Check(constraint.FindHumanoidBones(), "the avatar names side " + side + "'s bones");
+        return constraint;
+    }
+
+    /// <summary>One frame of the rig's stack: each job on the stream, in order.</summary>
+    static void Evaluate(IAnimationJob[] jobs)
+    {
+        foreach (IAnimationJob job in jobs) job.ProcessAnimation(default(AnimationStream));
+    }
+
+    static int Main()
+    {
+        // Shared solvers: one per side and interpolation.
+        Check(ReferenceEquals(UnityRigs.SharedSolver(Side.Right, Interpolation.SeedSquad), UnityRigs.SharedSolver(Side.Right, Interpolation.SeedSquad))
+              && !ReferenceEquals(UnityRigs.SharedSolver(Side.Right, Interpolation.SeedSquad), UnityRigs.SharedSolver(Side.Left, Interpolation.SeedSquad))
+              && !ReferenceEquals(UnityRigs.SharedSolver(Side.Right, Interpolation.SeedSquad), UnityRigs.SharedSolver(Side.Right, Interpolation.Slerp)),
+              "one shared solver per side and interpolation");
+
+        // Twins: one wears the LateUpdate component, the other a rig of two constraints.
+        var withComponent = new Humanoid(true);
+        var component = withComponent.Root.AddComponent<ShoulderIkShoulders>();
+        Call(component, "OnEnable");
+        var body = new Humanoid(true);
+        ShoulderIkConstraint[] constraints = { Constraint(body, 0), Constraint(body, 1) };
+        foreach (var constraint in constraints) Check(constraint.IsValid(), "a constraint with its bones is valid");
+        Check(constraints[0].data.chest == body.UpperChest && constraints[1].data.forearm == body.Forearm[1],
+              "the chest is the clavicle's parent, the forearm the avatar's lower arm");
+        Quaternion[] bindClavicle = { body.Clavicle[0].rotation, body.Clavicle[1].rotation };
+        Quaternion[] bindUpperArm = { body.UpperArm[0].rotation, body.UpperArm[1].rotation };
+        Debug.Warnings.Clear();
+        int liveBefore = ShoulderIkConstraintJobBinder.LiveRigs;
+        IAnimationJob[] jobs = { constraints[0].CreateJob(body.Animator), constraints[1].CreateJob(body.Animator) };
+        Check(ShoulderIkConstraintJobBinder.LiveRigs == liveBefore + 2 && Debug.Warnings.Count == 0,
+              "each job has its rig, no warning (" + string.Join("; ", Debug.Warnings) + ")");
+
+        // The reference pose replays.
+        body.Pose(TestHumanoid.Direction(90, 0), 0f);
+        Evaluate(jobs);
+        for (int side = 0; side < 2; side++)
+        {
+            Check(TestHumanoid.Rad(body.Clavicle[side].rotation, bindClavicle[side]) < 1e-4, "bind clavicle replays");
+            Check(TestHumanoid.Rad(body.UpperArm[side].rotation, bindUpperArm[side]) < 1e-4, "bind upper arm replays");
+        }
+
+        // The clip: the same shoulders as the component's, the arms where the animation put them.
+        var clip = TestHumanoid.Clip();
+        double worstArm = 0, worstTwin = 0;
+        for (int frame = 0; frame < clip.Count; frame++)
+        {
+            withComponent.Pose(clip[frame].Item1, clip[frame].Item2);
+            Call(component, "LateUpdate");
+            body.Pose(clip[frame].Item1, clip[frame].Item2);
+            Quaternion[] animated = { body.UpperArm[0].rotation, body.UpperArm[1].rotation };
+            Evaluate(jobs);
+            for (int side = 0; side < 2; side++)
+            {
+                worstArm = Math.Max(worstArm, TestHumanoid.Rad(body.UpperArm[side].rotation, animated[side]));
+                worstTwin = Math.Max(worstTwin, TestHumanoid.Rad(body.Clavicle[side].rotation, withComponent.Clavicle[side].rotation));
+                worstTwin = Math.Max(worstTwin, TestHumanoid.Rad(body.UpperArm[side].rotation, withComponent.UpperArm[side].rotation));
+            }
+        }
+        Check(worstArm < 1e-4, "the upper arms end where the animation put them (" + worstArm + " rad)");
+        Check(worstTwin < 1e-5, "the constraint moves the bones as the component does (" + worstTwin + " rad)");
+        Console.WriteLine("animation rigging: " + clip.Count + " frames, upper arms within " + worstArm.ToString("E1") +
+                          " rad of the animation, bones within " + worstTwin.ToString("E1") + " rad of the component's");
+
+        // The constraint's weight: 0 passes the animation through bit for bit, 0.5 lies halfway.
+        foreach (var constraint in constraints) constraint.weight = 0f;
+        body.Pose(TestHumanoid.Direction(120, 30), 1f);
+        Quaternion[] before = { body.Clavicle[0].localRotation, body.UpperArm[0].localRotation, body.Clavicle[1].localRotation, body.UpperArm[1].localRotation };
+        Evaluate(jobs);
+        Quaternion[] after = { body.Clavicle[0].localRotation, body.UpperArm[0].localRotation, body.Clavicle[1].localRotation, body.UpperArm[1].localRotation };
+        bool same = true;
+        for (int k = 0; k < 4; k++) same &= Same(before[k], after[k]);
+        Check(same, "weight 0 leaves the animation untouched");
+        constraints[0].weight = 0.5f;
+        body.Pose(TestHumanoid.Direction(150, 0), 0f);
+        Quaternion animatedClavicle = body.Clavicle[0].rotation;
+        Evaluate(jobs);
+        Quaternion half = body.Clavicle[0].rotation;
+        constraints[0].weight = 1f;
+        body.Pose(TestHumanoid.Direction(150, 0), 0f);
+        Evaluate(jobs);
+        double toAnimation = TestHumanoid.Rad(half, animatedClavicle), toData = TestHumanoid.Rad(half, body.Clavicle[0].rotation);
+        Check(Math.Abs(toAnimation - toData) < 1e-3 && toData > 1e-3, "weight 0.5 lies halfway (" + toAnimation + ", " + toData + ")");
+
+        foreach (var job in jobs) constraints[0].DestroyJob(job);
+        Check(ShoulderIkConstraintJobBinder.LiveRigs == liveBefore, "destroying the jobs frees their rigs");
+
+        // Bones missing or out of order: not valid (the Rig Builder skips it).
+        var other = new Humanoid(true);
+        var incomplete = Constraint(other, 0);
+        incomplete.data.forearm = null;
+        Check(!incomplete.IsValid(), "a constraint without its forearm is not valid");
+        incomplete.data.forearm = other.Forearm[0];
+        incomplete.data.clavicle = other.Forearm[0];
+        Check(!incomplete.IsValid(), "a constraint whose clavicle hangs below its upper arm is not valid");
+        incomplete.data.clavicle = other.UpperArm[0];
+        Check(!incomplete.IsValid(), "a constraint whose clavicle is its upper arm is not valid");
+
+        // The right side's bones on a left constraint: refused with a warning; the job passes the bones through.
+        var wrong = Constraint(other, 0);
+        wrong.data.side = Side.Left;
+        Debug.Warnings.Clear();
+        IAnimationJob refused = wrong.CreateJob(other.Animator);
+        Check(Debug.Warnings.Count == 1 && Debug.Warnings[0].Contains("refused") && ShoulderIkConstraintJobBinder.LiveRigs == liveBefore,
+              "a refused reference pose: one warning, no rig (" + string.Join("; ", Debug.Warnings) + ")");
+        other.Pose(TestHumanoid.Direction(120, 30), 1f);
+        Quaternion clavicleBefore = other.Clavicle[0].localRotation, armBefore = other.UpperArm[0].localRotation;
+        refused.ProcessAnimation(default(AnimationStream));
+        Check(Same(clavicleBefore, other.Clavicle[0].localRotation) && Same(armBefore, other.UpperArm[0].localRotation),
+              "a job without a rig passes its bones through");
+        wrong.DestroyJob(refused);
+
+        // No Humanoid Animator above: the bones stay as they were.
+        var loose = new GameObject("Loose").AddComponent<ShoulderIkConstraint>();
+        loose.Reset();
+        Check(!loose.FindHumanoidBones() && loose.data.clavicle == null, "no Humanoid Animator: no bones found");
+
+        Call(component, "OnDestroy");
+        Console.WriteLine("animation rigging constraint: " + Count + " checks, " + Failures + " failed");
+        return Failures == 0 ? 0 : 1;
+    }
+}

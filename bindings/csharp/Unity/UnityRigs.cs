@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
+// What the component and the Animation Rigging constraint share: one solver
+// per side and interpolation, and a rig from a character's current pose.
+using System.Collections.Generic;
+using UnityEngine;
+
+namespace ShoulderIk
+{
+    /// <summary>
+    /// Rigs from Unity transforms. Building a solver fits its fast paths
+    /// (tens of milliseconds), a rig takes microseconds, and a rig keeps its
+    /// own reference to its solver's data: so one solver per side and
+    /// interpolation serves every character, built when first asked for and
+    /// kept for the program's life (immutable and thread-safe, about 240 KB
+    /// each, six at most).
+    /// </summary>
+    public static class UnityRigs
+    {
+        static readonly Dictionary<int, Solver> solvers = new Dictionary<int, Solver>();
+
+        /// <summary>The shared solver of a side and interpolation (thread-safe).</summary>
+        public static Solver SharedSolver(Side side, Interpolation interpolation)
+        {
+            int key = (int)side * 16 + (int)interpolation;
+            lock (solvers)
+            {
+                Solver solver;
+                if (!solvers.TryGetValue(key, out solver))
+                {
+                    Options options = Options.Default;
+                    options.Side = side;
+                    options.Interpolation = interpolation;
+                    solver = new Solver(options);
+                    solvers.Add(key, solver);
+                }
+                return solver;
+            }
+        }
+
+        /// <summary>
+        /// A rig whose reference (bind) pose is the pose the bones hold now,
+        /// in the space of `root` (the character's Animator transform) and
+        /// Unity axes, for the shared solver of `side` and `interpolation`.
+        /// Throws ShoulderIkException when the library refuses the pose (for
+        /// example a clavicle on the other side of the chest from `side`).
+        /// </summary>
+        public static Rig FromCurrentPose(Transform root, Transform thorax, Transform clavicle, Transform upperArm,
+                                          Transform forearm, Side side, Interpolation interpolation)
+        {
+            RigDesc desc = RigDesc.Default;
+            desc.Axes = AxesKind.Unity;
+            desc.Thorax = BoneOf(root, thorax);
+            desc.Clavicle = BoneOf(root, clavicle);
+            desc.UpperArm = BoneOf(root, upperArm);
+            desc.Elbow = root.InverseTransformPoint(forearm.position).ToSik();
+            return new Rig(SharedSolver(side, interpolation), desc);
+        }
+
+        static Bone BoneOf(Transform root, Transform bone)
+        {
+            Quaternion rotation = Quaternion.Inverse(root.rotation) * bone.rotation;
+            return new Bone(rotation.ToSik(), root.InverseTransformPoint(bone.position).ToSik());
+        }
+    }
+}

@@ -108,10 +108,12 @@ namespace ShoulderIk
 
     /// <summary>
     /// Builds the job when the Rig Builder builds its graph: the rig's
-    /// reference pose is the pose the bones hold then (as imported, before
-    /// the Animator's first update, when the Rig Builder is enabled with the
-    /// character). Keeps each job's rig alive until the job is destroyed.
-    /// Called on the main thread.
+    /// reference pose is the pose the bones hold the first time it does (as
+    /// imported, before the Animator's first update, when the Rig Builder is
+    /// enabled with the character), kept by the constraint for every later
+    /// build (a Rig Builder enabled again mid-animation, a rebind), until
+    /// ShoulderIkConstraint.ForgetReferencePose. Keeps each job's rig alive
+    /// until the job is destroyed. Called on the main thread.
     /// </summary>
     public class ShoulderIkConstraintJobBinder : AnimationJobBinder<ShoulderIkConstraintJob, ShoulderIkConstraintData>
     {
@@ -126,12 +128,16 @@ namespace ShoulderIk
             job.chest = ReadOnlyTransformHandle.Bind(animator, data.chest);
             job.clavicle = ReadWriteTransformHandle.Bind(animator, data.clavicle);
             job.upperArm = ReadWriteTransformHandle.Bind(animator, data.upperArm);
+            ShoulderIkConstraint owner = component as ShoulderIkConstraint;
+            RigDesc reference = owner != null && owner.referencePose.HasValue
+                ? owner.referencePose.Value
+                : UnityRigs.CurrentPose(animator.transform, data.chest, data.clavicle, data.upperArm, data.forearm);
             try
             {
-                Rig rig = UnityRigs.FromCurrentPose(animator.transform, data.chest, data.clavicle, data.upperArm,
-                                                    data.forearm, data.side, data.interpolation);
+                Rig rig = new Rig(UnityRigs.SharedSolver(data.side, data.interpolation), reference);
                 job.rig = rig.Unmanaged;
                 rigs.Add(job.rig, rig);
+                if (owner != null) owner.referencePose = reference;
             }
             catch (ShoulderIkException e)
             {
@@ -164,6 +170,18 @@ namespace ShoulderIk
     [AddComponentMenu("Animation Rigging/shoulder-ik Shoulder Constraint")]
     public class ShoulderIkConstraint : RigConstraint<ShoulderIkConstraintJob, ShoulderIkConstraintData, ShoulderIkConstraintJobBinder>
     {
+        /// <summary>The reference pose its first build captured (character space), kept for later builds.</summary>
+        internal RigDesc? referencePose;
+
+        /// <summary>Whether a build has captured the reference pose.</summary>
+        public bool HasReferencePose { get { return referencePose.HasValue; } }
+
+        /// <summary>
+        /// Lets the next build of the Rig Builder capture the reference pose
+        /// again (call it while the character holds it, before that build).
+        /// </summary>
+        public void ForgetReferencePose() { referencePose = null; }
+
         /// <summary>
         /// Fills the chest, clavicle, upper arm and forearm of the constraint's
         /// side from the Humanoid avatar of the Animator above it (the chest:

@@ -112,6 +112,28 @@ static class ShoulderIkConstraintTests
         foreach (var job in jobs) constraints[0].DestroyJob(job);
         Check(ShoulderIkConstraintJobBinder.LiveRigs == liveBefore, "destroying the jobs frees their rigs");
 
+        // A later build (the Rig Builder enabled again mid-animation) keeps the first build's reference pose.
+        Check(constraints[0].HasReferencePose && constraints[1].HasReferencePose, "the first build kept its reference pose");
+        Vector3 raisedArm = TestHumanoid.Direction(110, 50);
+        body.Pose(raisedArm, 2f);
+        jobs = new IAnimationJob[] { constraints[0].CreateJob(body.Animator), constraints[1].CreateJob(body.Animator) };
+        Evaluate(jobs);
+        Quaternion rebuilt = body.Clavicle[0].rotation;
+        withComponent.Pose(raisedArm, 2f);
+        Call(component, "LateUpdate");
+        Check(TestHumanoid.Rad(rebuilt, withComponent.Clavicle[0].rotation) < 1e-5,
+              "rebuilt in an animated pose, the constraint still moves the clavicle from the first reference pose");
+        foreach (var job in jobs) constraints[0].DestroyJob(job);
+        constraints[0].ForgetReferencePose();
+        Check(!constraints[0].HasReferencePose, "ForgetReferencePose forgets it");
+        body.Pose(raisedArm, 2f);
+        jobs = new IAnimationJob[] { constraints[0].CreateJob(body.Animator), constraints[1].CreateJob(body.Animator) };
+        Evaluate(jobs);
+        Check(TestHumanoid.Rad(body.Clavicle[0].rotation, rebuilt) > 1e-3,
+              "forgotten, the next build takes the pose it finds as the reference");
+        foreach (var job in jobs) constraints[0].DestroyJob(job);
+        Check(ShoulderIkConstraintJobBinder.LiveRigs == liveBefore, "every rebuilt job's rig freed");
+
         // Bones missing or out of order: not valid (the Rig Builder skips it).
         var other = new Humanoid(true);
         var incomplete = Constraint(other, 0);

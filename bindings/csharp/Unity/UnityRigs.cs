@@ -47,13 +47,24 @@ namespace ShoulderIk
         public static Rig FromCurrentPose(Transform root, Transform thorax, Transform clavicle, Transform upperArm,
                                           Transform forearm, Side side, Interpolation interpolation)
         {
+            return new Rig(SharedSolver(side, interpolation), CurrentPose(root, thorax, clavicle, upperArm, forearm));
+        }
+
+        /// <summary>
+        /// The bones' current pose as a rig's reference pose: rotations and
+        /// positions in the space of `root`, Unity axes (a character moved or
+        /// turned since keeps the same description).
+        /// </summary>
+        public static RigDesc CurrentPose(Transform root, Transform thorax, Transform clavicle, Transform upperArm,
+                                          Transform forearm)
+        {
             RigDesc desc = RigDesc.Default;
             desc.Axes = AxesKind.Unity;
             desc.Thorax = BoneOf(root, thorax);
             desc.Clavicle = BoneOf(root, clavicle);
             desc.UpperArm = BoneOf(root, upperArm);
             desc.Elbow = root.InverseTransformPoint(forearm.position).ToSik();
-            return new Rig(SharedSolver(side, interpolation), desc);
+            return desc;
         }
 
         static Bone BoneOf(Transform root, Transform bone)

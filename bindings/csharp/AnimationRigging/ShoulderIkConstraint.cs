@@ -188,7 +188,6 @@ namespace ShoulderIk
         /// the clavicle's parent). Returns false, changing nothing, without a
         /// Humanoid Animator or when the avatar lacks one of the bones.
         /// </summary>
-        [ContextMenu("Find Humanoid Bones")]
         public bool FindHumanoidBones()
         {
             Animator animator = GetComponentInParent<Animator>();
@@ -198,11 +197,23 @@ namespace ShoulderIk
             Transform upperArm = animator.GetBoneTransform(right ? HumanBodyBones.RightUpperArm : HumanBodyBones.LeftUpperArm);
             Transform forearm = animator.GetBoneTransform(right ? HumanBodyBones.RightLowerArm : HumanBodyBones.LeftLowerArm);
             if (clavicle == null || clavicle.parent == null || upperArm == null || forearm == null) return false;
+#if UNITY_EDITOR
+            UnityEditor.Undo.RecordObject(this, "Find Humanoid Bones");
+#endif
             m_Data.chest = clavicle.parent;
             m_Data.clavicle = clavicle;
             m_Data.upperArm = upperArm;
             m_Data.forearm = forearm;
             return true;
+        }
+
+        /// <summary>The context menu's item: FindHumanoidBones, with a warning when it finds none.</summary>
+        [ContextMenu("Find Humanoid Bones")]
+        void FindHumanoidBonesFromMenu()
+        {
+            if (!FindHumanoidBones())
+                Debug.LogWarning("shoulder-ik: no Humanoid Animator above " + name + ", or its avatar lacks the " +
+                                 (m_Data.side == Side.Right ? "right" : "left") + " clavicle, upper arm or forearm");
         }
     }
 }

@@ -163,6 +163,9 @@ static class ShoulderIkConstraintTests
         var loose = new GameObject("Loose").AddComponent<ShoulderIkConstraint>();
         loose.Reset();
         Check(!loose.FindHumanoidBones() && loose.data.clavicle == null, "no Humanoid Animator: no bones found");
+        Debug.Warnings.Clear();
+        Call(loose, "FindHumanoidBonesFromMenu");
+        Check(Debug.Warnings.Count == 1, "the context menu warns when it finds no bones");
 
         Call(component, "OnDestroy");
         Console.WriteLine("animation rigging constraint: " + Count + " checks, " + Failures + " failed");

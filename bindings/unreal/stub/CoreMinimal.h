@@ -17,6 +17,7 @@
 
 using int32 = std::int32_t;
 using uint8 = std::uint8_t;
+using uint32 = std::uint32_t;
 using TCHAR = char;
 #define TEXT(x) x
 #define UTF8_TO_TCHAR(x) (x)

@@ -12,6 +12,7 @@
 #include "AnimGraphNode_ShoulderIk.h"
 #include "AnimNode_ShoulderIk.h"
 #include "ShoulderIkModule.h"
+#include "shoulder_ik.h"
 
 IModuleInterface *CreateModule_ShoulderIk();
 IModuleInterface *CreateModule_ShoulderIkEditor();
@@ -147,10 +148,21 @@ int main() {
     Module->StartupModule();
     CHECK(FShoulderIkModule::IsLibraryReady());
 
+    // One solver per interpolation and side for every node.
+    const SikSolver *Shared = FShoulderIkModule::SharedSolver(SIK_INTERPOLATION_SEED_SQUAD, SIK_SIDE_RIGHT);
+    CHECK(Shared != nullptr && FShoulderIkModule::SharedSolver(SIK_INTERPOLATION_SEED_SQUAD, SIK_SIDE_RIGHT) == Shared);
+    CHECK(FShoulderIkModule::SharedSolver(SIK_INTERPOLATION_SEED_SQUAD, SIK_SIDE_LEFT) != Shared);
+    CHECK(FShoulderIkModule::SharedSolver(SIK_INTERPOLATION_SLERP, SIK_SIDE_RIGHT) != Shared);
+    CHECK(FShoulderIkModule::SharedSolver(3, SIK_SIDE_RIGHT) == nullptr && FShoulderIkModule::SharedSolver(0, 2) == nullptr);
+
     const Mannequin Body;
     FAnimNode_ShoulderIk Node = MakeNode();
     Node.InitializeBoneReferencesForTest(Body.Bones);
     CHECK(Node.HasRig(0) && Node.HasRig(1));
+    // Bones initialised again (as a LOD change does): new rigs on the same solvers.
+    Node.InitializeBoneReferencesForTest(Body.Bones);
+    CHECK(Node.HasRig(0) && Node.HasRig(1));
+    CHECK(FShoulderIkModule::SharedSolver(SIK_INTERPOLATION_SEED_SQUAD, SIK_SIDE_RIGHT) == Shared);
     CHECK(Node.IsValidToEvaluate(nullptr, Body.Bones));
     FAnimNode_ShoulderIk Copy = Node;  // the engine copies nodes: the rigs are shared, freed once
     CHECK(Copy.HasRig(0));
@@ -262,6 +274,19 @@ int main() {
 
     Module->ShutdownModule();
     CHECK(!FShoulderIkModule::IsLibraryReady());
+    // Shut down: the shared solvers are freed, none is built, a node gets no rig; rigs built before still answer.
+    CHECK(FShoulderIkModule::SharedSolver(SIK_INTERPOLATION_SEED_SQUAD, SIK_SIDE_RIGHT) == nullptr);
+    FAnimNode_ShoulderIk Late = MakeNode();
+    Late.InitializeBoneReferencesForTest(Body.Bones);
+    CHECK(!Late.HasRig(0) && !Late.HasRig(1));
+    {
+        FComponentSpacePoseContext Context(Body.Bones);
+        Context.Pose.SetLocals(Body.Bones.RefPose);
+        TArray<FBoneTransform> Out;
+        Node.RightAlpha = 1.0f;
+        Node.EvaluateSkeletalControl_AnyThread(Context, Out);
+        CHECK(Out.Num() == 4);
+    }
     delete Module;
     std::printf("anim node: %d checks, %d failed\n", checks, failures);
     return failures == 0 ? 0 : 1;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT OR Apache-2.0
 #include "AnimNode_ShoulderIk.h"
 
+#include "ShoulderIkModule.h"
+
 #include "shoulder_ik.h"
 
 DEFINE_LOG_CATEGORY_STATIC(LogShoulderIkNode, Log, All);
@@ -36,8 +38,15 @@ SikBone BoneOf(const FTransform& Pose) { return SikBone{ToSik(Pose.GetRotation()
 
 FShoulderIkRigs::~FShoulderIkRigs()
 {
-    sik_rig_free(Rig[0]);
-    sik_rig_free(Rig[1]);
+    // Only rigs the library made: without them it may not be loaded (a
+    // delay-loaded DLL that was not found fails on its first call).
+    for (SikRig* Built : Rig)
+    {
+        if (Built != nullptr)
+        {
+            sik_rig_free(Built);
+        }
+    }
 }
 
 bool FAnimNode_ShoulderIk::HasRig(int32 Side) const
@@ -53,6 +62,11 @@ void FAnimNode_ShoulderIk::InitializeBoneReferences(const FBoneContainer& Requir
         Reference->Initialize(RequiredBones);
     }
     Rigs = MakeShared<FShoulderIkRigs>();
+    if (!FShoulderIkModule::IsLibraryReady())
+    {
+        UE_LOG(LogShoulderIkNode, Warning, TEXT("shoulder-ik: the library is not ready; the node stays inactive"));
+        return;
+    }
     if (!Chest.IsValidToEvaluate(RequiredBones))
     {
         return;
@@ -73,17 +87,19 @@ void FAnimNode_ShoulderIk::InitializeBoneReferences(const FBoneContainer& Requir
         Desc.clavicle = BoneOf(ComponentSpaceRefPose(RequiredBones, Arms[Side][0]->GetCompactPoseIndex(RequiredBones)));
         Desc.upper_arm = BoneOf(ComponentSpaceRefPose(RequiredBones, Arms[Side][1]->GetCompactPoseIndex(RequiredBones)));
         Desc.elbow = ToSik(ComponentSpaceRefPose(RequiredBones, Arms[Side][2]->GetCompactPoseIndex(RequiredBones)).GetTranslation());
-        SikOptions Options = sik_options_default();
-        Options.interpolation = static_cast<uint32_t>(Interpolation);
-        Options.side = Side == 0 ? SIK_SIDE_RIGHT : SIK_SIDE_LEFT;
-        SikSolver* Solver = nullptr;
-        if (sik_solver_new(&Options, &Solver) != SIK_OK || sik_rig_new(Solver, &Desc, &Rigs->Rig[Side]) != SIK_OK)
+        const SikSolver* Solver =
+            FShoulderIkModule::SharedSolver(static_cast<uint32>(Interpolation), Side == 0 ? SIK_SIDE_RIGHT : SIK_SIDE_LEFT);
+        if (Solver == nullptr)
+        {
+            UE_LOG(LogShoulderIkNode, Warning, TEXT("shoulder-ik: %s side: no solver (the library is not ready)"),
+                   Side == 0 ? TEXT("right") : TEXT("left"));
+        }
+        else if (sik_rig_new(Solver, &Desc, &Rigs->Rig[Side]) != SIK_OK)
         {
             UE_LOG(LogShoulderIkNode, Warning, TEXT("shoulder-ik: %s side: %s"), Side == 0 ? TEXT("right") : TEXT("left"),
                    UTF8_TO_TCHAR(sik_last_error_message()));
             Rigs->Rig[Side] = nullptr;
         }
-        sik_solver_free(Solver);  // the rig keeps its own copy
     }
 }
 

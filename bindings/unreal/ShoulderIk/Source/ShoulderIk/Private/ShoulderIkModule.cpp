@@ -11,9 +11,15 @@
 
 DEFINE_LOG_CATEGORY_STATIC(LogShoulderIkModule, Log, All);
 
+#include <mutex>
+
 namespace
 {
 bool GLibraryReady = false;
+
+/** The shared solvers, by interpolation and side, and the lock they are built under. */
+std::mutex GSolversLock;
+SikSolver* GSolvers[3][2] = {};
 }
 
 void FShoulderIkModule::StartupModule()
@@ -52,7 +58,19 @@ void FShoulderIkModule::StartupModule()
 
 void FShoulderIkModule::ShutdownModule()
 {
-    GLibraryReady = false;
+    {
+        // Before the library goes: the rigs built on them keep their own references.
+        std::lock_guard<std::mutex> Lock(GSolversLock);
+        for (auto& BySide : GSolvers)
+        {
+            for (SikSolver*& Solver : BySide)
+            {
+                sik_solver_free(Solver);
+                Solver = nullptr;
+            }
+        }
+        GLibraryReady = false;
+    }
 #if PLATFORM_WINDOWS
     if (LibraryHandle != nullptr)
     {
@@ -63,5 +81,26 @@ void FShoulderIkModule::ShutdownModule()
 }
 
 bool FShoulderIkModule::IsLibraryReady() { return GLibraryReady; }
+
+const SikSolver* FShoulderIkModule::SharedSolver(uint32 Interpolation, uint32 Side)
+{
+    if (Interpolation >= 3 || Side >= 2)
+    {
+        return nullptr;
+    }
+    std::lock_guard<std::mutex> Lock(GSolversLock);
+    SikSolver*& Solver = GSolvers[Interpolation][Side];
+    if (Solver == nullptr && GLibraryReady)
+    {
+        SikOptions Options = sik_options_default();
+        Options.interpolation = Interpolation;
+        Options.side = Side;
+        if (sik_solver_new(&Options, &Solver) != SIK_OK)
+        {
+            Solver = nullptr;
+        }
+    }
+    return Solver;
+}
 
 IMPLEMENT_MODULE(FShoulderIkModule, ShoulderIk)

@@ -428,6 +428,7 @@ def register():
 
 def unregister():
     live.unregister()
+    rigging.release_solvers()
     del bpy.types.Object.shoulder_ik
     for cls in reversed(_CLASSES):
         bpy.utils.unregister_class(cls)

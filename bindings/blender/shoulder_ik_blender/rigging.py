@@ -59,6 +59,30 @@ class RigError(Exception):
 # then leaves the pose alone, so that the bake reads the animation itself.
 baking = 0
 
+# One solver per interpolation and side for every rig: building one fits its
+# fast paths (tens of milliseconds), a rig takes microseconds and keeps its
+# own reference to the solver's data, so the live preview's rigs, rebuilt on
+# every change of a setting, and a bake of many armatures build none again.
+# Closed when the add-on is unregistered.
+_solvers = {}
+
+
+def shared_solver(interpolation, side):
+    """The solver every rig of ``interpolation`` (a ``sik.Interpolation``)
+    and ``side`` is built on, made on first use."""
+    key = (int(interpolation), int(side))
+    solver = _solvers.get(key)
+    if solver is None:
+        solver = _solvers[key] = sik.Solver(interpolation=interpolation, side=side)
+    return solver
+
+
+def release_solvers():
+    """Closes the shared solvers (rigs built on them keep working)."""
+    for solver in _solvers.values():
+        solver.close()
+    _solvers.clear()
+
 # What the live preview wrote: {(armature name, bone name): (rotation
 # property, its value before, the value written)}. The animation sets an
 # animated bone again on every frame change, but a bone without keys keeps
@@ -300,8 +324,7 @@ class SideRig:
         self._scapula_rest = _rest_in_parent(rest[bones.scapula]) if bones.scapula else None
         self._clavicle_parent = rest[bones.clavicle].parent.name if rest[bones.clavicle].parent else None
         try:
-            with sik.Solver(interpolation=method, side=side) as solver:
-                self._rig = sik.Rig(solver, desc)
+            self._rig = sik.Rig(shared_solver(method, side), desc)
         except sik.ShoulderIkError as error:
             raise RigError("%s: %s" % (bones.upper_arm, error.message)) from None
 

@@ -287,6 +287,32 @@ class AddonTest(unittest.TestCase):
         obj.shoulder_ik.all_actions = True
         self.assertEqual(bpy.ops.shoulder_ik.bake(), {"FINISHED"})
 
+    def test_rigs_share_one_solver_per_interpolation_and_side(self):
+        obj = build_armature("Shared")
+        configure(obj)
+        first, second = addon.sides_of(obj), addon.sides_of(obj)
+        try:
+            solvers = dict(rigging._solvers)
+            self.assertEqual(len(solvers), 2)  # the right and the left side's, once
+            self.assertIs(rigging.shared_solver(sik.Interpolation.SEED_SQUAD, sik.Side.RIGHT),
+                          solvers[(int(sik.Interpolation.SEED_SQUAD), int(sik.Side.RIGHT))])
+            obj.shoulder_ik.interpolation = "SLERP"
+            third = addon.sides_of(obj)
+            self.assertEqual(len(rigging._solvers), 4)
+            for side in third:
+                side.close()
+            rigging.release_solvers()
+            self.assertEqual(rigging._solvers, {})
+            # Rigs built before keep answering; the next rig builds its solver again.
+            self.assertEqual(rigging.bake(bpy.context.scene, first, range(1, 3)), 2)
+            again = addon.sides_of(obj)
+            self.assertEqual(len(rigging._solvers), 2)
+            for side in again:
+                side.close()
+        finally:
+            for side in first + second:
+                side.close()
+
     def test_bake_into_new_actions(self):
         obj = build_armature("Copies")
         animate(obj, arm_directions(6))

@@ -50,7 +50,28 @@ for target in x86_64-unknown-linux-gnu aarch64-unknown-linux-gnu x86_64-pc-windo
         cmake -S ffi_tests -B "$build/platforms/$target-ffi" "${toolchain[@]}" \
             -DCMAKE_PREFIX_PATH="$build/dist/$target" -DSIK_TEST_PKGCONFIG=OFF >/dev/null
         cmake --build "$build/platforms/$target-ffi" -j "$jobs"
+        if [ "$target" = x86_64-pc-windows-gnu ]; then
+            # One Wine server for the whole suite, kept until it ends: a server
+            # exits a few seconds after its last client, and under load a test
+            # started just then failed to connect ("wine client error:
+            # recvmsg: Connection reset by peer", 0.01 s, seen once). The
+            # server needs the prefix's folder; wineboot then fills the prefix
+            # and starts Wine's services with no output of a test open (a
+            # service started by a test holds the test's output open for as
+            # long as the server lives, and ctest waits for it). The suite
+            # then also runs a little faster (6.7-7.4 s from 8.3-9.8 s here).
+            wineserver=$(command -v wineserver || echo /usr/lib/wine/wineserver)
+            wine=$(command -v wine64 || echo /usr/lib/wine/wine64)
+            mkdir -p "${WINEPREFIX:-$HOME/.wine}"
+            "$wineserver" -p </dev/null >/dev/null 2>&1 || true
+            trap '"$wineserver" -k >/dev/null 2>&1 || true' EXIT
+            "$wine" wineboot --init </dev/null >/dev/null 2>&1 || true
+        fi
         (cd "$build/platforms/$target-ffi" && ctest --output-on-failure -j "$jobs")
+        if [ "$target" = x86_64-pc-windows-gnu ]; then
+            "$wineserver" -k >/dev/null 2>&1 || true
+            trap - EXIT
+        fi
     fi
 done
 # Engine packages with the binaries where the engines look for them.

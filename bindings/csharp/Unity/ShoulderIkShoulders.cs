@@ -19,7 +19,9 @@ namespace ShoulderIk
     /// library in the character's own space (its root transform's), in
     /// Unity axes; the library converts them.
     /// Runs early in LateUpdate (execution order -50), so that hand IK that
-    /// runs after it sees the new shoulders.
+    /// runs later in LateUpdate sees the new shoulders. Animation Rigging's
+    /// constraints and the Animator's IK pass run before any LateUpdate:
+    /// with them, use ShoulderIkConstraint in the Rig instead.
     /// </summary>
     [DisallowMultipleComponent]
     [DefaultExecutionOrder(-50)]

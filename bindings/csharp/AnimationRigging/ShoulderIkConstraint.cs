@@ -190,12 +190,8 @@ namespace ShoulderIk
         /// </summary>
         public bool FindHumanoidBones()
         {
-            Animator animator = GetComponentInParent<Animator>();
-            if (animator == null || !animator.isHuman) return false;
-            bool right = m_Data.side == Side.Right;
-            Transform clavicle = animator.GetBoneTransform(right ? HumanBodyBones.RightShoulder : HumanBodyBones.LeftShoulder);
-            Transform upperArm = animator.GetBoneTransform(right ? HumanBodyBones.RightUpperArm : HumanBodyBones.LeftUpperArm);
-            Transform forearm = animator.GetBoneTransform(right ? HumanBodyBones.RightLowerArm : HumanBodyBones.LeftLowerArm);
+            Transform clavicle, upperArm, forearm;
+            UnityRigs.HumanoidArm(GetComponentInParent<Animator>(), m_Data.side, out clavicle, out upperArm, out forearm);
             if (clavicle == null || clavicle.parent == null || upperArm == null || forearm == null) return false;
 #if UNITY_EDITOR
             UnityEditor.Undo.RecordObject(this, "Find Humanoid Bones");

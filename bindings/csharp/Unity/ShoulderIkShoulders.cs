@@ -96,9 +96,11 @@ namespace ShoulderIk
                 bool right = index == 0;
                 if (!(right ? rightSide : leftSide)) continue;
                 Arm arm = arms[index];
-                arm.Clavicle = Pick(right ? rightClavicle : leftClavicle, source, right ? HumanBodyBones.RightShoulder : HumanBodyBones.LeftShoulder);
-                arm.UpperArm = Pick(right ? rightUpperArm : leftUpperArm, source, right ? HumanBodyBones.RightUpperArm : HumanBodyBones.LeftUpperArm);
-                arm.Forearm = Pick(right ? rightForearm : leftForearm, source, right ? HumanBodyBones.RightLowerArm : HumanBodyBones.LeftLowerArm);
+                Transform avatarClavicle, avatarUpperArm, avatarForearm;
+                UnityRigs.HumanoidArm(source, right ? Side.Right : Side.Left, out avatarClavicle, out avatarUpperArm, out avatarForearm);
+                arm.Clavicle = Pick(right ? rightClavicle : leftClavicle, avatarClavicle);
+                arm.UpperArm = Pick(right ? rightUpperArm : leftUpperArm, avatarUpperArm);
+                arm.Forearm = Pick(right ? rightForearm : leftForearm, avatarForearm);
                 arm.Thorax = chest != null ? chest : (arm.Clavicle != null ? arm.Clavicle.parent : null);
                 if (arm.Thorax == null || arm.Clavicle == null || arm.UpperArm == null || arm.Forearm == null)
                 {
@@ -165,10 +167,10 @@ namespace ShoulderIk
             foreach (Arm arm in arms) arm.Release();
         }
 
-        static Transform Pick(Transform given, Animator source, HumanBodyBones bone)
+        /// <summary>The bone given in the component's field, else the avatar's.</summary>
+        static Transform Pick(Transform given, Transform avatar)
         {
-            if (given != null) return given;
-            return source != null && source.isHuman ? source.GetBoneTransform(bone) : null;
+            return given != null ? given : avatar;
         }
     }
 }

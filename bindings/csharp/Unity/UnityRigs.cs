@@ -67,6 +67,21 @@ namespace ShoulderIk
             return desc;
         }
 
+        /// <summary>
+        /// A Humanoid avatar's arm bones of a side: the clavicle (Unity's
+        /// "shoulder"), the upper arm and the lower arm; null without a
+        /// Humanoid Animator, or where the avatar has no such bone.
+        /// </summary>
+        public static void HumanoidArm(Animator animator, Side side,
+                                       out Transform clavicle, out Transform upperArm, out Transform forearm)
+        {
+            bool human = animator != null && animator.isHuman;
+            bool right = side == Side.Right;
+            clavicle = human ? animator.GetBoneTransform(right ? HumanBodyBones.RightShoulder : HumanBodyBones.LeftShoulder) : null;
+            upperArm = human ? animator.GetBoneTransform(right ? HumanBodyBones.RightUpperArm : HumanBodyBones.LeftUpperArm) : null;
+            forearm = human ? animator.GetBoneTransform(right ? HumanBodyBones.RightLowerArm : HumanBodyBones.LeftLowerArm) : null;
+        }
+
         static Bone BoneOf(Transform root, Transform bone)
         {
             Quaternion rotation = Quaternion.Inverse(root.rotation) * bone.rotation;

@@ -13,8 +13,6 @@ using static Checks;
 
 static class ShoulderIkConstraintTests
 {
-    static bool Same(Quaternion a, Quaternion b) { return a.x == b.x && a.y == b.y && a.z == b.z && a.w == b.w; }
-
     /// <summary>A side's constraint on its own GameObject under the character (as in a Rig), bones from the avatar.</summary>
     static ShoulderIkConstraint Constraint(Humanoid body, int side)
     {

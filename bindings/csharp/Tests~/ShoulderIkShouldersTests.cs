@@ -87,7 +87,7 @@ static class ShoulderIkShouldersTests
         Call(shoulders, "LateUpdate");
         Quaternion[] after = { body.Clavicle[0].localRotation, body.UpperArm[0].localRotation, body.Clavicle[1].localRotation, body.UpperArm[1].localRotation };
         bool same = true;
-        for (int k = 0; k < 4; k++) same &= before[k].x == after[k].x && before[k].y == after[k].y && before[k].z == after[k].z && before[k].w == after[k].w;
+        for (int k = 0; k < 4; k++) same &= Same(before[k], after[k]);
         Check(same, kind + ": weight 0 leaves the animation untouched");
 
         // Half weight: between the animation's clavicle and the data's.
@@ -109,8 +109,7 @@ static class ShoulderIkShouldersTests
         Quaternion animatedAfter = body.Clavicle[0].localRotation;
         Call(shoulders, "LateUpdate");
         Quaternion now = body.Clavicle[0].localRotation;
-        Check(now.x == animatedAfter.x && now.y == animatedAfter.y && now.z == animatedAfter.z && now.w == animatedAfter.w,
-              kind + ": nothing written once destroyed");
+        Check(Same(now, animatedAfter), kind + ": nothing written once destroyed");
     }
 
     static int Main()

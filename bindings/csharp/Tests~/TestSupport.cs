@@ -18,6 +18,9 @@ static class Checks
         if (!ok) { Failures++; Console.Error.WriteLine("FAILED: " + what); }
     }
 
+    /// <summary>Whether two rotations are the same bit for bit (component by component).</summary>
+    public static bool Same(Quaternion a, Quaternion b) { return a.x == b.x && a.y == b.y && a.z == b.z && a.w == b.w; }
+
     /// <summary>Calls a Unity message method (private, as Unity finds them by name).</summary>
     public static void Call(object target, string method)
     {

@@ -91,8 +91,8 @@ void FAnimNode_ShoulderIk::InitializeBoneReferences(const FBoneContainer& Requir
             FShoulderIkModule::SharedSolver(static_cast<uint32>(Interpolation), Side == 0 ? SIK_SIDE_RIGHT : SIK_SIDE_LEFT);
         if (Solver == nullptr)
         {
-            UE_LOG(LogShoulderIkNode, Warning, TEXT("shoulder-ik: %s side: no solver (the library is not ready)"),
-                   Side == 0 ? TEXT("right") : TEXT("left"));
+            UE_LOG(LogShoulderIkNode, Warning, TEXT("shoulder-ik: %s side: no solver for interpolation %d"),
+                   Side == 0 ? TEXT("right") : TEXT("left"), static_cast<int32>(Interpolation));
         }
         else if (sik_rig_new(Solver, &Desc, &Rigs->Rig[Side]) != SIK_OK)
         {

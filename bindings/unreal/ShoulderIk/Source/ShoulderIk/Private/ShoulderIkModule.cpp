@@ -65,8 +65,14 @@ void FShoulderIkModule::ShutdownModule()
         {
             for (SikSolver*& Solver : BySide)
             {
-                sik_solver_free(Solver);
-                Solver = nullptr;
+                // Only solvers the library made: without them it may not be
+                // loaded (a delay-loaded DLL that was not found fails on its
+                // first call).
+                if (Solver != nullptr)
+                {
+                    sik_solver_free(Solver);
+                    Solver = nullptr;
+                }
             }
         }
         GLibraryReady = false;
@@ -95,10 +101,7 @@ const SikSolver* FShoulderIkModule::SharedSolver(uint32 Interpolation, uint32 Si
         SikOptions Options = sik_options_default();
         Options.interpolation = Interpolation;
         Options.side = Side;
-        if (sik_solver_new(&Options, &Solver) != SIK_OK)
-        {
-            Solver = nullptr;
-        }
+        sik_solver_new(&Options, &Solver);  // written only on success: nullptr otherwise
     }
     return Solver;
 }

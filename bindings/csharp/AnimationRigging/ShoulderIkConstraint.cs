@@ -29,6 +29,8 @@ namespace ShoulderIk
         [NotKeyable, SerializeField] Side m_Side;
         [Tooltip("How the measured table is interpolated.")]
         [NotKeyable, SerializeField] Interpolation m_Interpolation;
+        [Tooltip("The reference pose from the avatar's skeleton (safe to build mid-animation); without the bones in the avatar, or off: the pose held at the first build.")]
+        [NotKeyable, SerializeField] bool m_BindPoseFromAvatar;
 
         public Transform chest { get { return m_Chest; } set { m_Chest = value; } }
         public Transform clavicle { get { return m_Clavicle; } set { m_Clavicle = value; } }
@@ -36,6 +38,7 @@ namespace ShoulderIk
         public Transform forearm { get { return m_Forearm; } set { m_Forearm = value; } }
         public Side side { get { return m_Side; } set { m_Side = value; } }
         public Interpolation interpolation { get { return m_Interpolation; } set { m_Interpolation = value; } }
+        public bool bindPoseFromAvatar { get { return m_BindPoseFromAvatar; } set { m_BindPoseFromAvatar = value; } }
 
         /// <summary>Every bone set, each below the one before it.</summary>
         bool IAnimationJobData.IsValid()
@@ -53,6 +56,7 @@ namespace ShoulderIk
             m_Forearm = null;
             m_Side = Side.Right;
             m_Interpolation = Interpolation.SeedSquad;
+            m_BindPoseFromAvatar = true;
         }
     }
 
@@ -108,10 +112,12 @@ namespace ShoulderIk
 
     /// <summary>
     /// Builds the job when the Rig Builder builds its graph: the rig's
-    /// reference pose is the pose the bones hold the first time it does (as
-    /// imported, before the Animator's first update, when the Rig Builder is
-    /// enabled with the character), kept by the constraint for every later
-    /// build (a Rig Builder enabled again mid-animation, a rebind), until
+    /// reference pose is the avatar's (the pose its skeleton was configured
+    /// in) where the data asks for it and the avatar has the bones, else the
+    /// pose the bones hold the first time it builds (as imported, before the
+    /// Animator's first update, when the Rig Builder is enabled with the
+    /// character); kept by the constraint for every later build (a Rig
+    /// Builder enabled again mid-animation, a rebind), until
     /// ShoulderIkConstraint.ForgetReferencePose. Keeps each job's rig alive
     /// until the job is destroyed. Called on the main thread.
     /// </summary>
@@ -129,15 +135,21 @@ namespace ShoulderIk
             job.clavicle = ReadWriteTransformHandle.Bind(animator, data.clavicle);
             job.upperArm = ReadWriteTransformHandle.Bind(animator, data.upperArm);
             ShoulderIkConstraint owner = component as ShoulderIkConstraint;
-            RigDesc reference = owner != null && owner.referencePose.HasValue
-                ? owner.referencePose.Value
+            RigDesc? kept = owner != null ? owner.referencePose : null;
+            RigDesc? avatarPose = !kept.HasValue && data.bindPoseFromAvatar
+                ? UnityRigs.AvatarPose(animator, data.chest, data.clavicle, data.upperArm, data.forearm) : null;
+            RigDesc reference = kept.HasValue ? kept.Value : avatarPose.HasValue ? avatarPose.Value
                 : UnityRigs.CurrentPose(animator.transform, data.chest, data.clavicle, data.upperArm, data.forearm);
             try
             {
                 Rig rig = new Rig(UnityRigs.SharedSolver(data.side, data.interpolation), reference);
                 job.rig = rig.Unmanaged;
                 rigs.Add(job.rig, rig);
-                if (owner != null) owner.referencePose = reference;
+                if (owner != null && !kept.HasValue)
+                {
+                    owner.referencePose = reference;
+                    owner.referencePoseSource = avatarPose.HasValue ? BindPoseSource.Avatar : BindPoseSource.CurrentPose;
+                }
             }
             catch (ShoulderIkException e)
             {
@@ -170,15 +182,20 @@ namespace ShoulderIk
     [AddComponentMenu("Animation Rigging/shoulder-ik Shoulder Constraint")]
     public class ShoulderIkConstraint : RigConstraint<ShoulderIkConstraintJob, ShoulderIkConstraintData, ShoulderIkConstraintJobBinder>
     {
-        /// <summary>The reference pose its first build captured (character space), kept for later builds.</summary>
+        /// <summary>The reference pose its first build took (character space), kept for later builds.</summary>
         internal RigDesc? referencePose;
+        internal BindPoseSource referencePoseSource;
 
-        /// <summary>Whether a build has captured the reference pose.</summary>
+        /// <summary>Whether a build has taken the reference pose.</summary>
         public bool HasReferencePose { get { return referencePose.HasValue; } }
 
+        /// <summary>Where the kept reference pose came from (None before a build has taken one).</summary>
+        public BindPoseSource ReferencePoseSource { get { return referencePose.HasValue ? referencePoseSource : BindPoseSource.None; } }
+
         /// <summary>
-        /// Lets the next build of the Rig Builder capture the reference pose
-        /// again (call it while the character holds it, before that build).
+        /// Lets the next build of the Rig Builder take the reference pose
+        /// again (from the avatar, or, without it, the pose held then: call
+        /// it while the character holds its reference pose, before that build).
         /// </summary>
         public void ForgetReferencePose() { referencePose = null; }
 

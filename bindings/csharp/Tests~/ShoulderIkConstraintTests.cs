@@ -31,6 +31,65 @@ static class ShoulderIkConstraintTests
         foreach (IAnimationJob job in jobs) job.ProcessAnimation(default(AnimationStream));
     }
 
+    /// <summary>
+    /// The worst difference (radians) between a character's bones under the
+    /// jobs and a twin's under the component, over the clip.
+    /// </summary>
+    static double WorstAgainstTwin(Humanoid body, IAnimationJob[] jobs, Humanoid twin, ShoulderIkShoulders component)
+    {
+        double worst = 0;
+        foreach (var frame in TestHumanoid.Clip())
+        {
+            twin.Pose(frame.Item1, frame.Item2);
+            Call(component, "LateUpdate");
+            body.Pose(frame.Item1, frame.Item2);
+            Evaluate(jobs);
+            for (int side = 0; side < 2; side++)
+            {
+                worst = Math.Max(worst, TestHumanoid.Rad(body.Clavicle[side].rotation, twin.Clavicle[side].rotation));
+                worst = Math.Max(worst, TestHumanoid.Rad(body.UpperArm[side].rotation, twin.UpperArm[side].rotation));
+            }
+        }
+        return worst;
+    }
+
+    /// <summary>
+    /// A Rig Builder first enabled mid-animation: with the avatar's pose the
+    /// jobs move the bones as a twin's component enabled at the bind; with
+    /// the pose held then (the option off) they do not.
+    /// </summary>
+    static void AvatarReferencePose()
+    {
+        var twin = new Humanoid(true, armature: true);
+        var component = twin.Root.AddComponent<ShoulderIkShoulders>();
+        Call(component, "OnEnable");
+        foreach (bool fromAvatar in new[] { true, false })
+        {
+            var body = new Humanoid(true, armature: true);
+            body.Animator.avatar = body.AvatarOfCurrentPose();
+            ShoulderIkConstraint[] constraints = { Constraint(body, 0), Constraint(body, 1) };
+            foreach (var constraint in constraints) constraint.data.bindPoseFromAvatar = fromAvatar;
+            body.Pose(TestHumanoid.Direction(65, 40), 3f);
+            IAnimationJob[] jobs = { constraints[0].CreateJob(body.Animator), constraints[1].CreateJob(body.Animator) };
+            BindPoseSource expected = fromAvatar ? BindPoseSource.Avatar : BindPoseSource.CurrentPose;
+            Check(constraints[0].ReferencePoseSource == expected && constraints[1].ReferencePoseSource == expected,
+                  "built mid-animation, the reference pose from " + expected);
+            double worst = WorstAgainstTwin(body, jobs, twin, component);
+            if (fromAvatar)
+            {
+                Check(worst < 1e-5, "built mid-animation from the avatar's pose, the bones move as the twin's (" + worst + " rad)");
+                Console.WriteLine("animation rigging, avatar reference pose: built mid-animation, bones within " +
+                                  worst.ToString("E1") + " rad of a twin's enabled at the bind");
+            }
+            else
+            {
+                Check(worst > 1e-2, "built mid-animation from the pose held, the bones are not the twin's (" + worst + " rad)");
+            }
+            foreach (var job in jobs) constraints[0].DestroyJob(job);
+        }
+        Call(component, "OnDestroy");
+    }
+
     static int Main()
     {
         // Shared solvers: one per side and interpolation.
@@ -55,6 +114,8 @@ static class ShoulderIkConstraintTests
         IAnimationJob[] jobs = { constraints[0].CreateJob(body.Animator), constraints[1].CreateJob(body.Animator) };
         Check(ShoulderIkConstraintJobBinder.LiveRigs == liveBefore + 2 && Debug.Warnings.Count == 0,
               "each job has its rig, no warning (" + string.Join("; ", Debug.Warnings) + ")");
+        Check(constraints[0].data.bindPoseFromAvatar && constraints[0].ReferencePoseSource == BindPoseSource.CurrentPose,
+              "without an avatar, the pose held at the first build");
 
         // The reference pose replays.
         body.Pose(TestHumanoid.Direction(90, 0), 0f);
@@ -166,6 +227,8 @@ static class ShoulderIkConstraintTests
         Check(Debug.Warnings.Count == 1, "the context menu warns when it finds no bones");
 
         Call(component, "OnDestroy");
+        AvatarReferencePose();
+        Check(ShoulderIkConstraintJobBinder.LiveRigs == liveBefore, "every job's rig freed");
         Console.WriteLine("animation rigging constraint: " + Count + " checks, " + Failures + " failed");
         return Failures == 0 ? 0 : 1;
     }

@@ -112,10 +112,87 @@ static class ShoulderIkShouldersTests
         Check(Same(now, animatedAfter), kind + ": nothing written once destroyed");
     }
 
+    /// <summary>The worst difference (radians) between two characters' clavicles and upper arms over the clip.</summary>
+    static double WorstOverClip(Humanoid a, ShoulderIkShoulders onA, Humanoid b, ShoulderIkShoulders onB)
+    {
+        double worst = 0;
+        foreach (var frame in TestHumanoid.Clip())
+        {
+            a.Pose(frame.Item1, frame.Item2);
+            b.Pose(frame.Item1, frame.Item2);
+            Call(onA, "LateUpdate");
+            Call(onB, "LateUpdate");
+            for (int side = 0; side < 2; side++)
+            {
+                worst = Math.Max(worst, TestHumanoid.Rad(a.Clavicle[side].rotation, b.Clavicle[side].rotation));
+                worst = Math.Max(worst, TestHumanoid.Rad(a.UpperArm[side].rotation, b.UpperArm[side].rotation));
+            }
+        }
+        return worst;
+    }
+
+    /// <summary>
+    /// Switched on mid-animation, the component takes the avatar's pose as
+    /// the bind pose: it then moves the bones as a twin enabled at the bind
+    /// does, where one that takes the pose held then does not.
+    /// </summary>
+    static void AvatarBindPose()
+    {
+        // The twin: enabled before the first animated frame (the pose held is the bind).
+        var twin = new Humanoid(true, armature: true);
+        var onTwin = twin.Root.AddComponent<ShoulderIkShoulders>();
+        Call(onTwin, "OnEnable");
+        Check(onTwin.BindPoseOf(Side.Right) == BindPoseSource.CurrentPose && onTwin.BindPoseOf(Side.Left) == BindPoseSource.CurrentPose,
+              "without an avatar, the pose held on enable");
+
+        Vector3 playing = TestHumanoid.Direction(65, 40);
+        var late = new Humanoid(true, armature: true);
+        late.Animator.avatar = late.AvatarOfCurrentPose();
+        late.Pose(playing, 3f);
+        var onLate = late.Root.AddComponent<ShoulderIkShoulders>();
+        Debug.Warnings.Clear();
+        Call(onLate, "OnEnable");
+        Check(onLate.IsReady && Debug.Warnings.Count == 0, "enabled mid-animation: ready, no warning");
+        Check(onLate.BindPoseOf(Side.Right) == BindPoseSource.Avatar && onLate.BindPoseOf(Side.Left) == BindPoseSource.Avatar,
+              "with an avatar, its pose");
+        double avatarWorst = WorstOverClip(late, onLate, twin, onTwin);
+        Check(avatarWorst < 1e-5, "enabled mid-animation with the avatar's pose, the bones move as the twin's (" + avatarWorst + " rad)");
+
+        // The pose held then instead (the option off): the arm's direction at
+        // enable is taken for the rest pose's, and the clavicles differ.
+        var naive = new Humanoid(true, armature: true);
+        naive.Animator.avatar = naive.AvatarOfCurrentPose();
+        naive.Pose(playing, 3f);
+        var onNaive = naive.Root.AddComponent<ShoulderIkShoulders>();
+        onNaive.bindPoseFromAvatar = false;
+        Call(onNaive, "OnEnable");
+        Check(onNaive.BindPoseOf(Side.Right) == BindPoseSource.CurrentPose, "the option off: the pose held on enable");
+        double naiveWorst = WorstOverClip(naive, onNaive, twin, onTwin);
+        Check(naiveWorst > 1e-2, "the pose held mid-animation is not the bind (" + naiveWorst + " rad from the twin)");
+
+        // An avatar without the right forearm: that side falls back to the pose held.
+        var partial = new Humanoid(true, armature: true);
+        partial.Animator.avatar = partial.AvatarOfCurrentPose("RightLowerArm");
+        var onPartial = partial.Root.AddComponent<ShoulderIkShoulders>();
+        Call(onPartial, "OnEnable");
+        Check(onPartial.BindPoseOf(Side.Right) == BindPoseSource.CurrentPose && onPartial.BindPoseOf(Side.Left) == BindPoseSource.Avatar,
+              "a bone missing from the avatar: that side takes the pose held");
+        double partialWorst = WorstOverClip(partial, onPartial, twin, onTwin);
+        Check(partialWorst < 1e-5, "enabled at the bind, both sources agree (" + partialWorst + " rad)");
+
+        // CaptureBindPose takes the pose held, avatar or not.
+        Check(onPartial.CaptureBindPose() && onPartial.BindPoseOf(Side.Left) == BindPoseSource.CurrentPose,
+              "CaptureBindPose takes the pose held");
+        Console.WriteLine("avatar bind pose: enabled mid-animation, bones within " + avatarWorst.ToString("E1") +
+                          " rad of a twin enabled at the bind (the pose held instead: " + naiveWorst.ToString("F3") + " rad)");
+        foreach (var component in new[] { onTwin, onLate, onNaive, onPartial }) Call(component, "OnDestroy");
+    }
+
     static int Main()
     {
         Run(true);
         Run(false);
+        AvatarBindPose();
         // A side whose bones are missing stays off with a warning.
         var bare = new GameObject("Bare");
         bare.AddComponent<Animator>();

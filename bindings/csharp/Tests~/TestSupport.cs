@@ -79,7 +79,11 @@ static class TestHumanoid
     }
 }
 
-/// <summary>A humanoid in T-pose, its root turned and moved in the world, every bone with its own axes.</summary>
+/// <summary>
+/// A humanoid in T-pose, its root turned and moved in the world, every bone
+/// with its own axes; optionally below an armature turned and scaled as a
+/// Blender or Mixamo file's is (−90° about x, 1/100).
+/// </summary>
 sealed class Humanoid
 {
     public GameObject Root;
@@ -90,23 +94,32 @@ sealed class Humanoid
     public Quaternion ChestBindModel, SpineBindLocal;
     /// <summary>The thorax's turn since the bind, this frame (character space).</summary>
     public Quaternion ThoraxChange = Quaternion.identity;
+    /// <summary>Every transform below the root, parents first.</summary>
+    public readonly List<Transform> Bones = new List<Transform>();
 
     Transform Bone(string name, Transform parent, Vector3 modelPosition, Quaternion modelAxes)
     {
         var bone = new GameObject(name).transform;
+        Bones.Add(bone);
         bone.parent = parent;
         bone.position = Root.transform.rotation * modelPosition + Root.transform.position;
         bone.rotation = Root.transform.rotation * modelAxes;
         return bone;
     }
 
-    public Humanoid(bool humanoidAvatar)
+    public Humanoid(bool humanoidAvatar, bool armature = false)
     {
         Root = new GameObject("Character");
         Root.transform.position = new Vector3(3f, 0f, -2f);
         Root.transform.rotation = Quaternion.AngleAxis(30f, new Vector3(0, 1, 0));
         Animator = Root.AddComponent<Animator>();
-        var hips = Bone("Hips", Root.transform, new Vector3(0, 1.0f, 0), Quaternion.AngleAxis(90f, new Vector3(1, 0, 0)));
+        Transform top = Root.transform;
+        if (armature)
+        {
+            top = Bone("Armature", Root.transform, Vector3.zero, Quaternion.AngleAxis(-90f, new Vector3(1, 0, 0)));
+            top.localScale = new Vector3(0.01f, 0.01f, 0.01f);
+        }
+        var hips = Bone("Hips", top, new Vector3(0, 1.0f, 0), Quaternion.AngleAxis(90f, new Vector3(1, 0, 0)));
         Spine = Bone("Spine", hips, new Vector3(0, 1.1f, 0), Quaternion.AngleAxis(-90f, new Vector3(0, 0, 1)));
         var chest = Bone("Chest", Spine, new Vector3(0, 1.25f, 0.01f), Quaternion.AngleAxis(-90f, new Vector3(0, 0, 1)));
         UpperChest = Bone("UpperChest", chest, new Vector3(0, 1.4f, 0.02f), Quaternion.AngleAxis(-85f, new Vector3(0, 0, 1)));
@@ -136,6 +149,20 @@ sealed class Humanoid
             Animator.bones[HumanBodyBones.RightLowerArm] = Forearm[0];
             Animator.bones[HumanBodyBones.LeftLowerArm] = Forearm[1];
         }
+    }
+
+    /// <summary>
+    /// An avatar whose skeleton is the pose every bone holds now (the root's
+    /// entry first, as an imported model's), but the bones named in `leaveOut`.
+    /// </summary>
+    public Avatar AvatarOfCurrentPose(params string[] leaveOut)
+    {
+        var skeleton = new List<SkeletonBone>();
+        skeleton.Add(new SkeletonBone { name = Root.name, position = Root.transform.localPosition, rotation = Root.transform.localRotation, scale = Vector3.one });
+        foreach (Transform bone in Bones)
+            if (Array.IndexOf(leaveOut, bone.name) < 0)
+                skeleton.Add(new SkeletonBone { name = bone.name, position = bone.localPosition, rotation = bone.localRotation, scale = bone.localScale });
+        return new Avatar { humanDescription = new HumanDescription { skeleton = skeleton.ToArray() } };
     }
 
     /// <summary>

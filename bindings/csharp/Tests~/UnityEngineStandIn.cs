@@ -4,7 +4,8 @@
 // code: the same names, signatures and conventions (Quaternion(x, y, z, w),
 // Hamilton products, a left-handed y-up frame is only a convention of the
 // data), with Transform keeping world and local poses consistent through a
-// parent chain (no scale). Tests only: never part of the package.
+// parent chain (scale as Unity composes it where it is uniform), and an
+// avatar's skeleton. Tests only: never part of the package.
 using System;
 using System.Collections.Generic;
 
@@ -19,6 +20,8 @@ namespace UnityEngine
         public static Vector3 operator +(Vector3 a, Vector3 b) { return new Vector3(a.x + b.x, a.y + b.y, a.z + b.z); }
         public static Vector3 operator -(Vector3 a, Vector3 b) { return new Vector3(a.x - b.x, a.y - b.y, a.z - b.z); }
         public static Vector3 operator *(Vector3 a, float s) { return new Vector3(a.x * s, a.y * s, a.z * s); }
+        public static Vector3 Scale(Vector3 a, Vector3 b) { return new Vector3(a.x * b.x, a.y * b.y, a.z * b.z); }
+        internal static Vector3 Unscale(Vector3 a, Vector3 b) { return new Vector3(a.x / b.x, a.y / b.y, a.z / b.z); }
         public float magnitude { get { return (float)Math.Sqrt(x * x + y * y + z * z); } }
         public Vector3 normalized { get { float m = magnitude; return new Vector3(x / m, y / m, z / m); } }
         public static float Dot(Vector3 a, Vector3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
@@ -78,12 +81,19 @@ namespace UnityEngine
 
     public class Object
     {
-        public string name = "";
+        string objectName = "";
+        public virtual string name { get { return objectName; } set { objectName = value; } }
     }
 
     public class Component : Object
     {
         internal GameObject owner;
+        /// <summary>Its GameObject's name, as Unity's components have.</summary>
+        public override string name
+        {
+            get { return owner != null ? owner.name : base.name; }
+            set { if (owner != null) owner.name = value; else base.name = value; }
+        }
         public GameObject gameObject { get { return owner; } }
         public Transform transform { get { return owner.transform; } }
         public T GetComponent<T>() where T : Component { return owner.GetComponent<T>(); }
@@ -136,6 +146,11 @@ namespace UnityEngine
         Transform parentTransform;
         public Vector3 localPosition = Vector3.zero;
         public Quaternion localRotation = Quaternion.identity;
+        public Vector3 localScale = Vector3.one;
+        public Vector3 lossyScale
+        {
+            get { return parentTransform == null ? localScale : Vector3.Scale(parentTransform.lossyScale, localScale); }
+        }
 
         public Transform parent
         {
@@ -149,14 +164,21 @@ namespace UnityEngine
         }
         public Vector3 position
         {
-            get { return parentTransform == null ? localPosition : parentTransform.position + parentTransform.rotation * localPosition; }
+            get
+            {
+                return parentTransform == null ? localPosition
+                    : parentTransform.position + parentTransform.rotation * Vector3.Scale(parentTransform.lossyScale, localPosition);
+            }
             set
             {
                 localPosition = parentTransform == null ? value
-                    : Quaternion.Inverse(parentTransform.rotation) * (value - parentTransform.position);
+                    : Vector3.Unscale(Quaternion.Inverse(parentTransform.rotation) * (value - parentTransform.position), parentTransform.lossyScale);
             }
         }
-        public Vector3 InverseTransformPoint(Vector3 point) { return Quaternion.Inverse(rotation) * (point - position); }
+        public Vector3 InverseTransformPoint(Vector3 point)
+        {
+            return Vector3.Unscale(Quaternion.Inverse(rotation) * (point - position), lossyScale);
+        }
         /// <summary>Whether this transform is `parent` or below it.</summary>
         public bool IsChildOf(Transform parent)
         {
@@ -173,8 +195,29 @@ namespace UnityEngine
         RightHand = 18, UpperChest = 54,
     }
 
+    public struct SkeletonBone
+    {
+        public string name;
+        public Vector3 position;
+        public Quaternion rotation;
+        public Vector3 scale;
+    }
+
+    public struct HumanDescription
+    {
+        public SkeletonBone[] skeleton;
+    }
+
+    public class Avatar : Object
+    {
+        public bool isValid { get { return true; } }
+        public bool isHuman { get { return true; } }
+        public HumanDescription humanDescription;
+    }
+
     public class Animator : Behaviour
     {
+        public Avatar avatar;
         public readonly Dictionary<HumanBodyBones, Transform> bones = new Dictionary<HumanBodyBones, Transform>();
         public bool isHuman { get { return bones.Count > 0; } }
         public Transform GetBoneTransform(HumanBodyBones humanBoneId)

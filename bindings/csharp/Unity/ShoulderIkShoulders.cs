@@ -8,16 +8,20 @@ namespace ShoulderIk
 {
     /// <summary>
     /// Natural shoulders for a Humanoid (or any) character, on shoulder-ik's
-    /// rig mode. When enabled it captures the bind pose (the pose the
-    /// character holds then: the imported rest pose, before the Animator's
-    /// first update) or takes it from CaptureBindPose(); after the Animator,
-    /// each frame, it reads each upper arm's animated rotation, asks the rig
-    /// for the clavicle the data gives for that arm, and writes the clavicle's
-    /// rotation and the upper arm's (the upper arm keeps exactly its animated
-    /// orientation: the chain is closed). Bones come from the Humanoid avatar,
-    /// or from the fields below for generic rigs. Rotations cross to the
-    /// library in the character's own space (its root transform's), in
-    /// Unity axes; the library converts them.
+    /// rig mode. When first enabled it takes the bind pose from the
+    /// Animator's avatar (the pose its skeleton was configured in), so that
+    /// it may be switched on at any moment of the animation; a side whose
+    /// bones the avatar lacks (or with "Bind Pose From Avatar" off) takes the
+    /// pose the character holds then (the imported rest pose, before the
+    /// Animator's first update); CaptureBindPose() takes the pose held when
+    /// called. After the Animator, each frame, it reads each upper arm's
+    /// animated rotation, asks the rig for the clavicle the data gives for
+    /// that arm, and writes the clavicle's rotation and the upper arm's (the
+    /// upper arm keeps exactly its animated orientation: the chain is
+    /// closed). Bones come from the Humanoid avatar, or from the fields below
+    /// for generic rigs. Rotations cross to the library in the character's
+    /// own space (its root transform's), in Unity axes; the library converts
+    /// them.
     /// Runs early in LateUpdate (execution order -50), so that hand IK that
     /// runs later in LateUpdate sees the new shoulders. Animation Rigging's
     /// constraints and the Animator's IK pass run before any LateUpdate:
@@ -41,8 +45,10 @@ namespace ShoulderIk
         [Header("Method")]
         [Tooltip("How the measured table is interpolated (README, \"Interpolation\").")]
         public Interpolation interpolation = Interpolation.SeedSquad;
-        [Tooltip("Capture the bind pose when the component is enabled (else call CaptureBindPose).")]
+        [Tooltip("Build the rigs when the component is first enabled (else call CaptureBindPose).")]
         public bool captureOnEnable = true;
+        [Tooltip("On enable, the bind pose from the avatar's skeleton (safe to enable mid-animation); a side the avatar lacks, or off: the pose held on enable.")]
+        public bool bindPoseFromAvatar = true;
 
         [Header("Bones for generic rigs (empty: from the Humanoid avatar)")]
         [Tooltip("The bone the clavicles hang from (chest or upper chest). Empty: the right clavicle's parent.")]
@@ -63,14 +69,18 @@ namespace ShoulderIk
         }
 
         readonly Arm[] arms = { new Arm(), new Arm() };
+        readonly BindPoseSource[] sources = { BindPoseSource.None, BindPoseSource.None };
         bool captured;
 
         /// <summary>Whether a bind pose is captured and the rigs are ready.</summary>
         public bool IsReady { get { return captured; } }
 
+        /// <summary>Where a side's rig took its bind pose from (None: the side has no rig).</summary>
+        public BindPoseSource BindPoseOf(Side side) { return sources[side == Side.Right ? 0 : 1]; }
+
         void OnEnable()
         {
-            if (captureOnEnable && !captured) CaptureBindPose();
+            if (captureOnEnable && !captured) Build(bindPoseFromAvatar);
         }
 
         void OnDestroy()
@@ -87,6 +97,12 @@ namespace ShoulderIk
         /// </summary>
         public bool CaptureBindPose()
         {
+            return Build(false);
+        }
+
+        /// <summary>Builds both sides' rigs, each from the avatar's pose where asked and found, else the current pose.</summary>
+        bool Build(bool fromAvatar)
+        {
             ReleaseRigs();
             captured = false;
             Animator source = animator != null ? animator : GetComponent<Animator>();
@@ -96,6 +112,7 @@ namespace ShoulderIk
                 bool right = index == 0;
                 if (!(right ? rightSide : leftSide)) continue;
                 Arm arm = arms[index];
+                sources[index] = BindPoseSource.None;
                 Transform avatarClavicle, avatarUpperArm, avatarForearm;
                 UnityRigs.HumanoidArm(source, right ? Side.Right : Side.Left, out avatarClavicle, out avatarUpperArm, out avatarForearm);
                 arm.Clavicle = Pick(right ? rightClavicle : leftClavicle, avatarClavicle);
@@ -108,10 +125,14 @@ namespace ShoulderIk
                                      " side's chest, clavicle, upper arm or forearm bone is missing; that side stays off.");
                     continue;
                 }
+                RigDesc? avatarPose = fromAvatar
+                    ? UnityRigs.AvatarPose(source, arm.Thorax, arm.Clavicle, arm.UpperArm, arm.Forearm) : null;
+                RigDesc bind = avatarPose.HasValue ? avatarPose.Value
+                    : UnityRigs.CurrentPose(root, arm.Thorax, arm.Clavicle, arm.UpperArm, arm.Forearm);
                 try
                 {
-                    arm.Rig = UnityRigs.FromCurrentPose(root, arm.Thorax, arm.Clavicle, arm.UpperArm, arm.Forearm,
-                                                        right ? Side.Right : Side.Left, interpolation);
+                    arm.Rig = new Rig(UnityRigs.SharedSolver(right ? Side.Right : Side.Left, interpolation), bind);
+                    sources[index] = avatarPose.HasValue ? BindPoseSource.Avatar : BindPoseSource.CurrentPose;
                 }
                 catch (ShoulderIkException e)
                 {
@@ -165,6 +186,7 @@ namespace ShoulderIk
         void ReleaseRigs()
         {
             foreach (Arm arm in arms) arm.Release();
+            sources[0] = sources[1] = BindPoseSource.None;
         }
 
         /// <summary>The bone given in the component's field, else the avatar's.</summary>

@@ -1,11 +1,23 @@
 // SPDX-License-Identifier: MIT OR Apache-2.0
 // What the component and the Animation Rigging constraint share: one solver
-// per side and interpolation, and a rig from a character's current pose.
+// per side and interpolation, and a rig's reference pose from a character's
+// avatar or its current pose.
 using System.Collections.Generic;
 using UnityEngine;
 
 namespace ShoulderIk
 {
+    /// <summary>Where a rig's bind pose came from.</summary>
+    public enum BindPoseSource
+    {
+        /// <summary>No rig (the side is off, its bones are missing, or its pose was refused).</summary>
+        None,
+        /// <summary>The Animator's avatar: the pose its skeleton was configured in.</summary>
+        Avatar,
+        /// <summary>The pose the bones held when the rig was built.</summary>
+        CurrentPose,
+    }
+
     /// <summary>
     /// Rigs from Unity transforms. Building a solver fits its fast paths
     /// (tens of milliseconds), a rig takes microseconds, and a rig keeps its
@@ -65,6 +77,78 @@ namespace ShoulderIk
             desc.UpperArm = BoneOf(root, upperArm);
             desc.Elbow = root.InverseTransformPoint(forearm.position).ToSik();
             return desc;
+        }
+
+        /// <summary>
+        /// The bones' pose in the animator's avatar as a rig's reference pose:
+        /// the pose its skeleton was configured in (the model's rest pose, or
+        /// the T-pose the avatar's configuration enforced), in the space of
+        /// the animator's transform, Unity axes, whatever pose the bones hold
+        /// now; so that a rig built mid-animation (a component switched on
+        /// while the character plays) has the reference it would have had at
+        /// the start. Null when the animator has no valid avatar, or its
+        /// skeleton lacks one of the bones or a bone between them and the
+        /// animator's transform (looked up by name, the first of a name): then
+        /// use CurrentPose while the character holds its reference pose.
+        /// </summary>
+        public static RigDesc? AvatarPose(Animator animator, Transform thorax, Transform clavicle, Transform upperArm,
+                                          Transform forearm)
+        {
+            if (animator == null || animator.avatar == null || !animator.avatar.isValid) return null;
+            SkeletonBone[] skeleton = animator.avatar.humanDescription.skeleton;
+            if (skeleton == null || skeleton.Length == 0) return null;
+            var byName = new Dictionary<string, SkeletonBone>();
+            foreach (SkeletonBone bone in skeleton)
+                if (bone.name != null && !byName.ContainsKey(bone.name)) byName.Add(bone.name, bone);
+            Transform root = animator.transform;
+            RestPose chest, shoulder, arm, elbow;
+            if (!RestPose.Of(root, thorax, byName, out chest) || !RestPose.Of(root, clavicle, byName, out shoulder)
+                || !RestPose.Of(root, upperArm, byName, out arm) || !RestPose.Of(root, forearm, byName, out elbow))
+                return null;
+            RigDesc desc = RigDesc.Default;
+            desc.Axes = AxesKind.Unity;
+            desc.Thorax = chest.Bone;
+            desc.Clavicle = shoulder.Bone;
+            desc.UpperArm = arm.Bone;
+            desc.Elbow = elbow.Position.ToSik();
+            return desc;
+        }
+
+        /// <summary>A bone's rest pose in its character's space, from the avatar's skeleton.</summary>
+        struct RestPose
+        {
+            public Quaternion Rotation;
+            public Vector3 Position, Scale;
+
+            public Bone Bone { get { return new Bone(Rotation.ToSik(), Position.ToSik()); } }
+
+            /// <summary>
+            /// The skeleton's local poses composed from below `root` down to
+            /// `bone` (scale as Unity composes it for unrotated or uniform
+            /// scales); false when `bone` is not below `root` or a bone on
+            /// the way is not in the skeleton.
+            /// </summary>
+            public static bool Of(Transform root, Transform bone, Dictionary<string, SkeletonBone> skeleton, out RestPose pose)
+            {
+                pose = new RestPose { Rotation = Quaternion.identity, Position = Vector3.zero, Scale = Vector3.one };
+                var chain = new List<SkeletonBone>();
+                Transform at = bone;
+                for (; at != null && at != root; at = at.parent)
+                {
+                    SkeletonBone rest;
+                    if (!skeleton.TryGetValue(at.name, out rest)) return false;
+                    chain.Add(rest);
+                }
+                if (at != root) return false;
+                for (int index = chain.Count - 1; index >= 0; index--)
+                {
+                    SkeletonBone rest = chain[index];
+                    pose.Position = pose.Position + pose.Rotation * Vector3.Scale(pose.Scale, rest.position);
+                    pose.Rotation = pose.Rotation * rest.rotation;
+                    pose.Scale = Vector3.Scale(pose.Scale, rest.scale);
+                }
+                return true;
+            }
         }
 
         /// <summary>

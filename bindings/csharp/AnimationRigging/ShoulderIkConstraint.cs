@@ -29,8 +29,8 @@ namespace ShoulderIk
         [NotKeyable, SerializeField] Side m_Side;
         [Tooltip("How the measured table is interpolated.")]
         [NotKeyable, SerializeField] Interpolation m_Interpolation;
-        [Tooltip("The reference pose from the avatar's skeleton (safe to build mid-animation); without the bones in the avatar, or off: the pose held at the first build.")]
-        [NotKeyable, SerializeField] bool m_BindPoseFromAvatar;
+        [Tooltip("The reference pose from the skinned meshes' bind (safe to build mid-animation); where no mesh is bound to the bones, or off: the pose held at the first build.")]
+        [NotKeyable, SerializeField] bool m_BindPoseFromMesh;
 
         public Transform chest { get { return m_Chest; } set { m_Chest = value; } }
         public Transform clavicle { get { return m_Clavicle; } set { m_Clavicle = value; } }
@@ -38,7 +38,7 @@ namespace ShoulderIk
         public Transform forearm { get { return m_Forearm; } set { m_Forearm = value; } }
         public Side side { get { return m_Side; } set { m_Side = value; } }
         public Interpolation interpolation { get { return m_Interpolation; } set { m_Interpolation = value; } }
-        public bool bindPoseFromAvatar { get { return m_BindPoseFromAvatar; } set { m_BindPoseFromAvatar = value; } }
+        public bool bindPoseFromMesh { get { return m_BindPoseFromMesh; } set { m_BindPoseFromMesh = value; } }
 
         /// <summary>Every bone set, each below the one before it.</summary>
         bool IAnimationJobData.IsValid()
@@ -56,7 +56,7 @@ namespace ShoulderIk
             m_Forearm = null;
             m_Side = Side.Right;
             m_Interpolation = Interpolation.SeedSquad;
-            m_BindPoseFromAvatar = true;
+            m_BindPoseFromMesh = true;
         }
     }
 
@@ -112,9 +112,9 @@ namespace ShoulderIk
 
     /// <summary>
     /// Builds the job when the Rig Builder builds its graph: the rig's
-    /// reference pose is the avatar's (the pose its skeleton was configured
-    /// in) where the data asks for it and the avatar has the bones, else the
-    /// pose the bones hold the first time it builds (as imported, before the
+    /// reference pose is the skinned meshes' bind (the pose they were bound
+    /// in) where the data asks for it and a mesh is bound to the bones, else
+    /// the pose the bones hold the first time it builds (as imported, before the
     /// Animator's first update, when the Rig Builder is enabled with the
     /// character); kept by the constraint for every later build (a Rig
     /// Builder enabled again mid-animation, a rebind), until
@@ -136,9 +136,9 @@ namespace ShoulderIk
             job.upperArm = ReadWriteTransformHandle.Bind(animator, data.upperArm);
             ShoulderIkConstraint owner = component as ShoulderIkConstraint;
             RigDesc? kept = owner != null ? owner.referencePose : null;
-            RigDesc? avatarPose = !kept.HasValue && data.bindPoseFromAvatar
-                ? UnityRigs.AvatarPose(animator, data.chest, data.clavicle, data.upperArm, data.forearm) : null;
-            RigDesc reference = kept.HasValue ? kept.Value : avatarPose.HasValue ? avatarPose.Value
+            RigDesc? meshBind = !kept.HasValue && data.bindPoseFromMesh
+                ? UnityRigs.MeshBindPose(animator.transform, data.chest, data.clavicle, data.upperArm, data.forearm) : null;
+            RigDesc reference = kept.HasValue ? kept.Value : meshBind.HasValue ? meshBind.Value
                 : UnityRigs.CurrentPose(animator.transform, data.chest, data.clavicle, data.upperArm, data.forearm);
             try
             {
@@ -148,7 +148,7 @@ namespace ShoulderIk
                 if (owner != null && !kept.HasValue)
                 {
                     owner.referencePose = reference;
-                    owner.referencePoseSource = avatarPose.HasValue ? BindPoseSource.Avatar : BindPoseSource.CurrentPose;
+                    owner.referencePoseSource = meshBind.HasValue ? BindPoseSource.SkinnedMesh : BindPoseSource.CurrentPose;
                 }
             }
             catch (ShoulderIkException e)
@@ -194,8 +194,9 @@ namespace ShoulderIk
 
         /// <summary>
         /// Lets the next build of the Rig Builder take the reference pose
-        /// again (from the avatar, or, without it, the pose held then: call
-        /// it while the character holds its reference pose, before that build).
+        /// again (from the skinned meshes, or, without them, the pose held
+        /// then: call it while the character holds its reference pose, before
+        /// that build).
         /// </summary>
         public void ForgetReferencePose() { referencePose = null; }
 

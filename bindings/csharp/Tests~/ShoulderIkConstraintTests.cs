@@ -54,31 +54,31 @@ static class ShoulderIkConstraintTests
     }
 
     /// <summary>
-    /// A Rig Builder first enabled mid-animation: with the avatar's pose the
+    /// A Rig Builder first enabled mid-animation: with the mesh's bind the
     /// jobs move the bones as a twin's component enabled at the bind; with
     /// the pose held then (the option off) they do not.
     /// </summary>
-    static void AvatarReferencePose()
+    static void MeshReferencePose()
     {
         var twin = new Humanoid(true, armature: true);
         var component = twin.Root.AddComponent<ShoulderIkShoulders>();
         Call(component, "OnEnable");
-        foreach (bool fromAvatar in new[] { true, false })
+        foreach (bool fromMesh in new[] { true, false })
         {
             var body = new Humanoid(true, armature: true);
-            body.Animator.avatar = body.AvatarOfCurrentPose();
+            body.BindMesh("Body");
             ShoulderIkConstraint[] constraints = { Constraint(body, 0), Constraint(body, 1) };
-            foreach (var constraint in constraints) constraint.data.bindPoseFromAvatar = fromAvatar;
+            foreach (var constraint in constraints) constraint.data.bindPoseFromMesh = fromMesh;
             body.Pose(TestHumanoid.Direction(65, 40), 3f);
             IAnimationJob[] jobs = { constraints[0].CreateJob(body.Animator), constraints[1].CreateJob(body.Animator) };
-            BindPoseSource expected = fromAvatar ? BindPoseSource.Avatar : BindPoseSource.CurrentPose;
+            BindPoseSource expected = fromMesh ? BindPoseSource.SkinnedMesh : BindPoseSource.CurrentPose;
             Check(constraints[0].ReferencePoseSource == expected && constraints[1].ReferencePoseSource == expected,
                   "built mid-animation, the reference pose from " + expected);
             double worst = WorstAgainstTwin(body, jobs, twin, component);
-            if (fromAvatar)
+            if (fromMesh)
             {
-                Check(worst < 1e-5, "built mid-animation from the avatar's pose, the bones move as the twin's (" + worst + " rad)");
-                Console.WriteLine("animation rigging, avatar reference pose: built mid-animation, bones within " +
+                Check(worst < 1e-5, "built mid-animation from the mesh's bind, the bones move as the twin's (" + worst + " rad)");
+                Console.WriteLine("animation rigging, mesh bind as reference pose: built mid-animation, bones within " +
                                   worst.ToString("E1") + " rad of a twin's enabled at the bind");
             }
             else
@@ -114,8 +114,8 @@ static class ShoulderIkConstraintTests
         IAnimationJob[] jobs = { constraints[0].CreateJob(body.Animator), constraints[1].CreateJob(body.Animator) };
         Check(ShoulderIkConstraintJobBinder.LiveRigs == liveBefore + 2 && Debug.Warnings.Count == 0,
               "each job has its rig, no warning (" + string.Join("; ", Debug.Warnings) + ")");
-        Check(constraints[0].data.bindPoseFromAvatar && constraints[0].ReferencePoseSource == BindPoseSource.CurrentPose,
-              "without an avatar, the pose held at the first build");
+        Check(constraints[0].data.bindPoseFromMesh && constraints[0].ReferencePoseSource == BindPoseSource.CurrentPose,
+              "without a skinned mesh, the pose held at the first build");
 
         // The reference pose replays.
         body.Pose(TestHumanoid.Direction(90, 0), 0f);
@@ -227,7 +227,7 @@ static class ShoulderIkConstraintTests
         Check(Debug.Warnings.Count == 1, "the context menu warns when it finds no bones");
 
         Call(component, "OnDestroy");
-        AvatarReferencePose();
+        MeshReferencePose();
         Check(ShoulderIkConstraintJobBinder.LiveRigs == liveBefore, "every job's rig freed");
         Console.WriteLine("animation rigging constraint: " + Count + " checks, " + Failures + " failed");
         return Failures == 0 ? 0 : 1;

@@ -132,58 +132,60 @@ static class ShoulderIkShouldersTests
     }
 
     /// <summary>
-    /// Switched on mid-animation, the component takes the avatar's pose as
-    /// the bind pose: it then moves the bones as a twin enabled at the bind
-    /// does, where one that takes the pose held then does not.
+    /// Switched on mid-animation, the component takes its skinned mesh's
+    /// bind as the bind pose: it then moves the bones as a twin enabled at
+    /// the bind does, where one that takes the pose held then does not.
     /// </summary>
-    static void AvatarBindPose()
+    static void MeshBindPose()
     {
         // The twin: enabled before the first animated frame (the pose held is the bind).
         var twin = new Humanoid(true, armature: true);
         var onTwin = twin.Root.AddComponent<ShoulderIkShoulders>();
         Call(onTwin, "OnEnable");
         Check(onTwin.BindPoseOf(Side.Right) == BindPoseSource.CurrentPose && onTwin.BindPoseOf(Side.Left) == BindPoseSource.CurrentPose,
-              "without an avatar, the pose held on enable");
+              "without a skinned mesh, the pose held on enable");
 
         Vector3 playing = TestHumanoid.Direction(65, 40);
         var late = new Humanoid(true, armature: true);
-        late.Animator.avatar = late.AvatarOfCurrentPose();
+        // Found first, bound to no arm: passed over.
+        late.BindMesh("Hair", "RightShoulder", "LeftShoulder", "RightUpperArm", "LeftUpperArm", "RightLowerArm", "LeftLowerArm");
+        late.BindMesh("Body");
         late.Pose(playing, 3f);
         var onLate = late.Root.AddComponent<ShoulderIkShoulders>();
         Debug.Warnings.Clear();
         Call(onLate, "OnEnable");
         Check(onLate.IsReady && Debug.Warnings.Count == 0, "enabled mid-animation: ready, no warning");
-        Check(onLate.BindPoseOf(Side.Right) == BindPoseSource.Avatar && onLate.BindPoseOf(Side.Left) == BindPoseSource.Avatar,
-              "with an avatar, its pose");
-        double avatarWorst = WorstOverClip(late, onLate, twin, onTwin);
-        Check(avatarWorst < 1e-5, "enabled mid-animation with the avatar's pose, the bones move as the twin's (" + avatarWorst + " rad)");
+        Check(onLate.BindPoseOf(Side.Right) == BindPoseSource.SkinnedMesh && onLate.BindPoseOf(Side.Left) == BindPoseSource.SkinnedMesh,
+              "with a skinned mesh, its bind");
+        double meshWorst = WorstOverClip(late, onLate, twin, onTwin);
+        Check(meshWorst < 1e-5, "enabled mid-animation with the mesh's bind, the bones move as the twin's (" + meshWorst + " rad)");
 
         // The pose held then instead (the option off): the arm's direction at
-        // enable is taken for the rest pose's, and the clavicles differ.
+        // enable is taken for the bind's, and the clavicles differ.
         var naive = new Humanoid(true, armature: true);
-        naive.Animator.avatar = naive.AvatarOfCurrentPose();
+        naive.BindMesh("Body");
         naive.Pose(playing, 3f);
         var onNaive = naive.Root.AddComponent<ShoulderIkShoulders>();
-        onNaive.bindPoseFromAvatar = false;
+        onNaive.bindPoseFromMesh = false;
         Call(onNaive, "OnEnable");
         Check(onNaive.BindPoseOf(Side.Right) == BindPoseSource.CurrentPose, "the option off: the pose held on enable");
         double naiveWorst = WorstOverClip(naive, onNaive, twin, onTwin);
         Check(naiveWorst > 1e-2, "the pose held mid-animation is not the bind (" + naiveWorst + " rad from the twin)");
 
-        // An avatar without the right forearm: that side falls back to the pose held.
+        // A mesh not bound to the right forearm: that side falls back to the pose held.
         var partial = new Humanoid(true, armature: true);
-        partial.Animator.avatar = partial.AvatarOfCurrentPose("RightLowerArm");
+        partial.BindMesh("Body", "RightLowerArm");
         var onPartial = partial.Root.AddComponent<ShoulderIkShoulders>();
         Call(onPartial, "OnEnable");
-        Check(onPartial.BindPoseOf(Side.Right) == BindPoseSource.CurrentPose && onPartial.BindPoseOf(Side.Left) == BindPoseSource.Avatar,
-              "a bone missing from the avatar: that side takes the pose held");
+        Check(onPartial.BindPoseOf(Side.Right) == BindPoseSource.CurrentPose && onPartial.BindPoseOf(Side.Left) == BindPoseSource.SkinnedMesh,
+              "a bone no mesh is bound to: that side takes the pose held");
         double partialWorst = WorstOverClip(partial, onPartial, twin, onTwin);
         Check(partialWorst < 1e-5, "enabled at the bind, both sources agree (" + partialWorst + " rad)");
 
-        // CaptureBindPose takes the pose held, avatar or not.
+        // CaptureBindPose takes the pose held, mesh or not.
         Check(onPartial.CaptureBindPose() && onPartial.BindPoseOf(Side.Left) == BindPoseSource.CurrentPose,
               "CaptureBindPose takes the pose held");
-        Console.WriteLine("avatar bind pose: enabled mid-animation, bones within " + avatarWorst.ToString("E1") +
+        Console.WriteLine("mesh bind pose: enabled mid-animation, bones within " + meshWorst.ToString("E1") +
                           " rad of a twin enabled at the bind (the pose held instead: " + naiveWorst.ToString("F3") + " rad)");
         foreach (var component in new[] { onTwin, onLate, onNaive, onPartial }) Call(component, "OnDestroy");
     }
@@ -192,7 +194,7 @@ static class ShoulderIkShouldersTests
     {
         Run(true);
         Run(false);
-        AvatarBindPose();
+        MeshBindPose();
         // A side whose bones are missing stays off with a warning.
         var bare = new GameObject("Bare");
         bare.AddComponent<Animator>();

@@ -152,17 +152,25 @@ sealed class Humanoid
     }
 
     /// <summary>
-    /// An avatar whose skeleton is the pose every bone holds now (the root's
-    /// entry first, as an imported model's), but the bones named in `leaveOut`.
+    /// A skinned mesh bound to every bone in the pose they hold now but the
+    /// bones named in `leaveOut`, on a GameObject of its own under the root,
+    /// moved and turned there (its bind poses, as an importer writes them:
+    /// each bone's world-to-local matrix times the renderer's local-to-world).
     /// </summary>
-    public Avatar AvatarOfCurrentPose(params string[] leaveOut)
+    public SkinnedMeshRenderer BindMesh(string name, params string[] leaveOut)
     {
-        var skeleton = new List<SkeletonBone>();
-        skeleton.Add(new SkeletonBone { name = Root.name, position = Root.transform.localPosition, rotation = Root.transform.localRotation, scale = Vector3.one });
-        foreach (Transform bone in Bones)
-            if (Array.IndexOf(leaveOut, bone.name) < 0)
-                skeleton.Add(new SkeletonBone { name = bone.name, position = bone.localPosition, rotation = bone.localRotation, scale = bone.localScale });
-        return new Avatar { humanDescription = new HumanDescription { skeleton = skeleton.ToArray() } };
+        var holder = new GameObject(name);
+        holder.transform.parent = Root.transform;
+        holder.transform.localPosition = new Vector3(0.1f, -0.05f, 0.2f);
+        holder.transform.localRotation = Quaternion.AngleAxis(-25f, new Vector3(0.3f, 1, 0.2f));
+        var renderer = holder.AddComponent<SkinnedMeshRenderer>();
+        var bones = new List<Transform>();
+        foreach (Transform bone in Bones) if (Array.IndexOf(leaveOut, bone.name) < 0) bones.Add(bone);
+        renderer.bones = bones.ToArray();
+        var bindposes = new Matrix4x4[bones.Count];
+        for (int k = 0; k < bones.Count; k++) bindposes[k] = bones[k].worldToLocalMatrix * holder.transform.localToWorldMatrix;
+        renderer.sharedMesh = new Mesh { bindposes = bindposes };
+        return renderer;
     }
 
     /// <summary>

@@ -9,10 +9,10 @@ namespace ShoulderIk
     /// <summary>
     /// Natural shoulders for a Humanoid (or any) character, on shoulder-ik's
     /// rig mode. When first enabled it takes the bind pose from the
-    /// Animator's avatar (the pose its skeleton was configured in), so that
-    /// it may be switched on at any moment of the animation; a side whose
-    /// bones the avatar lacks (or with "Bind Pose From Avatar" off) takes the
-    /// pose the character holds then (the imported rest pose, before the
+    /// character's skinned meshes (the pose they were bound in), so that it
+    /// may be switched on at any moment of the animation; a side whose bones
+    /// no skinned mesh is bound to (or with "Bind Pose From Mesh" off) takes
+    /// the pose the character holds then (the imported rest pose, before the
     /// Animator's first update); CaptureBindPose() takes the pose held when
     /// called. After the Animator, each frame, it reads each upper arm's
     /// animated rotation, asks the rig for the clavicle the data gives for
@@ -47,8 +47,8 @@ namespace ShoulderIk
         public Interpolation interpolation = Interpolation.SeedSquad;
         [Tooltip("Build the rigs when the component is first enabled (else call CaptureBindPose).")]
         public bool captureOnEnable = true;
-        [Tooltip("On enable, the bind pose from the avatar's skeleton (safe to enable mid-animation); a side the avatar lacks, or off: the pose held on enable.")]
-        public bool bindPoseFromAvatar = true;
+        [Tooltip("On enable, the bind pose from the skinned meshes (safe to enable mid-animation); a side no mesh is bound to, or off: the pose held on enable.")]
+        public bool bindPoseFromMesh = true;
 
         [Header("Bones for generic rigs (empty: from the Humanoid avatar)")]
         [Tooltip("The bone the clavicles hang from (chest or upper chest). Empty: the right clavicle's parent.")]
@@ -80,7 +80,7 @@ namespace ShoulderIk
 
         void OnEnable()
         {
-            if (captureOnEnable && !captured) Build(bindPoseFromAvatar);
+            if (captureOnEnable && !captured) Build(bindPoseFromMesh);
         }
 
         void OnDestroy()
@@ -100,8 +100,8 @@ namespace ShoulderIk
             return Build(false);
         }
 
-        /// <summary>Builds both sides' rigs, each from the avatar's pose where asked and found, else the current pose.</summary>
-        bool Build(bool fromAvatar)
+        /// <summary>Builds both sides' rigs, each from a skinned mesh's bind where asked and found, else the current pose.</summary>
+        bool Build(bool fromMesh)
         {
             ReleaseRigs();
             captured = false;
@@ -125,14 +125,14 @@ namespace ShoulderIk
                                      " side's chest, clavicle, upper arm or forearm bone is missing; that side stays off.");
                     continue;
                 }
-                RigDesc? avatarPose = fromAvatar
-                    ? UnityRigs.AvatarPose(source, arm.Thorax, arm.Clavicle, arm.UpperArm, arm.Forearm) : null;
-                RigDesc bind = avatarPose.HasValue ? avatarPose.Value
+                RigDesc? meshBind = fromMesh
+                    ? UnityRigs.MeshBindPose(root, arm.Thorax, arm.Clavicle, arm.UpperArm, arm.Forearm) : null;
+                RigDesc bind = meshBind.HasValue ? meshBind.Value
                     : UnityRigs.CurrentPose(root, arm.Thorax, arm.Clavicle, arm.UpperArm, arm.Forearm);
                 try
                 {
                     arm.Rig = new Rig(UnityRigs.SharedSolver(right ? Side.Right : Side.Left, interpolation), bind);
-                    sources[index] = avatarPose.HasValue ? BindPoseSource.Avatar : BindPoseSource.CurrentPose;
+                    sources[index] = meshBind.HasValue ? BindPoseSource.SkinnedMesh : BindPoseSource.CurrentPose;
                 }
                 catch (ShoulderIkException e)
                 {

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT OR Apache-2.0
 // What the component and the Animation Rigging constraint share: one solver
 // per side and interpolation, and a rig's reference pose from a character's
-// avatar or its current pose.
+// skinned meshes (their bind) or its current pose.
+using System;
 using System.Collections.Generic;
 using UnityEngine;
 
@@ -12,8 +13,8 @@ namespace ShoulderIk
     {
         /// <summary>No rig (the side is off, its bones are missing, or its pose was refused).</summary>
         None,
-        /// <summary>The Animator's avatar: the pose its skeleton was configured in.</summary>
-        Avatar,
+        /// <summary>A skinned mesh's bind: the pose it was bound in (UnityRigs.MeshBindPose).</summary>
+        SkinnedMesh,
         /// <summary>The pose the bones held when the rig was built.</summary>
         CurrentPose,
     }
@@ -80,75 +81,53 @@ namespace ShoulderIk
         }
 
         /// <summary>
-        /// The bones' pose in the animator's avatar as a rig's reference pose:
-        /// the pose its skeleton was configured in (the model's rest pose, or
-        /// the T-pose the avatar's configuration enforced), in the space of
-        /// the animator's transform, Unity axes, whatever pose the bones hold
-        /// now; so that a rig built mid-animation (a component switched on
-        /// while the character plays) has the reference it would have had at
-        /// the start. Null when the animator has no valid avatar, or its
-        /// skeleton lacks one of the bones or a bone between them and the
-        /// animator's transform (looked up by name, the first of a name): then
+        /// The bones' bind pose as a rig's reference pose: the pose a skinned
+        /// mesh below `root` (the character's Animator transform) was bound
+        /// in, read from the first SkinnedMeshRenderer whose bones include
+        /// all four (its mesh's bind poses, with the renderer where it is
+        /// now), in the space of `root`, Unity axes, whatever pose the bones
+        /// hold now: so that a rig built mid-animation (a component switched
+        /// on while the character plays) has the reference it would have had
+        /// at the start. Null when no skinned mesh is bound to all four: then
         /// use CurrentPose while the character holds its reference pose.
         /// </summary>
-        public static RigDesc? AvatarPose(Animator animator, Transform thorax, Transform clavicle, Transform upperArm,
-                                          Transform forearm)
+        public static RigDesc? MeshBindPose(Transform root, Transform thorax, Transform clavicle, Transform upperArm,
+                                            Transform forearm)
         {
-            if (animator == null || animator.avatar == null || !animator.avatar.isValid) return null;
-            SkeletonBone[] skeleton = animator.avatar.humanDescription.skeleton;
-            if (skeleton == null || skeleton.Length == 0) return null;
-            var byName = new Dictionary<string, SkeletonBone>();
-            foreach (SkeletonBone bone in skeleton)
-                if (bone.name != null && !byName.ContainsKey(bone.name)) byName.Add(bone.name, bone);
-            Transform root = animator.transform;
-            RestPose chest, shoulder, arm, elbow;
-            if (!RestPose.Of(root, thorax, byName, out chest) || !RestPose.Of(root, clavicle, byName, out shoulder)
-                || !RestPose.Of(root, upperArm, byName, out arm) || !RestPose.Of(root, forearm, byName, out elbow))
-                return null;
-            RigDesc desc = RigDesc.Default;
-            desc.Axes = AxesKind.Unity;
-            desc.Thorax = chest.Bone;
-            desc.Clavicle = shoulder.Bone;
-            desc.UpperArm = arm.Bone;
-            desc.Elbow = elbow.Position.ToSik();
-            return desc;
+            if (root == null) return null;
+            Transform[] wanted = { thorax, clavicle, upperArm, forearm };
+            foreach (SkinnedMeshRenderer renderer in root.GetComponentsInChildren<SkinnedMeshRenderer>(true))
+            {
+                Mesh mesh = renderer.sharedMesh;
+                Transform[] bones = renderer.bones;
+                if (mesh == null || bones == null) continue;
+                Matrix4x4[] bindposes = mesh.bindposes;
+                var inRoot = new Matrix4x4[wanted.Length];
+                bool found = true;
+                for (int k = 0; k < wanted.Length && found; k++)
+                {
+                    int index = Array.IndexOf(bones, wanted[k]);
+                    found = wanted[k] != null && index >= 0 && index < bindposes.Length;
+                    // A bind pose maps the renderer's space to the bone's at the bind.
+                    if (found) inRoot[k] = root.worldToLocalMatrix * renderer.transform.localToWorldMatrix * bindposes[index].inverse;
+                }
+                if (!found) continue;
+                RigDesc desc = RigDesc.Default;
+                desc.Axes = AxesKind.Unity;
+                desc.Thorax = BoneOf(inRoot[0]);
+                desc.Clavicle = BoneOf(inRoot[1]);
+                desc.UpperArm = BoneOf(inRoot[2]);
+                desc.Elbow = inRoot[3].MultiplyPoint3x4(Vector3.zero).ToSik();
+                return desc;
+            }
+            return null;
         }
 
-        /// <summary>A bone's rest pose in its character's space, from the avatar's skeleton.</summary>
-        struct RestPose
+        /// <summary>A bone's rotation and position from its matrix (its axes' directions: scale left out).</summary>
+        static Bone BoneOf(Matrix4x4 bone)
         {
-            public Quaternion Rotation;
-            public Vector3 Position, Scale;
-
-            public Bone Bone { get { return new Bone(Rotation.ToSik(), Position.ToSik()); } }
-
-            /// <summary>
-            /// The skeleton's local poses composed from below `root` down to
-            /// `bone` (scale as Unity composes it for unrotated or uniform
-            /// scales); false when `bone` is not below `root` or a bone on
-            /// the way is not in the skeleton.
-            /// </summary>
-            public static bool Of(Transform root, Transform bone, Dictionary<string, SkeletonBone> skeleton, out RestPose pose)
-            {
-                pose = new RestPose { Rotation = Quaternion.identity, Position = Vector3.zero, Scale = Vector3.one };
-                var chain = new List<SkeletonBone>();
-                Transform at = bone;
-                for (; at != null && at != root; at = at.parent)
-                {
-                    SkeletonBone rest;
-                    if (!skeleton.TryGetValue(at.name, out rest)) return false;
-                    chain.Add(rest);
-                }
-                if (at != root) return false;
-                for (int index = chain.Count - 1; index >= 0; index--)
-                {
-                    SkeletonBone rest = chain[index];
-                    pose.Position = pose.Position + pose.Rotation * Vector3.Scale(pose.Scale, rest.position);
-                    pose.Rotation = pose.Rotation * rest.rotation;
-                    pose.Scale = Vector3.Scale(pose.Scale, rest.scale);
-                }
-                return true;
-            }
+            Quaternion rotation = Quaternion.LookRotation(bone.GetColumn(2), bone.GetColumn(1));
+            return new Bone(rotation.ToSik(), bone.MultiplyPoint3x4(Vector3.zero).ToSik());
         }
 
         /// <summary>

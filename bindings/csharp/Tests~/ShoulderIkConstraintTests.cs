@@ -32,28 +32,6 @@ static class ShoulderIkConstraintTests
     }
 
     /// <summary>
-    /// The worst difference (radians) between a character's bones under the
-    /// jobs and a twin's under the component, over the clip.
-    /// </summary>
-    static double WorstAgainstTwin(Humanoid body, IAnimationJob[] jobs, Humanoid twin, ShoulderIkShoulders component)
-    {
-        double worst = 0;
-        foreach (var frame in TestHumanoid.Clip())
-        {
-            twin.Pose(frame.Item1, frame.Item2);
-            Call(component, "LateUpdate");
-            body.Pose(frame.Item1, frame.Item2);
-            Evaluate(jobs);
-            for (int side = 0; side < 2; side++)
-            {
-                worst = Math.Max(worst, TestHumanoid.Rad(body.Clavicle[side].rotation, twin.Clavicle[side].rotation));
-                worst = Math.Max(worst, TestHumanoid.Rad(body.UpperArm[side].rotation, twin.UpperArm[side].rotation));
-            }
-        }
-        return worst;
-    }
-
-    /// <summary>
     /// A Rig Builder first enabled mid-animation: with the mesh's bind the
     /// jobs move the bones as a twin's component enabled at the bind; with
     /// the pose held then (the option off) they do not.
@@ -74,7 +52,7 @@ static class ShoulderIkConstraintTests
             BindPoseSource expected = fromMesh ? BindPoseSource.SkinnedMesh : BindPoseSource.CurrentPose;
             Check(constraints[0].ReferencePoseSource == expected && constraints[1].ReferencePoseSource == expected,
                   "built mid-animation, the reference pose from " + expected);
-            double worst = WorstAgainstTwin(body, jobs, twin, component);
+            double worst = TestHumanoid.WorstOverClip(body, () => Evaluate(jobs), twin, () => Call(component, "LateUpdate"));
             if (fromMesh)
             {
                 Check(worst < 1e-5, "built mid-animation from the mesh's bind, the bones move as the twin's (" + worst + " rad)");

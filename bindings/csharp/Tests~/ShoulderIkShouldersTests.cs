@@ -112,23 +112,10 @@ static class ShoulderIkShouldersTests
         Check(Same(now, animatedAfter), kind + ": nothing written once destroyed");
     }
 
-    /// <summary>The worst difference (radians) between two characters' clavicles and upper arms over the clip.</summary>
+    /// <summary>The worst difference (radians) between two characters, each wearing the component, over the clip.</summary>
     static double WorstOverClip(Humanoid a, ShoulderIkShoulders onA, Humanoid b, ShoulderIkShoulders onB)
     {
-        double worst = 0;
-        foreach (var frame in TestHumanoid.Clip())
-        {
-            a.Pose(frame.Item1, frame.Item2);
-            b.Pose(frame.Item1, frame.Item2);
-            Call(onA, "LateUpdate");
-            Call(onB, "LateUpdate");
-            for (int side = 0; side < 2; side++)
-            {
-                worst = Math.Max(worst, TestHumanoid.Rad(a.Clavicle[side].rotation, b.Clavicle[side].rotation));
-                worst = Math.Max(worst, TestHumanoid.Rad(a.UpperArm[side].rotation, b.UpperArm[side].rotation));
-            }
-        }
-        return worst;
+        return TestHumanoid.WorstOverClip(a, () => Call(onA, "LateUpdate"), b, () => Call(onB, "LateUpdate"));
     }
 
     /// <summary>

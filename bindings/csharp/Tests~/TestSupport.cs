@@ -61,6 +61,28 @@ static class TestHumanoid
     }
 
     /// <summary>
+    /// The worst difference (radians) between two characters' clavicles and
+    /// upper arms over the clip, each posed and then moved by its shoulders.
+    /// </summary>
+    public static double WorstOverClip(Humanoid a, Action shouldersOfA, Humanoid b, Action shouldersOfB)
+    {
+        double worst = 0;
+        foreach (var frame in Clip())
+        {
+            a.Pose(frame.Item1, frame.Item2);
+            shouldersOfA();
+            b.Pose(frame.Item1, frame.Item2);
+            shouldersOfB();
+            for (int side = 0; side < 2; side++)
+            {
+                worst = Math.Max(worst, Rad(a.Clavicle[side].rotation, b.Clavicle[side].rotation));
+                worst = Math.Max(worst, Rad(a.UpperArm[side].rotation, b.UpperArm[side].rotation));
+            }
+        }
+        return worst;
+    }
+
+    /// <summary>
     /// A clip (the right arm's direction in character space, the chest's sway
     /// in degrees): a frontal raise from arm down to overhead (frames 0-120), a
     /// forward raise back down (121-241), a walk's swing (242-482).

@@ -177,11 +177,49 @@ static class ShoulderIkShouldersTests
         foreach (var component in new[] { onTwin, onLate, onNaive, onPartial }) Call(component, "OnDestroy");
     }
 
+    /// <summary>
+    /// The options changed while playing: a side switched on later moves, and
+    /// another interpolation takes effect at once, from the bind pose taken
+    /// at enable (not the pose held when changed).
+    /// </summary>
+    static void LiveOptions()
+    {
+        var body = new Humanoid(true);
+        var shoulders = body.Root.AddComponent<ShoulderIkShoulders>();
+        shoulders.rightSide = false;
+        Call(shoulders, "OnEnable");
+        var slerpTwin = new Humanoid(true);
+        var onSlerpTwin = slerpTwin.Root.AddComponent<ShoulderIkShoulders>();
+        onSlerpTwin.interpolation = Interpolation.Slerp;
+        Call(onSlerpTwin, "OnEnable");
+
+        body.Pose(TestHumanoid.Direction(120, 30), 2f);
+        Quaternion animated = body.Clavicle[0].rotation;
+        Call(shoulders, "LateUpdate");
+        Check(Same(body.Clavicle[0].rotation, animated), "a side switched off is left as animated");
+        shoulders.rightSide = true;
+        body.Pose(TestHumanoid.Direction(120, 30), 2f);
+        Call(shoulders, "LateUpdate");
+        Check(TestHumanoid.Rad(body.Clavicle[0].rotation, animated) > 1e-2, "a side switched on while playing moves");
+        double seedAgainstSlerp = TestHumanoid.WorstOverClip(body, () => Call(shoulders, "LateUpdate"),
+                                                            slerpTwin, () => Call(onSlerpTwin, "LateUpdate"));
+        Check(seedAgainstSlerp > 1e-3, "seed squad is not slerp (" + seedAgainstSlerp + " rad)");
+        shoulders.interpolation = Interpolation.Slerp;
+        double switched = TestHumanoid.WorstOverClip(body, () => Call(shoulders, "LateUpdate"),
+                                                     slerpTwin, () => Call(onSlerpTwin, "LateUpdate"));
+        Check(switched < 1e-7, "slerp chosen while playing: the bones as a twin's built with it at the bind (" + switched + " rad)");
+        Console.WriteLine("live options: a side switched on while playing moves; slerp chosen while playing gives a slerp twin's bones within " +
+                          switched.ToString("E1") + " rad (seed squad: " + seedAgainstSlerp.ToString("F4") + " rad from them)");
+        Call(shoulders, "OnDestroy");
+        Call(onSlerpTwin, "OnDestroy");
+    }
+
     static int Main()
     {
         Run(true);
         Run(false);
         MeshBindPose();
+        LiveOptions();
         // A side whose bones are missing stays off with a warning.
         var bare = new GameObject("Bare");
         bare.AddComponent<Animator>();

@@ -56,11 +56,17 @@ namespace ShoulderIk
         public Transform rightClavicle, rightUpperArm, rightForearm;
         public Transform leftClavicle, leftUpperArm, leftForearm;
 
-        /// <summary>One side's bones and rig (its solver is the shared one, UnityRigs).</summary>
+        /// <summary>
+        /// One side's bones and rig (its solver is the shared one, UnityRigs),
+        /// with the bind pose it was built from and its interpolation, so that
+        /// another interpolation rebuilds it from the same bind.
+        /// </summary>
         sealed class Arm
         {
             public Transform Thorax, Clavicle, UpperArm, Forearm;
             public Rig Rig;
+            public RigDesc Bind;
+            public Interpolation BuiltWith;
             public void Release()
             {
                 if (Rig != null) Rig.Dispose();
@@ -92,8 +98,9 @@ namespace ShoulderIk
         /// <summary>
         /// Takes the character's current pose as the bind pose of both sides
         /// (call it while the character holds its reference pose) and builds
-        /// their rigs. Returns false, with a warning, when bones are missing
-        /// or the library refuses the pose.
+        /// their rigs (a side switched off too, so that it may be switched on
+        /// later). Returns false, with a warning for each side switched on,
+        /// when bones are missing or the library refuses the pose.
         /// </summary>
         public bool CaptureBindPose()
         {
@@ -110,7 +117,7 @@ namespace ShoulderIk
             for (int index = 0; index < 2; index++)
             {
                 bool right = index == 0;
-                if (!(right ? rightSide : leftSide)) continue;
+                bool wanted = right ? rightSide : leftSide;
                 Arm arm = arms[index];
                 sources[index] = BindPoseSource.None;
                 Transform avatarClavicle, avatarUpperArm, avatarForearm;
@@ -121,7 +128,7 @@ namespace ShoulderIk
                 arm.Thorax = chest != null ? chest : (arm.Clavicle != null ? arm.Clavicle.parent : null);
                 if (arm.Thorax == null || arm.Clavicle == null || arm.UpperArm == null || arm.Forearm == null)
                 {
-                    Debug.LogWarning("shoulder-ik: the " + (right ? "right" : "left") +
+                    if (wanted) Debug.LogWarning("shoulder-ik: the " + (right ? "right" : "left") +
                                      " side's chest, clavicle, upper arm or forearm bone is missing; that side stays off.");
                     continue;
                 }
@@ -132,11 +139,13 @@ namespace ShoulderIk
                 try
                 {
                     arm.Rig = new Rig(UnityRigs.SharedSolver(right ? Side.Right : Side.Left, interpolation), bind);
+                    arm.Bind = bind;
+                    arm.BuiltWith = interpolation;
                     sources[index] = meshBind.HasValue ? BindPoseSource.SkinnedMesh : BindPoseSource.CurrentPose;
                 }
                 catch (ShoulderIkException e)
                 {
-                    Debug.LogWarning("shoulder-ik: the " + (right ? "right" : "left") + " side's bind pose was refused: " + e.Message);
+                    if (wanted) Debug.LogWarning("shoulder-ik: the " + (right ? "right" : "left") + " side's bind pose was refused: " + e.Message);
                     arm.Release();
                 }
             }
@@ -154,6 +163,7 @@ namespace ShoulderIk
                 Arm arm = arms[index];
                 float weight = index == 0 ? rightWeight : leftWeight;
                 if (arm.Rig == null || !(index == 0 ? rightSide : leftSide) || !(weight > 0f)) continue;
+                if (arm.BuiltWith != interpolation) Rebuild(arm, index == 0 ? Side.Right : Side.Left);
                 // The animation's pose, in the character's own space.
                 Quaternion thorax = rootInverse * arm.Thorax.rotation;
                 Quaternion upperArm = rootInverse * arm.UpperArm.rotation;
@@ -180,6 +190,27 @@ namespace ShoulderIk
                 // relative to the clavicle.
                 arm.Clavicle.rotation = arm.Thorax.rotation * output.ClavicleLocal.ToUnity();
                 arm.UpperArm.rotation = arm.Clavicle.rotation * output.UpperArmLocal.ToUnity();
+            }
+        }
+
+        /// <summary>
+        /// The side's rig on the shared solver of the interpolation now
+        /// chosen, from the same bind pose (which the pose held now may not
+        /// be); on failure, a warning, and the rig of the last one kept.
+        /// </summary>
+        void Rebuild(Arm arm, Side side)
+        {
+            arm.BuiltWith = interpolation;
+            try
+            {
+                Rig rig = new Rig(UnityRigs.SharedSolver(side, interpolation), arm.Bind);
+                arm.Release();
+                arm.Rig = rig;
+            }
+            catch (ShoulderIkException e)
+            {
+                Debug.LogWarning("shoulder-ik: the " + (side == Side.Right ? "right" : "left") +
+                                 " side's rig for " + interpolation + " was refused (the last one kept): " + e.Message);
             }
         }
 

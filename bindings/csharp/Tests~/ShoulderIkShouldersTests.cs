@@ -103,6 +103,19 @@ static class ShoulderIkShouldersTests
         double toAnimation = TestHumanoid.Rad(half, animatedClavicle), toData = TestHumanoid.Rad(half, full);
         Check(Math.Abs(toAnimation - toData) < 1e-3 && toData > 1e-3, kind + ": weight 0.5 lies halfway (" + toAnimation + ", " + toData + ")");
 
+        // A second round on the same pose (no hand IK between) changes nothing but rounding, at weight
+        // 0.5 as at 1: it blends with the frame's animated clavicle, not the one the first round wrote.
+        foreach (float weight in new[] { 0.5f, 1f })
+        {
+            shoulders.rightWeight = weight;
+            body.Pose(TestHumanoid.Direction(150, 0), 0f);
+            Call(shoulders, "LateUpdate");
+            Quaternion first = body.Clavicle[0].rotation, firstArm = body.UpperArm[0].rotation;
+            shoulders.ApplyShoulders();
+            double moved = Math.Max(TestHumanoid.Rad(first, body.Clavicle[0].rotation), TestHumanoid.Rad(firstArm, body.UpperArm[0].rotation));
+            Check(moved < 1e-6, kind + ": a second round on the same pose at weight " + weight + " changes nothing (" + moved + " rad)");
+        }
+
         Call(shoulders, "OnDestroy");
         Check(!shoulders.IsReady, kind + ": OnDestroy releases the rigs");
         body.Pose(TestHumanoid.Direction(60, 30), 0f);

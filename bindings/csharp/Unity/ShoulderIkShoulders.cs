@@ -67,6 +67,8 @@ namespace ShoulderIk
             public Rig Rig;
             public RigDesc Bind;
             public Interpolation BuiltWith;
+            /// <summary>The animation's clavicle this frame (relative to the thorax), read before the first round.</summary>
+            public Quaternion AnimatedClavicle = Quaternion.identity;
             public void Release()
             {
                 if (Rig != null) Rig.Dispose();
@@ -156,6 +158,22 @@ namespace ShoulderIk
         void LateUpdate()
         {
             if (!captured) return;
+            foreach (Arm arm in arms)
+                if (arm.Rig != null) arm.AnimatedClavicle = Quaternion.Inverse(arm.Thorax.rotation) * arm.Clavicle.rotation;
+            ApplyShoulders();
+        }
+
+        /// <summary>
+        /// Evaluates the shoulders on the pose the bones hold now: what
+        /// LateUpdate does after the Animator. Call it again after your own
+        /// hand IK (later in LateUpdate), then run the IK once more, so that
+        /// the clavicle follows the arm as the IK left it (docs/rigging.md,
+        /// "With hand IK"); a weight below 1 blends with the animation's
+        /// clavicle of this frame, as the first round did.
+        /// </summary>
+        public void ApplyShoulders()
+        {
+            if (!captured) return;
             Animator source = animator != null ? animator : GetComponent<Animator>();
             Quaternion rootInverse = Quaternion.Inverse((source != null ? source.transform : transform).rotation);
             for (int index = 0; index < 2; index++)
@@ -167,12 +185,11 @@ namespace ShoulderIk
                 // The animation's pose, in the character's own space.
                 Quaternion thorax = rootInverse * arm.Thorax.rotation;
                 Quaternion upperArm = rootInverse * arm.UpperArm.rotation;
-                Quaternion clavicleLocal = Quaternion.Inverse(arm.Thorax.rotation) * arm.Clavicle.rotation;
                 RigInput input = new RigInput
                 {
                     Thorax = thorax.ToSik(),
                     UpperArm = upperArm.ToSik(),
-                    ClavicleLocal = clavicleLocal.ToSik(),
+                    ClavicleLocal = arm.AnimatedClavicle.ToSik(),
                     Weight = Math.Min(weight, 1f),
                 };
                 RigOutput output;

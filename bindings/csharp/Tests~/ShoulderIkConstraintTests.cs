@@ -68,6 +68,25 @@ static class ShoulderIkConstraintTests
         Call(component, "OnDestroy");
     }
 
+    /// <summary>
+    /// Two shoulder constraints of one side in a row (a second round after
+    /// a hand IK, docs/rigging.md): with no IK between, the second moves the
+    /// bones no further but by rounding.
+    /// </summary>
+    static void SecondRound()
+    {
+        var once = new Humanoid(true);
+        var twice = new Humanoid(true);
+        ShoulderIkConstraint single = Constraint(once, 0), first = Constraint(twice, 0), second = Constraint(twice, 0);
+        IAnimationJob[] one = { single.CreateJob(once.Animator) };
+        IAnimationJob[] two = { first.CreateJob(twice.Animator), second.CreateJob(twice.Animator) };
+        double worst = TestHumanoid.WorstOverClip(once, () => Evaluate(one), twice, () => Evaluate(two));
+        Check(worst < 1e-6, "a second constraint of the same side after the first moves the bones no further (" + worst + " rad)");
+        single.DestroyJob(one[0]);
+        first.DestroyJob(two[0]);
+        second.DestroyJob(two[1]);
+    }
+
     static int Main()
     {
         // Shared solvers: one per side and interpolation.
@@ -206,6 +225,7 @@ static class ShoulderIkConstraintTests
 
         Call(component, "OnDestroy");
         MeshReferencePose();
+        SecondRound();
         Check(ShoulderIkConstraintJobBinder.LiveRigs == liveBefore, "every job's rig freed");
         Console.WriteLine("animation rigging constraint: " + Count + " checks, " + Failures + " failed");
         return Failures == 0 ? 0 : 1;

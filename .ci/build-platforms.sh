@@ -7,7 +7,7 @@
 #   aarch64-unknown-linux-gnu  Debian's rustc-web/cargo-web with -Zbuild-std, gcc-aarch64-linux-gnu
 #   x86_64-pc-windows-gnu      the same with mingw-w64: shoulder_ik.dll, libshoulder_ik.dll.a,
 #                              shoulder_ik.def, an MSVC-style shoulder_ik.lib (llvm-dlltool;
-#                              not tried with MSVC's linker here), libshoulder_ik.a
+#                              linked by lld-link with --test, not by MSVC's own link.exe), libshoulder_ik.a
 # Then stages the engine packages with those binaries: build/dist/unity/
 # (the Unity package, Runtime/Plugins/<OS>/<CPU>/ with their .meta import
 # settings) and build/dist/unreal/ShoulderIk/ (the Unreal plugin,
@@ -17,10 +17,11 @@
 # build/dist/python/ (wheels of the Python bindings with each library).
 # With --test, also builds the C conformance suites (ffi_tests) for each
 # cross target and runs them under ctest with the target's emulator: Wine for
-# Windows, qemu-aarch64 for ARM64, checks the Linux wheels' tags with
-# auditwheel (from PyPI, by pip), and installs the ARM64 wheel and runs the
-# Python bindings' tests on it with Debian's arm64 Python under qemu-aarch64
-# (.ci/test-arm64-wheel.sh).
+# Windows, qemu-aarch64 for ARM64; links a program compiled for the MSVC ABI
+# against the Windows import library with lld-link and runs it under Wine;
+# checks the Linux wheels' tags with auditwheel (from PyPI, by pip), and
+# installs the ARM64 wheel and runs the Python bindings' tests on it with
+# Debian's arm64 Python under qemu-aarch64 (.ci/test-arm64-wheel.sh).
 # Installs the Debian packages it needs. Build trees: $SIK_BUILD_DIR/platforms.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -32,7 +33,8 @@ run_tests=no
 
 bash .ci/install-debian-packages.sh cmake make cpio binutils rustc-web cargo-web rust-web-src llvm \
     gcc-mingw-w64-x86-64 g++-mingw-w64-x86-64 wine64 \
-    gcc-aarch64-linux-gnu g++-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user libglm-dev python3 python3-venv
+    gcc-aarch64-linux-gnu g++-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user libglm-dev python3 python3-venv \
+    clang lld
 
 for target in x86_64-unknown-linux-gnu aarch64-unknown-linux-gnu x86_64-pc-windows-gnu; do
     echo "== build-platforms: $target"
@@ -69,6 +71,26 @@ for target in x86_64-unknown-linux-gnu aarch64-unknown-linux-gnu x86_64-pc-windo
         fi
         (cd "$build/platforms/$target-ffi" && ctest --output-on-failure -j "$jobs")
         if [ "$target" = x86_64-pc-windows-gnu ]; then
+            # The DLL through its MSVC-style import library, as an MSVC-built
+            # program (an Unreal module) links it: compiled for the MSVC ABI
+            # by clang and linked by lld-link (LLVM's link.exe) against
+            # shoulder_ik.lib alone, without the MSVC runtime (not here), so
+            # freestanding; its exit code is its first failed check.
+            msvc=$build/platforms/$target-msvc
+            rm -rf "$msvc"
+            mkdir -p "$msvc"
+            clang --target=x86_64-pc-windows-msvc -ffreestanding -O2 -Wall -Wextra -Werror \
+                -I "$build/dist/$target/include" -c ffi_tests/msvc/test_msvc_link.c -o "$msvc/test_msvc_link.obj"
+            lld-link /nologo /entry:entry /subsystem:console /nodefaultlib "/out:$msvc/test_msvc_link.exe" \
+                "$msvc/test_msvc_link.obj" "$build/dist/$target/lib/shoulder_ik.lib"
+            cp "$build/dist/$target/bin/shoulder_ik.dll" "$build/platforms/$target-ffi/bcryptprimitives.dll" "$msvc/"
+            status=0
+            (cd "$msvc" && WINEDEBUG=-all "$wine" test_msvc_link.exe </dev/null >/dev/null 2>&1) || status=$?
+            if [ "$status" -ne 0 ]; then
+                echo "test_msvc_link.exe (MSVC ABI, lld-link, shoulder_ik.lib): check $status failed"
+                exit 1
+            fi
+            echo "   test_msvc_link.exe (MSVC ABI, linked by lld-link against shoulder_ik.lib): every check held"
             "$wineserver" -k >/dev/null 2>&1 || true
             trap - EXIT
         fi

@@ -116,6 +116,24 @@ static class ShoulderIkShouldersTests
             Check(moved < 1e-6, kind + ": a second round on the same pose at weight " + weight + " changes nothing (" + moved + " rad)");
         }
 
+        // A refused frame (a NaN in the animation): the animation's pose kept, one warning for a run of them.
+        Debug.Warnings.Clear();
+        for (int frame = 0; frame < 3; frame++)
+        {
+            body.Pose(TestHumanoid.Direction(100, 20), 0f);
+            body.UpperArm[0].localRotation = new Quaternion(float.NaN, 0f, 0f, 1f);
+            Quaternion animatedClavicleNow = body.Clavicle[0].localRotation;
+            Call(shoulders, "LateUpdate");
+            Check(Same(animatedClavicleNow, body.Clavicle[0].localRotation), kind + ": a refused frame keeps the animation's clavicle");
+        }
+        Check(Debug.Warnings.Count == 1, kind + ": three refused frames, one warning (" + Debug.Warnings.Count + ")");
+        body.Pose(TestHumanoid.Direction(100, 20), 0f);
+        Call(shoulders, "LateUpdate");
+        body.UpperArm[0].localRotation = new Quaternion(float.NaN, 0f, 0f, 1f);
+        Call(shoulders, "LateUpdate");
+        Check(Debug.Warnings.Count == 2, kind + ": refused again after a good frame, one more warning");
+        Debug.Warnings.Clear();
+
         Call(shoulders, "OnDestroy");
         Check(!shoulders.IsReady, kind + ": OnDestroy releases the rigs");
         body.Pose(TestHumanoid.Direction(60, 30), 0f);

@@ -69,6 +69,8 @@ namespace ShoulderIk
             public Interpolation BuiltWith;
             /// <summary>The animation's clavicle this frame (relative to the thorax), read before the first round.</summary>
             public Quaternion AnimatedClavicle = Quaternion.identity;
+            /// <summary>Whether the last frame's call failed and was reported (one warning per run of failures).</summary>
+            public bool Failing;
             public void Release()
             {
                 if (Rig != null) Rig.Dispose();
@@ -196,10 +198,15 @@ namespace ShoulderIk
                 try
                 {
                     output = arm.Rig.Evaluate(input);
+                    arm.Failing = false;
                 }
                 catch (ShoulderIkException e)
                 {
-                    Debug.LogWarning("shoulder-ik: " + e.Message);
+                    // The bones keep the animation's pose; one warning until a frame succeeds again.
+                    if (!arm.Failing)
+                        Debug.LogWarning("shoulder-ik: the " + (index == 0 ? "right" : "left") +
+                                         " side keeps the animation's pose while its frames are refused: " + e.Message);
+                    arm.Failing = true;
                     continue;
                 }
                 // Through world rotations, so that any parent chain is right:

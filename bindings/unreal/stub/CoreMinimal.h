@@ -30,7 +30,10 @@ using TCHAR = char;
 #define UPROPERTY(...)
 #define GENERATED_BODY()
 #define DEFINE_LOG_CATEGORY_STATIC(Name, Default, Compile) [[maybe_unused]] static const char *Name = #Name
-#define UE_LOG(Category, Verbosity, Format, ...) std::fprintf(stderr, "%s %s: " Format "\n", Category, #Verbosity, ##__VA_ARGS__)
+/** How many messages UE_LOG has written (the tests count warnings). */
+inline int GStubLogMessages = 0;
+#define UE_LOG(Category, Verbosity, Format, ...) \
+    (++GStubLogMessages, std::fprintf(stderr, "%s %s: " Format "\n", Category, #Verbosity, ##__VA_ARGS__))
 
 struct FVector {
     double X = 0, Y = 0, Z = 0;

@@ -254,6 +254,27 @@ int main() {
         for (FBoneTransform &T : Out) CHECK(T.BoneIndex.GetInt() == ClavicleL || T.BoneIndex.GetInt() == UpperArmL);
     }
 
+    // Refused frames (a NaN in the animation): no transform for that side, one warning for a run of them.
+    Node.RightAlpha = 1.0f;
+    {
+        const int Before = GStubLogMessages;
+        for (int Frame = 0; Frame < 4; ++Frame) {
+            FQuat ChestTurn;
+            std::vector<FTransform> Locals = Body.Locals(100, 30, 0, ChestTurn);
+            if (Frame != 2) Locals[UpperArmR].SetRotation(FQuat(std::nan(""), 0, 0, 1));
+            FComponentSpacePoseContext Context(Body.Bones);
+            Context.Pose.SetLocals(Locals);
+            TArray<FBoneTransform> Out;
+            Node.EvaluateSkeletalControl_AnyThread(Context, Out);
+            bool RightWritten = false;
+            for (FBoneTransform &T : Out) RightWritten |= T.BoneIndex.GetInt() == ClavicleR || T.BoneIndex.GetInt() == UpperArmR;
+            CHECK(RightWritten == (Frame == 2) && Out.Num() == (Frame == 2 ? 4 : 2));
+            if (Frame == 1) CHECK(GStubLogMessages == Before + 1);
+        }
+        // Refused in frames 0-1, good in 2, refused again in 3: two warnings.
+        CHECK(GStubLogMessages == Before + 2);
+    }
+
     // A missing bone: that side has no rig; with no side, the node does not evaluate.
     FAnimNode_ShoulderIk Partial = MakeNode();
     Partial.LeftLowerArm = FBoneReference("no_such_bone");

@@ -133,9 +133,16 @@ void FAnimNode_ShoulderIk::EvaluateSkeletalControl_AnyThread(FComponentSpacePose
         SikRigOutput Result;
         if (sik_rig_evaluate(Rigs->Rig[Side], &Input, &Result) != SIK_OK)
         {
-            UE_LOG(LogShoulderIkNode, Warning, TEXT("shoulder-ik: %s"), UTF8_TO_TCHAR(sik_last_error_message()));
+            // The bones keep the animation's pose; one warning until a frame succeeds again.
+            if (!bFailing[Side])
+            {
+                UE_LOG(LogShoulderIkNode, Warning, TEXT("shoulder-ik: %s side keeps the animation's pose while its frames are refused: %s"),
+                       Side == 0 ? TEXT("right") : TEXT("left"), UTF8_TO_TCHAR(sik_last_error_message()));
+            }
+            bFailing[Side] = true;
             continue;
         }
+        bFailing[Side] = false;
         // The clavicle turns about its own origin (the SC joint); the
         // shoulder moves with it, and the upper arm keeps its orientation.
         const FQuat NewClavicle = ThoraxRotation * FromSik(Result.clavicle_local);

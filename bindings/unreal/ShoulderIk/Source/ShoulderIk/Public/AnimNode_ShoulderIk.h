@@ -80,4 +80,6 @@ private:
     virtual void InitializeBoneReferences(const FBoneContainer& RequiredBones) override;
 
     TSharedPtr<FShoulderIkRigs> Rigs;
+    /** Per side: whether the last frame was refused and reported (one warning per run of refused frames). */
+    bool bFailing[2] = {false, false};
 };

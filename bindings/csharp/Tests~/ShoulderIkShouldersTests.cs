@@ -245,12 +245,47 @@ static class ShoulderIkShouldersTests
         Call(onSlerpTwin, "OnDestroy");
     }
 
+    /// <summary>
+    /// A clip that does not key the clavicles (the Animator leaves them as
+    /// the component wrote them): at weight 0.5 the blend is still with the
+    /// animation's clavicle, as on a twin whose clip keys them at the bind.
+    /// </summary>
+    static void UnkeyedClavicles()
+    {
+        var unkeyed = new Humanoid(false);
+        var keyed = new Humanoid(false);
+        var shoulders = new ShoulderIkShoulders[2];
+        Humanoid[] bodies = { unkeyed, keyed };
+        for (int k = 0; k < 2; k++)
+        {
+            shoulders[k] = bodies[k].Root.AddComponent<ShoulderIkShoulders>();
+            shoulders[k].rightClavicle = bodies[k].Clavicle[0]; shoulders[k].rightUpperArm = bodies[k].UpperArm[0]; shoulders[k].rightForearm = bodies[k].Forearm[0];
+            shoulders[k].leftClavicle = bodies[k].Clavicle[1]; shoulders[k].leftUpperArm = bodies[k].UpperArm[1]; shoulders[k].leftForearm = bodies[k].Forearm[1];
+            shoulders[k].rightWeight = shoulders[k].leftWeight = 0.5f;
+            Call(shoulders[k], "OnEnable");
+        }
+        double worst = 0;
+        foreach (var frame in TestHumanoid.Clip())
+        {
+            unkeyed.Pose(frame.Item1, frame.Item2, clavicles: false);
+            keyed.Pose(frame.Item1, frame.Item2);
+            Call(shoulders[0], "LateUpdate");
+            Call(shoulders[1], "LateUpdate");
+            for (int side = 0; side < 2; side++)
+                worst = Math.Max(worst, TestHumanoid.Rad(unkeyed.Clavicle[side].rotation, keyed.Clavicle[side].rotation));
+        }
+        Check(worst < 1e-5, "clavicles the clip does not key: weight 0.5 blends with the animation's, as when keyed (" + worst + " rad)");
+        Console.WriteLine("unkeyed clavicles at weight 0.5: within " + worst.ToString("E1") + " rad of a twin whose clip keys them");
+        foreach (var component in shoulders) Call(component, "OnDestroy");
+    }
+
     static int Main()
     {
         Run(true);
         Run(false);
         MeshBindPose();
         LiveOptions();
+        UnkeyedClavicles();
         // A side whose bones are missing stays off with a warning.
         var bare = new GameObject("Bare");
         bare.AddComponent<Animator>();

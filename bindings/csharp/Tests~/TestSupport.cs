@@ -197,10 +197,11 @@ sealed class Humanoid
 
     /// <summary>
     /// What an Animator writes for one frame: a chest sway, the clavicles
-    /// at their bind, each upper arm turned from its T-pose direction to
+    /// at their bind (unless `clavicles` is false: a clip with no curves for
+    /// them, which leaves them as they are), each upper arm turned from its T-pose direction to
     /// `direction` (character space, the right side's; mirrored for the left).
     /// </summary>
-    public void Pose(Vector3 direction, float swayDeg)
+    public void Pose(Vector3 direction, float swayDeg, bool clavicles = true)
     {
         Spine.localRotation = SpineBindLocal * Quaternion.AngleAxis(swayDeg, new Vector3(0.3f, 0.2f, 1f));
         Quaternion thoraxModel = Quaternion.Inverse(Root.transform.rotation) * UpperChest.rotation;
@@ -208,7 +209,7 @@ sealed class Humanoid
         ThoraxChange = thoraxChange;
         for (int side = 0; side < 2; side++)
         {
-            Clavicle[side].localRotation = ClavicleBindLocal[side];
+            if (clavicles) Clavicle[side].localRotation = ClavicleBindLocal[side];
             Vector3 bind = new Vector3(side == 0 ? 1f : -1f, 0, 0);
             Vector3 wanted = side == 0 ? direction : new Vector3(-direction.x, direction.y, direction.z);
             Quaternion model = thoraxChange * Quaternion.FromToRotation(bind, wanted) * UpperArmBindModel[side];

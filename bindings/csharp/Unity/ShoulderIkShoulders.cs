@@ -69,6 +69,13 @@ namespace ShoulderIk
             public Interpolation BuiltWith;
             /// <summary>The animation's clavicle this frame (relative to the thorax), read before the first round.</summary>
             public Quaternion AnimatedClavicle = Quaternion.identity;
+            /// <summary>
+            /// The clavicle's local rotation as the component last wrote it
+            /// (null when it did not write it last frame): found unchanged,
+            /// the Animator did not write it (a clip with no curve for it),
+            /// so the frame's animated clavicle is the one read before.
+            /// </summary>
+            public Quaternion? WrittenClavicle;
             /// <summary>Whether the last frame's call failed and was reported (one warning per run of failures).</summary>
             public bool Failing;
             public void Release()
@@ -161,7 +168,14 @@ namespace ShoulderIk
         {
             if (!captured) return;
             foreach (Arm arm in arms)
-                if (arm.Rig != null) arm.AnimatedClavicle = Quaternion.Inverse(arm.Thorax.rotation) * arm.Clavicle.rotation;
+            {
+                if (arm.Rig == null) continue;
+                Quaternion local = arm.Clavicle.localRotation, written = arm.WrittenClavicle.GetValueOrDefault();
+                bool animated = !arm.WrittenClavicle.HasValue
+                    || local.x != written.x || local.y != written.y || local.z != written.z || local.w != written.w;
+                if (animated) arm.AnimatedClavicle = Quaternion.Inverse(arm.Thorax.rotation) * arm.Clavicle.rotation;
+                arm.WrittenClavicle = null;
+            }
             ApplyShoulders();
         }
 
@@ -214,6 +228,7 @@ namespace ShoulderIk
                 // relative to the clavicle.
                 arm.Clavicle.rotation = arm.Thorax.rotation * output.ClavicleLocal.ToUnity();
                 arm.UpperArm.rotation = arm.Clavicle.rotation * output.UpperArmLocal.ToUnity();
+                arm.WrittenClavicle = arm.Clavicle.localRotation;
             }
         }
 

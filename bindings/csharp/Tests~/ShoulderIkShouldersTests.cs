@@ -279,6 +279,35 @@ static class ShoulderIkShouldersTests
         foreach (var component in shoulders) Call(component, "OnDestroy");
     }
 
+    /// <summary>
+    /// An avatar without its optional "shoulder" bones: the upper arm's
+    /// parent is the clavicle, and the component moves it as a twin's whose
+    /// avatar maps it; an arm hung straight on the chest has none.
+    /// </summary>
+    static void UnmappedShoulders()
+    {
+        var mapped = new Humanoid(true);
+        var unmapped = new Humanoid(true);
+        unmapped.Animator.bones.Remove(HumanBodyBones.RightShoulder);
+        unmapped.Animator.bones.Remove(HumanBodyBones.LeftShoulder);
+        var onMapped = mapped.Root.AddComponent<ShoulderIkShoulders>();
+        var onUnmapped = unmapped.Root.AddComponent<ShoulderIkShoulders>();
+        Debug.Warnings.Clear();
+        Call(onMapped, "OnEnable");
+        Call(onUnmapped, "OnEnable");
+        Check(onUnmapped.IsReady && Debug.Warnings.Count == 0, "no shoulder bones in the avatar: ready, no warning");
+        double worst = TestHumanoid.WorstOverClip(unmapped, () => Call(onUnmapped, "LateUpdate"), mapped, () => Call(onMapped, "LateUpdate"));
+        Check(worst < 1e-6, "the upper arm's parent moves as a mapped clavicle does (" + worst + " rad)");
+
+        Transform clavicle, upperArm, forearm;
+        var chestHung = new Humanoid(true);
+        chestHung.Animator.bones.Remove(HumanBodyBones.RightShoulder);
+        chestHung.UpperArm[0].parent = chestHung.UpperChest;
+        UnityRigs.HumanoidArm(chestHung.Animator, Side.Right, out clavicle, out upperArm, out forearm);
+        Check(clavicle == null && upperArm == chestHung.UpperArm[0], "an upper arm hung on the chest: no clavicle");
+        foreach (var component in new[] { onMapped, onUnmapped }) Call(component, "OnDestroy");
+    }
+
     static int Main()
     {
         Run(true);
@@ -286,6 +315,7 @@ static class ShoulderIkShouldersTests
         MeshBindPose();
         LiveOptions();
         UnkeyedClavicles();
+        UnmappedShoulders();
         // A side whose bones are missing stays off with a warning.
         var bare = new GameObject("Bare");
         bare.AddComponent<Animator>();

@@ -133,7 +133,11 @@ namespace ShoulderIk
         /// <summary>
         /// A Humanoid avatar's arm bones of a side: the clavicle (Unity's
         /// "shoulder"), the upper arm and the lower arm; null without a
-        /// Humanoid Animator, or where the avatar has no such bone.
+        /// Humanoid Animator, or where the avatar has no such bone. The
+        /// avatar's "shoulder" is optional: where it is not mapped, the
+        /// upper arm's parent is the clavicle, unless that parent is one of
+        /// the avatar's spine, chest or neck bones (an arm hung straight on
+        /// the chest has no clavicle to move).
         /// </summary>
         public static void HumanoidArm(Animator animator, Side side,
                                        out Transform clavicle, out Transform upperArm, out Transform forearm)
@@ -143,7 +147,20 @@ namespace ShoulderIk
             clavicle = human ? animator.GetBoneTransform(right ? HumanBodyBones.RightShoulder : HumanBodyBones.LeftShoulder) : null;
             upperArm = human ? animator.GetBoneTransform(right ? HumanBodyBones.RightUpperArm : HumanBodyBones.LeftUpperArm) : null;
             forearm = human ? animator.GetBoneTransform(right ? HumanBodyBones.RightLowerArm : HumanBodyBones.LeftLowerArm) : null;
+            if (clavicle == null && upperArm != null && upperArm.parent != null && upperArm.parent != animator.transform)
+            {
+                Transform parent = upperArm.parent;
+                bool trunk = false;
+                foreach (HumanBodyBones bone in TrunkBones) trunk |= animator.GetBoneTransform(bone) == parent;
+                if (!trunk) clavicle = parent;
+            }
         }
+
+        /// <summary>The avatar's bones an unmapped clavicle cannot be.</summary>
+        static readonly HumanBodyBones[] TrunkBones =
+        {
+            HumanBodyBones.Hips, HumanBodyBones.Spine, HumanBodyBones.Chest, HumanBodyBones.UpperChest, HumanBodyBones.Neck,
+        };
 
         static Bone BoneOf(Transform root, Transform bone)
         {

@@ -94,6 +94,7 @@ public:
     FName() = default;
     FName(const char *Text) : Data(Text) {}
     bool operator==(const FName &B) const { return Data == B.Data; }
+    bool IsNone() const { return Data.empty() || Data == "None"; }
     const std::string &ToString() const { return Data; }
 
 private:

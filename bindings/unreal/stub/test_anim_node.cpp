@@ -285,6 +285,35 @@ int main() {
     None.InitializeBoneReferencesForTest(Body.Bones);
     CHECK(!None.IsValidToEvaluate(nullptr, Body.Bones));
 
+    // Out of the box on a mannequin: the arms' default names, no chest named (the clavicles' parent):
+    // the same bones as a node with every bone set.
+    {
+        FAnimNode_ShoulderIk Defaults;
+        Defaults.InitializeBoneReferencesForTest(Body.Bones);
+        CHECK(Defaults.HasRig(0) && Defaults.HasRig(1) && Defaults.IsValidToEvaluate(nullptr, Body.Bones));
+        FAnimNode_ShoulderIk Explicit = MakeNode();
+        Explicit.InitializeBoneReferencesForTest(Body.Bones);
+        bool Same = true;
+        for (double Elevation : {10.0, 70.0, 130.0}) {
+            FQuat ChestTurn;
+            const std::vector<FTransform> Locals = Body.Locals(Elevation, 40, 2, ChestTurn);
+            TArray<FBoneTransform> Out[2];
+            FAnimNode_ShoulderIk *Nodes[2] = {&Defaults, &Explicit};
+            for (int K = 0; K < 2; ++K) {
+                FComponentSpacePoseContext Context(Body.Bones);
+                Context.Pose.SetLocals(Locals);
+                Nodes[K]->EvaluateSkeletalControl_AnyThread(Context, Out[K]);
+            }
+            Same &= Out[0].Num() == 4 && Out[1].Num() == 4;
+            for (int32 I = 0; Same && I < Out[0].Num(); ++I) {
+                const FQuat A = Out[0][I].Transform.GetRotation(), B = Out[1][I].Transform.GetRotation();
+                Same &= Out[0][I].BoneIndex.GetInt() == Out[1][I].BoneIndex.GetInt() && A.X == B.X && A.Y == B.Y &&
+                        A.Z == B.Z && A.W == B.W;
+            }
+        }
+        CHECK(Same);
+    }
+
     // The editor node.
     UAnimGraphNode_ShoulderIk GraphNode;
     CHECK(GraphNode.GetNodeTitle(ENodeTitleType::FullTitle).ToString() == "Shoulder IK");

@@ -41,6 +41,7 @@ struct FBoneReference {
     int32 CachedIndex = -1;
     FBoneReference() = default;
     FBoneReference(const char *Name) : BoneName(Name) {}
+    explicit FBoneReference(const FName &Name) : BoneName(Name) {}
     bool Initialize(const FBoneContainer &Bones) {
         CachedIndex = Bones.Find(BoneName);
         return CachedIndex >= 0;

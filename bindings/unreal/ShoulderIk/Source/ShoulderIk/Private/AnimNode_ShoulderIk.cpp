@@ -67,11 +67,27 @@ void FAnimNode_ShoulderIk::InitializeBoneReferences(const FBoneContainer& Requir
         UE_LOG(LogShoulderIkNode, Warning, TEXT("shoulder-ik: the library is not ready; the node stays inactive"));
         return;
     }
-    if (!Chest.IsValidToEvaluate(RequiredBones))
+    const FBoneReference* Arms[2][3] = {{&RightClavicle, &RightUpperArm, &RightLowerArm}, {&LeftClavicle, &LeftUpperArm, &LeftLowerArm}};
+    if (Chest.IsValidToEvaluate(RequiredBones))
+    {
+        Rigs->Chest = Chest.GetCompactPoseIndex(RequiredBones).GetInt();
+    }
+    else if (Chest.BoneName.IsNone())
+    {
+        // No chest named: the bone the clavicles hang from.
+        for (int32 Side = 0; Side < 2 && Rigs->Chest < 0; ++Side)
+        {
+            if (Arms[Side][0]->IsValidToEvaluate(RequiredBones))
+            {
+                Rigs->Chest = RequiredBones.GetParentBoneIndex(Arms[Side][0]->GetCompactPoseIndex(RequiredBones)).GetInt();
+            }
+        }
+    }
+    if (Rigs->Chest < 0)
     {
         return;
     }
-    const FBoneReference* Arms[2][3] = {{&RightClavicle, &RightUpperArm, &RightLowerArm}, {&LeftClavicle, &LeftUpperArm, &LeftLowerArm}};
+    const FCompactPoseBoneIndex ChestIndex(Rigs->Chest);
     for (int32 Side = 0; Side < 2; ++Side)
     {
         if (!Arms[Side][0]->IsValidToEvaluate(RequiredBones) || !Arms[Side][1]->IsValidToEvaluate(RequiredBones) ||
@@ -83,7 +99,7 @@ void FAnimNode_ShoulderIk::InitializeBoneReferences(const FBoneContainer& Requir
         Desc.axes = SIK_AXES_UNREAL;
         Desc.up = ToSik(CharacterUp);
         Desc.forward = ToSik(CharacterForward);
-        Desc.thorax = BoneOf(ComponentSpaceRefPose(RequiredBones, Chest.GetCompactPoseIndex(RequiredBones)));
+        Desc.thorax = BoneOf(ComponentSpaceRefPose(RequiredBones, ChestIndex));
         Desc.clavicle = BoneOf(ComponentSpaceRefPose(RequiredBones, Arms[Side][0]->GetCompactPoseIndex(RequiredBones)));
         Desc.upper_arm = BoneOf(ComponentSpaceRefPose(RequiredBones, Arms[Side][1]->GetCompactPoseIndex(RequiredBones)));
         Desc.elbow = ToSik(ComponentSpaceRefPose(RequiredBones, Arms[Side][2]->GetCompactPoseIndex(RequiredBones)).GetTranslation());
@@ -103,15 +119,15 @@ void FAnimNode_ShoulderIk::InitializeBoneReferences(const FBoneContainer& Requir
     }
 }
 
-bool FAnimNode_ShoulderIk::IsValidToEvaluate(const USkeleton* /*Skeleton*/, const FBoneContainer& RequiredBones)
+bool FAnimNode_ShoulderIk::IsValidToEvaluate(const USkeleton* /*Skeleton*/, const FBoneContainer& /*RequiredBones*/)
 {
-    return Chest.IsValidToEvaluate(RequiredBones) && (HasRig(0) || HasRig(1));
+    return Rigs.IsValid() && Rigs->Chest >= 0 && (HasRig(0) || HasRig(1));
 }
 
 void FAnimNode_ShoulderIk::EvaluateSkeletalControl_AnyThread(FComponentSpacePoseContext& Output, TArray<FBoneTransform>& OutBoneTransforms)
 {
     const FBoneContainer& Bones = Output.Pose.GetPose().GetBoneContainer();
-    const FCompactPoseBoneIndex ChestIndex = Chest.GetCompactPoseIndex(Bones);
+    const FCompactPoseBoneIndex ChestIndex(Rigs->Chest);
     const FQuat ThoraxRotation = Output.Pose.GetComponentSpaceTransform(ChestIndex).GetRotation();
     const FBoneReference* Arms[2][2] = {{&RightClavicle, &RightUpperArm}, {&LeftClavicle, &LeftUpperArm}};
     const float Weights[2] = {RightAlpha, LeftAlpha};

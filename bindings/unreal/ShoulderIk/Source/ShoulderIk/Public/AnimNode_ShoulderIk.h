@@ -22,10 +22,12 @@ enum class EShoulderIkInterpolation : uint8
     C1Squad = 2,
 };
 
-/** The rigs of both sides, shared by the copies the engine makes of a node. */
+/** The rigs of both sides, shared by the copies the engine makes of a node, and the chest they hang from. */
 struct SHOULDERIK_API FShoulderIkRigs
 {
     SikRig* Rig[2] = {nullptr, nullptr};
+    /** The chest's compact pose index (the Chest bone, or the clavicles' parent); -1 for none. */
+    int32 Chest = -1;
     FShoulderIkRigs() = default;
     FShoulderIkRigs(const FShoulderIkRigs&) = delete;
     FShoulderIkRigs& operator=(const FShoulderIkRigs&) = delete;
@@ -37,22 +39,26 @@ struct SHOULDERIK_API FAnimNode_ShoulderIk : public FAnimNode_SkeletalControlBas
 {
     GENERATED_BODY()
 
-    /** The bone both clavicles hang from (spine_05, spine_03, upper chest). */
+    /**
+     * The bone both clavicles hang from (spine_05 on the UE5 mannequin,
+     * spine_03 on UE4's). Empty: the right clavicle's parent (else the left's).
+     */
     UPROPERTY(EditAnywhere, Category = "Bones")
     FBoneReference Chest;
+    /** The arms' bones; the defaults are the UE4 and UE5 mannequins' names. */
     UPROPERTY(EditAnywhere, Category = "Bones")
-    FBoneReference RightClavicle;
+    FBoneReference RightClavicle = FBoneReference(FName(TEXT("clavicle_r")));
     UPROPERTY(EditAnywhere, Category = "Bones")
-    FBoneReference RightUpperArm;
+    FBoneReference RightUpperArm = FBoneReference(FName(TEXT("upperarm_r")));
     /** The right forearm: its origin is the elbow. */
     UPROPERTY(EditAnywhere, Category = "Bones")
-    FBoneReference RightLowerArm;
+    FBoneReference RightLowerArm = FBoneReference(FName(TEXT("lowerarm_r")));
     UPROPERTY(EditAnywhere, Category = "Bones")
-    FBoneReference LeftClavicle;
+    FBoneReference LeftClavicle = FBoneReference(FName(TEXT("clavicle_l")));
     UPROPERTY(EditAnywhere, Category = "Bones")
-    FBoneReference LeftUpperArm;
+    FBoneReference LeftUpperArm = FBoneReference(FName(TEXT("upperarm_l")));
     UPROPERTY(EditAnywhere, Category = "Bones")
-    FBoneReference LeftLowerArm;
+    FBoneReference LeftLowerArm = FBoneReference(FName(TEXT("lowerarm_l")));
 
     /** 0: the animation's right clavicle, 1: the data's, between: a blend. */
     UPROPERTY(EditAnywhere, BlueprintReadWrite, Category = "Settings", meta = (PinShownByDefault, ClampMin = "0.0", ClampMax = "1.0"))

@@ -19,7 +19,8 @@ FText UAnimGraphNode_ShoulderIk::GetTooltipText() const
 {
     return LOCTEXT("ShoulderIkTooltip",
                    "Moves the clavicles with the arms as measured shoulders do (shoulder-ik); the upper arms keep the animation's orientation. "
-                   "Place it after the animation and before hand IK.");
+                   "Place it after the animation and before hand IK (for reaching arms, once more after it, before a second hand IK). "
+                   "Its bones default to the UE mannequins'; an empty Chest is the clavicles' parent.");
 }
 
 #undef LOCTEXT_NAMESPACE

@@ -29,8 +29,10 @@ namespace ShoulderIk
         [NotKeyable, SerializeField] Side m_Side;
         [Tooltip("How the measured table is interpolated.")]
         [NotKeyable, SerializeField] Interpolation m_Interpolation;
-        [Tooltip("The reference pose from the skinned meshes' bind (safe to build mid-animation); where no mesh is bound to the bones, or off: the pose held at the first build.")]
-        [NotKeyable, SerializeField] bool m_BindPoseFromMesh;
+        // Off (false, the value of a constraint added by script, without Reset, or
+        // saved before the field existed): the skinned mesh's bind.
+        [Tooltip("Take the reference pose from the pose the bones hold at the first build, not from the skinned mesh's bind (which is safe to build mid-animation; without a mesh bound to the bones the held pose is taken anyway).")]
+        [NotKeyable, SerializeField] bool m_HeldPoseAsReference;
 
         public Transform chest { get { return m_Chest; } set { m_Chest = value; } }
         public Transform clavicle { get { return m_Clavicle; } set { m_Clavicle = value; } }
@@ -38,7 +40,7 @@ namespace ShoulderIk
         public Transform forearm { get { return m_Forearm; } set { m_Forearm = value; } }
         public Side side { get { return m_Side; } set { m_Side = value; } }
         public Interpolation interpolation { get { return m_Interpolation; } set { m_Interpolation = value; } }
-        public bool bindPoseFromMesh { get { return m_BindPoseFromMesh; } set { m_BindPoseFromMesh = value; } }
+        public bool heldPoseAsReference { get { return m_HeldPoseAsReference; } set { m_HeldPoseAsReference = value; } }
 
         /// <summary>Every bone set, each below the one before it.</summary>
         bool IAnimationJobData.IsValid()
@@ -56,7 +58,7 @@ namespace ShoulderIk
             m_Forearm = null;
             m_Side = Side.Right;
             m_Interpolation = Interpolation.SeedSquad;
-            m_BindPoseFromMesh = true;
+            m_HeldPoseAsReference = false;
         }
     }
 
@@ -113,7 +115,8 @@ namespace ShoulderIk
     /// <summary>
     /// Builds the job when the Rig Builder builds its graph: the rig's
     /// reference pose is the skinned meshes' bind (the pose they were bound
-    /// in) where the data asks for it and a mesh is bound to the bones, else
+    /// in) where a mesh is bound to the bones, unless the data asks for the
+    /// held pose; else
     /// the pose the bones hold the first time it builds (as imported, before the
     /// Animator's first update, when the Rig Builder is enabled with the
     /// character); kept by the constraint for every later build (a Rig
@@ -136,7 +139,7 @@ namespace ShoulderIk
             job.upperArm = ReadWriteTransformHandle.Bind(animator, data.upperArm);
             ShoulderIkConstraint owner = component as ShoulderIkConstraint;
             RigDesc? kept = owner != null ? owner.referencePose : null;
-            RigDesc? meshBind = !kept.HasValue && data.bindPoseFromMesh
+            RigDesc? meshBind = !kept.HasValue && !data.heldPoseAsReference
                 ? UnityRigs.MeshBindPose(animator.transform, data.chest, data.clavicle, data.upperArm, data.forearm) : null;
             RigDesc reference = kept.HasValue ? kept.Value : meshBind.HasValue ? meshBind.Value
                 : UnityRigs.CurrentPose(animator.transform, data.chest, data.clavicle, data.upperArm, data.forearm);

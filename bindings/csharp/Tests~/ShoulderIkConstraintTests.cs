@@ -46,7 +46,7 @@ static class ShoulderIkConstraintTests
             var body = new Humanoid(true, armature: true);
             body.BindMesh("Body");
             ShoulderIkConstraint[] constraints = { Constraint(body, 0), Constraint(body, 1) };
-            foreach (var constraint in constraints) constraint.data.bindPoseFromMesh = fromMesh;
+            foreach (var constraint in constraints) constraint.data.heldPoseAsReference = !fromMesh;
             body.Pose(TestHumanoid.Direction(65, 40), 3f);
             IAnimationJob[] jobs = { constraints[0].CreateJob(body.Animator), constraints[1].CreateJob(body.Animator) };
             BindPoseSource expected = fromMesh ? BindPoseSource.SkinnedMesh : BindPoseSource.CurrentPose;
@@ -65,6 +65,17 @@ static class ShoulderIkConstraintTests
             }
             foreach (var job in jobs) constraints[0].DestroyJob(job);
         }
+        // A constraint added by script, its data never Reset (every field its default): the mesh's bind.
+        var scripted = new Humanoid(true, armature: true);
+        scripted.BindMesh("Body");
+        var holder = new GameObject("ScriptedShoulderIK");
+        holder.transform.parent = scripted.Root.transform;
+        var added = holder.AddComponent<ShoulderIkConstraint>();
+        Check(added.FindHumanoidBones() && added.data.side == Side.Right, "a scripted constraint finds its bones");
+        scripted.Pose(TestHumanoid.Direction(65, 40), 3f);
+        IAnimationJob scriptedJob = added.CreateJob(scripted.Animator);
+        Check(added.ReferencePoseSource == BindPoseSource.SkinnedMesh, "a constraint whose data was never reset takes the mesh's bind");
+        added.DestroyJob(scriptedJob);
         Call(component, "OnDestroy");
     }
 
@@ -111,7 +122,7 @@ static class ShoulderIkConstraintTests
         IAnimationJob[] jobs = { constraints[0].CreateJob(body.Animator), constraints[1].CreateJob(body.Animator) };
         Check(ShoulderIkConstraintJobBinder.LiveRigs == liveBefore + 2 && Debug.Warnings.Count == 0,
               "each job has its rig, no warning (" + string.Join("; ", Debug.Warnings) + ")");
-        Check(constraints[0].data.bindPoseFromMesh && constraints[0].ReferencePoseSource == BindPoseSource.CurrentPose,
+        Check(!constraints[0].data.heldPoseAsReference && constraints[0].ReferencePoseSource == BindPoseSource.CurrentPose,
               "without a skinned mesh, the pose held at the first build");
 
         // The reference pose replays.

@@ -78,6 +78,8 @@ namespace ShoulderIk
             public Quaternion? WrittenClavicle;
             /// <summary>Whether the last frame's call failed and was reported (one warning per run of failures).</summary>
             public bool Failing;
+            /// <summary>Where the rig's bind pose came from (None: no rig).</summary>
+            public BindPoseSource Source;
             public void Release()
             {
                 if (Rig != null) Rig.Dispose();
@@ -86,14 +88,13 @@ namespace ShoulderIk
         }
 
         readonly Arm[] arms = { new Arm(), new Arm() };
-        readonly BindPoseSource[] sources = { BindPoseSource.None, BindPoseSource.None };
         bool captured;
 
         /// <summary>Whether a bind pose is captured and the rigs are ready.</summary>
         public bool IsReady { get { return captured; } }
 
         /// <summary>Where a side's rig took its bind pose from (None: the side has no rig).</summary>
-        public BindPoseSource BindPoseOf(Side side) { return sources[side == Side.Right ? 0 : 1]; }
+        public BindPoseSource BindPoseOf(Side side) { return arms[side == Side.Right ? 0 : 1].Source; }
 
         void OnEnable()
         {
@@ -130,7 +131,6 @@ namespace ShoulderIk
                 bool right = index == 0;
                 bool wanted = right ? rightSide : leftSide;
                 Arm arm = arms[index];
-                sources[index] = BindPoseSource.None;
                 Transform avatarClavicle, avatarUpperArm, avatarForearm;
                 UnityRigs.HumanoidArm(source, right ? Side.Right : Side.Left, out avatarClavicle, out avatarUpperArm, out avatarForearm);
                 arm.Clavicle = Pick(right ? rightClavicle : leftClavicle, avatarClavicle);
@@ -152,7 +152,7 @@ namespace ShoulderIk
                     arm.Rig = new Rig(UnityRigs.SharedSolver(right ? Side.Right : Side.Left, interpolation), bind);
                     arm.Bind = bind;
                     arm.BuiltWith = interpolation;
-                    sources[index] = meshBind.HasValue ? BindPoseSource.SkinnedMesh : BindPoseSource.CurrentPose;
+                    arm.Source = meshBind.HasValue ? BindPoseSource.SkinnedMesh : BindPoseSource.CurrentPose;
                 }
                 catch (ShoulderIkException e)
                 {
@@ -170,9 +170,8 @@ namespace ShoulderIk
             foreach (Arm arm in arms)
             {
                 if (arm.Rig == null) continue;
-                Quaternion local = arm.Clavicle.localRotation, written = arm.WrittenClavicle.GetValueOrDefault();
-                bool animated = !arm.WrittenClavicle.HasValue
-                    || local.x != written.x || local.y != written.y || local.z != written.z || local.w != written.w;
+                // Quaternion.Equals compares exactly (== would within a tolerance).
+                bool animated = !arm.WrittenClavicle.HasValue || !arm.WrittenClavicle.Value.Equals(arm.Clavicle.localRotation);
                 if (animated) arm.AnimatedClavicle = Quaternion.Inverse(arm.Thorax.rotation) * arm.Clavicle.rotation;
                 arm.WrittenClavicle = null;
             }
@@ -255,8 +254,11 @@ namespace ShoulderIk
 
         void ReleaseRigs()
         {
-            foreach (Arm arm in arms) arm.Release();
-            sources[0] = sources[1] = BindPoseSource.None;
+            foreach (Arm arm in arms)
+            {
+                arm.Release();
+                arm.Source = BindPoseSource.None;
+            }
         }
 
         /// <summary>The bone given in the component's field, else the avatar's.</summary>

@@ -71,12 +71,19 @@ namespace ShoulderIk
         public static RigDesc CurrentPose(Transform root, Transform thorax, Transform clavicle, Transform upperArm,
                                           Transform forearm)
         {
+            return Desc(BoneOf(root, thorax), BoneOf(root, clavicle), BoneOf(root, upperArm),
+                        root.InverseTransformPoint(forearm.position));
+        }
+
+        /// <summary>A reference pose in Unity axes from its bones (the space of the character's root).</summary>
+        static RigDesc Desc(Bone thorax, Bone clavicle, Bone upperArm, Vector3 elbow)
+        {
             RigDesc desc = RigDesc.Default;
             desc.Axes = AxesKind.Unity;
-            desc.Thorax = BoneOf(root, thorax);
-            desc.Clavicle = BoneOf(root, clavicle);
-            desc.UpperArm = BoneOf(root, upperArm);
-            desc.Elbow = root.InverseTransformPoint(forearm.position).ToSik();
+            desc.Thorax = thorax;
+            desc.Clavicle = clavicle;
+            desc.UpperArm = upperArm;
+            desc.Elbow = elbow.ToSik();
             return desc;
         }
 
@@ -102,6 +109,7 @@ namespace ShoulderIk
                 Transform[] bones = renderer.bones;
                 if (mesh == null || bones == null) continue;
                 Matrix4x4[] bindposes = mesh.bindposes;
+                Matrix4x4 rendererInRoot = root.worldToLocalMatrix * renderer.transform.localToWorldMatrix;
                 var inRoot = new Matrix4x4[wanted.Length];
                 bool found = true;
                 for (int k = 0; k < wanted.Length && found; k++)
@@ -109,16 +117,10 @@ namespace ShoulderIk
                     int index = Array.IndexOf(bones, wanted[k]);
                     found = wanted[k] != null && index >= 0 && index < bindposes.Length;
                     // A bind pose maps the renderer's space to the bone's at the bind.
-                    if (found) inRoot[k] = root.worldToLocalMatrix * renderer.transform.localToWorldMatrix * bindposes[index].inverse;
+                    if (found) inRoot[k] = rendererInRoot * bindposes[index].inverse;
                 }
                 if (!found) continue;
-                RigDesc desc = RigDesc.Default;
-                desc.Axes = AxesKind.Unity;
-                desc.Thorax = BoneOf(inRoot[0]);
-                desc.Clavicle = BoneOf(inRoot[1]);
-                desc.UpperArm = BoneOf(inRoot[2]);
-                desc.Elbow = inRoot[3].MultiplyPoint3x4(Vector3.zero).ToSik();
-                return desc;
+                return Desc(BoneOf(inRoot[0]), BoneOf(inRoot[1]), BoneOf(inRoot[2]), inRoot[3].MultiplyPoint3x4(Vector3.zero));
             }
             return null;
         }

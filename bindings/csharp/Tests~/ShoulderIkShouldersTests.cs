@@ -9,16 +9,19 @@ using static Checks;
 
 static class ShoulderIkShouldersTests
 {
+    /// <summary>A generic rig's bones, given in the component's fields.</summary>
+    static void GenericFields(ShoulderIkShoulders shoulders, Humanoid body)
+    {
+        shoulders.rightClavicle = body.Clavicle[0]; shoulders.rightUpperArm = body.UpperArm[0]; shoulders.rightForearm = body.Forearm[0];
+        shoulders.leftClavicle = body.Clavicle[1]; shoulders.leftUpperArm = body.UpperArm[1]; shoulders.leftForearm = body.Forearm[1];
+    }
+
     static void Run(bool humanoidAvatar)
     {
         string kind = humanoidAvatar ? "humanoid avatar" : "generic rig fields";
         var body = new Humanoid(humanoidAvatar);
         var shoulders = body.Root.AddComponent<ShoulderIkShoulders>();
-        if (!humanoidAvatar)
-        {
-            shoulders.rightClavicle = body.Clavicle[0]; shoulders.rightUpperArm = body.UpperArm[0]; shoulders.rightForearm = body.Forearm[0];
-            shoulders.leftClavicle = body.Clavicle[1]; shoulders.leftUpperArm = body.UpperArm[1]; shoulders.leftForearm = body.Forearm[1];
-        }
+        if (!humanoidAvatar) GenericFields(shoulders, body);
         // Bind pose captured on enable, before the first animated frame.
         Quaternion[] bindClavicle = { body.Clavicle[0].rotation, body.Clavicle[1].rotation };
         Quaternion[] bindUpperArm = { body.UpperArm[0].rotation, body.UpperArm[1].rotation };
@@ -259,8 +262,7 @@ static class ShoulderIkShouldersTests
         for (int k = 0; k < 2; k++)
         {
             shoulders[k] = bodies[k].Root.AddComponent<ShoulderIkShoulders>();
-            shoulders[k].rightClavicle = bodies[k].Clavicle[0]; shoulders[k].rightUpperArm = bodies[k].UpperArm[0]; shoulders[k].rightForearm = bodies[k].Forearm[0];
-            shoulders[k].leftClavicle = bodies[k].Clavicle[1]; shoulders[k].leftUpperArm = bodies[k].UpperArm[1]; shoulders[k].leftForearm = bodies[k].Forearm[1];
+            GenericFields(shoulders[k], bodies[k]);
             shoulders[k].rightWeight = shoulders[k].leftWeight = 0.5f;
             Call(shoulders[k], "OnEnable");
         }

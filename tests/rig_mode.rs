@@ -299,6 +299,14 @@ fn input(rig: &Synthetic, bind: Bind, pose: &Pose, weight: f32, clavicle_local: 
     }
 }
 
+/// What a batch's outputs hold before the call: no rotation any output
+/// could be, so that an output written before an error shows.
+const UNWRITTEN: RigOutput = RigOutput {
+    clavicle_local: Quat::from_xyzw(9.0, 9.0, 9.0, 9.0),
+    scapula_local: Quat::from_xyzw(9.0, 9.0, 9.0, 9.0),
+    upper_arm_local: Quat::from_xyzw(9.0, 9.0, 9.0, 9.0),
+};
+
 fn q64(q: Quat) -> DQuat {
     q.as_dquat().normalize()
 }
@@ -347,6 +355,11 @@ fn the_bind_pose_replays() {
     for (engine, bind, side, scapula) in every_rig() {
         let synthetic = synthetic(engine, bind, side, scapula);
         let rig = Rig::new(&solvers[side as usize], &synthetic.description).unwrap();
+        assert_eq!(
+            (rig.side(), rig.axes(), rig.has_scapula()),
+            (side, engine.axes(), scapula),
+            "the rig says what it was made as"
+        );
         let bind_local = q64(synthetic.description.thorax.rotation).conjugate()
             * q64(synthetic.description.clavicle.rotation);
         let input = RigInput {
@@ -774,15 +787,10 @@ fn bad_descriptions_and_inputs_are_errors() {
         assert_eq!(rig.evaluate(&bad).unwrap_err(), expected);
         // Batches are all or nothing: one bad element, nothing written.
         let inputs = [ok, ok, bad, ok];
-        let sentinel = RigOutput {
-            clavicle_local: Quat::from_xyzw(9.0, 9.0, 9.0, 9.0),
-            scapula_local: Quat::from_xyzw(9.0, 9.0, 9.0, 9.0),
-            upper_arm_local: Quat::from_xyzw(9.0, 9.0, 9.0, 9.0),
-        };
-        let mut out = [sentinel; 4];
+        let mut out = [UNWRITTEN; 4];
         let error = rig.evaluate_batch(&inputs, &mut out).unwrap_err();
         assert!(matches!(error, Error::Batch { index: 2, .. }), "{error}");
-        assert!(out.iter().all(|o| *o == sentinel));
+        assert!(out.iter().all(|o| *o == UNWRITTEN));
     }
     // A batch equals the single calls.
     let inputs = [ok; 3];
@@ -1024,4 +1032,73 @@ fn a_batch_is_its_single_calls() {
         }
     }
     assert!(compared > 100 * every_rig().len(), "{compared}");
+}
+
+/// A rig on a solver that rejects the extension answers a batch all or
+/// nothing, as arm mode's batches do: one arm outside the measured
+/// directions fails the whole batch, naming its index, before any output is
+/// written, wherever it stands among the groups of four the batch takes at
+/// once; without it the same batch is its single calls. (Such a rig needs a
+/// reference arm inside the data: a T-pose's, in the frontal plane, inverts
+/// to a nominal plane below the table's and is refused, tested too.)
+#[test]
+fn a_rejecting_rigs_batch_is_all_or_nothing() {
+    let rejecting = Solver::new(Options {
+        out_of_range: shoulder_ik::OutOfRange::Reject,
+        ..Options::default()
+    })
+    .unwrap();
+    let mut synthetic = synthetic(Engine::Unity, Bind::TPose, Side::Right, false);
+    assert!(matches!(
+        Rig::new(&rejecting, &synthetic.description),
+        Err(Error::OutsideData { .. })
+    ));
+    // The reference arm moved into the data (60 deg of elevation in the
+    // scapular plane); only the elbow's position tells rig mode where it is.
+    let w = synthetic.w;
+    let model = |arm: DVec3| w * arm;
+    let reference_arm = model(direction_from_angles_deg(60.0, 40.0));
+    let shoulder = synthetic.description.upper_arm.position.as_dvec3();
+    synthetic.description.elbow = (shoulder + reference_arm * 0.29).as_vec3();
+    let rig = Rig::new(&rejecting, &synthetic.description).unwrap();
+    // A frame whose upper arm is turned from the reference so that the
+    // elbow points along `arm` (anatomical), the thorax as in the reference.
+    let frame = |arm: DVec3| {
+        let turn = DQuat::from_rotation_arc(reference_arm, model(arm).normalize());
+        RigInput {
+            thorax: synthetic.description.thorax.rotation,
+            upper_arm: (turn * synthetic.upper_arm_bind).as_quat(),
+            clavicle_local: Quat::IDENTITY,
+            weight: 1.0,
+        }
+    };
+    // Inside the table: 55-95 deg of elevation in the scapular plane; and
+    // one arm hanging at 10 deg (the extension).
+    let inside: Vec<RigInput> = (0..9)
+        .map(|k| frame(direction_from_angles_deg(55.0 + 5.0 * k as f64, 40.0)))
+        .collect();
+    let hanging = frame(direction_from_angles_deg(10.0, 40.0));
+    assert!(matches!(
+        rig.evaluate(&hanging),
+        Err(Error::OutsideData { .. })
+    ));
+    for at in [0, 3, 4, 8] {
+        let mut batch = inside.clone();
+        batch[at] = hanging;
+        let mut out = vec![UNWRITTEN; batch.len()];
+        let error = rig.evaluate_batch(&batch, &mut out).unwrap_err();
+        assert!(
+            matches!(error, Error::Batch { index, .. } if index == at),
+            "{error:?}"
+        );
+        assert!(
+            out.iter().all(|output| *output == UNWRITTEN),
+            "the hanging arm at {at}: outputs written before the error"
+        );
+    }
+    let mut out = vec![UNWRITTEN; inside.len()];
+    rig.evaluate_batch(&inside, &mut out).unwrap();
+    for (input, output) in inside.iter().zip(&out) {
+        assert_eq!(*output, rig.evaluate(input).unwrap());
+    }
 }

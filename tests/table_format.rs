@@ -326,6 +326,20 @@ fn malformed_tables_name_the_line_column_and_problem() {
             NotFinite("inf".into()),
         ),
         (
+            "an angle that underflows to zero",
+            with_line(11, Some("70,50,1,2,3,4,5,6,7,8,1e-400")),
+            11,
+            Some(11),
+            Underflow("1e-400".into()),
+        ),
+        (
+            "a negative one, upper-case exponent",
+            with_line(10, Some("70,20,-2.5E-999,2,3,4,5,6,7,8,9")),
+            10,
+            Some(3),
+            Underflow("-2.5E-999".into()),
+        ),
+        (
             "duplicate elevation",
             with_line(8, Some(&row("0", "20"))),
             8,
@@ -430,6 +444,19 @@ fn malformed_tables_name_the_line_column_and_problem() {
             13,
             Some(1),
             PlaneSpanTooLarge { span: 360.0 },
+        ),
+        (
+            "planes around the whole body from a negative first plane",
+            format!(
+                "{HEADER}{}\n{}\n{}\n{}\n",
+                row("-20", "20"),
+                row("-20", "50"),
+                row("-20", "60"),
+                row("345", "20")
+            ),
+            10,
+            Some(1),
+            PlaneSpanTooLarge { span: 365.0 },
         ),
         (
             "one elevation",
@@ -611,4 +638,21 @@ fn tables_beyond_the_size_limit_are_refused_at_once() {
         !matches!(error.kind, TableErrorKind::TooLarge { .. }),
         "{error}"
     );
+}
+
+/// Zeros written with exponents are zeros, not underflows: only a number
+/// with a non-zero digit before its exponent that reads as 0 is refused.
+#[test]
+fn zeros_with_exponents_are_zeros() {
+    let plain = MotionTable::parse(&with_line(11, Some("70,50,1,2,3,4,5,6,0,8,0"))).unwrap();
+    for zeros in [
+        ("0e5", "-0.000E-400"),
+        ("0.0e-400", "-0E12"),
+        ("000", ".0e-999"),
+    ] {
+        let line = format!("70,50,1,2,3,4,5,6,{},8,{}", zeros.0, zeros.1);
+        let table = MotionTable::parse(&with_line(11, Some(&line)))
+            .unwrap_or_else(|error| panic!("{zeros:?}: {error}"));
+        assert_eq!(table, plain, "{zeros:?}");
+    }
 }

@@ -84,3 +84,73 @@ pub(super) fn invalid(field: &'static str, problem: impl Into<String>) -> Error 
         problem: problem.into(),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_stream::unit_stream;
+
+    /// The fast test and the field-by-field one agree on every input, so
+    /// that [`validate`] never turns a valid input away and never passes an
+    /// invalid one for being quick about it: components drawn from the
+    /// floats that sit on the tests' edges (zeros of both signs, subnormal,
+    /// huge, infinite, NaN) and ordinary ones, weights on and just past
+    /// 0..=1.
+    #[test]
+    fn the_glance_agrees_with_the_explanation() {
+        let edges = [
+            0.0,
+            -0.0,
+            1.0,
+            -0.5,
+            1e-40,
+            -1e-45,
+            f32::MAX,
+            -f32::MAX,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::NAN,
+        ];
+        let weights = [
+            0.0,
+            -0.0,
+            0.5,
+            1.0,
+            1.0 + f32::EPSILON,
+            -1e-30,
+            f32::NAN,
+            f32::INFINITY,
+        ];
+        let mut next = unit_stream(0x5eed_c1a7_1c1e);
+        let mut component = || {
+            let pick = next();
+            if pick < 0.6 {
+                edges[(next() * edges.len() as f64) as usize % edges.len()]
+            } else {
+                (next() * 4.0 - 2.0) as f32
+            }
+        };
+        let (mut valid, mut invalid) = (0, 0);
+        for case in 0..40_000 {
+            let mut quat = || Quat::from_xyzw(component(), component(), component(), component());
+            let input = RigInput {
+                thorax: quat(),
+                upper_arm: quat(),
+                clavicle_local: quat(),
+                weight: weights[case % weights.len()],
+            };
+            let explained = explain_invalid(&input).is_ok();
+            assert_eq!(valid_at_a_glance(&input), explained, "{input:?}");
+            if explained {
+                valid += 1;
+            } else {
+                invalid += 1;
+            }
+        }
+        // Both answers were tried often enough to mean something.
+        assert!(
+            valid > 1_000 && invalid > 1_000,
+            "{valid} valid, {invalid} invalid"
+        );
+    }
+}

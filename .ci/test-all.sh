@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Runs every test of shoulder-ik: rustfmt, clippy -D warnings, cargo test (again
+# Runs every test of shoulder-ik: rustfmt, clippy -D warnings, cargo test and the
+# criterion benchmarks once each (cargo test again
 # built for x86-64-v3 where the processor runs it), the examples, the
 # validation report's tests and the committed figures drawn again, then
 # the C conformance suites under ctest three times: against the install prefix
@@ -34,6 +35,8 @@ echo "== clippy"
 cargo clippy --all-targets --locked -- -D warnings
 echo "== cargo test"
 cargo test --locked
+echo "== the criterion benchmarks, each run once (cargo test --benches), so that cargo bench keeps running"
+cargo test --locked --benches
 echo "== cargo doc: the public API documented, no broken links"
 RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --locked
 echo "== cargo test, built for x86-64-v3 (AVX2, FMA): the faster build the README offers"
@@ -52,6 +55,13 @@ echo "== examples: natural shoulders on a generated BVH clip (rig mode, both arm
 mkdir -p "$build"
 cargo run --release --locked --example bvh_shoulders -- --generate "$build/arm_raises.bvh"
 cargo run --release --locked --example bvh_shoulders -- "$build/arm_raises.bvh" "$build/arm_raises_shoulders.bvh"
+echo "== examples: pose prints what the README shows; fit_report and build_cost run"
+cargo run --release --locked --example pose -- 90 40 > "$build/pose.txt"
+sed -n '/^shoulder-ik [0-9.]*: elevation 90 deg, plane 40 deg/,/^humerus in thorax/p' README.md > "$build/pose_readme.txt"
+[ -s "$build/pose_readme.txt" ] || { echo "README: the pose example's output block is missing"; exit 1; }
+diff "$build/pose_readme.txt" "$build/pose.txt" || { echo "README: the pose example's output differs from what it prints now"; exit 1; }
+cargo run --release --locked --example fit_report > "$build/fit_report.txt"
+cargo run --release --locked --example build_cost > "$build/build_cost.txt"
 echo "== the validation report (docs/report): rustfmt, clippy, its numbers"
 cargo fmt --manifest-path docs/report/Cargo.toml -- --check
 cargo clippy --manifest-path docs/report/Cargo.toml --all-targets -- -D warnings

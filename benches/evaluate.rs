@@ -3,7 +3,10 @@
 //! and rig mode beside it, building a solver, parsing.
 //! `cargo bench --bench evaluate`; the README's Performance table quotes them.
 
-use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
+use criterion::measurement::WallTime;
+use criterion::{
+    black_box, criterion_group, criterion_main, BenchmarkGroup, Criterion, Throughput,
+};
 use glam::{Quat, Vec3};
 use shoulder_ik::axes::Axes;
 use shoulder_ik::rig::{Bone, Rig, RigDescription, RigInput};
@@ -23,6 +26,38 @@ fn inputs(count: usize) -> Vec<(f32, f32)> {
         .collect()
 }
 
+/// Paper mode's single calls and batch over `points`, as `{prefix}single`
+/// and `{prefix}batch` in `group`: the paper group's rows, and the arm
+/// group's yardstick in the same run.
+fn paper_single_and_batch(
+    group: &mut BenchmarkGroup<'_, WallTime>,
+    solver: &Solver,
+    points: &[(f32, f32)],
+    prefix: &str,
+) {
+    group.bench_function(format!("{prefix}single"), |b| {
+        b.iter(|| {
+            for &(elevation, plane) in points {
+                black_box(
+                    solver
+                        .evaluate(black_box(elevation as f64), plane as f64)
+                        .unwrap(),
+                );
+            }
+        })
+    });
+    let elevations: Vec<f32> = points.iter().map(|p| p.0).collect();
+    let planes: Vec<f32> = points.iter().map(|p| p.1).collect();
+    let mut out = vec![solver.evaluate(60.0, 30.0).unwrap(); points.len()];
+    group.bench_function(format!("{prefix}batch"), |b| {
+        b.iter(|| {
+            solver
+                .evaluate_batch(black_box(&elevations), black_box(&planes), &mut out)
+                .unwrap();
+        })
+    });
+}
+
 fn paper(c: &mut Criterion) {
     let points = inputs(1024);
     for (name, interpolation) in [
@@ -37,27 +72,7 @@ fn paper(c: &mut Criterion) {
         .unwrap();
         let mut group = c.benchmark_group(format!("paper_{name}"));
         group.throughput(Throughput::Elements(points.len() as u64));
-        group.bench_function("single", |b| {
-            b.iter(|| {
-                for &(elevation, plane) in &points {
-                    black_box(
-                        solver
-                            .evaluate(black_box(elevation as f64), plane as f64)
-                            .unwrap(),
-                    );
-                }
-            })
-        });
-        let elevations: Vec<f32> = points.iter().map(|p| p.0).collect();
-        let planes: Vec<f32> = points.iter().map(|p| p.1).collect();
-        let mut out = vec![solver.evaluate(60.0, 30.0).unwrap(); points.len()];
-        group.bench_function("batch", |b| {
-            b.iter(|| {
-                solver
-                    .evaluate_batch(black_box(&elevations), black_box(&planes), &mut out)
-                    .unwrap();
-            })
-        });
+        paper_single_and_batch(&mut group, &solver, &points, "");
         group.bench_function("exact_f64", |b| {
             b.iter(|| {
                 for &(elevation, plane) in &points {
@@ -126,27 +141,8 @@ fn arm(c: &mut Criterion) {
     let overhead = band(125.0, 175.0);
     let mut group = c.benchmark_group("arm");
     group.throughput(Throughput::Elements(1024));
-    group.bench_function("paper_single", |b| {
-        b.iter(|| {
-            for &(elevation, plane) in &points {
-                black_box(
-                    solver
-                        .evaluate(black_box(elevation as f64), plane as f64)
-                        .unwrap(),
-                );
-            }
-        })
-    });
-    let elevations: Vec<f32> = points.iter().map(|p| p.0).collect();
-    let planes: Vec<f32> = points.iter().map(|p| p.1).collect();
+    paper_single_and_batch(&mut group, &solver, &points, "paper_");
     let mut out = vec![solver.evaluate(60.0, 30.0).unwrap(); points.len()];
-    group.bench_function("paper_batch", |b| {
-        b.iter(|| {
-            solver
-                .evaluate_batch(black_box(&elevations), black_box(&planes), &mut out)
-                .unwrap();
-        })
-    });
     let sets = [
         ("data_chain", &data_chain),
         ("sphere", &sphere),
@@ -270,18 +266,20 @@ fn table_text(rows_per_plane: usize, extra: usize) -> String {
 }
 
 /// Parsing is linear in the text: long tables (many rows with information
-/// columns, within the node limit) and long `columns` lines (many names,
-/// whose duplicate check is one hash-map pass).
+/// columns, up to the node limit's 512 rows) and long `columns` lines (many
+/// names, whose duplicate check is one hash-map pass; up to 14 MB, within
+/// `MAX_TABLE_BYTES`). Every text here must parse: the test command runs
+/// each benchmark once.
 fn parse(c: &mut Criterion) {
     let mut group = c.benchmark_group("parse");
-    for (rows, extra) in [(200, 20), (2_000, 20), (2_000, 200)] {
+    for (rows, extra) in [(64, 20), (256, 20), (256, 200)] {
         let text = table_text(rows, extra);
         group.throughput(Throughput::Bytes(text.len() as u64));
         group.bench_function(format!("{}_rows_{extra}_extra_columns", 2 * rows), |b| {
             b.iter(|| black_box(shoulder_ik::MotionTable::parse(black_box(&text)).unwrap()))
         });
     }
-    for names in [10_000, 100_000, 1_000_000] {
+    for names in [10_000, 100_000, 400_000] {
         let text = table_text(2, names);
         group.throughput(Throughput::Bytes(text.len() as u64));
         group.bench_function(format!("columns_line_{names}_names"), |b| {

@@ -125,6 +125,7 @@ third_party=$unreal/Source/ThirdParty/shoulder_ik
 rm -rf "$dist/unreal"
 mkdir -p "$dist/unreal"
 cp -r bindings/unreal/ShoulderIk "$unreal"
+cp LICENSE-MIT LICENSE-APACHE "$unreal/"
 mkdir -p "$third_party/include" "$third_party/lib/Win64" "$third_party/lib/Linux" "$third_party/lib/LinuxArm64"
 cp include/shoulder_ik.h include/shoulder_ik.hpp "$third_party/include/"
 cp "$dist/x86_64-pc-windows-gnu/bin/shoulder_ik.dll" "$dist/x86_64-pc-windows-gnu/lib/shoulder_ik.lib" "$third_party/lib/Win64/"

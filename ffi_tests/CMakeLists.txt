@@ -113,6 +113,8 @@ endif()
 sik_test(static_link test_static.c LIBRARY shoulder_ik::shoulder_ik_static)
 sik_test(cpp_wrapper test_cpp_wrapper.cpp)
 target_link_libraries(cpp_wrapper PRIVATE glm::glm)
+# The README's and the rigging guide's C and C++ snippets, compiled and run.
+include(snippets/readme_snippets.cmake)
 
 if(SIK_TEST_PKGCONFIG)
     find_package(PkgConfig REQUIRED)

@@ -45,3 +45,25 @@ if(SIK_UNREAL_PLUGIN)
              COMMAND "${MONO_EXECUTABLE}" "${RULES_EXE}" "${SIK_UNREAL_PLUGIN}/Source/ShoulderIk")
     set_tests_properties(unreal_build_rules PROPERTIES PASS_REGULAR_EXPRESSION "[0-9]+ checks, 0 failed")
 endif()
+# The plugin README's FShoulderIkSolver snippet (below its "<!-- snippet:
+# unreal_solver -->" line), read at configure time, in a main() against the
+# stand-in engine types, with an epilogue that checks its answer.
+include("${CMAKE_CURRENT_SOURCE_DIR}/../../ffi_tests/snippets/snippet_text.cmake")
+sik_snippet_text("${CMAKE_CURRENT_SOURCE_DIR}/ShoulderIk/README.md" unreal_solver _sik_unreal_snippet)
+sik_snippet_hoist_includes(_sik_unreal_snippet _sik_unreal_includes)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/snippet_unreal_solver.cpp"
+     "// Generated from ShoulderIk/README.md, snippet unreal_solver: do not edit.
+${_sik_unreal_includes}#include <cmath>
+#include <cstdio>
+int main() {
+${_sik_unreal_snippet}#include \"snippet_epilogue.inc\"
+return 0;
+}
+")
+add_executable(unreal_snippet_test ShoulderIk/Source/ShoulderIk/Private/ShoulderIkSolver.cpp
+               "${CMAKE_CURRENT_BINARY_DIR}/snippet_unreal_solver.cpp")
+target_include_directories(unreal_snippet_test PRIVATE ShoulderIk/Source/ShoulderIk/Public stub)
+target_compile_options(unreal_snippet_test PRIVATE -Wall -Wextra -Werror -Wno-unused-variable -Wno-unused-but-set-variable)
+target_link_libraries(unreal_snippet_test PRIVATE shoulder_ik::shoulder_ik)
+add_test(NAME unreal_readme_snippet COMMAND unreal_snippet_test)
+set_tests_properties(unreal_readme_snippet PROPERTIES PASS_REGULAR_EXPRESSION "unreal snippet: the humerus within")

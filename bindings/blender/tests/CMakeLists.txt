@@ -22,6 +22,13 @@ set(SIK_BPY_PYTHONS "" CACHE STRING "Pythons with Blender's bpy module to run th
 enable_testing()
 set(tests_dir "${CMAKE_CURRENT_SOURCE_DIR}")
 
+# The README's scripting snippet (the block below its "<!-- snippet:
+# blender_script -->" line), read at configure time.
+include("${CMAKE_CURRENT_SOURCE_DIR}/../../../ffi_tests/snippets/snippet_text.cmake")
+sik_snippet_text("${CMAKE_CURRENT_SOURCE_DIR}/../README.md" blender_script _sik_blender_snippet)
+set(snippet_file "${CMAKE_CURRENT_BINARY_DIR}/snippet_blender_script.py")
+file(WRITE "${snippet_file}" "${_sik_blender_snippet}")
+
 # The suites in one Blender: `run` runs a script in it (the script's
 # arguments follow "--"), `prefix` starts the tests' names.
 function(add_blender_suites prefix)
@@ -33,6 +40,12 @@ function(add_blender_suites prefix)
     add_test(NAME ${prefix}_addon COMMAND ${repository_run} "${tests_dir}/test_addon.py"
              WORKING_DIRECTORY "${tests_dir}")
     set_tests_properties(${prefix}_addon PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "Ran [0-9]+ tests in [0-9.]+s\n\nOK")
+    # The README's scripting snippet, as written, on a keyed armature.
+    add_test(NAME ${prefix}_readme_snippet
+             COMMAND ${repository_run} "${tests_dir}/test_snippet.py" -- "${snippet_file}"
+             WORKING_DIRECTORY "${tests_dir}")
+    set_tests_properties(${prefix}_readme_snippet PROPERTIES TIMEOUT 300
+                         PASS_REGULAR_EXPRESSION "blender snippet: [0-9]+ frames baked")
     if(SIK_BVH_CLIP AND SIK_BVH_SHOULDERS)
         # examples/bake_clip.py: on the clip against the Rust example's output,
         # and on FBX and glTF files of the test's own character.

@@ -171,6 +171,19 @@ def animate(obj, directions, names=("upper_arm.R", "upper_arm.L"), clavicles=Non
     return read_pose(obj, POSE_NAMES, range(1, len(directions) + 2))
 
 
+def keyed_armature(name, count):
+    """A T-pose armature (build_armature) keyed with ``count`` directions of
+    each raise (animate), made the active object: (the armature, its frames,
+    read_pose of them before any bake)."""
+    obj = build_armature(name)
+    directions = arm_directions(count)
+    animate(obj, directions)
+    frames = range(1, len(directions) + 2)
+    before = read_pose(obj, POSE_NAMES, frames)
+    bpy.context.view_layer.objects.active = obj
+    return obj, frames, before
+
+
 def read_pose(obj, names, frames):
     """{frame: {bone: (rotation, head, tail)}} of Blender's evaluated pose, armature space."""
     scene = bpy.context.scene

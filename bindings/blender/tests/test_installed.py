@@ -24,7 +24,7 @@ import bpy  # first: Blender's bpy module puts addon_utils on the path
 import addon_utils  # noqa: E402
 import bake_clip  # noqa: E402
 
-from fixtures import POSE_NAMES, animate, arm_directions, bake_errors, build_armature, read_pose, run_script
+from fixtures import POSE_NAMES, bake_errors, keyed_armature, read_pose, run_script
 
 
 def install(archive):
@@ -87,12 +87,7 @@ def main(archive):
         for name in files:
             if os.path.abspath(os.path.join(folder, name)) not in named:
                 raise SystemExit("a staged library no platform loads: %s" % os.path.join(folder, name))
-    obj = build_armature("Installed")
-    directions = arm_directions(12)
-    animate(obj, directions)
-    frames = range(1, len(directions) + 2)
-    before = read_pose(obj, POSE_NAMES, frames)
-    bpy.context.view_layer.objects.active = obj
+    obj, frames, before = keyed_armature("Installed", 12)
     if bpy.ops.shoulder_ik.detect_bones() != {"FINISHED"}:
         raise SystemExit("detect_bones failed")
     library = os.path.abspath(sik.library()._name)

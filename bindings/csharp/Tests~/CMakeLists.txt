@@ -6,72 +6,79 @@ project(shoulder_ik_csharp LANGUAGES C)
 find_package(shoulder_ik 0.2 CONFIG REQUIRED)
 find_program(MCS_EXECUTABLE mcs REQUIRED)
 find_program(MONO_EXECUTABLE mono REQUIRED)
-set(TEST_EXE "${CMAKE_CURRENT_BINARY_DIR}/ShoulderIkTests.exe")
-add_custom_command(
-    OUTPUT "${TEST_EXE}"
-    COMMAND "${MCS_EXECUTABLE}" -langversion:7.2 -warnaserror+ -out:${TEST_EXE}
-            "${CMAKE_CURRENT_SOURCE_DIR}/../Runtime/ShoulderIk.cs"
-            "${CMAKE_CURRENT_SOURCE_DIR}/ShoulderIkTests.cs"
-    DEPENDS ../Runtime/ShoulderIk.cs ShoulderIkTests.cs
-    COMMENT "mcs ShoulderIkTests.exe")
-# The Unity component against a stand-in for the UnityEngine types it uses.
-set(COMPONENT_EXE "${CMAKE_CURRENT_BINARY_DIR}/ShoulderIkShouldersTests.exe")
-add_custom_command(
-    OUTPUT "${COMPONENT_EXE}"
-    COMMAND "${MCS_EXECUTABLE}" -langversion:7.2 -warnaserror+ -out:${COMPONENT_EXE}
-            "${CMAKE_CURRENT_SOURCE_DIR}/../Runtime/ShoulderIk.cs"
-            "${CMAKE_CURRENT_SOURCE_DIR}/../Unity/ShoulderIkShoulders.cs"
-            "${CMAKE_CURRENT_SOURCE_DIR}/../Unity/UnityConversions.cs"
-            "${CMAKE_CURRENT_SOURCE_DIR}/../Unity/UnityRigs.cs"
-            "${CMAKE_CURRENT_SOURCE_DIR}/UnityEngineStandIn.cs"
-            "${CMAKE_CURRENT_SOURCE_DIR}/TestSupport.cs"
-            "${CMAKE_CURRENT_SOURCE_DIR}/ShoulderIkShouldersTests.cs"
-    DEPENDS ../Runtime/ShoulderIk.cs ../Unity/ShoulderIkShoulders.cs ../Unity/UnityConversions.cs
-            ../Unity/UnityRigs.cs UnityEngineStandIn.cs TestSupport.cs ShoulderIkShouldersTests.cs
-    COMMENT "mcs ShoulderIkShouldersTests.exe")
+enable_testing()
+
+# sik_mono_test(NAME PASS_REGEX [FLAGS flag...] [ARGS arg...] SOURCES file...):
+# NAME.exe compiled by mcs (warnings are errors) from SOURCES (relative to
+# this folder, or absolute), and a test NAME that runs it on mono against the
+# library and passes when its output matches PASS_REGEX.
+set(_sik_mono_targets "")
+function(sik_mono_test name pass)
+    cmake_parse_arguments(MONO "" "" "FLAGS;ARGS;SOURCES" ${ARGN})
+    set(exe "${CMAKE_CURRENT_BINARY_DIR}/${name}.exe")
+    set(sources "")
+    foreach(source IN LISTS MONO_SOURCES)
+        get_filename_component(source "${source}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+        list(APPEND sources "${source}")
+    endforeach()
+    add_custom_command(
+        OUTPUT "${exe}"
+        COMMAND "${MCS_EXECUTABLE}" -langversion:7.2 -warnaserror+ ${MONO_FLAGS} -out:${exe} ${sources}
+        DEPENDS ${sources}
+        COMMENT "mcs ${name}.exe")
+    add_custom_target(${name}_exe ALL DEPENDS "${exe}")
+    add_test(NAME ${name}
+             COMMAND "${CMAKE_COMMAND}" -E env "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:shoulder_ik::shoulder_ik>"
+                     "${MONO_EXECUTABLE}" --debug "${exe}" ${MONO_ARGS})
+    set_tests_properties(${name} PROPERTIES PASS_REGULAR_EXPRESSION "${pass}")
+endfunction()
+
+# What the Unity component's programs compile against: the bindings, the
+# component and a stand-in for the UnityEngine types it uses.
+set(UNITY_SOURCES ../Runtime/ShoulderIk.cs ../Unity/ShoulderIkShoulders.cs ../Unity/UnityConversions.cs
+    ../Unity/UnityRigs.cs UnityEngineStandIn.cs TestSupport.cs)
+
+# The bindings against the built library.
+sik_mono_test(csharp_mono "csharp: [0-9]+ checks, 0 failed"
+    ARGS "${CMAKE_CURRENT_SOURCE_DIR}/../../../data/ludewig2009.csv"
+    SOURCES ../Runtime/ShoulderIk.cs ShoulderIkTests.cs)
+# The Unity component on a stand-in humanoid.
+sik_mono_test(unity_component "unity component: [0-9]+ checks, 0 failed"
+    SOURCES ${UNITY_SOURCES} ShoulderIkShouldersTests.cs)
 # The Animation Rigging constraint against stand-ins for the package's types,
 # beside a twin character that wears the component.
-set(CONSTRAINT_EXE "${CMAKE_CURRENT_BINARY_DIR}/ShoulderIkConstraintTests.exe")
-add_custom_command(
-    OUTPUT "${CONSTRAINT_EXE}"
-    COMMAND "${MCS_EXECUTABLE}" -langversion:7.2 -warnaserror+ -out:${CONSTRAINT_EXE}
-            "${CMAKE_CURRENT_SOURCE_DIR}/../Runtime/ShoulderIk.cs"
-            "${CMAKE_CURRENT_SOURCE_DIR}/../Unity/ShoulderIkShoulders.cs"
-            "${CMAKE_CURRENT_SOURCE_DIR}/../Unity/UnityConversions.cs"
-            "${CMAKE_CURRENT_SOURCE_DIR}/../Unity/UnityRigs.cs"
-            "${CMAKE_CURRENT_SOURCE_DIR}/../AnimationRigging/ShoulderIkConstraint.cs"
-            "${CMAKE_CURRENT_SOURCE_DIR}/UnityEngineStandIn.cs"
-            "${CMAKE_CURRENT_SOURCE_DIR}/AnimationRiggingStandIn.cs"
-            "${CMAKE_CURRENT_SOURCE_DIR}/TestSupport.cs"
-            "${CMAKE_CURRENT_SOURCE_DIR}/ShoulderIkConstraintTests.cs"
-    DEPENDS ../Runtime/ShoulderIk.cs ../Unity/ShoulderIkShoulders.cs ../Unity/UnityConversions.cs
-            ../Unity/UnityRigs.cs ../AnimationRigging/ShoulderIkConstraint.cs UnityEngineStandIn.cs
-            AnimationRiggingStandIn.cs TestSupport.cs ShoulderIkConstraintTests.cs
-    COMMENT "mcs ShoulderIkConstraintTests.exe")
+sik_mono_test(unity_animation_rigging "animation rigging constraint: [0-9]+ checks, 0 failed"
+    SOURCES ${UNITY_SOURCES} ../AnimationRigging/ShoulderIkConstraint.cs AnimationRiggingStandIn.cs
+            ShoulderIkConstraintTests.cs)
 # The conformance vectors through the bindings.
-set(CONFORMANCE_EXE "${CMAKE_CURRENT_BINARY_DIR}/ConformanceRunner.exe")
-add_custom_command(
-    OUTPUT "${CONFORMANCE_EXE}"
-    COMMAND "${MCS_EXECUTABLE}" -langversion:7.2 -warnaserror+ -out:${CONFORMANCE_EXE}
-            "${CMAKE_CURRENT_SOURCE_DIR}/../Runtime/ShoulderIk.cs"
-            "${CMAKE_CURRENT_SOURCE_DIR}/ConformanceRunner.cs"
-    DEPENDS ../Runtime/ShoulderIk.cs ConformanceRunner.cs
-    COMMENT "mcs ConformanceRunner.exe")
-add_custom_target(csharp_tests ALL DEPENDS "${TEST_EXE}" "${COMPONENT_EXE}" "${CONSTRAINT_EXE}" "${CONFORMANCE_EXE}")
-enable_testing()
-add_test(NAME csharp_mono
-         COMMAND "${CMAKE_COMMAND}" -E env "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:shoulder_ik::shoulder_ik>"
-                 "${MONO_EXECUTABLE}" --debug "${TEST_EXE}" "${CMAKE_CURRENT_SOURCE_DIR}/../../../data/ludewig2009.csv")
-set_tests_properties(csharp_mono PROPERTIES PASS_REGULAR_EXPRESSION "csharp: [0-9]+ checks, 0 failed")
-add_test(NAME unity_component
-         COMMAND "${CMAKE_COMMAND}" -E env "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:shoulder_ik::shoulder_ik>"
-                 "${MONO_EXECUTABLE}" --debug "${COMPONENT_EXE}")
-set_tests_properties(unity_component PROPERTIES PASS_REGULAR_EXPRESSION "unity component: [0-9]+ checks, 0 failed")
-add_test(NAME unity_animation_rigging
-         COMMAND "${CMAKE_COMMAND}" -E env "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:shoulder_ik::shoulder_ik>"
-                 "${MONO_EXECUTABLE}" --debug "${CONSTRAINT_EXE}")
-set_tests_properties(unity_animation_rigging PROPERTIES PASS_REGULAR_EXPRESSION "animation rigging constraint: [0-9]+ checks, 0 failed")
-add_test(NAME csharp_conformance
-         COMMAND "${CMAKE_COMMAND}" -E env "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:shoulder_ik::shoulder_ik>"
-                 "${MONO_EXECUTABLE}" --debug "${CONFORMANCE_EXE}" "${CMAKE_CURRENT_SOURCE_DIR}/../../../conformance/vectors.csv")
-set_tests_properties(csharp_conformance PROPERTIES PASS_REGULAR_EXPRESSION "csharp conformance: [0-9]+ cases, 0 failed")
+sik_mono_test(csharp_conformance "csharp conformance: [0-9]+ cases, 0 failed"
+    ARGS "${CMAKE_CURRENT_SOURCE_DIR}/../../../conformance/vectors.csv"
+    SOURCES ../Runtime/ShoulderIk.cs ConformanceRunner.cs)
+
+# The documentation's C# snippets, read at configure time.
+include("${CMAKE_CURRENT_SOURCE_DIR}/../../../ffi_tests/snippets/snippet_text.cmake")
+# The README's: its block inside Main, compiled against the bindings (but for
+# its unused variable's warning) and run.
+sik_snippet_text("${CMAKE_CURRENT_SOURCE_DIR}/../../../README.md" ten_lines_csharp SNIPPET_BODY)
+set(SNIPPET_SOURCE "${CMAKE_CURRENT_BINARY_DIR}/SnippetTenLines.cs")
+file(WRITE "${SNIPPET_SOURCE}" "// Generated from README.md, snippet ten_lines_csharp: do not edit.
+static class SnippetTenLines
+{
+    static int Main()
+    {
+${SNIPPET_BODY}
+        System.Console.WriteLine(\"csharp snippet: ran\");
+        return 0;
+    }
+}
+")
+sik_mono_test(csharp_snippet_ten_lines "csharp snippet: ran"
+    FLAGS -nowarn:219
+    SOURCES ../Runtime/ShoulderIk.cs "${SNIPPET_SOURCE}")
+# The package README's script (MyRightShoulder) against the stand-ins, beside
+# a twin wearing the component.
+sik_snippet_text("${CMAKE_CURRENT_SOURCE_DIR}/../README.md" unity_script UNITY_SCRIPT_BODY)
+set(UNITY_SCRIPT_SOURCE "${CMAKE_CURRENT_BINARY_DIR}/MyRightShoulder.cs")
+file(WRITE "${UNITY_SCRIPT_SOURCE}" "// Generated from bindings/csharp/README.md, snippet unity_script: do not edit.\n${UNITY_SCRIPT_BODY}")
+sik_mono_test(unity_script_snippet "unity script snippet: [0-9]+ checks, 0 failed"
+    SOURCES ${UNITY_SOURCES} "${UNITY_SCRIPT_SOURCE}" SnippetUnityScriptTests.cs)

@@ -2,7 +2,7 @@
 // Tests of the C# bindings on Mono against the built library: layouts,
 // nodes of the shipped table (parsed here, independently), golden values,
 // errors as exceptions, batches, arm mode and engine axes.
-// Usage: mono ShoulderIkTests.exe PATH/TO/data/ludewig2009.csv
+// Usage: mono csharp_mono.exe PATH/TO/data/ludewig2009.csv (built by this folder's CMakeLists.txt)
 using System;
 using System.Collections.Generic;
 using System.IO;

@@ -43,3 +43,35 @@ add_test(NAME python_example_elevation_sweep
          WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")
 set_tests_properties(python_example_elevation_sweep PROPERTIES
                      PASS_REGULAR_EXPRESSION "paper,120,40,[-0-9.,]+\narm,120,40,[-0-9.,]+\narm,130,40,.*\narm,180,40,[-0-9.,]+")
+# The Python snippets of the README and of this folder's README, run as a
+# reader would run them, each between a prelude of what it takes as given and
+# an epilogue that checks what it answered (snippets/); the first README's
+# against the scapular plane's golden SC at 90 deg (docs/conventions.md).
+# Each runs in a folder of its own that holds my_table.csv, the table of
+# one's own that the calls snippet reads (a copy of the shipped one).
+include("${CMAKE_CURRENT_SOURCE_DIR}/../../../ffi_tests/snippets/snippet_text.cmake")
+configure_file("${CMAKE_CURRENT_SOURCE_DIR}/../../../data/ludewig2009.csv"
+               "${CMAKE_CURRENT_BINARY_DIR}/snippets/my_table.csv" COPYONLY)
+function(sik_python_snippet name readme)
+    sik_snippet_text("${readme}" ${name} body)
+    set(source "# Generated from ${readme}, snippet ${name}: do not edit.\n")
+    foreach(part prelude epilogue)
+        set(${part} "")
+        if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/snippets/${name}_${part}.py")
+            file(READ "${CMAKE_CURRENT_SOURCE_DIR}/snippets/${name}_${part}.py" ${part})
+        endif()
+    endforeach()
+    file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/snippets/snippet_${name}.py" "${source}${prelude}${body}${epilogue}")
+    add_test(NAME python_snippet_${name}
+             COMMAND "${CMAKE_COMMAND}" -E env PYTHONDONTWRITEBYTECODE=1
+                     "SHOULDER_IK_LIBRARY=$<TARGET_FILE:shoulder_ik::shoulder_ik>"
+                     "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/.."
+                     "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_BINARY_DIR}/snippets/snippet_${name}.py"
+             WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/snippets")
+    set_tests_properties(python_snippet_${name} PROPERTIES
+                         PASS_REGULAR_EXPRESSION "python snippet: " SKIP_RETURN_CODE 77)
+endfunction()
+sik_python_snippet(ten_lines_python "${CMAKE_CURRENT_SOURCE_DIR}/../../../README.md")
+sik_python_snippet(python_calls "${CMAKE_CURRENT_SOURCE_DIR}/../README.md")
+sik_python_snippet(python_numpy_batch "${CMAKE_CURRENT_SOURCE_DIR}/../README.md")
+sik_python_snippet(python_rig "${CMAKE_CURRENT_SOURCE_DIR}/../README.md")

@@ -360,6 +360,59 @@ mod tests {
         );
     }
 
+    /// Wrapping lands in (−half_turn, half_turn] and keeps the angle's
+    /// class modulo a turn; an angle already in range comes back bit for bit
+    /// (the callers subtract wrapped angles near zero, where a round trip
+    /// through `rem_euclid` would leave an error of an ulp of a turn).
+    #[test]
+    fn wrap_angle_lands_in_range_and_keeps_in_range_angles_exactly() {
+        for half_turn in [180.0, std::f64::consts::PI] {
+            // The range's ends: the upper one is in, the lower one is not.
+            for (angle, wrapped) in [
+                (half_turn, half_turn),
+                (-half_turn, half_turn),
+                (3.0 * half_turn, half_turn),
+                (-3.0 * half_turn, half_turn),
+                (2.0 * half_turn, 0.0),
+                (-2.0 * half_turn, 0.0),
+            ] {
+                assert_eq!(
+                    wrap_angle(angle, half_turn),
+                    wrapped,
+                    "{angle} ({half_turn})"
+                );
+            }
+            let mut next = crate::test_stream::unit_stream(0x3a9_0e1);
+            for _ in 0..20_000 {
+                let in_range = (next() * 2.0 - 1.0) * half_turn;
+                if in_range == -half_turn {
+                    continue;
+                }
+                assert_eq!(
+                    wrap_angle(in_range, half_turn).to_bits(),
+                    in_range.to_bits()
+                );
+                // One, two and many turns away, on either side.
+                for turns in [1.0, -1.0, 2.0, -2.0, 7.0, -7.0, 1e6, -1e6] {
+                    let angle = in_range + turns * 2.0 * half_turn;
+                    let wrapped = wrap_angle(angle, half_turn);
+                    assert!(
+                        wrapped > -half_turn && wrapped <= half_turn,
+                        "{angle} -> {wrapped}"
+                    );
+                    // Within the rounding of the shifted angle (an ulp of it).
+                    let tolerance = 4.0 * f64::EPSILON * angle.abs().max(half_turn);
+                    let difference = wrapped - in_range;
+                    let off_by_a_turn = (difference.abs() - 2.0 * half_turn).abs();
+                    assert!(
+                        difference.abs() <= tolerance || off_by_a_turn <= tolerance,
+                        "{angle} -> {wrapped}, not {in_range}"
+                    );
+                }
+            }
+        }
+    }
+
     #[test]
     fn mirror_matches_the_matrix_definition() {
         let q = EulerSequence::YXZ.to_quat([0.3, -0.2, 0.5]);

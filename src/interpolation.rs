@@ -220,6 +220,63 @@ mod tests {
         assert!(q.is_finite() && (q.length() - 1.0).abs() < 1e-12);
     }
 
+    /// The arc between two unit quaternions as 4-vectors (radians, [0, π]),
+    /// from the chord lengths: `q` and `-q` are π apart here.
+    fn four_vector_arc(a: DQuat, b: DQuat) -> f64 {
+        2.0 * (a - b).length().atan2((a + b).length())
+    }
+
+    /// Below `SMALL_ANGLE` slerp lerps: still the fraction `t` of the way,
+    /// not merely somewhere near both ends.
+    #[test]
+    fn slerp_of_nearly_equal_rotations_moves_by_the_fraction_asked() {
+        let a = sample(0.3, DVec3::new(0.4, 1.0, -0.2));
+        let b = a * sample(2e-10, DVec3::new(-0.7, 0.1, 1.0));
+        let whole = four_vector_arc(a, b);
+        assert!(whole < SMALL_ANGLE && whole > 0.0, "{whole}");
+        for t in [0.25, 0.5, 0.8] {
+            let q = slerp(a, b, t);
+            assert!((q.length() - 1.0).abs() < 1e-12);
+            let travelled = four_vector_arc(a, q);
+            assert!(
+                (travelled - t * whole).abs() < 1e-3 * whole,
+                "t {t}: {travelled} of {whole}"
+            );
+            let left = four_vector_arc(q, b);
+            assert!(
+                (left - (1.0 - t) * whole).abs() < 1e-3 * whole,
+                "t {t}: {left} of {whole}"
+            );
+        }
+    }
+
+    /// Antipodal inputs, and inputs within `ANTIPODAL_GAP` of it, follow one
+    /// great half-circle at constant speed: the fraction `t` of π from `from`
+    /// and the rest to `to`.
+    #[test]
+    fn slerp_between_antipodes_runs_half_a_circle_evenly() {
+        let starts = [
+            sample(0.3, DVec3::new(0.4, 1.0, -0.2)),
+            sample(2.5, DVec3::new(-1.0, 0.3, 0.6)),
+            DQuat::IDENTITY,
+        ];
+        for from in starts {
+            let nudged = (-from + DQuat::from_xyzw(1e-9, -2e-9, 0.0, 1e-9)).normalize();
+            for to in [-from, nudged] {
+                assert!(std::f64::consts::PI - four_vector_arc(from, to) < ANTIPODAL_GAP);
+                for t in [0.25, 0.5, 0.75] {
+                    let q = slerp(from, to, t);
+                    assert!((q.length() - 1.0).abs() < 1e-12);
+                    let travelled = four_vector_arc(from, q);
+                    let left = four_vector_arc(q, to);
+                    let pi = std::f64::consts::PI;
+                    assert!((travelled - t * pi).abs() < 1e-8, "t {t}: {travelled}");
+                    assert!((left - (1.0 - t) * pi).abs() < 1e-8, "t {t}: {left}");
+                }
+            }
+        }
+    }
+
     #[test]
     fn log_and_exp_are_inverse() {
         for step in 0..50 {

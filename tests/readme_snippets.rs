@@ -73,11 +73,9 @@ fn readme_block(name: &str) -> String {
     let after = after
         .strip_prefix('\n')
         .expect("a line end after the marker");
-    assert!(
-        after.starts_with("```rust\n"),
-        "README: snippet '{name}' is not a rust block right below its marker"
-    );
-    let body = &after["```rust\n".len()..];
+    let body = after.strip_prefix("```rust\n").unwrap_or_else(|| {
+        panic!("README: snippet '{name}' is not a rust block right below its marker")
+    });
     let end = body
         .find("\n```")
         .unwrap_or_else(|| panic!("README: snippet '{name}' not closed"));

@@ -222,3 +222,42 @@ impl ArmModel {
         self.baked.piece_reports()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::interpolation::Interpolation;
+    use crate::paper::PaperModel;
+    use crate::table::MotionTable;
+
+    /// The model's four-lane paths (what the batches call) give what its
+    /// single lookups give, bit for bit, and answer from the baked map
+    /// itself: a batch lane the fast path leaves is answered by the single
+    /// call, so a four-lane path that gave up would only be slow.
+    #[test]
+    fn the_four_lane_paths_answer_as_the_single_lookups() {
+        let table = MotionTable::embedded().unwrap();
+        let paper = PaperModel::new(table, Interpolation::SeedSquad);
+        let model = ArmModel::new(&paper, Arc::new(paper.clone()));
+        let mut unit = crate::test_stream::unit_stream(0x2545_F491_4F6C_DD1D);
+        let mut axis = || 2.0 * unit() as f32 - 1.0;
+        for _ in 0..1_000 {
+            let four: [Vec3; 4] = std::array::from_fn(|_| Vec3::new(axis(), axis(), axis()));
+            for twist in [false, true] {
+                let single = four.map(|direction| model.fast(direction, twist));
+                assert!(single.iter().all(Option::is_some), "{four:?}");
+                assert_eq!(model.fast_four(four, twist), single, "{four:?}");
+                let lanes = model
+                    .locate_four(four)
+                    .map(|located| model.fast_located(located, twist));
+                assert_eq!(lanes, single, "{four:?}");
+            }
+            let aims = four.map(|direction| model.fast_line_aim(direction));
+            assert!(aims.iter().all(Option::is_some), "{four:?}");
+            let lanes = model
+                .locate_four(four)
+                .map(|located| model.fast_line_aim_located(located));
+            assert_eq!(lanes, aims, "{four:?}");
+        }
+    }
+}

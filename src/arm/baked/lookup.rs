@@ -398,6 +398,32 @@ mod tests {
     use crate::table::MotionTable;
     use std::sync::Arc;
 
+    /// The shipped table's baked map (seed squad), as a solver bakes it.
+    fn shipped_map() -> (PaperModel, BakedMap) {
+        let table = MotionTable::embedded().unwrap();
+        let paper = PaperModel::new(table, Interpolation::SeedSquad);
+        let extension = Arc::new(Extension::new(&paper));
+        let map = BakedMap::new(&extension, Arc::new(paper.clone()), 1e-3);
+        (paper, map)
+    }
+
+    /// `count` directions, the data chain's humeri (`chain`) or uniformly
+    /// random ones (of lengths up to √3), from a fixed seed.
+    fn directions(paper: &PaperModel, chain: bool, count: usize) -> Vec<Vec3> {
+        let mut unit = crate::test_stream::unit_stream(0x9E37_79B9_7F4A_7C15);
+        (0..count)
+            .map(|_| {
+                if chain {
+                    let [sc, ac, gh] = paper.pose(30.0 + 90.0 * unit(), 90.0 * unit());
+                    ((sc * ac * gh) * crate::arm::HUMERUS_AXIS).as_vec3()
+                } else {
+                    let mut axis = || 2.0 * unit() as f32 - 1.0;
+                    Vec3::new(axis(), axis(), axis())
+                }
+            })
+            .collect()
+    }
+
     /// A cell's candidates hold nearly every direction in it: over the
     /// data chain's humeri and uniformly random directions, the first two
     /// hold most, the extra ones nearly all the rest, and the walk is all
@@ -405,23 +431,12 @@ mod tests {
     /// without the extra candidates it was 1.6% and 0.5%).
     #[test]
     fn the_grid_names_the_pieces_that_hold_its_directions() {
-        let table = MotionTable::embedded().unwrap();
-        let paper = PaperModel::new(table, Interpolation::SeedSquad);
-        let extension = Arc::new(Extension::new(&paper));
-        let map = BakedMap::new(&extension, Arc::new(paper.clone()), 1e-3);
-        let mut unit = crate::test_stream::unit_stream(0x9E37_79B9_7F4A_7C15);
+        let (paper, map) = shipped_map();
         for chain in [true, false] {
             // [first, second, an extra one, the walk or none].
             let mut counts = [0usize; 4];
             let count = 100_000;
-            for _ in 0..count {
-                let direction = if chain {
-                    let [sc, ac, gh] = paper.pose(30.0 + 90.0 * unit(), 90.0 * unit());
-                    ((sc * ac * gh) * crate::arm::HUMERUS_AXIS).as_vec3()
-                } else {
-                    let mut axis = || 2.0 * unit() as f32 - 1.0;
-                    Vec3::new(axis(), axis(), axis())
-                };
+            for direction in directions(&paper, chain, count) {
                 let [e, p] = direction_angles_deg(direction);
                 let cell = grid_cell(direction);
                 let [first, second] = map.grid[cell].map(usize::from);
@@ -449,5 +464,30 @@ mod tests {
                 "walks at most 0.02%: {chain} {counts:?}"
             );
         }
+    }
+
+    /// On the shipped table every piece has its fits, so the baked map
+    /// answers every direction, also those that neither of their cell's
+    /// first two candidates holds (the extra candidates and the walk answer
+    /// them: left to the reference, they would still be right, only slow,
+    /// which no test of the answers sees).
+    #[test]
+    fn the_shipped_map_answers_every_direction_itself() {
+        let (paper, map) = shipped_map();
+        let mut beyond_the_first_two = 0;
+        for chain in [true, false] {
+            for direction in directions(&paper, chain, 50_000) {
+                let [e, p] = direction_angles_deg(direction);
+                let cell = grid_cell(direction);
+                let [first, second] = map.grid[cell].map(usize::from);
+                if map.settles(first, e, p).is_none() && map.settles(second, e, p).is_none() {
+                    beyond_the_first_two += 1;
+                }
+                assert!(map.evaluate(direction, false).is_some(), "{direction}");
+                assert!(map.evaluate(direction, true).is_some(), "{direction}");
+                assert!(map.line_aim(direction).is_some(), "{direction}");
+            }
+        }
+        assert!(beyond_the_first_two > 100, "{beyond_the_first_two}");
     }
 }

@@ -208,3 +208,26 @@ impl PaperModel {
         interpolate_cell(method, start, &start_controls, end, &end_controls, plane.t)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The model's heap bytes (which the solver's memory limit is tested
+    /// on) count the table and, for every node, three joints' rotation and
+    /// two controls of four f32 each.
+    #[test]
+    fn heap_bytes_count_the_table_and_every_stored_knot() {
+        let table = MotionTable::embedded().unwrap();
+        let nodes = table.planes_deg().len() * table.elevations_deg().len();
+        assert_eq!(nodes, 3 * 19);
+        for interpolation in Interpolation::ALL {
+            let paper = PaperModel::new(table.clone(), interpolation);
+            assert_eq!(
+                paper.heap_bytes(),
+                paper.table().heap_bytes() + nodes * 3 * 3 * 4 * 4,
+                "{interpolation:?}"
+            );
+        }
+    }
+}

@@ -154,9 +154,10 @@ fn inside_the_data_the_girdle_is_the_data_at_the_inverted_posture() {
         }
     }
     assert_eq!(tried, 900);
-    // The f32 surface's own noise is a few 1e-6 deg.
+    // The reference's Newton stops below 1e-10 deg of direction error (on
+    // the exact f64 surface; the posture's 1e-4 above is the f32 nodes').
     println!("{tried} postures: direction residual <= {worst_residual:.1e} deg");
-    assert!(worst_residual < 1e-4, "{worst_residual}");
+    assert!(worst_residual < 1e-9, "{worst_residual}");
 }
 
 #[test]

@@ -193,3 +193,48 @@ fn c1_squad_equals_seed_squad_along_elevation_at_plane_knots() {
         between.to_degrees()
     );
 }
+
+/// The shipped table with its first plane moved from 0° to 10° (planes 10,
+/// 40 and 90: cells of 30° and 50°), so that the spacings across planes
+/// differ from the planes themselves.
+fn solver_with_first_plane_at_10(interpolation: Interpolation) -> Solver {
+    let text: String = include_str!("../data/ludewig2009.csv")
+        .lines()
+        .map(|line| match line.strip_prefix("0,") {
+            Some(rest) => format!("10,{rest}\n"),
+            None => format!("{line}\n"),
+        })
+        .collect();
+    let options = Options {
+        interpolation,
+        ..Options::default()
+    };
+    Solver::from_table_text(&text, options).unwrap()
+}
+
+/// C1 squad weighs each side of a plane knot by its own cell's width, on
+/// tables whose first plane is not 0° too: at the knot between cells of 30°
+/// and 50° it keeps the speed (ratio 1) where the seed's squad, which
+/// ignores the widths, changes it by their ratio (0.6).
+#[test]
+fn c1_squad_holds_across_planes_of_unequal_cells_from_any_first_plane() {
+    let c1 = solver_with_first_plane_at_10(Interpolation::C1Squad);
+    let seed = solver_with_first_plane_at_10(Interpolation::SeedSquad);
+    let mut cases = 0;
+    for elevation in [30.0, 60.0, 105.0] {
+        for joint in Joint::ALL {
+            let (kink, ratio) = plane_knot_figures(&c1, joint, elevation, 40.0);
+            assert!(
+                kink <= 0.1 && (ratio - 1.0).abs() <= 0.01,
+                "{elevation} {joint:?}: {kink} {ratio}"
+            );
+            let (kink, ratio) = plane_knot_figures(&seed, joint, elevation, 40.0);
+            assert!(
+                kink <= 0.1 && (ratio - 0.6).abs() <= 0.02,
+                "{elevation} {joint:?}: {kink} {ratio}"
+            );
+            cases += 1;
+        }
+    }
+    assert_eq!(cases, 9);
+}

@@ -119,3 +119,61 @@ pub(crate) fn invert(
         residual_deg: size(r),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::geometry::direction_from_angles_deg;
+    use super::*;
+    use crate::interpolation::Interpolation;
+    use crate::paper::PaperModel;
+    use crate::table::MotionTable;
+
+    /// Newton reaches its own stopping rule (a direction error below
+    /// TOLERANCE_DEG) everywhere on the sphere: uniformly random
+    /// directions, directions within 1e-6° of straight up (where the
+    /// Jacobian's elevation step must point back below 180°) and within
+    /// 1e-3° of hanging, and both poles exactly; and what it answers is the
+    /// extension's sample at the nominal angles it answers, in range. The
+    /// damping alone would still land a weaker Newton (a wrong Jacobian, a
+    /// wrong start) near the answer, within what the callers' tests allow.
+    #[test]
+    fn newton_meets_its_tolerance_over_the_whole_sphere() {
+        let table = MotionTable::embedded().unwrap();
+        for method in Interpolation::ALL {
+            let paper = PaperModel::new(table.clone(), method);
+            let extension = Extension::new(&paper);
+            let mut unit = crate::test_stream::unit_stream(0x9E37_79B9_7F4A_7C15);
+            let mut tried = 0;
+            let mut worst: f64 = 0.0;
+            for k in 0..3_002 {
+                let elevation = match k {
+                    3_000 => 0.0,
+                    3_001 => 180.0,
+                    _ => match k % 3 {
+                        0 => 180.0 * unit(),
+                        1 => 180.0 - 1e-6 * unit(),
+                        _ => 1e-3 * unit(),
+                    },
+                };
+                let plane = 360.0 * unit() - 180.0;
+                let direction = direction_from_angles_deg(elevation, plane);
+                let inverted = invert(&extension, &paper, direction);
+                let at = format!("{method:?} ({elevation}, {plane}): {inverted:?}");
+                assert!(inverted.residual_deg < TOLERANCE_DEG, "{at}");
+                assert!((0.0..=180.0).contains(&inverted.elevation_deg), "{at}");
+                assert_eq!(
+                    inverted.plane_deg,
+                    extension.wrap_plane(inverted.plane_deg),
+                    "{at}"
+                );
+                let sample =
+                    extension.sample_at(&paper, inverted.elevation_deg, inverted.plane_deg);
+                assert_eq!(sample, inverted.sample, "{at}");
+                worst = worst.max(inverted.residual_deg);
+                tried += 1;
+            }
+            assert_eq!(tried, 3_002);
+            println!("{method:?}: {tried} directions, residual <= {worst:.1e} deg");
+        }
+    }
+}

@@ -311,3 +311,35 @@ pub(super) fn affine(centre: [f32; 2], m: [[f32; 2]; 2], e: f32, local: f32) -> 
         m[1][0] * de + m[1][1] * local,
     )
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Differences within a turn and a half of zero land in (−180, 180]:
+    /// both ends of the range go to +180, whole turns come off, and a
+    /// difference already in range comes back bit for bit.
+    #[test]
+    fn wrap_half_turn_lands_in_the_half_open_range() {
+        assert_eq!(wrap_half_turn(180.0), 180.0);
+        assert_eq!(wrap_half_turn(-180.0), 180.0);
+        assert_eq!(wrap_half_turn(540.0), 180.0);
+        assert_eq!(wrap_half_turn(270.0), -90.0);
+        assert_eq!(wrap_half_turn(-270.0), 90.0);
+        assert_eq!(wrap_half_turn(-360.0), 0.0);
+        let mut tried = 0;
+        for k in -1_000..=1_000 {
+            let x = 179.999 * k as f32 / 1_000.0;
+            assert_eq!(wrap_half_turn(x).to_bits(), x.to_bits(), "{x}");
+            // Within the rounding of x + 360 itself (an ulp of 540).
+            let shifted = wrap_half_turn(x + 360.0);
+            assert!(
+                (shifted - x).abs() <= 540.0 * f32::EPSILON,
+                "{x}: {shifted}"
+            );
+            assert!(shifted > -180.0 && shifted <= 180.0, "{x}: {shifted}");
+            tried += 1;
+        }
+        assert_eq!(tried, 2_001);
+    }
+}

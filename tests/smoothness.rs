@@ -138,27 +138,35 @@ fn across_planes_at_40_deg_elevation() {
     }
 }
 
-#[test]
-fn c1_squad_holds_at_every_elevation_across_planes() {
-    let c1 = solver(Interpolation::C1Squad);
-    let seed = solver(Interpolation::SeedSquad);
+/// At the plane knot 40° and each elevation, every joint of C1 squad turns
+/// on without a kink at the same speed (ratio 1), and the seed's squad
+/// without a kink at `seed_ratio` of its speed; the cases tried.
+fn plane_knot_40_speeds(c1: &Solver, seed: &Solver, elevations: &[f64], seed_ratio: f64) -> usize {
     let mut cases = 0;
-    for elevation in [30.0, 47.5, 60.0, 82.0, 105.0, 120.0] {
+    for &elevation in elevations {
         for joint in Joint::ALL {
-            let (kink, ratio) = plane_knot_figures(&c1, joint, elevation, 40.0);
+            let (kink, ratio) = plane_knot_figures(c1, joint, elevation, 40.0);
             assert!(
                 kink <= 0.1 && (ratio - 1.0).abs() <= 0.01,
                 "{elevation} {joint:?}: {kink} {ratio}"
             );
-            let (kink, ratio) = plane_knot_figures(&seed, joint, elevation, 40.0);
+            let (kink, ratio) = plane_knot_figures(seed, joint, elevation, 40.0);
             assert!(
-                kink <= 0.1 && (ratio - 0.8).abs() <= 0.02,
+                kink <= 0.1 && (ratio - seed_ratio).abs() <= 0.02,
                 "{elevation} {joint:?}: {kink} {ratio}"
             );
             cases += 1;
         }
     }
-    assert_eq!(cases, 18);
+    cases
+}
+
+#[test]
+fn c1_squad_holds_at_every_elevation_across_planes() {
+    let c1 = solver(Interpolation::C1Squad);
+    let seed = solver(Interpolation::SeedSquad);
+    let elevations = [30.0, 47.5, 60.0, 82.0, 105.0, 120.0];
+    assert_eq!(plane_knot_40_speeds(&c1, &seed, &elevations, 0.8), 18);
 }
 
 #[test]
@@ -220,21 +228,8 @@ fn solver_with_first_plane_at_10(interpolation: Interpolation) -> Solver {
 fn c1_squad_holds_across_planes_of_unequal_cells_from_any_first_plane() {
     let c1 = solver_with_first_plane_at_10(Interpolation::C1Squad);
     let seed = solver_with_first_plane_at_10(Interpolation::SeedSquad);
-    let mut cases = 0;
-    for elevation in [30.0, 60.0, 105.0] {
-        for joint in Joint::ALL {
-            let (kink, ratio) = plane_knot_figures(&c1, joint, elevation, 40.0);
-            assert!(
-                kink <= 0.1 && (ratio - 1.0).abs() <= 0.01,
-                "{elevation} {joint:?}: {kink} {ratio}"
-            );
-            let (kink, ratio) = plane_knot_figures(&seed, joint, elevation, 40.0);
-            assert!(
-                kink <= 0.1 && (ratio - 0.6).abs() <= 0.02,
-                "{elevation} {joint:?}: {kink} {ratio}"
-            );
-            cases += 1;
-        }
-    }
-    assert_eq!(cases, 9);
+    assert_eq!(
+        plane_knot_40_speeds(&c1, &seed, &[30.0, 60.0, 105.0], 0.6),
+        9
+    );
 }

@@ -7,6 +7,9 @@
 //! and right velocities are directly comparable; units are degrees of joint
 //! rotation per degree of input.
 
+mod common;
+
+use common::variant_table;
 use glam::{DQuat, DVec3};
 use shoulder_ik::{angle_between, Interpolation, Joint, Options, Solver};
 
@@ -206,13 +209,7 @@ fn c1_squad_equals_seed_squad_along_elevation_at_plane_knots() {
 /// 40 and 90: cells of 30° and 50°), so that the spacings across planes
 /// differ from the planes themselves.
 fn solver_with_first_plane_at_10(interpolation: Interpolation) -> Solver {
-    let text: String = include_str!("../data/ludewig2009.csv")
-        .lines()
-        .map(|line| match line.strip_prefix("0,") {
-            Some(rest) => format!("10,{rest}\n"),
-            None => format!("{line}\n"),
-        })
-        .collect();
+    let text = variant_table(|_, _| true, |p, e| (if p == 0.0 { 10.0 } else { p }, e));
     let options = Options {
         interpolation,
         ..Options::default()

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT OR Apache-2.0
 //! Helpers shared by the integration tests.
 
+// Each test crate compiles this module for itself and calls part of it.
+#![allow(dead_code)]
+
 /// A variant of the shipped table: rows kept where `keep(plane, elevation)`,
 /// their knots relabelled by `relabel`.
 pub fn variant_table(

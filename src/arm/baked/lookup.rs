@@ -428,7 +428,11 @@ mod tests {
     /// data chain's humeri and uniformly random directions, the first two
     /// hold most, the extra ones nearly all the rest, and the walk is all
     /// but never needed (0.005% and 0.003% measured on the shipped table;
-    /// without the extra candidates it was 1.6% and 0.5%).
+    /// without the extra candidates it was 1.6% and 0.5%). And on the
+    /// shipped table, where every piece has its fits, the baked map answers
+    /// every direction itself, also those beyond the first two candidates
+    /// (left to the reference, they would still be right, only slow, which
+    /// no test of the answers sees).
     #[test]
     fn the_grid_names_the_pieces_that_hold_its_directions() {
         let (paper, map) = shipped_map();
@@ -453,6 +457,9 @@ mod tests {
                     3
                 };
                 counts[which] += 1;
+                assert!(map.evaluate(direction, false).is_some(), "{direction}");
+                assert!(map.evaluate(direction, true).is_some(), "{direction}");
+                assert!(map.line_aim(direction).is_some(), "{direction}");
             }
             assert!(counts[0] > count / 2, "{chain} {counts:?}");
             assert!(
@@ -464,30 +471,5 @@ mod tests {
                 "walks at most 0.02%: {chain} {counts:?}"
             );
         }
-    }
-
-    /// On the shipped table every piece has its fits, so the baked map
-    /// answers every direction, also those that neither of their cell's
-    /// first two candidates holds (the extra candidates and the walk answer
-    /// them: left to the reference, they would still be right, only slow,
-    /// which no test of the answers sees).
-    #[test]
-    fn the_shipped_map_answers_every_direction_itself() {
-        let (paper, map) = shipped_map();
-        let mut beyond_the_first_two = 0;
-        for chain in [true, false] {
-            for direction in directions(&paper, chain, 50_000) {
-                let [e, p] = direction_angles_deg(direction);
-                let cell = grid_cell(direction);
-                let [first, second] = map.grid[cell].map(usize::from);
-                if map.settles(first, e, p).is_none() && map.settles(second, e, p).is_none() {
-                    beyond_the_first_two += 1;
-                }
-                assert!(map.evaluate(direction, false).is_some(), "{direction}");
-                assert!(map.evaluate(direction, true).is_some(), "{direction}");
-                assert!(map.line_aim(direction).is_some(), "{direction}");
-            }
-        }
-        assert!(beyond_the_first_two > 100, "{beyond_the_first_two}");
     }
 }
